@@ -1,0 +1,92 @@
+"""Thin wrappers over the native C++ rules: they add copts and test mains only.
+
+SIMD kernels use Highway. Which instruction sets they are compiled for is set
+by `--config` (see .bazelrc and //tools:BUILD.bazel):
+
+| config     | kernel copts                         | Highway targets             |
+|------------|--------------------------------------|-----------------------------|
+| (default)  | none                                 | AVX-512, AVX2, SSE4, and the|
+|            |                                      | portable fallback           |
+|            |                                      | chosen at run time          |
+| avx2       | -march=x86-64-v3 -maes -mpclmul      | AVX2 only (static)          |
+| avx512     | -march=x86-64-v4 -maes -mpclmul      | AVX-512 only (static)       |
+| portable   | none                                 | portable only (static):     |
+|            |                                      | EMU128, or SCALAR on GCC<12.3|
+
+ISA flags go only on targets declared with `simd = True`, never globally:
+Debian builds FCL and OMPL for baseline x86-64, and Eigen types crossing into
+them from a TU built with -mavx2 can change alignment and crash.
+"""
+
+VAMRMP_COPTS = [
+    "-Wall",
+    "-Wextra",
+    "-Wno-unused-parameter",
+    "-Wno-psabi",  # GCC notes about vector ABI changes; we pass no vectors across TUs.
+]
+
+def vamrmp_simd_copts():
+    """ISA flags for SIMD kernel targets (also used by the CPU check)."""
+    return select({
+        str(Label("//tools:simd_avx2")): ["-march=x86-64-v3", "-maes", "-mpclmul"],
+        str(Label("//tools:simd_avx512")): ["-march=x86-64-v4", "-maes", "-mpclmul"],
+        "//conditions:default": [],
+    })
+
+def vamrmp_hwy_defines():
+    """Highway's target policy; propagated to every user of //simd:batch."""
+    return select({
+        str(Label("//tools:simd_avx2")): ["HWY_COMPILE_ONLY_STATIC=1"],
+        str(Label("//tools:simd_avx512")): ["HWY_COMPILE_ONLY_STATIC=1"],
+        str(Label("//tools:simd_portable")): ["HWY_COMPILE_ONLY_EMU128=1"],
+        # SSSE3 adds compile time and nothing SSE4 lacks for float kernels;
+        # a CPU without SSE4 still gets the EMU128 fallback.
+        "//conditions:default": ["HWY_DISABLED_TARGETS=HWY_SSSE3"],
+    })
+
+def vamrmp_cc_library(name, simd = False, copts = [], **kwargs):
+    """cc_library with project warnings; `simd = True` adds the ISA flags."""
+    native.cc_library(
+        name = name,
+        copts = VAMRMP_COPTS + (vamrmp_simd_copts() if simd else []) + copts,
+        **kwargs
+    )
+
+def vamrmp_cc_binary(name, simd = False, copts = [], **kwargs):
+    native.cc_binary(
+        name = name,
+        copts = VAMRMP_COPTS + (vamrmp_simd_copts() if simd else []) + copts,
+        **kwargs
+    )
+
+def vamrmp_cc_test(name, simd = False, copts = [], deps = [], **kwargs):
+    """cc_test linked with gtest_main."""
+    native.cc_test(
+        name = name,
+        copts = VAMRMP_COPTS + (vamrmp_simd_copts() if simd else []) + copts,
+        deps = deps + ["@googletest//:gtest_main"],
+        **kwargs
+    )
+
+def vamrmp_cc_benchmark(name, simd = False, copts = [], deps = [], tags = [], args = [], **kwargs):
+    """A Google Benchmark binary, plus `<name>_smoke`: a test that runs it once briefly.
+
+    Real numbers come from `bazel run -c opt //pkg:<name>`; the smoke test
+    only proves that every benchmark still runs.
+    """
+    native.cc_binary(
+        name = name,
+        testonly = True,
+        copts = VAMRMP_COPTS + (vamrmp_simd_copts() if simd else []) + copts,
+        deps = deps + ["@benchmark//:benchmark"],
+        tags = tags + ["benchmark"],
+        **kwargs
+    )
+    native.sh_test(
+        name = name + "_smoke",
+        srcs = [str(Label("//tools:run_benchmark_smoke.sh"))],
+        args = ["$(location :%s)" % name] + args,
+        data = [":" + name],
+        tags = tags + ["benchmark"],
+        size = "medium",
+    )
