@@ -27,8 +27,12 @@ TEST(WidthTest, ActiveTargetIsTheBestAvailable) {
     if (config == "portable") {
       EXPECT_TRUE(names.front() == "EMU128" || names.front() == "SCALAR") << names.front();
     }
-    if (config == "avx2") EXPECT_EQ(names.front(), "AVX2");
-    if (config == "avx512") EXPECT_EQ(names.front(), "AVX3");
+    if (config == "avx2") {
+      EXPECT_EQ(names.front(), "AVX2");
+    }
+    if (config == "avx512") {
+      EXPECT_EQ(names.front(), "AVX3");
+    }
   }
 }
 
