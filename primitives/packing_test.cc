@@ -1,0 +1,76 @@
+#include "primitives/packing.h"
+
+#include <set>
+
+#include "gtest/gtest.h"
+
+namespace vamrmp {
+namespace {
+
+constexpr std::size_t kW = kBatchWidth;
+
+// Over all batches, every timestep appears in exactly one real lane, and
+// padding lanes repeat a real timestep of the same batch.
+void ExpectPartition(Packing packing, std::size_t t_max) {
+  std::multiset<std::size_t> seen;
+  for (std::size_t b = 0; b < NumBatches(t_max); ++b) {
+    const BatchTimesteps bt = PackTimesteps(packing, b, t_max);
+    ASSERT_GE(bt.real_lanes, 1u);
+    std::set<std::size_t> real;
+    for (std::size_t lane = 0; lane < kW; ++lane) {
+      ASSERT_LT(bt.t[lane], t_max) << "lane " << lane << " is not a real timestep";
+      if (lane < bt.real_lanes) {
+        seen.insert(bt.t[lane]);
+        real.insert(bt.t[lane]);
+      }
+    }
+    for (std::size_t lane = bt.real_lanes; lane < kW; ++lane) {
+      EXPECT_TRUE(real.count(bt.t[lane])) << "padding repeats a timestep of its own batch";
+    }
+  }
+  ASSERT_EQ(seen.size(), t_max);
+  for (std::size_t t = 0; t < t_max; ++t) EXPECT_EQ(seen.count(t), 1u) << "timestep " << t;
+}
+
+TEST(PackingTest, EveryTimestepOnceForManyLengths) {
+  for (std::size_t t_max = 1; t_max <= 300; ++t_max) {
+    ExpectPartition(Packing::kRake, t_max);
+    ExpectPartition(Packing::kLinear, t_max);
+  }
+}
+
+TEST(PackingTest, RakeMatchesThePaper) {
+  // t_max = 20: num_batches = 3; batch 1 holds 1, 4, 7, ..., 19, then pads.
+  const BatchTimesteps bt = PackTimesteps(Packing::kRake, 1, 20);
+  const std::size_t expected[] = {1, 4, 7, 10, 13, 16, 19};
+  for (std::size_t lane = 0; lane < 7; ++lane) EXPECT_EQ(bt.t[lane], expected[lane]);
+  EXPECT_EQ(bt.real_lanes, 7u);
+  EXPECT_EQ(bt.t[7], 1u);
+}
+
+TEST(PackingTest, LinearIsConsecutive) {
+  const BatchTimesteps bt = PackTimesteps(Packing::kLinear, 2, 20);
+  for (std::size_t lane = 0; lane < 4; ++lane) EXPECT_EQ(bt.t[lane], 16 + lane);
+  EXPECT_EQ(bt.real_lanes, 4u);
+  for (std::size_t lane = 4; lane < kW; ++lane) EXPECT_EQ(bt.t[lane], 19u);
+}
+
+TEST(PackingTest, GathersStructureOfArrays) {
+  // State t of a 2-D path is (t, 100 + t).
+  auto state = [](std::size_t t) {
+    static float q[2];
+    q[0] = static_cast<float>(t);
+    q[1] = 100.0f + t;
+    return q;
+  };
+  const BatchTimesteps bt = PackTimesteps(Packing::kRake, 0, 16);
+  float soa[2 * kW];
+  PackCfgBatch(bt, 2, state, soa);
+  for (std::size_t lane = 0; lane < kW; ++lane) {
+    EXPECT_EQ(soa[lane], static_cast<float>(bt.t[lane]));
+    EXPECT_EQ(soa[kW + lane], 100.0f + bt.t[lane]);
+  }
+}
+
+}  // namespace
+}  // namespace vamrmp

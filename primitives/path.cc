@@ -1,0 +1,120 @@
+#include "primitives/path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "absl/strings/str_format.h"
+
+namespace vamrmp {
+
+RobotPath::RobotPath(int dimension) : dimension_(dimension) {}
+
+absl::StatusOr<RobotPath> RobotPath::FromStates(int dimension, std::vector<float> states) {
+  if (dimension <= 0) {
+    return absl::InvalidArgumentError(absl::StrFormat("path dimension must be positive, got %d",
+                                                      dimension));
+  }
+  if (states.empty()) return absl::InvalidArgumentError("path has no states");
+  if (states.size() % dimension != 0) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "path of dimension %d has %d values, not a multiple of the dimension", dimension,
+        states.size()));
+  }
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    if (!std::isfinite(states[k])) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "path state %d, coordinate %d is %f", k / dimension, k % dimension, states[k]));
+    }
+  }
+  RobotPath path(dimension);
+  path.states_ = std::move(states);
+  return path;
+}
+
+void RobotPath::Append(const float* q) { states_.insert(states_.end(), q, q + dimension_); }
+
+void RobotPath::AppendMotion(const float* q_b, int timesteps) {
+  const std::size_t start = states_.size() - dimension_;
+  states_.reserve(states_.size() + static_cast<std::size_t>(timesteps) * dimension_);
+  for (int t = 1; t <= timesteps; ++t) {
+    // The last state is q_b exactly, not q_a + 1.0 * (q_b - q_a).
+    const float s = static_cast<float>(t) / static_cast<float>(timesteps);
+    for (int j = 0; j < dimension_; ++j) {
+      const float a = states_[start + j];
+      states_.push_back(t == timesteps ? q_b[j] : a + s * (q_b[j] - a));
+    }
+  }
+}
+
+int MotionTimesteps(absl::Span<const float> q_a, absl::Span<const float> q_b) {
+  double d2 = 0.0;
+  for (std::size_t j = 0; j < q_a.size(); ++j) {
+    const double d = static_cast<double>(q_b[j]) - static_cast<double>(q_a[j]);
+    d2 += d * d;
+  }
+  const double steps = std::ceil(kTimestepsPerUnit * std::sqrt(d2));
+  return std::max(1, static_cast<int>(steps));
+}
+
+absl::StatusOr<PathSet> DiscretiseCompositeMotion(const std::vector<std::vector<float>>& q_a,
+                                                  const std::vector<std::vector<float>>& q_b) {
+  if (q_a.empty()) return absl::InvalidArgumentError("composite motion of an empty team");
+  if (q_a.size() != q_b.size()) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "composite motion has %d start configurations but %d goal configurations", q_a.size(),
+        q_b.size()));
+  }
+  int timesteps = 1;
+  for (std::size_t i = 0; i < q_a.size(); ++i) {
+    if (q_a[i].empty() || q_a[i].size() != q_b[i].size()) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "robot %d: start has dimension %d, goal has dimension %d", i, q_a[i].size(),
+          q_b[i].size()));
+    }
+    for (std::size_t j = 0; j < q_a[i].size(); ++j) {
+      if (!std::isfinite(q_a[i][j]) || !std::isfinite(q_b[i][j])) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "robot %d, coordinate %d: start %f, goal %f (must be finite)", i, j, q_a[i][j],
+            q_b[i][j]));
+      }
+    }
+    timesteps = std::max(timesteps, MotionTimesteps(q_a[i], q_b[i]));
+  }
+  PathSet paths;
+  paths.reserve(q_a.size());
+  for (std::size_t i = 0; i < q_a.size(); ++i) {
+    RobotPath path(static_cast<int>(q_a[i].size()));
+    path.Append(q_a[i].data());
+    path.AppendMotion(q_b[i].data(), timesteps);
+    paths.push_back(std::move(path));
+  }
+  return paths;
+}
+
+std::size_t MaxTimesteps(const PathSet& paths) {
+  std::size_t t_max = 0;
+  for (const RobotPath& p : paths) t_max = std::max(t_max, p.size());
+  return t_max;
+}
+
+absl::Status ValidatePathSet(const PathSet& paths, absl::Span<const int> dimensions) {
+  if (paths.empty()) return absl::InvalidArgumentError("no paths: the team is empty");
+  if (paths.size() != dimensions.size()) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "%d paths given for a team of %d robots", paths.size(), dimensions.size()));
+  }
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (paths[i].empty()) {
+      return absl::InvalidArgumentError(absl::StrFormat("path of robot %d is empty", i));
+    }
+    if (paths[i].dimension() != dimensions[i]) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "path of robot %d has dimension %d, the robot has %d", i, paths[i].dimension(),
+          dimensions[i]));
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace vamrmp

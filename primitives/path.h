@@ -1,0 +1,87 @@
+// Robot paths on the paper's time grid, and composite straight-line motions.
+//
+// Every robot moves at most 1/128 units of Euclidean distance in its own
+// C-space per timestep (DESIGN.md section 4). A composite motion from q_a to
+// q_b lasts T = max_i ceil(128 * |q_b^i - q_a^i|) timesteps (at least 1);
+// every robot is time-scaled to start and finish with the others, so robot i
+// is at q_a^i + (t / T) (q_b^i - q_a^i) at t = 0..T: a path of T + 1 states.
+//
+//   absl::StatusOr<PathSet> paths = DiscretiseCompositeMotion({qa0, qa1}, {qb0, qb1});
+//   const float* q = (*paths)[1].StateAt(17);   // padded past the end
+#ifndef VAMRMP_PRIMITIVES_PATH_H_
+#define VAMRMP_PRIMITIVES_PATH_H_
+
+#include <cstddef>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "absl/types/span.h"
+
+namespace vamrmp {
+
+// Timesteps per unit of C-space distance (the paper's 1/128 rule).
+inline constexpr double kTimestepsPerUnit = 128.0;
+
+// The configurations of one robot at consecutive timesteps 0, 1, 2, ...
+// A path shorter than the others is padded with its last state: a robot that
+// has arrived stays where it is (no "disappearing robot").
+class RobotPath {
+ public:
+  // An empty path of robots with `dimension` degrees of freedom.
+  explicit RobotPath(int dimension);
+
+  // From `states` laid out timestep-major (states[t * dimension + j]).
+  // Fails on a non-positive dimension, a size that is not a multiple of it,
+  // no states at all, or a non-finite value (naming where it is).
+  static absl::StatusOr<RobotPath> FromStates(int dimension, std::vector<float> states);
+
+  int dimension() const { return dimension_; }
+  // Number of timesteps (states).
+  std::size_t size() const { return states_.size() / dimension_; }
+  bool empty() const { return states_.empty(); }
+
+  // The state at timestep t, padded: t >= size() gives the last state.
+  // Requires !empty().
+  const float* StateAt(std::size_t t) const {
+    const std::size_t n = size();
+    return states_.data() + (t < n ? t : n - 1) * dimension_;
+  }
+  absl::Span<const float> states() const { return states_; }
+
+  // Appends one state (dimension() floats). Not validated: used by planners
+  // on states they produced; use FromStates for user input.
+  void Append(const float* q);
+  // Appends the straight-line motion from the last state to q_b, sampled on
+  // the time grid of `timesteps` steps (states at t = 1..timesteps). Requires
+  // !empty() and timesteps >= 1.
+  void AppendMotion(const float* q_b, int timesteps);
+
+ private:
+  int dimension_;
+  std::vector<float> states_;
+};
+
+// One path per robot, in team order.
+using PathSet = std::vector<RobotPath>;
+
+// ceil(128 * |q_b - q_a|), at least 1: the timesteps one robot needs alone.
+// Computed in double so the count does not depend on float rounding.
+int MotionTimesteps(absl::Span<const float> q_a, absl::Span<const float> q_b);
+
+// The composite straight-line motion q_a -> q_b of a team: T + 1 states per
+// robot with T the longest robot's timesteps. Fails (naming the robot) on an
+// empty team, mismatched dimensions or non-finite values.
+absl::StatusOr<PathSet> DiscretiseCompositeMotion(const std::vector<std::vector<float>>& q_a,
+                                                  const std::vector<std::vector<float>>& q_b);
+
+// The longest path's size; 0 for an empty set.
+std::size_t MaxTimesteps(const PathSet& paths);
+
+// Checks a path set given to a primitive: non-empty, no empty path, each
+// path's dimension equal to `dimensions[i]` (one entry per robot).
+absl::Status ValidatePathSet(const PathSet& paths, absl::Span<const int> dimensions);
+
+}  // namespace vamrmp
+
+#endif  // VAMRMP_PRIMITIVES_PATH_H_

@@ -1,0 +1,116 @@
+#include "primitives/path.h"
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+
+namespace vamrmp {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(MotionTimestepsTest, FollowsTheOneOver128Rule) {
+  const std::vector<float> a = {0, 0}, b = {3.0f / 128, 4.0f / 128};  // distance 5/128
+  EXPECT_EQ(MotionTimesteps(a, b), 5);
+  EXPECT_EQ(MotionTimesteps(a, a), 1) << "a zero-length motion still has one step";
+  const std::vector<float> c = {0.5f / 128, 0};
+  EXPECT_EQ(MotionTimesteps(a, c), 1);
+  const std::vector<float> d = {1.0f, 0};
+  EXPECT_EQ(MotionTimesteps(a, d), 128);
+}
+
+TEST(DiscretiseTest, TimeScalesEveryRobotToTheLongest) {
+  // Robot 0 needs 10 steps, robot 1 needs 40: both get T = 40.
+  auto paths = DiscretiseCompositeMotion({{0.0f}, {0.0f, 0.0f}},
+                                         {{10.0f / 128}, {40.0f / 128, 0.0f}});
+  ASSERT_TRUE(paths.ok()) << paths.status();
+  ASSERT_EQ(paths->size(), 2u);
+  for (const RobotPath& p : *paths) EXPECT_EQ(p.size(), 41u);
+  // Independent reference: q_a + (t/T)(q_b - q_a) in double.
+  for (std::size_t t = 0; t <= 40; ++t) {
+    EXPECT_NEAR((*paths)[0].StateAt(t)[0], (10.0 / 128) * t / 40.0, 1e-7);
+    EXPECT_NEAR((*paths)[1].StateAt(t)[0], (40.0 / 128) * t / 40.0, 1e-7);
+  }
+  EXPECT_EQ((*paths)[0].StateAt(40)[0], 10.0f / 128) << "ends exactly at the goal";
+  // No robot moves more than 1/128 per step.
+  for (const RobotPath& p : *paths) {
+    for (std::size_t t = 1; t < p.size(); ++t) {
+      double d2 = 0;
+      for (int j = 0; j < p.dimension(); ++j) {
+        const double d = p.StateAt(t)[j] - p.StateAt(t - 1)[j];
+        d2 += d * d;
+      }
+      EXPECT_LE(std::sqrt(d2), 1.0 / 128 + 1e-6);
+    }
+  }
+}
+
+TEST(DiscretiseTest, RandomMotionsRespectTheSpeedBound) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-3, 3);
+  for (int c = 0; c < 200; ++c) {
+    std::vector<std::vector<float>> a(3, std::vector<float>(7)), b = a;
+    for (auto& q : a) for (auto& x : q) x = u(rng);
+    for (auto& q : b) for (auto& x : q) x = u(rng);
+    auto paths = DiscretiseCompositeMotion(a, b);
+    ASSERT_TRUE(paths.ok());
+    for (const RobotPath& p : *paths) {
+      ASSERT_EQ(p.size(), (*paths)[0].size());
+      for (std::size_t t = 1; t < p.size(); ++t) {
+        double d2 = 0;
+        for (int j = 0; j < 7; ++j) {
+          const double d = p.StateAt(t)[j] - p.StateAt(t - 1)[j];
+          d2 += d * d;
+        }
+        ASSERT_LE(std::sqrt(d2), 1.0 / 128 + 1e-5);
+      }
+    }
+  }
+}
+
+TEST(RobotPathTest, PadsWithTheLastState) {
+  auto p = RobotPath::FromStates(2, {1, 2, 3, 4});
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p->size(), 2u);
+  EXPECT_EQ(p->StateAt(1)[0], 3);
+  EXPECT_EQ(p->StateAt(100)[1], 4) << "a robot that arrived stays";
+}
+
+TEST(RobotPathTest, RejectsBadInput) {
+  EXPECT_THAT(RobotPath::FromStates(0, {1}).status().message(), HasSubstr("dimension"));
+  EXPECT_THAT(RobotPath::FromStates(2, {}).status().message(), HasSubstr("no states"));
+  EXPECT_THAT(RobotPath::FromStates(2, {1, 2, 3}).status().message(), HasSubstr("multiple"));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THAT(RobotPath::FromStates(2, {1, 2, 3, nan}).status().message(),
+              HasSubstr("state 1, coordinate 1"));
+}
+
+TEST(DiscretiseTest, RejectsBadInput) {
+  EXPECT_FALSE(DiscretiseCompositeMotion({}, {}).ok());
+  EXPECT_THAT(DiscretiseCompositeMotion({{0}}, {{0}, {1}}).status().message(),
+              HasSubstr("1 start configurations but 2 goal"));
+  EXPECT_THAT(DiscretiseCompositeMotion({{0, 0}}, {{0}}).status().message(),
+              HasSubstr("robot 0"));
+  const float inf = std::numeric_limits<float>::infinity();
+  EXPECT_THAT(DiscretiseCompositeMotion({{0}}, {{inf}}).status().message(),
+              HasSubstr("finite"));
+}
+
+TEST(ValidatePathSetTest, NamesTheOffendingRobot) {
+  PathSet paths;
+  paths.push_back(*RobotPath::FromStates(2, {0, 0}));
+  paths.push_back(RobotPath(3));
+  EXPECT_TRUE(ValidatePathSet(paths, std::vector<int>{2, 3}).message().find("robot 1") !=
+              std::string::npos);
+  EXPECT_FALSE(ValidatePathSet({}, std::vector<int>{}).ok());
+  paths[1] = *RobotPath::FromStates(2, {0, 0});
+  EXPECT_THAT(std::string(ValidatePathSet(paths, std::vector<int>{2, 3}).message()),
+              HasSubstr("robot 1 has dimension 2, the robot has 3"));
+  EXPECT_TRUE(ValidatePathSet(paths, std::vector<int>{2, 2}).ok());
+}
+
+}  // namespace
+}  // namespace vamrmp
