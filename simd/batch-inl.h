@@ -359,7 +359,67 @@ HWY_INLINE float ReduceMax(const FloatBatch<W>& a) {
   return hn::GetLane(hn::MaxOfLanes(D(), m));
 }
 
-// ---- Trigonometry (Highway contrib/math; error bound in batch_test.cc) ----
+// ---- Trigonometry -----------------------------------------------------------
+
+// Sine and cosine of every lane from the same IEEE operations on every
+// target: no FMA, no target-specific rounding instruction (k is rounded with
+// the 1.5 * 2^23 trick, pure float adds), and our copts turn off contraction.
+// The results are therefore bit-identical on AVX-512, AVX2, SSE4 and SCALAR,
+// and equal to ScalarSinCos (simd/scalar_batch.h): kernels whose answers
+// must not depend on the CPU (forward kinematics) use this. Cody-Waite
+// reduction by pi/2, then minimax polynomials on [-pi/4, pi/4]; accurate to
+// the bound in batch_test.cc for |x| < 1e4.
+namespace sincos_internal {
+inline constexpr float kTwoOverPi = 0.636619772367581343f;
+inline constexpr float kRoundMagic = 12582912.0f;  // 1.5 * 2^23
+inline constexpr float kPiOver2Hi = 1.5703125f;     // 8 significant bits: k * hi is exact
+inline constexpr float kPiOver2Mid = 4.837512969970703125e-4f;
+inline constexpr float kPiOver2Lo = 7.54978995489188216e-8f;
+inline constexpr float kSin1 = -1.6666654611e-1f;
+inline constexpr float kSin2 = 8.3321608736e-3f;
+inline constexpr float kSin3 = -1.9515295891e-4f;
+inline constexpr float kCos1 = 4.166664568298827e-2f;
+inline constexpr float kCos2 = -1.388731625493765e-3f;
+inline constexpr float kCos3 = 2.443315711809948e-5f;
+}  // namespace sincos_internal
+
+template <std::size_t W>
+HWY_INLINE void SinCos(const FloatBatch<W>& x, FloatBatch<W>* sin_x, FloatBatch<W>* cos_x) {
+  namespace k = sincos_internal;
+  using D = typename FloatBatch<W>::D;
+  const D d;
+  const hn::RebindToSigned<D> di;
+  for (std::size_t i = 0; i < FloatBatch<W>::kVectors; ++i) {
+    const auto v = x.vec(i);
+    const auto magic = hn::Set(d, k::kRoundMagic);
+    const auto q = hn::Sub(hn::Add(hn::Mul(v, hn::Set(d, k::kTwoOverPi)), magic), magic);
+    auto r = hn::Sub(v, hn::Mul(q, hn::Set(d, k::kPiOver2Hi)));
+    r = hn::Sub(r, hn::Mul(q, hn::Set(d, k::kPiOver2Mid)));
+    r = hn::Sub(r, hn::Mul(q, hn::Set(d, k::kPiOver2Lo)));
+    const auto z = hn::Mul(r, r);
+    auto ps = hn::Add(hn::Set(d, k::kSin2), hn::Mul(z, hn::Set(d, k::kSin3)));
+    ps = hn::Add(hn::Set(d, k::kSin1), hn::Mul(z, ps));
+    const auto s = hn::Add(r, hn::Mul(hn::Mul(r, z), ps));
+    auto pc = hn::Add(hn::Set(d, k::kCos2), hn::Mul(z, hn::Set(d, k::kCos3)));
+    pc = hn::Add(hn::Set(d, k::kCos1), hn::Mul(z, pc));
+    const auto c = hn::Add(hn::Sub(hn::Set(d, 1.0f), hn::Mul(hn::Set(d, 0.5f), z)),
+                           hn::Mul(hn::Mul(z, z), pc));
+    // Quadrant n = q mod 4: sin x = (s, c, -s, -c)[n], cos x = (c, -s, -c, s)[n].
+    const auto n = hn::ConvertTo(di, q);
+    const auto one = hn::Set(di, 1), two = hn::Set(di, 2);
+    const auto swap = hn::RebindMask(d, hn::Eq(hn::And(n, one), one));
+    const auto sin_neg = hn::RebindMask(d, hn::Eq(hn::And(n, two), two));
+    const auto cos_neg = hn::RebindMask(d, hn::Eq(hn::And(hn::Add(n, one), two), two));
+    const auto sv = hn::IfThenElse(swap, c, s);
+    const auto cv = hn::IfThenElse(swap, s, c);
+    sin_x->vec(i) = hn::IfThenElse(sin_neg, hn::Neg(sv), sv);
+    cos_x->vec(i) = hn::IfThenElse(cos_neg, hn::Neg(cv), cv);
+  }
+}
+
+// Highway contrib/math Sin and Cos: more accurate over a wider range, but
+// they use FMA where the target has it, so the last bit can differ between
+// targets. For throughput-only uses; see SinCos above.
 
 template <std::size_t W>
 HWY_INLINE FloatBatch<W> Sin(const FloatBatch<W>& a) {

@@ -285,6 +285,51 @@ void TestSinCos() {
   ::testing::Test::RecordProperty("max_abs_error", std::to_string(max_err));
 }
 
+// SinCos must give the same bits as ScalarSinCos on every target, and be
+// accurate to this bound over [-8 pi, 8 pi] and at large arguments.
+constexpr double kSinCosMaxAbsError = 5e-7;
+
+void TestSinCosBitExact() {
+  const double kPi = 3.14159265358979323846;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> wide(-8 * kPi, 8 * kPi), huge(-1e4f, 1e4f);
+  float xs[kW];
+  const int kSweep = 200000;
+  for (int c = 0; c < kSweep / static_cast<int>(kW) + 4000; ++c) {
+    for (std::size_t i = 0; i < kW; ++i) {
+      const int k = c * static_cast<int>(kW) + static_cast<int>(i);
+      xs[i] = k < kSweep ? static_cast<float>(-2 * kPi + 4 * kPi * k / (kSweep - 1))
+                         : (c % 2 ? wide(rng) : huge(rng));
+    }
+    // Multiples of pi/4 and their neighbours: the quadrant boundaries.
+    if (c % 97 == 0) {
+      for (std::size_t i = 0; i < kW; ++i) {
+        const float m = static_cast<float>((static_cast<int>(c / 97 % 64) - 32) * kPi / 4);
+        xs[i] = std::nextafter(m, i % 2 ? 1e9f : -1e9f);
+        if (i == 0) xs[i] = m;
+      }
+    }
+    FB s, co;
+    SinCos(FB::Load(xs), &s, &co);
+    for (std::size_t i = 0; i < kW; ++i) {
+      float ss, sc;
+      ScalarSinCos(xs[i], &ss, &sc);
+      ASSERT_TRUE(SameFloat(s.Lane(i), ss)) << "sin(" << xs[i] << "): " << s.Lane(i) << " vs " << ss;
+      ASSERT_TRUE(SameFloat(co.Lane(i), sc)) << "cos(" << xs[i] << "): " << co.Lane(i) << " vs " << sc;
+      ASSERT_LE(std::fabs(ss - std::sin(static_cast<double>(xs[i]))), kSinCosMaxAbsError)
+          << "sin(" << xs[i] << ")";
+      ASSERT_LE(std::fabs(sc - std::cos(static_cast<double>(xs[i]))), kSinCosMaxAbsError)
+          << "cos(" << xs[i] << ")";
+    }
+  }
+  FB s, co;
+  SinCos(FB::Zero(), &s, &co);
+  for (std::size_t i = 0; i < kW; ++i) {
+    ASSERT_EQ(s.Lane(i), 0.0f);
+    ASSERT_EQ(co.Lane(i), 1.0f);
+  }
+}
+
 }  // namespace
 }  // namespace HWY_NAMESPACE
 }  // namespace vamrmp
@@ -301,6 +346,7 @@ HWY_EXPORT_AND_TEST_P(BatchTest, TestMinMax);
 HWY_EXPORT_AND_TEST_P(BatchTest, TestCompareAndSelect);
 HWY_EXPORT_AND_TEST_P(BatchTest, TestMaskLogic);
 HWY_EXPORT_AND_TEST_P(BatchTest, TestSinCos);
+HWY_EXPORT_AND_TEST_P(BatchTest, TestSinCosBitExact);
 }  // namespace
 }  // namespace vamrmp
 #endif

@@ -199,6 +199,38 @@ float ReduceMax(const ScalarBatch<W>& a) {
   for (std::size_t i = 1; i < W; ++i) m = a.lane[i] > m ? a.lane[i] : m;
   return m;
 }
+// The scalar twin of SinCos in batch-inl.h: the same float operations in
+// the same order (contraction is off in our copts), hence the same bits.
+inline void ScalarSinCos(float x, float* sin_x, float* cos_x) {
+  constexpr float kTwoOverPi = 0.636619772367581343f;
+  constexpr float kRoundMagic = 12582912.0f;  // 1.5 * 2^23: rounds to nearest even
+  constexpr float kPiOver2Hi = 1.5703125f, kPiOver2Mid = 4.837512969970703125e-4f,
+                  kPiOver2Lo = 7.54978995489188216e-8f;
+  constexpr float kSin1 = -1.6666654611e-1f, kSin2 = 8.3321608736e-3f,
+                  kSin3 = -1.9515295891e-4f;
+  constexpr float kCos1 = 4.166664568298827e-2f, kCos2 = -1.388731625493765e-3f,
+                  kCos3 = 2.443315711809948e-5f;
+  const float q = (x * kTwoOverPi + kRoundMagic) - kRoundMagic;
+  float r = x - q * kPiOver2Hi;
+  r = r - q * kPiOver2Mid;
+  r = r - q * kPiOver2Lo;
+  const float z = r * r;
+  const float ps = kSin1 + z * (kSin2 + z * kSin3);
+  const float s = r + (r * z) * ps;
+  const float pc = kCos1 + z * (kCos2 + z * kCos3);
+  const float c = (1.0f - 0.5f * z) + (z * z) * pc;
+  const int n = static_cast<int>(q);
+  const float sv = (n & 1) ? c : s;
+  const float cv = (n & 1) ? s : c;
+  *sin_x = (n & 2) ? -sv : sv;
+  *cos_x = ((n + 1) & 2) ? -cv : cv;
+}
+
+template <std::size_t W>
+void SinCos(const ScalarBatch<W>& a, ScalarBatch<W>* s, ScalarBatch<W>* c) {
+  for (std::size_t i = 0; i < W; ++i) ScalarSinCos(a.lane[i], &s->lane[i], &c->lane[i]);
+}
+
 template <std::size_t W>
 ScalarBatch<W> Sin(const ScalarBatch<W>& a) {
   return ScalarBatch<W>::Map(a, [](float x) { return std::sin(x); });

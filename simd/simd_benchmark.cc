@@ -119,6 +119,18 @@ void BM_SinCos_Simd(benchmark::State& state, int64_t target) {
   hwy::SetSupportedTargetsForTest(0);
 }
 
+void BM_SinCosBitExact_Simd(benchmark::State& state, int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  std::vector<float> s(kAngles), c(kAngles);
+  for (auto _ : state) {
+    SinCosBitExactSimd(Angles().data(), s.data(), c.data(), kAngles);
+    benchmark::DoNotOptimize(s.data());
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.SetItemsProcessed(state.iterations() * kAngles);
+  hwy::SetSupportedTargetsForTest(0);
+}
+
 constexpr std::size_t kFmaRounds = 1 << 14;
 
 // Items are floating-point operations (an FMA counts 2): items_per_second
@@ -142,6 +154,8 @@ void RegisterPerTarget() {
     benchmark::RegisterBenchmark(("BM_AllPairsSpheres_Simd/" + name).c_str(),
                                  BM_AllPairsSpheres_Simd, target);
     benchmark::RegisterBenchmark(("BM_SinCos_Simd/" + name).c_str(), BM_SinCos_Simd, target);
+    benchmark::RegisterBenchmark(("BM_SinCosBitExact_Simd/" + name).c_str(),
+                                 BM_SinCosBitExact_Simd, target);
     benchmark::RegisterBenchmark(("BM_FmaPeak_Simd/" + name).c_str(), BM_FmaPeak_Simd, target);
   }
 }

@@ -42,6 +42,15 @@ void SinCosImpl(const float* x, float* s, float* c, std::size_t n) {
   }
 }
 
+void SinCosBitExactImpl(const float* x, float* s, float* c, std::size_t n) {
+  for (std::size_t i = 0; i < n; i += kBatchWidth) {
+    FB vs, vc;
+    SinCos(FB::Load(x + i), &vs, &vc);
+    vs.Store(s + i);
+    vc.Store(c + i);
+  }
+}
+
 float FmaChainsImpl(std::size_t iterations) {
   const FB m = FB::Broadcast(0.999999f);
   const FB add = FB::Broadcast(1e-7f);
@@ -67,12 +76,16 @@ namespace bench {
 HWY_EXPORT(AllPairsOverlapImpl);
 HWY_EXPORT(SinCosImpl);
 HWY_EXPORT(FmaChainsImpl);
+HWY_EXPORT(SinCosBitExactImpl);
 
 uint32_t AllPairsOverlapSimd(const SphereSetLanes& a, const SphereSetLanes& b) {
   return HWY_DYNAMIC_DISPATCH(AllPairsOverlapImpl)(a, b);
 }
 void SinCosSimd(const float* x, float* s, float* c, std::size_t n) {
   HWY_DYNAMIC_DISPATCH(SinCosImpl)(x, s, c, n);
+}
+void SinCosBitExactSimd(const float* x, float* s, float* c, std::size_t n) {
+  HWY_DYNAMIC_DISPATCH(SinCosBitExactImpl)(x, s, c, n);
 }
 float FmaChainsSimd(std::size_t iterations) {
   return HWY_DYNAMIC_DISPATCH(FmaChainsImpl)(iterations);

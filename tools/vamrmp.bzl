@@ -23,6 +23,10 @@ VAMRMP_COPTS = [
     "-Wextra",
     "-Wno-unused-parameter",
     "-Wno-psabi",  # GCC notes about vector ABI changes; we pass no vectors across TUs.
+    # No silent a * b + c -> fma contraction: SIMD kernels and their scalar
+    # references must do the same IEEE operations to give the same bits on
+    # every target (collision labels must not depend on the CPU).
+    "-ffp-contract=off",
 ]
 
 def vamrmp_simd_copts():
