@@ -1,0 +1,210 @@
+#include "primitives/baselines/sequential_sphere.h"
+
+#include <vector>
+
+#include "geometry/collision_scalar.h"
+#include "geometry/overlap.h"
+#include "robots/panda.h"
+
+namespace vamrmp {
+namespace {
+
+class SequentialSphereBackend final : public ValidationBackend {
+ public:
+  explicit SequentialSphereBackend(std::shared_ptr<const Team> team)
+      : ValidationBackend(std::move(team)) {
+    const std::size_t n = this->team().size();
+    scratch_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const RobotModel& m = this->team().model(i);
+      scratch_[i].spheres_B.resize(m.num_spheres());
+      scratch_[i].groups_B.resize(m.num_groups());
+      scratch_[i].spheres_W.resize(m.num_spheres());
+      env_B_.push_back(this->team().environment_in_base(i).view());
+    }
+  }
+
+  std::string name() const override { return "ss"; }
+
+ protected:
+  bool DoMotionValidation(const PathSet& paths, const MvOptions& o, Effort* effort) override {
+    const std::size_t n = paths.size(), t_max = MaxTimesteps(paths);
+    uint64_t executed = 0;
+    bool valid = true;
+    for (std::size_t t = 0; t < t_max && (valid || !o.early_termination); ++t) {
+      BeginTimestep(paths, t);
+      if (o.check_environment) {
+        for (std::size_t i = 0; i < n && (valid || !o.early_termination); ++i) {
+          ++executed;
+          if (EnvironmentOrSelf(i)) valid = false;
+        }
+      }
+      for (std::size_t i = 0; i + 1 < n; ++i) {
+        for (std::size_t j = i + 1; j < n && (valid || !o.early_termination); ++j) {
+          ++executed;
+          if (Pair(i, j)) valid = false;
+        }
+      }
+    }
+    if (effort != nullptr) {
+      effort->executed += executed;
+      effort->available += t_max * ((o.check_environment ? n : 0) + n * (n - 1) / 2);
+    }
+    return valid;
+  }
+
+  std::optional<Conflict> DoFindFirstConflict(const PathSet& paths, Effort* effort) override {
+    const std::size_t n = paths.size(), t_max = MaxTimesteps(paths);
+    uint64_t executed = 0;
+    std::optional<Conflict> found;
+    for (std::size_t t = 0; t < t_max && !found; ++t) {
+      BeginTimestep(paths, t);
+      for (std::size_t i = 0; i + 1 < n && !found; ++i) {
+        for (std::size_t j = i + 1; j < n && !found; ++j) {
+          ++executed;
+          if (Pair(i, j)) found = Conflict{t, static_cast<int>(i), static_cast<int>(j)};
+        }
+      }
+    }
+    if (effort != nullptr) {
+      effort->executed += executed;
+      effort->available += t_max * (n * (n - 1) / 2);
+    }
+    return found;
+  }
+
+  bool DoRobotMotionValid(int robot, const RobotPath& path, Effort* effort) override {
+    uint64_t executed = 0;
+    bool valid = true;
+    for (std::size_t t = 0; t < path.size() && valid; ++t) {
+      Fk(robot, path.StateAt(t));
+      ++executed;
+      valid = !EnvironmentOrSelf(robot);
+    }
+    if (effort != nullptr) {
+      effort->executed += executed;
+      effort->available += path.size();
+    }
+    return valid;
+  }
+
+  bool DoPrioritizedMotionValid(int robot, const RobotPath& segment, std::size_t t0,
+                                absl::Span<const int> others,
+                                absl::Span<const RobotPath* const> others_paths,
+                                bool check_environment, Effort* effort) override {
+    uint64_t executed = 0;
+    bool valid = true;
+    for (std::size_t t = 0; t < segment.size() && valid; ++t) {
+      Fk(robot, segment.StateAt(t));
+      if (check_environment) {
+        ++executed;
+        if (EnvironmentOrSelf(robot)) {
+          valid = false;
+          break;
+        }
+      }
+      for (std::size_t k = 0; k < others.size() && valid; ++k) {
+        const int j = others[k];
+        Fk(j, others_paths[k]->StateAt(t0 + t));
+        ++executed;
+        valid = !(robot < j ? Pair(robot, j) : Pair(j, robot));
+      }
+    }
+    if (effort != nullptr) {
+      effort->executed += executed;
+      effort->available += segment.size() * ((check_environment ? 1 : 0) + others.size());
+    }
+    return valid;
+  }
+
+ private:
+  struct Scratch {
+    std::vector<Vector3> spheres_B, groups_B, spheres_W;
+    const float* q = nullptr;  // the configuration of the current timestep
+    bool ready = false;        // spheres_* hold q's spheres
+  };
+
+  // Forward kinematics is lazy within a timestep: a robot's spheres are
+  // computed when a check first needs them, as a sequential checker would.
+  void BeginTimestep(const PathSet& paths, std::size_t t) {
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      scratch_[i].q = paths[i].StateAt(t);
+      scratch_[i].ready = false;
+    }
+  }
+  const Scratch& Spheres(std::size_t i) {
+    Scratch& s = scratch_[i];
+    if (!s.ready) Fk(i, s.q);
+    return s;
+  }
+
+  // Spheres of robot i at configuration q, in its base frame and the world.
+  void Fk(std::size_t i, const float* q) {
+    const RobotModel& m = team().model(i);
+    Scratch& s = scratch_[i];
+    switch (m.kind()) {
+      case RobotKind::kPanda:
+        PandaSpheresScalar(q, s.spheres_B.data(), s.groups_B.data());
+        break;
+      case RobotKind::kMobileSphere:
+        s.spheres_B[0] = {q[0], q[1], 0.0f};
+        break;
+      case RobotKind::kFlyingSphere:
+        s.spheres_B[0] = {q[0], q[1], q[2]};
+        break;
+    }
+    team().mount(i).ToWorld(s.spheres_B.data(), s.spheres_B.size(), s.spheres_W.data());
+    s.q = q;
+    s.ready = true;
+  }
+
+  // Robot i (after Fk) against the environment and itself, sphere by sphere.
+  bool EnvironmentOrSelf(std::size_t i) {
+    const RobotLayout& L = team().model(i).layout();
+    const Scratch& s = Spheres(i);
+    for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
+      const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
+      for (uint32_t x = L.group_begin[a]; x < L.group_begin[a + 1]; ++x) {
+        for (uint32_t y = L.group_begin[b]; y < L.group_begin[b + 1]; ++y) {
+          if (SphereSphereOverlap({s.spheres_B[x], L.sphere_radius[x]},
+                                  {s.spheres_B[y], L.sphere_radius[y]})) {
+            return true;
+          }
+        }
+      }
+    }
+    if (env_B_[i].empty()) return false;
+    for (std::size_t x = 0; x < L.num_spheres; ++x) {
+      if (SphereOverlapsEnvironmentScalar({s.spheres_B[x], L.sphere_radius[x]}, env_B_[i])) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Robots i < j (after Fk), every sphere pair, in the world frame.
+  bool Pair(std::size_t i, std::size_t j) {
+    const RobotLayout& La = team().model(i).layout();
+    const RobotLayout& Lb = team().model(j).layout();
+    const Scratch& a = Spheres(i);
+    const Scratch& b = Spheres(j);
+    for (std::size_t x = 0; x < La.num_spheres; ++x) {
+      const Sphere sa{a.spheres_W[x], La.sphere_radius[x]};
+      for (std::size_t y = 0; y < Lb.num_spheres; ++y) {
+        if (SphereSphereOverlap(sa, {b.spheres_W[y], Lb.sphere_radius[y]})) return true;
+      }
+    }
+    return false;
+  }
+
+  std::vector<Scratch> scratch_;
+  std::vector<EnvironmentView> env_B_;
+};
+
+}  // namespace
+
+std::unique_ptr<ValidationBackend> MakeSequentialSphereBackend(std::shared_ptr<const Team> team) {
+  return std::make_unique<SequentialSphereBackend>(std::move(team));
+}
+
+}  // namespace vamrmp

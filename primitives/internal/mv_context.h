@@ -1,0 +1,45 @@
+// What the vamrmp backend's kernels read about a team, and their scratch
+// buffers, allocated once per backend so no call allocates.
+#ifndef VAMRMP_PRIMITIVES_INTERNAL_MV_CONTEXT_H_
+#define VAMRMP_PRIMITIVES_INTERNAL_MV_CONTEXT_H_
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "geometry/environment_view.h"
+#include "geometry/pose.h"
+#include "primitives/path.h"
+#include "primitives/team.h"
+#include "robots/robot_model.h"
+#include "robots/sphere_batch.h"
+
+namespace vamrmp {
+namespace primitives_internal {
+
+struct RobotRuntime {
+  RobotKind kind;
+  int dof;
+  Pose X_WB;
+  const RobotLayout* layout;
+  EnvironmentView env_B;  // the team's obstacles in this robot's base frame
+  SphereBatch* local;     // FK output, base frame
+  SphereBatch* world;     // the same spheres in the world frame
+};
+
+struct MvContext {
+  explicit MvContext(const Team& team);
+
+  std::vector<RobotRuntime> robots;
+  std::vector<std::unique_ptr<SphereBatch>> storage;
+  std::vector<float> q_soa;  // one robot's batch of configurations, SoA
+  // Per robot, for the batch being checked.
+  std::vector<char> local_ready, world_ready;
+  std::vector<const RobotPath*> path;
+  std::vector<std::size_t> t_offset;
+};
+
+}  // namespace primitives_internal
+}  // namespace vamrmp
+
+#endif  // VAMRMP_PRIMITIVES_INTERNAL_MV_CONTEXT_H_

@@ -1,0 +1,316 @@
+// clang-format off
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "primitives/motion_validation.cc"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
+
+#include "primitives/motion_validation.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "hwy/highway.h"
+#include "primitives/internal/mv_context.h"
+#include "robots/collision-inl.h"
+#include "robots/kinematics-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace vamrmp {
+namespace HWY_NAMESPACE {
+namespace {
+
+using primitives_internal::MvContext;
+using primitives_internal::RobotRuntime;
+using MB = MaskBatch<kBatchWidth>;
+
+// One call's view of the robots for the current batch: FK in the base frame
+// and the world-frame spheres are computed at most once per robot and batch.
+class BatchWork {
+ public:
+  explicit BatchWork(MvContext& ctx) : ctx_(ctx) {}
+
+  // Starts a batch: robot i takes its states at `t_offset[i] + bt.t[lane]`
+  // from `paths[i]` (padded). Nothing is computed until asked for.
+  void Begin(const BatchTimesteps& bt) {
+    bt_ = &bt;
+    std::fill(ctx_.local_ready.begin(), ctx_.local_ready.end(), 0);
+    std::fill(ctx_.world_ready.begin(), ctx_.world_ready.end(), 0);
+  }
+  void SetPath(std::size_t i, const RobotPath* path, std::size_t t_offset) {
+    ctx_.path[i] = path;
+    ctx_.t_offset[i] = t_offset;
+  }
+
+  const SphereBatch& Local(std::size_t i) {
+    if (!ctx_.local_ready[i]) {
+      const RobotRuntime& r = ctx_.robots[i];
+      const RobotPath& p = *ctx_.path[i];
+      const std::size_t off = ctx_.t_offset[i];
+      float* q = ctx_.q_soa.data();
+      PackCfgBatch(*bt_, r.dof, [&](std::size_t t) { return p.StateAt(off + t); }, q);
+      switch (r.kind) {
+        case RobotKind::kPanda:
+          PandaSpheresKernel(q, r.local->view());
+          break;
+        case RobotKind::kMobileSphere:
+          PointSpheresKernel(q, 2, r.local->view());
+          break;
+        case RobotKind::kFlyingSphere:
+          PointSpheresKernel(q, 3, r.local->view());
+          break;
+      }
+      ctx_.local_ready[i] = 1;
+    }
+    return *ctx_.robots[i].local;
+  }
+
+  const SphereBatch& World(std::size_t i) {
+    if (!ctx_.world_ready[i]) {
+      const RobotRuntime& r = ctx_.robots[i];
+      ToWorldKernel(r.X_WB, *r.layout, Local(i), r.world->view());
+      ctx_.world_ready[i] = 1;
+    }
+    return *ctx_.robots[i].world;
+  }
+
+  // Robot i against the environment (in its base frame) and itself.
+  MB EnvironmentAndSelf(std::size_t i, bool early_exit) {
+    const RobotRuntime& r = ctx_.robots[i];
+    const SphereBatch& s = Local(i);
+    MB hit = SelfCollisionKernel(*r.layout, s, early_exit);
+    if (early_exit && hit.AnyTrue()) return hit;
+    hit |= EnvironmentCollisionKernel(*r.layout, s, r.env_B, early_exit);
+    return hit;
+  }
+
+  MB Pair(std::size_t i, std::size_t j, bool early_exit) {
+    const SphereBatch& a = World(i);
+    const SphereBatch& b = World(j);
+    return RobotRobotCollisionKernel(*ctx_.robots[i].layout, a, *ctx_.robots[j].layout, b,
+                                     early_exit);
+  }
+
+ private:
+  MvContext& ctx_;
+  const BatchTimesteps* bt_ = nullptr;
+};
+
+uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
+
+bool MotionValidationImpl(MvContext& ctx, const PathSet& paths, const MvOptions& o,
+                          Effort* effort) {
+  const std::size_t n = paths.size();
+  const std::size_t t_max = MaxTimesteps(paths);
+  const std::size_t num_batches = NumBatches(t_max);
+  const bool early = o.early_termination;
+  uint64_t executed = 0;
+  bool valid = true;
+  BatchWork work(ctx);
+  for (std::size_t i = 0; i < n; ++i) work.SetPath(i, &paths[i], 0);
+
+  auto finish = [&](bool result) {
+    if (effort != nullptr) {
+      effort->executed += executed;
+      effort->available += t_max * ((o.check_environment ? n : 0) + NumPairs(n));
+    }
+    return result;
+  };
+
+  // Alg. 1 lines 3-9: hierarchical, all robot-obstacle checks first.
+  if (o.order == MvOrder::kHierarchical && o.check_environment) {
+    for (std::size_t b = 0; b < num_batches; ++b) {
+      const BatchTimesteps bt = PackTimesteps(o.packing, b, t_max);
+      work.Begin(bt);
+      for (std::size_t i = 0; i < n; ++i) {
+        executed += bt.real_lanes;
+        if (work.EnvironmentAndSelf(i, early).AnyTrue()) {
+          if (early) return finish(false);
+          valid = false;
+        }
+      }
+    }
+  }
+  // Alg. 1 lines 10-23.
+  for (std::size_t b = 0; b < num_batches; ++b) {
+    const BatchTimesteps bt = PackTimesteps(o.packing, b, t_max);
+    work.Begin(bt);
+    if (o.order == MvOrder::kCombined && o.check_environment) {
+      for (std::size_t i = 0; i < n; ++i) {
+        executed += bt.real_lanes;
+        if (work.EnvironmentAndSelf(i, early).AnyTrue()) {
+          if (early) return finish(false);
+          valid = false;
+        }
+      }
+    }
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) {
+        executed += bt.real_lanes;
+        if (work.Pair(i, j, early).AnyTrue()) {
+          if (early) return finish(false);
+          valid = false;
+        }
+      }
+    }
+  }
+  return finish(valid);
+}
+
+// Alg. 2. Linear packing: batch b holds timesteps bW .. bW + W - 1, and a
+// padding lane repeats the last real timestep, so the lowest set lane of a
+// pair's exact mask is that pair's earliest conflict within the batch.
+bool FindFirstConflictImpl(MvContext& ctx, const PathSet& paths, Effort* effort,
+                           Conflict* out) {
+  const std::size_t n = paths.size();
+  const std::size_t t_max = MaxTimesteps(paths);
+  const std::size_t num_batches = NumBatches(t_max);
+  uint64_t executed = 0;
+  BatchWork work(ctx);
+  for (std::size_t i = 0; i < n; ++i) work.SetPath(i, &paths[i], 0);
+  auto finish = [&](bool found) {
+    if (effort != nullptr) {
+      effort->executed += executed;
+      effort->available += t_max * NumPairs(n);
+    }
+    return found;
+  };
+  for (std::size_t b = 0; b < num_batches; ++b) {
+    const BatchTimesteps bt = PackTimesteps(Packing::kLinear, b, t_max);
+    const std::size_t t_batch_start = b * kBatchWidth;
+    work.Begin(bt);
+    bool found = false;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) {
+        executed += bt.real_lanes;
+        const int lane = work.Pair(i, j, /*early_exit=*/false).FirstSetLane();
+        if (lane < 0) continue;
+        const std::size_t t = bt.t[lane];
+        // Pairs are visited in (i, j) order, so a strict < keeps the lowest
+        // pair among those with the same earliest timestep.
+        if (!found || t < out->t) {
+          *out = {t, static_cast<int>(i), static_cast<int>(j)};
+          found = true;
+        }
+        if (t == t_batch_start) return finish(true);  // nothing can be earlier
+      }
+    }
+    if (found) return finish(true);
+  }
+  return finish(false);
+}
+
+// Rake over one robot's path: environment and self only.
+bool RobotMotionImpl(MvContext& ctx, std::size_t robot, const RobotPath& path,
+                     Effort* effort) {
+  const std::size_t t_max = path.size();
+  BatchWork work(ctx);
+  work.SetPath(robot, &path, 0);
+  uint64_t executed = 0;
+  bool valid = true;
+  for (std::size_t b = 0; b < NumBatches(t_max) && valid; ++b) {
+    const BatchTimesteps bt = PackTimesteps(Packing::kRake, b, t_max);
+    work.Begin(bt);
+    executed += bt.real_lanes;
+    valid = work.EnvironmentAndSelf(robot, /*early_exit=*/true).NoneTrue();
+  }
+  if (effort != nullptr) {
+    effort->executed += executed;
+    effort->available += t_max;
+  }
+  return valid;
+}
+
+// Prioritized MV: `robot`'s segment (its state k at timestep t0 + k) against
+// higher-priority robots at the same timesteps, rake over the segment.
+bool PrioritizedImpl(MvContext& ctx, std::size_t robot, const RobotPath& segment,
+                     std::size_t t0, const int* others, const RobotPath* const* others_paths,
+                     std::size_t num_others, bool check_environment, Effort* effort) {
+  const std::size_t t_max = segment.size();
+  BatchWork work(ctx);
+  work.SetPath(robot, &segment, 0);
+  for (std::size_t k = 0; k < num_others; ++k) work.SetPath(others[k], others_paths[k], t0);
+  uint64_t executed = 0;
+  bool valid = true;
+  for (std::size_t b = 0; b < NumBatches(t_max) && valid; ++b) {
+    const BatchTimesteps bt = PackTimesteps(Packing::kRake, b, t_max);
+    work.Begin(bt);
+    if (check_environment) {
+      executed += bt.real_lanes;
+      if (work.EnvironmentAndSelf(robot, true).AnyTrue()) {
+        valid = false;
+        break;
+      }
+    }
+    for (std::size_t k = 0; k < num_others && valid; ++k) {
+      executed += bt.real_lanes;
+      const std::size_t j = others[k];
+      // Pair kernels take (lower, higher) index order so both orders of the
+      // same robots cull and round identically.
+      valid = (robot < j ? work.Pair(robot, j, true) : work.Pair(j, robot, true)).NoneTrue();
+    }
+  }
+  if (effort != nullptr) {
+    effort->executed += executed;
+    effort->available += t_max * ((check_environment ? 1 : 0) + num_others);
+  }
+  return valid;
+}
+
+}  // namespace
+}  // namespace HWY_NAMESPACE
+}  // namespace vamrmp
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vamrmp {
+
+HWY_EXPORT(MotionValidationImpl);
+HWY_EXPORT(FindFirstConflictImpl);
+HWY_EXPORT(RobotMotionImpl);
+HWY_EXPORT(PrioritizedImpl);
+
+namespace {
+
+class VamrmpBackend final : public ValidationBackend {
+ public:
+  explicit VamrmpBackend(std::shared_ptr<const Team> team)
+      : ValidationBackend(std::move(team)), ctx_(this->team()) {}
+
+  std::string name() const override { return "vamrmp"; }
+
+ protected:
+  bool DoMotionValidation(const PathSet& paths, const MvOptions& options,
+                          Effort* effort) override {
+    return HWY_DYNAMIC_DISPATCH(MotionValidationImpl)(ctx_, paths, options, effort);
+  }
+  std::optional<Conflict> DoFindFirstConflict(const PathSet& paths, Effort* effort) override {
+    Conflict c;
+    if (!HWY_DYNAMIC_DISPATCH(FindFirstConflictImpl)(ctx_, paths, effort, &c)) {
+      return std::nullopt;
+    }
+    return c;
+  }
+  bool DoRobotMotionValid(int robot, const RobotPath& path, Effort* effort) override {
+    return HWY_DYNAMIC_DISPATCH(RobotMotionImpl)(ctx_, robot, path, effort);
+  }
+  bool DoPrioritizedMotionValid(int robot, const RobotPath& segment, std::size_t t0,
+                                absl::Span<const int> others,
+                                absl::Span<const RobotPath* const> others_paths,
+                                bool check_environment, Effort* effort) override {
+    return HWY_DYNAMIC_DISPATCH(PrioritizedImpl)(ctx_, robot, segment, t0, others.data(),
+                                                 others_paths.data(), others.size(),
+                                                 check_environment, effort);
+  }
+
+ private:
+  primitives_internal::MvContext ctx_;
+};
+
+}  // namespace
+
+std::unique_ptr<ValidationBackend> MakeVamrmpBackend(std::shared_ptr<const Team> team) {
+  return std::make_unique<VamrmpBackend>(std::move(team));
+}
+
+}  // namespace vamrmp
+#endif  // HWY_ONCE

@@ -1,0 +1,30 @@
+// The "vamrmp" backend: MotionValidation (Alg. 1) and FindFirstConflict
+// (Alg. 2) of the paper on SIMD batches of kBatchWidth timesteps, with every
+// variant the planners need. Dispatched at run time to the best SIMD target.
+//
+//   std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(team);
+//   MvOptions options;                       // combined, rake, early termination
+//   absl::StatusOr<bool> ok = mv->MotionValidation(paths, options, &effort);
+//
+// What it does per batch (rake: timesteps b, b + B, ..., spread over the whole
+// motion; linear: consecutive): every robot's batched FK in its base frame,
+// robot-obstacle and self checks there against the environment the Team
+// pre-expressed in that frame, then the spheres mapped to the world frame
+// once per robot and batch and reused by all of that robot's pairs. The
+// answers are those of a brute-force check of every relation at every
+// timestep, bit for bit, and identical to the "ss" backend's (tested).
+#ifndef VAMRMP_PRIMITIVES_MOTION_VALIDATION_H_
+#define VAMRMP_PRIMITIVES_MOTION_VALIDATION_H_
+
+#include <memory>
+
+#include "primitives/team.h"
+#include "primitives/validation_backend.h"
+
+namespace vamrmp {
+
+std::unique_ptr<ValidationBackend> MakeVamrmpBackend(std::shared_ptr<const Team> team);
+
+}  // namespace vamrmp
+
+#endif  // VAMRMP_PRIMITIVES_MOTION_VALIDATION_H_

@@ -1,0 +1,269 @@
+// Differential tests of the validation primitives: every MV variant and FFC
+// of the "vamrmp" and "ss" backends against a brute-force evaluation of
+// every relation at every timestep, on random motions of random teams.
+
+#include "primitives/motion_validation.h"
+
+#include <algorithm>
+#include <random>
+#include <string>
+
+#include "gtest/gtest.h"
+#include "primitives/baselines/sequential_sphere.h"
+#include "primitives/testing/brute_force.h"
+#include "robots/panda.h"
+#include "robots/point_robots.h"
+
+namespace vamrmp {
+namespace {
+
+using testing_internal::BruteForce;
+using testing_internal::BruteForceResult;
+
+// Sanitizer builds run a tenth of the cases.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kScale = 10;
+#else
+constexpr int kScale = 1;
+#endif
+
+enum class TeamKind { kPandas, kMobile, kFlying, kMixed };
+
+Environment TestEnvironment() {
+  Environment env;
+  // Posts, a floating ball, a low block and a slanted bar: every shape type.
+  for (const float x : {-0.55f, 0.55f}) {
+    EXPECT_TRUE(env.AddCylinder({{x, x, 0.0f}, {x, x, 1.6f}, 0.03f}).ok());
+  }
+  EXPECT_TRUE(env.AddSphere({{0.0f, 0.0f, 0.9f}, 0.08f}).ok());
+  EXPECT_TRUE(env.AddCuboid({Pose::FromRpy(0, 0, 0.3f, {0.0f, 0.0f, 0.05f}), {0.15f, 0.1f, 0.05f}})
+                  .ok());
+  EXPECT_TRUE(env.AddCapsule({{-0.4f, 0.5f, 0.5f}, {0.4f, 0.6f, 0.7f}, 0.02f}).ok());
+  return env;
+}
+
+// Pandas on a circle facing its centre, alternately on the floor and hanging
+// from a ceiling; discs in the plane; balls in a box; or a mix.
+std::shared_ptr<const Team> MakeTeam(TeamKind kind, int n) {
+  std::vector<TeamMember> robots;
+  const RobotModel disc = *MobileSphereModel(0.2f, {-1.5f, -1.5f}, {1.5f, 1.5f});
+  const RobotModel ball = *FlyingSphereModel(0.1f, {-1, -1, 0}, {1, 1, 1.2f});
+  for (int i = 0; i < n; ++i) {
+    TeamKind k = kind;
+    if (kind == TeamKind::kMixed) k = i % 3 == 0 ? TeamKind::kPandas : (i % 3 == 1 ? TeamKind::kFlying : TeamKind::kMobile);
+    switch (k) {
+      case TeamKind::kPandas: {
+        const float a = 2 * kPi * i / std::max(n, 1);
+        const Vector3 p{0.75f * std::cos(a), 0.75f * std::sin(a), i % 2 ? 1.5f : 0.0f};
+        robots.push_back({PandaModel(), i % 2 ? Mount::Ceiling(p, a + kPi) : Mount::Floor(p, a + kPi)});
+        break;
+      }
+      case TeamKind::kMobile:
+        robots.push_back({disc, Mount()});
+        break;
+      default:
+        robots.push_back({ball, Mount()});
+        break;
+    }
+  }
+  return *Team::Create(std::move(robots), TestEnvironment());
+}
+
+std::vector<float> RandomConfig(const RobotModel& m, std::mt19937& rng) {
+  std::vector<float> q(m.dof());
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    q[j] = std::uniform_real_distribution<float>(m.description().lower[j],
+                                                 m.description().upper[j])(rng);
+  }
+  return q;
+}
+
+std::vector<float> Near(const RobotModel& m, const std::vector<float>& q, float step,
+                        std::mt19937& rng) {
+  std::vector<float> r = q;
+  for (std::size_t j = 0; j < r.size(); ++j) {
+    r[j] = std::clamp(r[j] + std::uniform_real_distribution<float>(-step, step)(rng),
+                      m.description().lower[j], m.description().upper[j]);
+  }
+  return r;
+}
+
+float Step(const RobotModel& m) { return m.kind() == RobotKind::kPanda ? 0.35f : 0.4f; }
+
+// Either one composite straight-line motion, or independent multi-segment
+// paths of different lengths (padding), or a zero-length motion.
+PathSet RandomPaths(const Team& team, std::mt19937& rng, int style) {
+  const std::size_t n = team.size();
+  if (style == 0 || style == 2) {
+    std::vector<std::vector<float>> a, b;
+    for (std::size_t i = 0; i < n; ++i) {
+      a.push_back(RandomConfig(team.model(i), rng));
+      b.push_back(style == 2 ? a.back() : Near(team.model(i), a.back(), Step(team.model(i)), rng));
+    }
+    return *DiscretiseCompositeMotion(a, b);
+  }
+  PathSet paths;
+  for (std::size_t i = 0; i < n; ++i) {
+    const RobotModel& m = team.model(i);
+    RobotPath p(static_cast<int>(m.dof()));
+    std::vector<float> q = RandomConfig(m, rng);
+    p.Append(q.data());
+    const int segments = std::uniform_int_distribution<int>(0, 3)(rng);
+    for (int s = 0; s < segments; ++s) {
+      const std::vector<float> next = Near(m, q, Step(m), rng);
+      p.AppendMotion(next.data(), MotionTimesteps(q, next));
+      q = next;
+    }
+    paths.push_back(std::move(p));
+  }
+  return paths;
+}
+
+struct Backends {
+  std::unique_ptr<ValidationBackend> vamrmp, ss;
+};
+
+void ExpectAgreesWithBruteForce(const Team& team, Backends& b, const PathSet& paths,
+                                const BruteForceResult& ref, const std::string& what) {
+  const std::size_t n = team.size();
+  const std::size_t t_max = MaxTimesteps(paths);
+  for (const bool check_env : {true, false}) {
+    for (const bool early : {true, false}) {
+      for (const MvOrder order : {MvOrder::kCombined, MvOrder::kHierarchical}) {
+        for (const Packing packing : {Packing::kRake, Packing::kLinear}) {
+          MvOptions o{order, packing, check_env, early};
+          Effort e;
+          const absl::StatusOr<bool> got = b.vamrmp->MotionValidation(paths, o, &e);
+          ASSERT_TRUE(got.ok()) << got.status();
+          ASSERT_EQ(*got, ref.valid(check_env))
+              << what << " vamrmp " << MvOrderName(order) << "/" << PackingName(packing)
+              << " env=" << check_env << " early=" << early;
+          const uint64_t available = t_max * ((check_env ? n : 0) + n * (n - 1) / 2);
+          ASSERT_EQ(e.available, available);
+          ASSERT_LE(e.executed, available);
+          if (!early) ASSERT_EQ(e.executed, available) << "exhaustive checks everything";
+        }
+      }
+      Effort e;
+      const absl::StatusOr<bool> ss = b.ss->MotionValidation(paths, {MvOrder::kCombined, Packing::kRake, check_env, early}, &e);
+      ASSERT_TRUE(ss.ok());
+      ASSERT_EQ(*ss, ref.valid(check_env)) << what << " ss env=" << check_env;
+      if (!early) ASSERT_EQ(e.executed, e.available);
+    }
+  }
+  for (ValidationBackend* backend : {b.vamrmp.get(), b.ss.get()}) {
+    Effort e;
+    const auto c = backend->FindFirstConflict(paths, &e);
+    ASSERT_TRUE(c.ok());
+    ASSERT_EQ(c->has_value(), ref.first_conflict.has_value()) << what << " " << backend->name();
+    if (ref.first_conflict) {
+      ASSERT_EQ(**c, *ref.first_conflict) << what << " " << backend->name() << ": got "
+                                          << ToString(**c) << ", expected "
+                                          << ToString(*ref.first_conflict);
+    }
+    ASSERT_LE(e.executed, e.available);
+  }
+}
+
+// Single-robot motion validity and the prioritized variant, against the
+// brute force restricted to the relations they cover.
+void ExpectVariantsAgree(const Team& team, Backends& b, const PathSet& paths, std::mt19937& rng) {
+  const int n = static_cast<int>(team.size());
+  const int robot = std::uniform_int_distribution<int>(0, n - 1)(rng);
+  bool env_free = true;
+  for (std::size_t t = 0; t < paths[robot].size(); ++t) {
+    env_free &= !testing_internal::EnvironmentOrSelfCollides(
+        team, robot, testing_internal::SpheresAt(team, robot, paths[robot].StateAt(t)));
+  }
+  for (ValidationBackend* backend : {b.vamrmp.get(), b.ss.get()}) {
+    ASSERT_EQ(*backend->RobotMotionValid(robot, paths[robot]), env_free) << backend->name();
+    ASSERT_EQ(*backend->StateValid(robot, absl::MakeConstSpan(paths[robot].StateAt(0),
+                                                              team.dimensions()[robot])),
+              !testing_internal::EnvironmentOrSelfCollides(
+                  team, robot, testing_internal::SpheresAt(team, robot, paths[robot].StateAt(0))));
+  }
+  // The robot's path starts at t0 while the others' paths run from 0.
+  std::vector<int> others;
+  std::vector<const RobotPath*> others_paths;
+  for (int j = 0; j < n; ++j) {
+    if (j != robot && rng() % 2) {
+      others.push_back(j);
+      others_paths.push_back(&paths[j]);
+    }
+  }
+  const std::size_t t0 = std::uniform_int_distribution<std::size_t>(0, 20)(rng);
+  for (const bool check_env : {true, false}) {
+    bool expected = true;
+    for (std::size_t t = 0; t < paths[robot].size() && expected; ++t) {
+      const auto s = testing_internal::SpheresAt(team, robot, paths[robot].StateAt(t));
+      if (check_env && testing_internal::EnvironmentOrSelfCollides(team, robot, s)) expected = false;
+      for (std::size_t k = 0; k < others.size() && expected; ++k) {
+        const auto o = testing_internal::SpheresAt(team, others[k], paths[others[k]].StateAt(t0 + t));
+        if (testing_internal::RobotsCollide(s, o)) expected = false;
+      }
+    }
+    for (ValidationBackend* backend : {b.vamrmp.get(), b.ss.get()}) {
+      const auto got = backend->PrioritizedMotionValid(robot, paths[robot], t0, others,
+                                                       others_paths, check_env);
+      ASSERT_TRUE(got.ok()) << got.status();
+      ASSERT_EQ(*got, expected) << backend->name() << " prioritized, env=" << check_env;
+    }
+  }
+}
+
+struct Shard {
+  TeamKind kind;
+  std::vector<int> sizes;
+  int cases;
+};
+
+void RunShard(const Shard& shard, uint32_t seed) {
+  std::mt19937 rng(seed);
+  int valid = 0, total = 0;
+  for (const int n : shard.sizes) {
+    const std::shared_ptr<const Team> team = MakeTeam(shard.kind, n);
+    Backends b{MakeVamrmpBackend(team), MakeSequentialSphereBackend(team)};
+    const int cases = std::max(1, shard.cases / static_cast<int>(shard.sizes.size()) / kScale);
+    for (int c = 0; c < cases; ++c) {
+      const PathSet paths = RandomPaths(*team, rng, c % 5 == 4 ? 2 : c % 2);
+      const std::string what = "n=" + std::to_string(n) + " case " + std::to_string(c);
+      const BruteForceResult ref = BruteForce(*team, paths);
+      ASSERT_NO_FATAL_FAILURE(ExpectAgreesWithBruteForce(*team, b, paths, ref, what));
+      if (c % 4 == 0) ASSERT_NO_FATAL_FAILURE(ExpectVariantsAgree(*team, b, paths, rng));
+      valid += ref.valid(true);
+      ++total;
+    }
+  }
+  // Both answers must occur, or the test would not tell a broken primitive
+  // from a constant one.
+  EXPECT_GT(valid, 0) << "no valid motion among " << total;
+  EXPECT_LT(valid, total) << "no invalid motion among " << total;
+}
+
+// 10,000 motions in all.
+TEST(MotionValidationTest, SmallPandaTeams) { RunShard({TeamKind::kPandas, {1, 2, 3, 4}, 2400}, 1); }
+TEST(MotionValidationTest, LargePandaTeams) { RunShard({TeamKind::kPandas, {6, 8, 16}, 300}, 2); }
+TEST(MotionValidationTest, MobileTeams) { RunShard({TeamKind::kMobile, {1, 2, 4, 8, 16}, 2500}, 3); }
+TEST(MotionValidationTest, FlyingTeams) { RunShard({TeamKind::kFlying, {2, 5, 9, 16}, 2500}, 4); }
+TEST(MotionValidationTest, MixedTeams) { RunShard({TeamKind::kMixed, {3, 6, 12}, 2300}, 5); }
+
+TEST(MotionValidationTest, RejectsMalformedInput) {
+  const auto team = MakeTeam(TeamKind::kPandas, 2);
+  auto mv = MakeVamrmpBackend(team);
+  PathSet paths = *DiscretiseCompositeMotion({std::vector<float>(7, 0.1f), std::vector<float>(7, 0.1f)},
+                                             {std::vector<float>(7, 0.1f), std::vector<float>(7, 0.1f)});
+  PathSet one(paths.begin(), paths.begin() + 1);
+  EXPECT_NE(std::string(mv->MotionValidation(one).status().message()).find("1 paths given for a team of 2"),
+            std::string::npos);
+  PathSet wrong = paths;
+  wrong[1] = *RobotPath::FromStates(2, {0, 0});
+  EXPECT_NE(std::string(mv->FindFirstConflict(wrong).status().message()).find("robot 1 has dimension 2"),
+            std::string::npos);
+  EXPECT_FALSE(mv->StateValid(5, std::vector<float>(7, 0)).ok());
+  EXPECT_FALSE(mv->StateValid(0, std::vector<float>(6, 0)).ok());
+  EXPECT_FALSE(mv->RobotMotionValid(0, RobotPath(7)).ok());
+  EXPECT_FALSE(Team::Create({}, Environment()).ok());
+}
+
+}  // namespace
+}  // namespace vamrmp
