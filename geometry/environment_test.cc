@@ -1,0 +1,233 @@
+#include "geometry/environment.h"
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "geometry/collision.h"
+#include "geometry/collision_scalar.h"
+#include "geometry/overlap.h"
+#include "gtest/gtest.h"
+#include "simd/width.h"
+
+namespace vamrmp {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+float Uniform(std::mt19937& rng, float lo, float hi) {
+  return std::uniform_real_distribution<float>(lo, hi)(rng);
+}
+Vector3 RandomPoint(std::mt19937& rng, float extent) {
+  return {Uniform(rng, -extent, extent), Uniform(rng, -extent, extent),
+          Uniform(rng, -extent, extent)};
+}
+Pose RandomPose(std::mt19937& rng) {
+  return Pose::FromRpy(Uniform(rng, -kPi, kPi), Uniform(rng, -kPi, kPi), Uniform(rng, -kPi, kPi),
+                       RandomPoint(rng, 2));
+}
+
+Environment RandomEnvironment(std::mt19937& rng, int per_type) {
+  Environment env;
+  for (int i = 0; i < per_type; ++i) {
+    EXPECT_TRUE(env.AddSphere({RandomPoint(rng, 1), Uniform(rng, 0, 0.3f)}).ok());
+    EXPECT_TRUE(
+        env.AddCapsule({RandomPoint(rng, 1), RandomPoint(rng, 1), Uniform(rng, 0, 0.2f)}).ok());
+    EXPECT_TRUE(
+        env.AddCylinder({RandomPoint(rng, 1), RandomPoint(rng, 1), Uniform(rng, 0.01f, 0.2f)})
+            .ok());
+    EXPECT_TRUE(
+        env.AddCuboid({RandomPose(rng),
+                       {Uniform(rng, 0, 0.3f), Uniform(rng, 0, 0.3f), Uniform(rng, 0, 0.3f)}})
+            .ok());
+  }
+  return env;
+}
+
+// The cage of DESIGN.md section 7: 4 posts, 8 rails.
+Environment Cage() {
+  Environment env;
+  const float c = 0.45f;
+  const float corners[4][2] = {{c, c}, {-c, c}, {-c, -c}, {c, -c}};
+  for (const auto& p : corners) {
+    EXPECT_TRUE(env.AddCylinder({{p[0], p[1], 0}, {p[0], p[1], 1.8f}, 0.025f}).ok());
+  }
+  for (const float z : {0.2f, 1.6f}) {
+    for (int k = 0; k < 4; ++k) {
+      const auto& a = corners[k];
+      const auto& b = corners[(k + 1) % 4];
+      EXPECT_TRUE(env.AddCylinder({{a[0], a[1], z}, {b[0], b[1], z}, 0.02f}).ok());
+    }
+  }
+  return env;
+}
+
+TEST(EnvironmentTest, EmptyAndCounts) {
+  Environment env;
+  EXPECT_TRUE(env.empty());
+  EXPECT_EQ(env.size(), 0u);
+  EXPECT_TRUE(env.view().empty());
+  ASSERT_TRUE(env.AddSphere({{0, 0, 0}, 1}).ok());
+  ASSERT_TRUE(env.AddCapsule({{0, 0, 0}, {1, 0, 0}, 1}).ok());
+  ASSERT_TRUE(env.AddCapsule({{0, 0, 0}, {0, 0, 0}, 1}).ok());
+  ASSERT_TRUE(env.AddCylinder({{0, 0, 0}, {0, 0, 2}, 1}).ok());
+  ASSERT_TRUE(env.AddCuboid({Pose(), {1, 1, 1}}).ok());
+  EXPECT_FALSE(env.empty());
+  EXPECT_EQ(env.num_spheres(), 1u);
+  EXPECT_EQ(env.num_capsules(), 2u);
+  EXPECT_EQ(env.num_cylinders(), 1u);
+  EXPECT_EQ(env.num_cuboids(), 1u);
+  EXPECT_EQ(env.size(), 5u);
+  const EnvironmentView v = env.view();
+  EXPECT_EQ(v.size(), 5u);
+  EXPECT_EQ(v.capsules.count, 2u);
+  EXPECT_EQ(Cage().num_cylinders(), 12u);
+}
+
+TEST(EnvironmentTest, PrecomputesWhatTheKernelsNeed) {
+  Environment env;
+  ASSERT_TRUE(env.AddCapsule({{1, 2, 3}, {1, 2, 5}, 0.5f}).ok());
+  ASSERT_TRUE(env.AddCapsule({{1, 2, 3}, {1, 2, 3}, 0.5f}).ok());
+  ASSERT_TRUE(env.AddCylinder({{0, 0, 1}, {0, 4, 1}, 0.25f}).ok());
+  const EnvironmentView v = env.view();
+  EXPECT_EQ(v.capsules.dz[0], 2.0f);
+  EXPECT_EQ(v.capsules.inv_length2[0], 0.25f);
+  EXPECT_EQ(v.capsules.inv_length2[1], 0.0f);  // degenerate: a sphere, no division
+  EXPECT_EQ(v.cylinders.cy[0], 2.0f);
+  EXPECT_EQ(v.cylinders.uy[0], 1.0f);
+  EXPECT_EQ(v.cylinders.ux[0], 0.0f);
+  EXPECT_EQ(v.cylinders.half_length[0], 2.0f);
+  EXPECT_EQ(v.cylinders.radius[0], 0.25f);
+}
+
+TEST(EnvironmentTest, BadObstaclesAreRejectedWithTheValue) {
+  Environment env;
+  absl::Status s = env.AddSphere({{0, 0, 0}, -0.5f});
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("-0.5"), std::string::npos) << s;
+  s = env.AddCylinder({{1, 1, 1}, {1, 1, 1}, 0.1f});
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("axis"), std::string::npos) << s;
+  s = env.AddCapsule({{kNaN, 0, 0}, {1, 1, 1}, 0.1f});
+  EXPECT_NE(s.message().find("nan"), std::string::npos) << s;
+  Rotation3 sheared;
+  sheared.r[0][1] = 0.5f;
+  s = env.AddCuboid({Pose(sheared, {}), {1, 1, 1}});
+  EXPECT_NE(s.message().find("orthonormal"), std::string::npos) << s;
+  EXPECT_TRUE(env.empty());  // nothing half-added
+}
+
+void ExpectNear(const Vector3& a, const Vector3& b, float tol) {
+  EXPECT_NEAR(a.x, b.x, tol);
+  EXPECT_NEAR(a.y, b.y, tol);
+  EXPECT_NEAR(a.z, b.z, tol);
+}
+
+TEST(EnvironmentTest, InFrameRoundTrip) {
+  std::mt19937 rng(1);
+  const Environment env = RandomEnvironment(rng, 5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Pose X_FW = RandomPose(rng);
+    const Environment back = env.InFrame(X_FW).InFrame(X_FW.Inverse());
+    ASSERT_EQ(back.num_spheres(), env.num_spheres());
+    ASSERT_EQ(back.num_cuboids(), env.num_cuboids());
+    const float kTol = 1e-5f;
+    for (std::size_t i = 0; i < env.num_spheres(); ++i) {
+      ExpectNear(back.spheres()[i].center, env.spheres()[i].center, kTol);
+      EXPECT_EQ(back.spheres()[i].radius, env.spheres()[i].radius);
+    }
+    for (std::size_t i = 0; i < env.num_capsules(); ++i) {
+      ExpectNear(back.capsules()[i].p0, env.capsules()[i].p0, kTol);
+      ExpectNear(back.capsules()[i].p1, env.capsules()[i].p1, kTol);
+    }
+    for (std::size_t i = 0; i < env.num_cylinders(); ++i) {
+      ExpectNear(back.cylinders()[i].p0, env.cylinders()[i].p0, kTol);
+      ExpectNear(back.cylinders()[i].p1, env.cylinders()[i].p1, kTol);
+    }
+    for (std::size_t i = 0; i < env.num_cuboids(); ++i) {
+      const Pose& a = back.cuboids()[i].X_WC;
+      const Pose& b = env.cuboids()[i].X_WC;
+      ExpectNear(a.translation(), b.translation(), kTol);
+      for (int j = 0; j < 3; ++j) {
+        ExpectNear(a.rotation().Column(j), b.rotation().Column(j), kTol);
+      }
+      EXPECT_EQ(back.cuboids()[i].half_extents, env.cuboids()[i].half_extents);
+    }
+  }
+}
+
+// A sphere expressed in F against env.InFrame(X_FW) collides iff the same
+// sphere in W collides with env, wherever the answer is not decided by
+// rounding (the sphere clears or overlaps by more than 1e-4).
+TEST(EnvironmentTest, OverlapIsInvariantUnderInFrame) {
+  std::mt19937 rng(2);
+  int robust = 0, hits = 0;
+  for (int e = 0; e < 20; ++e) {
+    const Environment env_W = RandomEnvironment(rng, 2);
+    const Pose X_FW = RandomPose(rng);
+    const Environment env_F = env_W.InFrame(X_FW);
+    for (int c = 0; c < 200; ++c) {
+      float x_F[kBatchWidth], y_F[kBatchWidth], z_F[kBatchWidth];
+      float x_W[kBatchWidth], y_W[kBatchWidth], z_W[kBatchWidth];
+      const float r = Uniform(rng, 0.001f, 0.2f);
+      uint32_t robust_lanes = 0;
+      for (std::size_t i = 0; i < kBatchWidth; ++i) {
+        const Vector3 p_W = RandomPoint(rng, 1.2f);
+        const Vector3 p_F = X_FW * p_W;
+        x_W[i] = p_W.x, y_W[i] = p_W.y, z_W[i] = p_W.z;
+        x_F[i] = p_F.x, y_F[i] = p_F.y, z_F[i] = p_F.z;
+        const bool lo = SphereOverlapsEnvironmentScalar({p_W, r - 1e-4f}, env_W.view());
+        const bool hi = SphereOverlapsEnvironmentScalar({p_W, r + 1e-4f}, env_W.view());
+        if (lo == hi) robust_lanes |= 1u << i;
+      }
+      const uint32_t in_W = SphereLanesVsEnvironmentBits(x_W, y_W, z_W, r, env_W.view());
+      const uint32_t in_F = SphereLanesVsEnvironmentBits(x_F, y_F, z_F, r, env_F.view());
+      ASSERT_EQ(in_F & robust_lanes, in_W & robust_lanes);
+      ASSERT_EQ(SphereLanesVsEnvironmentBitsScalar(x_F, y_F, z_F, r, env_F.view()), in_F);
+      robust += __builtin_popcount(robust_lanes);
+      hits += __builtin_popcount(in_W & robust_lanes);
+    }
+  }
+  EXPECT_GT(robust, 20 * 200 * 8 * 99 / 100);
+  EXPECT_GT(hits, robust / 20);
+  EXPECT_LT(hits, robust * 19 / 20);
+}
+
+TEST(EnvironmentTest, InFrameRejectsNonRigidPoses) {
+  const Environment env = Cage();
+  Rotation3 scaled;
+  scaled.r[1][1] = 2;
+  const absl::StatusOr<Environment> bad = env.TryInFrame(Pose(scaled, {}));
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("InFrame X_FW"), std::string::npos) << bad.status();
+  EXPECT_TRUE(env.TryInFrame(Pose::FromRpy(0, 0, 1, {1, 2, 3})).ok());
+  EXPECT_DEATH(env.InFrame(Pose(scaled, {})), "InFrame X_FW rotation must be orthonormal");
+}
+
+TEST(EnvironmentTest, CopiesOwnTheirArrays) {
+  Environment a = Cage();
+  const Environment b = a;
+  ASSERT_TRUE(a.AddSphere({{0, 0, 1}, 0.1f}).ok());
+  EXPECT_EQ(b.size(), 12u);
+  EXPECT_NE(a.view().cylinders.cx, b.view().cylinders.cx);
+  EXPECT_EQ(b.view().spheres.count, 0u);
+}
+
+TEST(EnvironmentFrameCacheTest, ComputesEachFrameOnce) {
+  EnvironmentFrameCache cache(Cage());
+  EXPECT_EQ(cache.world().size(), 12u);
+  const Pose X_WB = Pose::FromRpy(0, 0, kPi, {0.6f, 0, 0});
+  const Environment& e1 = cache.InFrame(X_WB.Inverse());
+  const Environment& e2 = cache.InFrame(Pose::FromTranslation({0, 0, -1.8f}));
+  const Environment& e1_again = cache.InFrame(X_WB.Inverse());
+  EXPECT_EQ(&e1, &e1_again);
+  EXPECT_NE(&e1, &e2);
+  EXPECT_EQ(cache.size(), 2u);
+  // The post at (0.45, 0.45) seen from a base at (0.6, 0, 0) facing -x.
+  const Vector3 p_B = X_WB.Inverse() * Vector3{0.45f, 0.45f, 0};
+  ExpectNear(e1.cylinders()[0].p0, p_B, 1e-6f);
+  EXPECT_NEAR(e2.cylinders()[0].p1.z, 0.0f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace vamrmp

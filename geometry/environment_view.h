@@ -1,0 +1,78 @@
+// A read-only, plain-old-data view of an Environment's obstacles, in
+// structure-of-arrays form, for the SIMD kernels (collision-inl.h).
+//
+// Field k of obstacle i is `view.<type>.<field>[i]`. The arrays hold the
+// shapes already prepared for the kernels (unit axes, reciprocal lengths), so
+// a kernel broadcasts a few floats per obstacle and never divides.
+//
+//   const EnvironmentView view = env.view();  // valid while env is unchanged
+//   for (std::size_t i = 0; i < view.cylinders.count; ++i) use(view.cylinders.radius[i]);
+#ifndef VAMRMP_GEOMETRY_ENVIRONMENT_VIEW_H_
+#define VAMRMP_GEOMETRY_ENVIRONMENT_VIEW_H_
+
+#include <cstddef>
+
+namespace vamrmp {
+
+struct SphereObstacles {
+  const float* cx;  // centre
+  const float* cy;
+  const float* cz;
+  const float* radius;
+  std::size_t count;
+};
+
+// Segment p0 + t d, t in [0, 1]. inv_length2 = 1 / |d|^2 (0 if p0 == p1).
+struct CapsuleObstacles {
+  const float* p0x;
+  const float* p0y;
+  const float* p0z;
+  const float* dx;
+  const float* dy;
+  const float* dz;
+  const float* inv_length2;
+  const float* radius;
+  std::size_t count;
+};
+
+// Centre c (midpoint of p0 and p1), unit axis u, caps at c +- half_length u.
+struct CylinderObstacles {
+  const float* cx;
+  const float* cy;
+  const float* cz;
+  const float* ux;
+  const float* uy;
+  const float* uz;
+  const float* half_length;
+  const float* radius;
+  std::size_t count;
+};
+
+// Pose X_WC of the box frame C: rotation r[i][j] (row i, column j of R_WC)
+// is `rot[3 * i + j]`; translation t. Half extents hx, hy, hz in C.
+struct CuboidObstacles {
+  const float* rot[9];
+  const float* tx;
+  const float* ty;
+  const float* tz;
+  const float* hx;
+  const float* hy;
+  const float* hz;
+  std::size_t count;
+};
+
+struct EnvironmentView {
+  SphereObstacles spheres;
+  CapsuleObstacles capsules;
+  CylinderObstacles cylinders;
+  CuboidObstacles cuboids;
+
+  std::size_t size() const {
+    return spheres.count + capsules.count + cylinders.count + cuboids.count;
+  }
+  bool empty() const { return size() == 0; }
+};
+
+}  // namespace vamrmp
+
+#endif  // VAMRMP_GEOMETRY_ENVIRONMENT_VIEW_H_
