@@ -29,12 +29,24 @@ struct TimingOptions {
   int samples = 5;
   // Calls of one sample are capped so a very fast call cannot spin forever.
   int max_calls_per_sample = 1 << 16;
+  // A call that takes longer than this (in the warm-up) is far above the
+  // clock's resolution: it is timed once more and that time is reported.
+  double long_call_seconds = 2e-3;
 };
 
 // Median over `samples` of the mean time of one call of `f`, in seconds.
 template <class F>
 double MedianSeconds(F&& f, const TimingOptions& options = {}) {
-  for (int i = 0; i < options.warmup_calls; ++i) f();
+  {
+    const Clock::time_point start = Clock::now();
+    for (int i = 0; i < options.warmup_calls; ++i) f();
+    if (options.warmup_calls > 0 &&
+        SecondsSince(start) / options.warmup_calls >= options.long_call_seconds) {
+      const Clock::time_point once = Clock::now();
+      f();
+      return SecondsSince(once);
+    }
+  }
   // Calibrate: how many calls make one sample last min_sample_seconds.
   int calls = 1;
   for (;;) {

@@ -1,0 +1,279 @@
+#include "experiments/validation_experiment.h"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <utility>
+
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_split.h"
+#include "experiments/scenarios.h"
+#include "primitives/backends.h"
+#include "simd/width.h"
+
+namespace vamrmp {
+namespace {
+
+// A 64-bit mix (SplitMix64's finaliser) so that every (setting, motion) gets
+// an independent, reproducible seed.
+uint64_t Mix(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+double NominalPairChecks(const Team& team, std::size_t timesteps) {
+  const double obstacles = static_cast<double>(team.world().size());
+  double per_t = 0;
+  for (std::size_t i = 0; i < team.size(); ++i) {
+    const RobotLayout& L = team.model(i).layout();
+    per_t += L.num_spheres * obstacles;
+    for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
+      const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
+      per_t += double(L.group_begin[a + 1] - L.group_begin[a]) *
+               double(L.group_begin[b + 1] - L.group_begin[b]);
+    }
+    for (std::size_t j = i + 1; j < team.size(); ++j) {
+      per_t += double(L.num_spheres) * double(team.model(j).num_spheres());
+    }
+  }
+  return per_t * static_cast<double>(timesteps);
+}
+
+std::string Ratio(double num, double den) {
+  if (num <= 0 || den <= 0) return "-";
+  const double r = num / den;
+  return r >= 100 ? absl::StrFormat("%.0fx", r) : absl::StrFormat("%.1fx", r);
+}
+
+}  // namespace
+
+std::string ValidationMethod::Name() const {
+  if (backend != "vamrmp") return backend;
+  return absl::StrFormat("%s-%s", MvOrderName(order), PackingName(packing));
+}
+
+std::vector<ValidationMethod> AllValidationMethods() {
+  std::vector<ValidationMethod> m;
+  for (const MvOrder o : {MvOrder::kCombined, MvOrder::kHierarchical}) {
+    for (const Packing p : {Packing::kRake, Packing::kLinear}) m.push_back({"vamrmp", o, p});
+  }
+  m.push_back({"ss"});
+  m.push_back({"fcl"});
+  return m;
+}
+
+absl::StatusOr<ValidationMethod> ParseValidationMethod(const std::string& name) {
+  for (const ValidationMethod& m : AllValidationMethods()) {
+    if (m.Name() == name) return m;
+  }
+  return absl::InvalidArgumentError(absl::StrFormat(
+      "unknown method '%s' (known: combined-rake, combined-linear, hierarchical-rake, "
+      "hierarchical-linear, ss, fcl)",
+      name));
+}
+
+absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
+    const ValidationExperimentOptions& o, std::ostream* progress) {
+  if (o.motions <= 0) {
+    return absl::InvalidArgumentError(absl::StrFormat("motions must be positive, got %d", o.motions));
+  }
+  if (o.methods.empty()) return absl::InvalidArgumentError("no methods to run");
+  if (o.fcl_exhaustive_every <= 0) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("fcl_exhaustive_every must be positive, got %d", o.fcl_exhaustive_every));
+  }
+  const Clock::time_point wall = Clock::now();
+  ValidationExperimentResult result;
+  result.options = o;
+  result.simd_target = ActiveSimdTargetName();
+  for (const int size : o.sizes) {
+    for (const bool obstacles : o.obstacles) {
+      absl::StatusOr<Scenario> s = MakeScenario({"cage", size, obstacles});
+      if (!s.ok()) return s.status();
+      result.settings.push_back(s->label);
+      // One backend per name, shared by the variants that use it.
+      std::map<std::string, std::unique_ptr<ValidationBackend>> backends;
+      for (const std::string name : {"ss", "fcl", "vamrmp"}) {
+        bool used = name == std::string("ss");
+        for (const ValidationMethod& m : o.methods) used |= m.backend == name;
+        if (!used) continue;
+        absl::StatusOr<std::unique_ptr<ValidationBackend>> b = MakeValidationBackend(name, s->team);
+        if (!b.ok()) return b.status();
+        backends[name] = *std::move(b);
+      }
+      int valid = 0;
+      const Clock::time_point setting_start = Clock::now();
+      for (int k = 0; k < o.motions; ++k) {
+        const uint64_t seed = Mix(o.seed ^ Mix(uint64_t(size) << 32 | uint64_t(obstacles) << 16 | k));
+        absl::StatusOr<std::vector<std::vector<float>>> a =
+            SampleValidComposite(*s, Mix(seed), /*goal_region=*/true);
+        if (!a.ok()) return a.status();
+        absl::StatusOr<std::vector<std::vector<float>>> b =
+            SampleValidComposite(*s, Mix(seed + 1), /*goal_region=*/true);
+        if (!b.ok()) return b.status();
+        absl::StatusOr<PathSet> paths = DiscretiseCompositeMotion(*a, *b);
+        if (!paths.ok()) return paths.status();
+
+        MotionRecord rec;
+        rec.setting = s->label;
+        rec.motion = k;
+        rec.timesteps = MaxTimesteps(*paths);
+        rec.nominal_pair_checks = NominalPairChecks(*s->team, rec.timesteps);
+        rec.sphere_valid = *backends["ss"]->MotionValidation(*paths);
+        valid += rec.sphere_valid;
+        if (backends.count("fcl")) {
+          rec.fcl_ran = true;
+          rec.fcl_valid = *backends["fcl"]->MotionValidation(*paths);
+        }
+        for (const bool early : {true, false}) {
+          if (early ? !o.early_termination : !o.exhaustive) continue;
+          std::vector<MethodRun>& runs = early ? rec.early : rec.exhaustive;
+          for (const ValidationMethod& m : o.methods) {
+            MethodRun run;
+            const bool skip = !early && m.backend == "fcl" && k % o.fcl_exhaustive_every != 0;
+            if (!skip) {
+              ValidationBackend& backend = *backends[m.backend];
+              const MvOptions mv{m.order, m.packing, /*check_environment=*/true, early};
+              run.valid = *backend.MotionValidation(*paths, mv, &run.effort);
+              run.seconds = MedianSeconds([&] { (void)backend.MotionValidation(*paths, mv); },
+                                          o.timing);
+            }
+            runs.push_back(run);
+          }
+        }
+        result.motions.push_back(std::move(rec));
+        if (progress != nullptr && ((k + 1) % 10 == 0 || k + 1 == o.motions)) {
+          *progress << absl::StrFormat("[cage_validation] %s: %d/%d motions, %d valid, %.1f s\n",
+                                       s->label, k + 1, o.motions, valid,
+                                       SecondsSince(setting_start));
+          progress->flush();
+        }
+      }
+    }
+  }
+  result.wall_seconds = SecondsSince(wall);
+  return result;
+}
+
+MarkdownTable ValidationSummaryTable(const ValidationExperimentResult& r) {
+  const auto& methods = r.options.methods;
+  int fcl_index = -1, ss_index = -1;
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    if (methods[k].backend == "fcl") fcl_index = static_cast<int>(k);
+    if (methods[k].backend == "ss") ss_index = static_cast<int>(k);
+  }
+  MarkdownTable t({"setting", "mode", "method", "valid/total", "FCL disagrees", "time (ms)",
+                   "vs FCL", "vs SS", "effort", "pair checks/s"});
+  for (const std::string& setting : r.settings) {
+    std::vector<const MotionRecord*> recs;
+    for (const MotionRecord& m : r.motions) {
+      if (m.setting == setting) recs.push_back(&m);
+    }
+    int valid = 0, disagree = 0, fcl_labels = 0;
+    for (const MotionRecord* m : recs) {
+      valid += m->sphere_valid;
+      if (m->fcl_ran) {
+        ++fcl_labels;
+        disagree += m->fcl_valid != m->sphere_valid;
+      }
+    }
+    const std::string valid_cell = absl::StrFormat("%d/%d", valid, recs.size());
+    const std::string disagree_cell =
+        fcl_labels ? absl::StrFormat("%d/%d", disagree, fcl_labels) : std::string("-");
+    for (const bool early : {true, false}) {
+      if (early ? !r.options.early_termination : !r.options.exhaustive) continue;
+      for (std::size_t k = 0; k < methods.size(); ++k) {
+        // Sums over the motions where this method, FCL and SS all ran (FCL's
+        // exhaustive runs may be subsampled).
+        double time = 0, fcl = 0, ss = 0, nominal = 0;
+        uint64_t executed = 0, available = 0;
+        int used = 0;
+        for (const MotionRecord* m : recs) {
+          const auto& runs = early ? m->early : m->exhaustive;
+          if (runs[k].seconds < 0) continue;
+          if (fcl_index >= 0 && runs[fcl_index].seconds < 0) continue;
+          ++used;
+          time += runs[k].seconds;
+          if (fcl_index >= 0) fcl += runs[fcl_index].seconds;
+          if (ss_index >= 0) ss += runs[ss_index].seconds;
+          executed += runs[k].effort.executed;
+          available += runs[k].effort.available;
+          nominal += m->nominal_pair_checks;
+        }
+        std::string name = methods[k].Name();
+        if (used < static_cast<int>(recs.size())) {
+          name += absl::StrFormat(" (%d of %d motions)", used, recs.size());
+        }
+        t.AddRow({setting, early ? "early" : "exhaustive", name, valid_cell, disagree_cell,
+                  absl::StrFormat("%.3f", 1e3 * time), Ratio(fcl, time), Ratio(ss, time),
+                  available ? absl::StrFormat("%.3f", double(executed) / double(available))
+                            : std::string("-"),
+                  early || time <= 0 ? std::string("-") : absl::StrFormat("%.3g", nominal / time)});
+      }
+    }
+  }
+  return t;
+}
+
+absl::Status WriteValidationCsv(const ValidationExperimentResult& r, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) return absl::InvalidArgumentError(absl::StrFormat("cannot write '%s'", path));
+  out << "setting,motion,timesteps,sphere_valid,fcl_valid,method,mode,seconds,valid,executed,"
+         "available,nominal_pair_checks\n";
+  for (const MotionRecord& m : r.motions) {
+    for (const bool early : {true, false}) {
+      const auto& runs = early ? m.early : m.exhaustive;
+      for (std::size_t k = 0; k < runs.size(); ++k) {
+        if (runs[k].seconds < 0) continue;
+        out << absl::StrFormat("%s,%d,%d,%d,%s,%s,%s,%.9g,%d,%d,%d,%.0f\n", m.setting, m.motion,
+                               m.timesteps, m.sphere_valid,
+                               m.fcl_ran ? std::to_string(m.fcl_valid) : std::string(""),
+                               r.options.methods[k].Name(), early ? "early" : "exhaustive",
+                               runs[k].seconds, runs[k].valid, runs[k].effort.executed,
+                               runs[k].effort.available, m.nominal_pair_checks);
+      }
+    }
+  }
+  return out ? absl::OkStatus()
+             : absl::DataLossError(absl::StrFormat("error while writing '%s'", path));
+}
+
+absl::Status WriteValidationJson(const ValidationExperimentResult& r, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) return absl::InvalidArgumentError(absl::StrFormat("cannot write '%s'", path));
+  out << "{\n  \"experiment\": \"cage_validation\",\n";
+  out << absl::StrFormat("  \"simd_target\": \"%s\",\n  \"seed\": %d,\n  \"motions_per_setting\": %d,\n",
+                         r.simd_target, r.options.seed, r.options.motions);
+  out << absl::StrFormat("  \"fcl_exhaustive_every\": %d,\n  \"wall_seconds\": %.3f,\n",
+                         r.options.fcl_exhaustive_every, r.wall_seconds);
+  out << "  \"runs\": [\n";
+  bool first = true;
+  for (const MotionRecord& m : r.motions) {
+    for (const bool early : {true, false}) {
+      const auto& runs = early ? m.early : m.exhaustive;
+      for (std::size_t k = 0; k < runs.size(); ++k) {
+        if (runs[k].seconds < 0) continue;
+        out << (first ? "" : ",\n")
+            << absl::StrFormat(
+                   "    {\"setting\": \"%s\", \"motion\": %d, \"timesteps\": %d, "
+                   "\"sphere_valid\": %s, \"fcl_valid\": %s, \"method\": \"%s\", \"mode\": "
+                   "\"%s\", \"seconds\": %.9g, \"valid\": %s, \"executed\": %d, \"available\": "
+                   "%d, \"nominal_pair_checks\": %.0f}",
+                   m.setting, m.motion, m.timesteps, m.sphere_valid ? "true" : "false",
+                   m.fcl_ran ? (m.fcl_valid ? "true" : "false") : "null",
+                   r.options.methods[k].Name(), early ? "early" : "exhaustive", runs[k].seconds,
+                   runs[k].valid ? "true" : "false", runs[k].effort.executed,
+                   runs[k].effort.available, m.nominal_pair_checks);
+        first = false;
+      }
+    }
+  }
+  out << "\n  ]\n}\n";
+  return out ? absl::OkStatus()
+             : absl::DataLossError(absl::StrFormat("error while writing '%s'", path));
+}
+
+}  // namespace vamrmp

@@ -1,0 +1,98 @@
+// The validation experiment of the paper (Sec. IV-B, its validation figure):
+// random cage motions with valid endpoints, every MV variant of "vamrmp" and
+// both baselines on the same motions in one process, early-terminating and
+// exhaustive. The library behind //experiments:cage_validation.
+//
+//   ValidationExperimentOptions o;
+//   o.sizes = {4};
+//   o.motions = 20;
+//   absl::StatusOr<ValidationExperimentResult> r = RunValidationExperiment(o, &std::cerr);
+//   std::cout << ValidationSummaryTable(*r).ToString();
+#ifndef VAMRMP_EXPERIMENTS_VALIDATION_EXPERIMENT_H_
+#define VAMRMP_EXPERIMENTS_VALIDATION_EXPERIMENT_H_
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "experiments/markdown_table.h"
+#include "experiments/timing.h"
+#include "primitives/validation_backend.h"
+
+namespace vamrmp {
+
+// One way of validating: a backend and, for "vamrmp", an MV variant.
+struct ValidationMethod {
+  std::string backend;  // "vamrmp", "ss" or "fcl"
+  MvOrder order = MvOrder::kCombined;
+  Packing packing = Packing::kRake;
+  std::string Name() const;  // "combined-rake", ..., "ss", "fcl"
+};
+
+// The four vamrmp variants and the two baselines.
+std::vector<ValidationMethod> AllValidationMethods();
+// Parses "combined-rake", "hierarchical-linear", "ss", "fcl", ...
+absl::StatusOr<ValidationMethod> ParseValidationMethod(const std::string& name);
+
+struct ValidationExperimentOptions {
+  std::vector<int> sizes = {4, 8, 16};
+  std::vector<bool> obstacles = {true, false};
+  int motions = 100;
+  uint64_t seed = 1;
+  std::vector<ValidationMethod> methods = AllValidationMethods();
+  bool early_termination = true;
+  bool exhaustive = true;
+  // Exhaustive FCL is by far the slowest run: time it on every k-th motion
+  // only (1 = all); its speedups are then over that subset (the table says so).
+  int fcl_exhaustive_every = 1;
+  TimingOptions timing;
+};
+
+// The times and efforts of one method on one motion, in one mode.
+struct MethodRun {
+  double seconds = -1;  // median per call; -1 = not run (subsampled)
+  Effort effort;
+  bool valid = false;
+};
+
+struct MotionRecord {
+  std::string setting;  // "cage-4", "cage-4-empty", ...
+  int motion = 0;
+  std::size_t timesteps = 0;
+  bool sphere_valid = false;  // the sphere model's label ("ss")
+  bool fcl_valid = false;     // FCL's label on the meshes (if "fcl" ran)
+  bool fcl_ran = false;
+  // Sphere-pair tests one exhaustive check of this motion stands for, before
+  // any culling: per timestep, every robot's spheres against every obstacle
+  // and its self-collision pairs, and every sphere pair of every robot pair.
+  double nominal_pair_checks = 0;
+  std::vector<MethodRun> early, exhaustive;  // parallel to options.methods
+};
+
+struct ValidationExperimentResult {
+  ValidationExperimentOptions options;
+  std::vector<MotionRecord> motions;
+  std::vector<std::string> settings;  // in run order
+  std::string simd_target;             // the SIMD target "vamrmp" ran on
+  double wall_seconds = 0;
+};
+
+// Progress lines go to `progress` (may be null).
+absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
+    const ValidationExperimentOptions& options, std::ostream* progress);
+
+// The paper's table: one row per (setting, mode, method) with valid/total,
+// FCL label disagreements, speedup over FCL and over SS (ratios of summed
+// times over the same motions), and effort (executed / available checks).
+MarkdownTable ValidationSummaryTable(const ValidationExperimentResult& r);
+
+// Every raw time, one row per (motion, method, mode).
+absl::Status WriteValidationCsv(const ValidationExperimentResult& r, const std::string& path);
+absl::Status WriteValidationJson(const ValidationExperimentResult& r, const std::string& path);
+
+}  // namespace vamrmp
+
+#endif  // VAMRMP_EXPERIMENTS_VALIDATION_EXPERIMENT_H_

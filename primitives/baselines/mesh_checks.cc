@@ -1,0 +1,108 @@
+#include "primitives/baselines/mesh_checks.h"
+
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "absl/strings/str_format.h"
+
+namespace vamrmp {
+
+std::vector<FacePlane> FacePlanes(const TriangleMesh& mesh) {
+  std::vector<FacePlane> planes;
+  for (const auto& [a, b, c] : mesh.triangles) {
+    const Point3d& p = mesh.vertices[a];
+    const Point3d& q = mesh.vertices[b];
+    const Point3d& s = mesh.vertices[c];
+    const double ux = q.x - p.x, uy = q.y - p.y, uz = q.z - p.z;
+    const double vx = s.x - p.x, vy = s.y - p.y, vz = s.z - p.z;
+    const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
+    FacePlane plane{{nx / len, ny / len, nz / len}, 0};
+    plane.d = plane.n.x * p.x + plane.n.y * p.y + plane.n.z * p.z;
+    planes.push_back(plane);
+  }
+  return planes;
+}
+
+double SignedDistance(const FacePlane& plane, const Point3d& p) {
+  return plane.n.x * p.x + plane.n.y * p.y + plane.n.z * p.z - plane.d;
+}
+
+double SignedVolume(const TriangleMesh& mesh) {
+  double six_volume = 0;
+  for (const auto& [a, b, c] : mesh.triangles) {
+    const Point3d& p = mesh.vertices[a];
+    const Point3d& q = mesh.vertices[b];
+    const Point3d& s = mesh.vertices[c];
+    six_volume += p.x * (q.y * s.z - q.z * s.y) - p.y * (q.x * s.z - q.z * s.x) +
+                  p.z * (q.x * s.y - q.y * s.x);
+  }
+  return six_volume / 6;
+}
+
+absl::Status CheckClosedOriented(const TriangleMesh& mesh) {
+  const int n = static_cast<int>(mesh.vertices.size());
+  std::vector<bool> used(n, false);
+  std::map<std::pair<int, int>, int> directed;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& v = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      if (v[k] < 0 || v[k] >= n)
+        return absl::InternalError(absl::StrFormat("triangle %d: bad index", t));
+      used[v[k]] = true;
+    }
+    if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) {
+      return absl::InternalError(absl::StrFormat("triangle %d repeats a vertex", t));
+    }
+    for (int k = 0; k < 3; ++k) ++directed[{v[k], v[(k + 1) % 3]}];
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!used[i]) return absl::InternalError(absl::StrFormat("vertex %d unused", i));
+  }
+  for (const auto& [edge, count] : directed) {
+    if (count != 1) {
+      return absl::InternalError(
+          absl::StrFormat("directed edge %d->%d occurs %d times", edge.first, edge.second, count));
+    }
+    const auto it = directed.find({edge.second, edge.first});
+    if (it == directed.end()) {
+      return absl::InternalError(absl::StrFormat(
+          "edge %d->%d has no opposite (open or misoriented)", edge.first, edge.second));
+    }
+  }
+  const long long v = n, e = static_cast<long long>(directed.size()) / 2,
+                  f = static_cast<long long>(mesh.triangles.size());
+  if (v - e + f != 2) {
+    return absl::InternalError(absl::StrFormat("V - E + F = %d - %d + %d != 2", v, e, f));
+  }
+  if (!(SignedVolume(mesh) > 0)) {
+    return absl::InternalError(absl::StrFormat("signed volume %g <= 0", SignedVolume(mesh)));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckConvex(const TriangleMesh& mesh, double tolerance) {
+  Point3d centroid;
+  for (const Point3d& p : mesh.vertices) {
+    centroid.x += p.x / mesh.vertices.size();
+    centroid.y += p.y / mesh.vertices.size();
+    centroid.z += p.z / mesh.vertices.size();
+  }
+  const std::vector<FacePlane> planes = FacePlanes(mesh);
+  for (std::size_t t = 0; t < planes.size(); ++t) {
+    if (!(SignedDistance(planes[t], centroid) < 0)) {
+      return absl::InternalError(absl::StrFormat("triangle %d faces the centroid", t));
+    }
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+      const double dist = SignedDistance(planes[t], mesh.vertices[i]);
+      if (!(dist <= tolerance)) {
+        return absl::InternalError(absl::StrFormat(
+            "vertex %d is %g above triangle %d (tolerance %g)", i, dist, t, tolerance));
+      }
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace vamrmp
