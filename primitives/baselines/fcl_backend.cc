@@ -116,9 +116,17 @@ class FclBackend final : public ValidationBackend {
       if (geoms.empty()) {
         for (const SphereGroup& g : d.groups) {
           if (m.kind() == RobotKind::kPanda) {
+            // Samples ON the spheres (SphereHullMesh puts them at
+            // (r + margin) / cos(theta_max); shrink r to match), so the mesh
+            // is the convex hull of points of the sphere model: it fills the
+            // waists between a link's spheres, as a real link's mesh does, but
+            // never pokes out of the spheres' hull. Sphere-valid states then
+            // rarely collide as meshes merely by inflation.
+            const double shrink = SphereHullCosThetaMax(resolution);
             std::vector<Sphere> spheres;
             for (uint32_t k = g.begin; k < g.end; ++k) {
-              spheres.push_back({d.spheres[k].p_F, d.spheres[k].radius});
+              const float r = static_cast<float>(d.spheres[k].radius * shrink) - 1e-6f;
+              spheres.push_back({d.spheres[k].p_F, r});
             }
             absl::StatusOr<TriangleMesh> mesh = SphereHullMesh(spheres, resolution);
             if (!mesh.ok()) Die(std::string(mesh.status().message()));

@@ -1,5 +1,6 @@
 #include "primitives/baselines/sequential_sphere.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "geometry/collision_scalar.h"
@@ -20,6 +21,7 @@ class SequentialSphereBackend final : public ValidationBackend {
       scratch_[i].spheres_B.resize(m.num_spheres());
       scratch_[i].groups_B.resize(m.num_groups());
       scratch_[i].spheres_W.resize(m.num_spheres());
+      scratch_[i].groups_W.resize(m.num_groups());
       env_B_.push_back(this->team().environment_in_base(i).view());
     }
   }
@@ -119,10 +121,28 @@ class SequentialSphereBackend final : public ValidationBackend {
 
  private:
   struct Scratch {
-    std::vector<Vector3> spheres_B, groups_B, spheres_W;
+    std::vector<Vector3> spheres_B, groups_B, spheres_W, groups_W;
+    Sphere bound_W;  // contains every group bound
     const float* q = nullptr;  // the configuration of the current timestep
     bool ready = false;        // spheres_* hold q's spheres
   };
+
+  // A sphere around all group bounds: centre of their bounding box, radius
+  // to the farthest bound's surface, padded (like the SIMD lane bound) so
+  // rounding cannot leave a bound outside it.
+  static Sphere RobotBound(const RobotLayout& L, const std::vector<Vector3>& groups) {
+    Vector3 lo = groups[0], hi = groups[0];
+    for (const Vector3& g : groups) {
+      lo = {std::min(lo.x, g.x), std::min(lo.y, g.y), std::min(lo.z, g.z)};
+      hi = {std::max(hi.x, g.x), std::max(hi.y, g.y), std::max(hi.z, g.z)};
+    }
+    const Vector3 c = 0.5f * (lo + hi);
+    float r = 0;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      r = std::max(r, (groups[g] - c).Norm() + L.group_radius[g]);
+    }
+    return {c, r + 1e-4f};
+  }
 
   // Forward kinematics is lazy within a timestep: a robot's spheres are
   // computed when a check first needs them, as a sequential checker would.
@@ -147,13 +167,16 @@ class SequentialSphereBackend final : public ValidationBackend {
         PandaSpheresScalar(q, s.spheres_B.data(), s.groups_B.data());
         break;
       case RobotKind::kMobileSphere:
-        s.spheres_B[0] = {q[0], q[1], 0.0f};
+        s.spheres_B[0] = s.groups_B[0] = {q[0], q[1], 0.0f};
         break;
       case RobotKind::kFlyingSphere:
-        s.spheres_B[0] = {q[0], q[1], q[2]};
+        s.spheres_B[0] = s.groups_B[0] = {q[0], q[1], q[2]};
         break;
     }
-    team().mount(i).ToWorld(s.spheres_B.data(), s.spheres_B.size(), s.spheres_W.data());
+    const Mount& mount = team().mount(i);
+    mount.ToWorld(s.spheres_B.data(), s.spheres_B.size(), s.spheres_W.data());
+    mount.ToWorld(s.groups_B.data(), s.groups_B.size(), s.groups_W.data());
+    s.bound_W = RobotBound(team().model(i).layout(), s.groups_W);
     s.q = q;
     s.ready = true;
   }
@@ -164,6 +187,13 @@ class SequentialSphereBackend final : public ValidationBackend {
     const Scratch& s = Spheres(i);
     for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
       const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
+      // Group bounding spheres first, as the SIMD kernels do: a fair scalar
+      // checker culls too. Culling never changes the answer (every sphere
+      // lies inside its group's bound).
+      if (!SphereSphereOverlap({s.groups_B[a], L.group_radius[a]},
+                               {s.groups_B[b], L.group_radius[b]})) {
+        continue;
+      }
       for (uint32_t x = L.group_begin[a]; x < L.group_begin[a + 1]; ++x) {
         for (uint32_t y = L.group_begin[b]; y < L.group_begin[b + 1]; ++y) {
           if (SphereSphereOverlap({s.spheres_B[x], L.sphere_radius[x]},
@@ -174,9 +204,12 @@ class SequentialSphereBackend final : public ValidationBackend {
       }
     }
     if (env_B_[i].empty()) return false;
-    for (std::size_t x = 0; x < L.num_spheres; ++x) {
-      if (SphereOverlapsEnvironmentScalar({s.spheres_B[x], L.sphere_radius[x]}, env_B_[i])) {
-        return true;
+    for (std::size_t g = 0; g < L.num_groups; ++g) {
+      if (!SphereOverlapsEnvironmentScalar({s.groups_B[g], L.group_radius[g]}, env_B_[i])) continue;
+      for (uint32_t x = L.group_begin[g]; x < L.group_begin[g + 1]; ++x) {
+        if (SphereOverlapsEnvironmentScalar({s.spheres_B[x], L.sphere_radius[x]}, env_B_[i])) {
+          return true;
+        }
       }
     }
     return false;
@@ -188,10 +221,19 @@ class SequentialSphereBackend final : public ValidationBackend {
     const RobotLayout& Lb = team().model(j).layout();
     const Scratch& a = Spheres(i);
     const Scratch& b = Spheres(j);
-    for (std::size_t x = 0; x < La.num_spheres; ++x) {
-      const Sphere sa{a.spheres_W[x], La.sphere_radius[x]};
-      for (std::size_t y = 0; y < Lb.num_spheres; ++y) {
-        if (SphereSphereOverlap(sa, {b.spheres_W[y], Lb.sphere_radius[y]})) return true;
+    // Whole-robot bounds, then group bounds, then spheres.
+    if (!SphereSphereOverlap(a.bound_W, b.bound_W)) return false;
+    for (std::size_t ga = 0; ga < La.num_groups; ++ga) {
+      const Sphere bound_a{a.groups_W[ga], La.group_radius[ga]};
+      if (!SphereSphereOverlap(bound_a, b.bound_W)) continue;
+      for (std::size_t gb = 0; gb < Lb.num_groups; ++gb) {
+        if (!SphereSphereOverlap(bound_a, {b.groups_W[gb], Lb.group_radius[gb]})) continue;
+        for (uint32_t x = La.group_begin[ga]; x < La.group_begin[ga + 1]; ++x) {
+          const Sphere sa{a.spheres_W[x], La.sphere_radius[x]};
+          for (uint32_t y = Lb.group_begin[gb]; y < Lb.group_begin[gb + 1]; ++y) {
+            if (SphereSphereOverlap(sa, {b.spheres_W[y], Lb.sphere_radius[y]})) return true;
+          }
+        }
       }
     }
     return false;
