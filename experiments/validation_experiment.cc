@@ -138,6 +138,17 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
               ValidationBackend& backend = *backends[m.backend];
               const MvOptions mv{m.order, m.packing, /*check_environment=*/true, early};
               run.valid = *backend.MotionValidation(*paths, mv, &run.effort);
+              // Same spheres, same answer: anything else is a bug, not noise.
+              if (m.backend != "fcl" && run.valid != rec.sphere_valid) {
+                return absl::InternalError(absl::StrFormat(
+                    "%s motion %d: %s (%s) says %s but ss says %s", s->label, k, m.Name(),
+                    early ? "early" : "exhaustive", run.valid ? "valid" : "invalid",
+                    rec.sphere_valid ? "valid" : "invalid"));
+              }
+              if (m.backend == "fcl" && run.valid != rec.fcl_valid) {
+                return absl::InternalError(absl::StrFormat(
+                    "%s motion %d: fcl's exhaustive and early labels differ", s->label, k));
+              }
               run.seconds = MedianSeconds([&] { (void)backend.MotionValidation(*paths, mv); },
                                           o.timing);
             }
