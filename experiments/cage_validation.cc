@@ -23,7 +23,7 @@
 
 ABSL_FLAG(std::string, sizes, "4,8,16", "Panda team sizes (4, 8, 16), comma-separated");
 ABSL_FLAG(std::string, obstacles, "both", "cage cylinders: on, off or both");
-ABSL_FLAG(int, motions, 40, "random motions per setting (the paper: 500)");
+ABSL_FLAG(int, motions, 100, "random motions per setting (the paper: 500)");
 ABSL_FLAG(uint64_t, seed, 1, "seed of the random motions");
 ABSL_FLAG(std::string, methods,
           "combined-rake,combined-linear,hierarchical-rake,hierarchical-linear,ss,fcl",

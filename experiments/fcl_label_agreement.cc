@@ -1,0 +1,86 @@
+// How often FCL on our link meshes and the sphere model disagree about a
+// state (the paper saw 3% of validity labels differ between its meshes and
+// spheres).
+//
+//   bazel run //experiments:fcl_label_agreement -- --states=5000
+//
+// For each cage team size: uniformly random joint configurations of every
+// Panda (no rejection sampling), labelled by "ss" (spheres) and "fcl"
+// (meshes); also single Pandas against the cage and themselves.
+#include <iostream>
+#include <random>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/strings/str_format.h"
+#include "experiments/markdown_table.h"
+#include "experiments/scenarios.h"
+#include "primitives/backends.h"
+
+ABSL_FLAG(int, states, 5000, "random states per row");
+ABSL_FLAG(uint64_t, seed, 1, "seed");
+
+namespace vamrmp {
+namespace {
+
+std::vector<float> RandomPanda(const RobotModel& m, std::mt19937_64& rng) {
+  std::vector<float> q(m.dof());
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    q[j] = std::uniform_real_distribution<float>(m.description().lower[j],
+                                                 m.description().upper[j])(rng);
+  }
+  return q;
+}
+
+int Main() {
+  const int states = absl::GetFlag(FLAGS_states);
+  if (states <= 0) {
+    std::cerr << "fcl_label_agreement: --states must be positive\n";
+    return 2;
+  }
+  std::mt19937_64 rng(absl::GetFlag(FLAGS_seed));
+  MarkdownTable t({"states", "robots", "sphere-valid", "mesh-valid", "labels differ", "rate"});
+  for (const int n : {4, 8, 16}) {
+    const Scenario s = *MakeScenario({"cage", n, true});
+    auto ss = *MakeValidationBackend("ss", s.team);
+    auto fcl = *MakeValidationBackend("fcl", s.team);
+    for (const bool single : {true, false}) {
+      if (single && n != 4) continue;  // a single Panda is the same in every team
+      int a_valid = 0, b_valid = 0, differ = 0;
+      for (int k = 0; k < states; ++k) {
+        bool a, b;
+        if (single) {
+          const std::vector<float> q = RandomPanda(s.team->model(0), rng);
+          a = *ss->StateValid(0, q);
+          b = *fcl->StateValid(0, q);
+        } else {
+          PathSet paths;
+          for (int i = 0; i < n; ++i) {
+            paths.push_back(*RobotPath::FromStates(7, RandomPanda(s.team->model(i), rng)));
+          }
+          a = *ss->MotionValidation(paths);
+          b = *fcl->MotionValidation(paths);
+        }
+        a_valid += a;
+        b_valid += b;
+        differ += a != b;
+      }
+      t.AddRow({single ? "one Panda in the cage" : absl::StrFormat("cage-%d team", n),
+                single ? "1" : std::to_string(n), std::to_string(a_valid), std::to_string(b_valid),
+                std::to_string(differ), absl::StrFormat("%.2f%%", 100.0 * differ / states)});
+      std::cerr << "[fcl_label_agreement] " << t.cells().back()[0] << " done\n";
+    }
+  }
+  std::cout << absl::StrFormat("# FCL mesh vs sphere labels, %d uniformly random states per row\n\n",
+                               states)
+            << t.ToString();
+  return 0;
+}
+
+}  // namespace
+}  // namespace vamrmp
+
+int main(int argc, char** argv) {
+  absl::ParseCommandLine(argc, argv);
+  return vamrmp::Main();
+}
