@@ -109,6 +109,12 @@ int Main() {
         " Exhaustive FCL ran on every %d-th motion; exhaustive rows compare over those motions.",
         o.fcl_exhaustive_every);
   }
+  std::cout << absl::StrFormat(
+      "\n\nPeak estimate of this core on %s: %.3g flop/s (FMA chains, simd/peak.h), i.e. "
+      "%.3g sphere-pair tests/s at %.0f float operations each. The exhaustive rows count "
+      "nominal tests, as if nothing were culled: above the peak, the difference is what the "
+      "group and robot bounding spheres skip.",
+      r->simd_target, r->peak_flops, r->peak_pair_checks_per_second, kFlopsPerSpherePairTest);
   std::cout << "\n\n" << ValidationSummaryTable(*r).ToString();
   std::cout << absl::StrFormat("\nWall time: %.1f s\n", r->wall_seconds);
   if (!output.empty()) {

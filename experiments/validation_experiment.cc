@@ -10,6 +10,7 @@
 #include "absl/strings/str_split.h"
 #include "experiments/scenarios.h"
 #include "primitives/backends.h"
+#include "simd/peak.h"
 #include "simd/width.h"
 
 namespace vamrmp {
@@ -89,6 +90,8 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
   ValidationExperimentResult result;
   result.options = o;
   result.simd_target = ActiveSimdTargetName();
+  result.peak_flops = MeasurePeakFlops(0.1);
+  result.peak_pair_checks_per_second = result.peak_flops / kFlopsPerSpherePairTest;
   for (const int size : o.sizes) {
     for (const bool obstacles : o.obstacles) {
       absl::StatusOr<Scenario> s = MakeScenario({"cage", size, obstacles});
@@ -260,6 +263,8 @@ absl::Status WriteValidationJson(const ValidationExperimentResult& r, const std:
                          r.simd_target, r.options.seed, r.options.motions);
   out << absl::StrFormat("  \"fcl_exhaustive_every\": %d,\n  \"wall_seconds\": %.3f,\n",
                          r.options.fcl_exhaustive_every, r.wall_seconds);
+  out << absl::StrFormat("  \"peak_flops\": %.4g,\n  \"peak_pair_checks_per_second\": %.4g,\n",
+                         r.peak_flops, r.peak_pair_checks_per_second);
   out << "  \"runs\": [\n";
   bool first = true;
   for (const MotionRecord& m : r.motions) {

@@ -78,7 +78,15 @@ struct ValidationExperimentResult {
   std::vector<std::string> settings;  // in run order
   std::string simd_target;             // the SIMD target "vamrmp" ran on
   double wall_seconds = 0;
+  // This core's measured FMA throughput on that target (simd/peak.h), and
+  // the sphere-pair tests per second it would allow at
+  // kFlopsPerSpherePairTest float operations each (3 subtractions, 3
+  // multiplications, 2 additions, 1 addition of radii, 1 comparison).
+  double peak_flops = 0;
+  double peak_pair_checks_per_second = 0;
 };
+
+inline constexpr double kFlopsPerSpherePairTest = 10;
 
 // Progress lines go to `progress` (may be null).
 absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(

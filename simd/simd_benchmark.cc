@@ -14,6 +14,7 @@
 #include "benchmark/benchmark.h"
 #include "hwy/targets.h"
 #include "simd/simd_benchmark_kernels.h"
+#include "simd/peak.h"
 #include "simd/simd_benchmark_scalar.h"
 #include "simd/width.h"
 
@@ -143,8 +144,8 @@ BENCHMARK(BM_FmaPeak_Scalar);
 
 void BM_FmaPeak_Simd(benchmark::State& state, int64_t target) {
   hwy::SetSupportedTargetsForTest(target);
-  for (auto _ : state) benchmark::DoNotOptimize(FmaChainsSimd(kFmaRounds));
-  state.SetItemsProcessed(state.iterations() * kFmaRounds * 8 * kW * 2);
+  for (auto _ : state) benchmark::DoNotOptimize(FmaChains(kFmaRounds));
+  state.SetItemsProcessed(state.iterations() * kFmaRounds * kFmaChains * kW * 2);
   hwy::SetSupportedTargetsForTest(0);
 }
 

@@ -51,19 +51,6 @@ void SinCosBitExactImpl(const float* x, float* s, float* c, std::size_t n) {
   }
 }
 
-float FmaChainsImpl(std::size_t iterations) {
-  const FB m = FB::Broadcast(0.999999f);
-  const FB add = FB::Broadcast(1e-7f);
-  FB acc[8];
-  for (int k = 0; k < 8; ++k) acc[k] = FB::Broadcast(1.0f + 0.1f * k);
-  for (std::size_t it = 0; it < iterations; ++it) {
-    for (int k = 0; k < 8; ++k) acc[k] = MulAdd(acc[k], m, add);
-  }
-  FB sum = acc[0];
-  for (int k = 1; k < 8; ++k) sum += acc[k];
-  return ReduceMax(sum);
-}
-
 }  // namespace
 }  // namespace HWY_NAMESPACE
 }  // namespace vamrmp
@@ -75,7 +62,6 @@ namespace bench {
 
 HWY_EXPORT(AllPairsOverlapImpl);
 HWY_EXPORT(SinCosImpl);
-HWY_EXPORT(FmaChainsImpl);
 HWY_EXPORT(SinCosBitExactImpl);
 
 uint32_t AllPairsOverlapSimd(const SphereSetLanes& a, const SphereSetLanes& b) {
@@ -86,9 +72,6 @@ void SinCosSimd(const float* x, float* s, float* c, std::size_t n) {
 }
 void SinCosBitExactSimd(const float* x, float* s, float* c, std::size_t n) {
   HWY_DYNAMIC_DISPATCH(SinCosBitExactImpl)(x, s, c, n);
-}
-float FmaChainsSimd(std::size_t iterations) {
-  return HWY_DYNAMIC_DISPATCH(FmaChainsImpl)(iterations);
 }
 
 }  // namespace bench

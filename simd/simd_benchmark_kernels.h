@@ -32,11 +32,6 @@ void SinCosSimd(const float* x, float* s, float* c, std::size_t n);
 // The same with SinCos, the bit-reproducible version the kinematics use.
 void SinCosBitExactSimd(const float* x, float* s, float* c, std::size_t n);
 
-// Runs `iterations` rounds of 8 independent FMA chains on kBatchWidth lanes;
-// returns a lane sum so the work cannot be optimised away. Each round is
-// 8 * kBatchWidth fused multiply-adds (2 flops each).
-float FmaChainsSimd(std::size_t iterations);
-
 }  // namespace bench
 }  // namespace vamrmp
 

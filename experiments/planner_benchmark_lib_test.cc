@@ -1,0 +1,111 @@
+#include "experiments/planner_benchmark_lib.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "gtest/gtest.h"
+#include "planners/planner_registry.h"
+#include "planners/solution_checker.h"
+
+namespace vamrmp {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kTrials = 1;
+#else
+constexpr int kTrials = 3;
+#endif
+
+bool SamePaths(const PathSet& a, const PathSet& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const absl::Span<const float> x = a[i].states(), y = b[i].states();
+    if (x.size() != y.size() || !std::equal(x.begin(), x.end(), y.begin())) return false;
+  }
+  return true;
+}
+
+// The scenario planners of this issue on the 4-Panda cage: solved, checked,
+// and identical with both sphere backends.
+TEST(PlannerScenarioTest, CageFourIsSolvedIdenticallyByBothSphereBackends) {
+  const Scenario cage = *MakeScenario({"cage", 4, true});
+  for (const std::string name : {"composite_rrt_connect", "pp_st_rrt"}) {
+    std::unique_ptr<Planner> planner = *MakePlanner(name, DefaultPlannerParams(name, "cage"));
+    for (int k = 0; k < kTrials; ++k) {
+      const Task task = *SampleTask(cage, 1 + k);
+      const PlanningProblem problem{cage.team, task.start, task.goal};
+      PlannerOptions o;
+      o.seed = 1 + k;
+      o.time_limit_seconds = 120;
+      o.max_iterations = 20000;  // decides instead of the clock: backend-independent
+      std::unique_ptr<ValidationBackend> vamrmp = *MakeSphereBackend("vamrmp", cage.team);
+      std::unique_ptr<ValidationBackend> ss = *MakeSphereBackend("ss", cage.team);
+      const PlanResult a = planner->Plan(problem, o, *vamrmp);
+      const PlanResult b = planner->Plan(problem, o, *ss);
+      EXPECT_EQ(a.status, b.status) << name << " task " << k;
+      EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+      if (!a.solved()) continue;
+      EXPECT_TRUE(SamePaths(a.paths, b.paths)) << name << " task " << k;
+      const absl::Status check = CheckSolution(problem, a.paths);
+      EXPECT_TRUE(check.ok()) << name << " task " << k << ": " << check;
+    }
+  }
+}
+
+TEST(PlannerScenarioTest, SixteenPandasHonourAShortTimeLimit) {
+  const Scenario cage = *MakeScenario({"cage", 16, true});
+  const Task task = *SampleTask(cage, 1);
+  const PlanningProblem problem{cage.team, task.start, task.goal};
+  std::unique_ptr<ValidationBackend> mv = *MakeSphereBackend("vamrmp", cage.team);
+  for (const std::string name : {"composite_rrt_connect", "pp_st_rrt"}) {
+    std::unique_ptr<Planner> planner = *MakePlanner(name, DefaultPlannerParams(name, "cage"));
+    PlannerOptions o;
+    o.time_limit_seconds = 0.2;
+    const PlanResult r = planner->Plan(problem, o, *mv);
+    // A lucky solve is allowed; what is not allowed is overrunning.
+    EXPECT_LT(r.stats.wall_seconds, 0.2 + 0.1) << name;
+    if (!r.solved()) {
+      EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << name << r.status;
+    }
+  }
+}
+
+TEST(PlannerBenchmarkTest, RunsAndReports) {
+  PlannerBenchmarkOptions o;
+  o.scenarios = {{"cross", 4, true}};
+  o.cross_seeds = 2;
+  o.time_limit["cross"] = 2;
+  std::ostringstream progress;
+  absl::StatusOr<PlannerBenchmarkResult> r = RunPlannerBenchmark(o, &progress);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->trials.size(), 2u * 2u * 2u);  // planners x backends x seeds
+  for (const PlannerTrial& t : r->trials) {
+    EXPECT_TRUE(t.solved) << t.planner << " " << t.backend << " " << t.status;
+    EXPECT_TRUE(t.checked);
+  }
+  const std::string table = PlannerSummaryTable(*r).ToString();
+  EXPECT_NE(table.find("pp_st_rrt"), std::string::npos);
+  EXPECT_NE(table.find("2/2"), std::string::npos) << table;
+  EXPECT_NE(progress.str().find("cross-4"), std::string::npos);
+  const std::string csv = ::testing::TempDir() + "/trials.csv";
+  ASSERT_TRUE(WritePlannerTrialsCsv(*r, csv).ok());
+  std::ifstream in(csv);
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_EQ(lines, 1 + 8);
+  EXPECT_TRUE(WritePlannerTrialsJson(*r, ::testing::TempDir() + "/trials.json").ok());
+}
+
+TEST(PlannerBenchmarkTest, RejectsUnknownNames) {
+  PlannerBenchmarkOptions o;
+  o.scenarios = {{"cross", 4, true}};
+  o.planners = {"st_cbs_not_yet"};
+  EXPECT_EQ(RunPlannerBenchmark(o, nullptr).status().code(), absl::StatusCode::kInvalidArgument);
+  o.planners = {"pp_st_rrt"};
+  o.backends = {"fcl"};
+  EXPECT_EQ(RunPlannerBenchmark(o, nullptr).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace vamrmp

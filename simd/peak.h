@@ -1,0 +1,25 @@
+// An estimate of this core's peak float throughput on the active SIMD
+// target: independent fused multiply-add chains, long enough to hide the
+// FMA latency. Used by the experiments to say how close the kernels come
+// to the hardware, and by simd_benchmark.
+//
+//   const double flops = vamrmp::MeasurePeakFlops(0.05);  // ~50 ms
+#ifndef VAMRMP_SIMD_PEAK_H_
+#define VAMRMP_SIMD_PEAK_H_
+
+#include <cstddef>
+
+namespace vamrmp {
+
+// Runs `rounds` rounds of kFmaChains independent FMA chains on kBatchWidth
+// lanes (dispatched); returns a lane value so the work cannot be optimised
+// away. Each round is kFmaChains * kBatchWidth FMAs, 2 flops each.
+inline constexpr std::size_t kFmaChains = 16;
+float FmaChains(std::size_t rounds);
+
+// Float operations per second (an FMA counts 2) over about `seconds`.
+double MeasurePeakFlops(double seconds);
+
+}  // namespace vamrmp
+
+#endif  // VAMRMP_SIMD_PEAK_H_
