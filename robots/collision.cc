@@ -1,0 +1,87 @@
+// clang-format off
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "robots/collision.cc"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
+
+#include "robots/collision.h"
+
+#include "hwy/highway.h"
+#include "robots/collision-inl.h"
+#include "robots/kinematics-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace vamrmp {
+namespace HWY_NAMESPACE {
+namespace {
+
+uint32_t SelfImpl(const RobotLayout& L, const SphereBatch& s, bool early_exit) {
+  return SelfCollisionKernel(L, s, early_exit).Bits();
+}
+uint32_t EnvironmentImpl(const RobotLayout& L, const SphereBatch& s, const EnvironmentView& env,
+                         bool early_exit) {
+  return EnvironmentCollisionKernel(L, s, env, early_exit).Bits();
+}
+uint32_t RobotRobotImpl(const RobotLayout& La, const SphereBatch& a, const RobotLayout& Lb,
+                        const SphereBatch& b, bool early_exit) {
+  return RobotRobotCollisionKernel(La, a, Lb, b, early_exit).Bits();
+}
+uint32_t StateImpl(RobotKind kind, const RobotLayout& L, const float* q, const EnvironmentView& env,
+                   bool early_exit, SphereBatch* scratch) {
+  switch (kind) {
+    case RobotKind::kPanda:
+      PandaSpheresKernel(q, scratch->view());
+      break;
+    case RobotKind::kMobileSphere:
+      PointSpheresKernel(q, 2, scratch->view());
+      break;
+    case RobotKind::kFlyingSphere:
+      PointSpheresKernel(q, 3, scratch->view());
+      break;
+  }
+  MaskBatch<kBatchWidth> hit = SelfCollisionKernel(L, *scratch, early_exit);
+  if (early_exit ? hit.AnyTrue() : hit.AllTrue()) return hit.Bits();
+  hit |= EnvironmentCollisionKernel(L, *scratch, env, early_exit);
+  return hit.Bits();
+}
+
+}  // namespace
+}  // namespace HWY_NAMESPACE
+}  // namespace vamrmp
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vamrmp {
+
+HWY_EXPORT(SelfImpl);
+HWY_EXPORT(EnvironmentImpl);
+HWY_EXPORT(RobotRobotImpl);
+HWY_EXPORT(StateImpl);
+
+uint32_t SelfCollisionMask(const RobotModel& model, const SphereBatch& spheres,
+                           bool early_exit) noexcept {
+  if (model.layout().num_self_pairs == 0) return 0;
+  return HWY_DYNAMIC_DISPATCH(SelfImpl)(model.layout(), spheres, early_exit);
+}
+
+uint32_t EnvironmentCollisionMask(const RobotModel& model, const SphereBatch& spheres_B,
+                                  const EnvironmentView& env_B, bool early_exit) noexcept {
+  return HWY_DYNAMIC_DISPATCH(EnvironmentImpl)(model.layout(), spheres_B, env_B, early_exit);
+}
+
+uint32_t RobotRobotCollisionMask(const RobotModel& model_a, const SphereBatch& a_W,
+                                 const RobotModel& model_b, const SphereBatch& b_W,
+                                 bool early_exit) noexcept {
+  return HWY_DYNAMIC_DISPATCH(RobotRobotImpl)(model_a.layout(), a_W, model_b.layout(), b_W,
+                                              early_exit);
+}
+
+uint32_t StateCollisionMask(const RobotModel& model, const float* q_soa,
+                            const EnvironmentView& env_B, bool early_exit,
+                            SphereBatch* scratch) noexcept {
+  return HWY_DYNAMIC_DISPATCH(StateImpl)(model.kind(), model.layout(), q_soa, env_B, early_exit,
+                                         scratch);
+}
+
+}  // namespace vamrmp
+#endif  // HWY_ONCE

@@ -1,0 +1,298 @@
+// The dispatched collision masks against the scalar references on every
+// compiled target this CPU supports: exactly equal to the brute force (no
+// bounds at all, so culling provably changes nothing) and to the culled
+// scalar baseline, on random states and on near-touching cases; early-exit
+// masks are non-empty exactly when the exact ones are, and subsets of them.
+//
+// Both sides read the same sphere centres (the FK is tested bit for bit in
+// kinematics_test.cc), and geometry's sphere tests use no FMA on any target,
+// so the masks agree exactly, also where spheres touch to the last bit.
+
+// clang-format off
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "robots/collision_test.cc"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
+
+#include "robots/collision.h"
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "geometry/environment.h"
+#include "geometry/shapes.h"
+#include "gtest/gtest.h"
+#include "hwy/highway.h"
+#include "hwy/tests/hwy_gtest.h"
+#include "robots/internal/test_scenes.h"
+#include "robots/kinematics.h"
+#include "robots/mount.h"
+#include "robots/panda.h"
+#include "robots/point_robots.h"
+#include "robots/reference.h"
+
+#ifndef VAMRMP_ROBOTS_COLLISION_TEST_SHARED_
+#define VAMRMP_ROBOTS_COLLISION_TEST_SHARED_
+namespace vamrmp {
+namespace collision_test {
+
+constexpr std::size_t kW = kBatchWidth;
+#ifdef NDEBUG
+constexpr int kConfigs = 100000;  // per robot type
+constexpr int kNearCases = 4000;
+#else
+constexpr int kConfigs = 8000;  // sanitizer builds
+constexpr int kNearCases = 400;
+#endif
+constexpr int kBatches = kConfigs / static_cast<int>(kW);
+
+inline void RandomBatch(const RobotModel& m, std::mt19937& rng, float* q_soa) {
+  for (std::size_t j = 0; j < m.dof(); ++j) {
+    std::uniform_real_distribution<float> d(m.description().lower[j], m.description().upper[j]);
+    for (std::size_t lane = 0; lane < kW; ++lane) q_soa[j * kW + lane] = d(rng);
+  }
+}
+
+// Checks one query in both modes against the exact reference mask.
+template <class F>
+void ExpectMasks(uint32_t expected, uint32_t culled_scalar, F simd, const char* what) {
+  ASSERT_EQ(culled_scalar, expected) << what << ": culled scalar vs brute force";
+  const uint32_t exact = simd(false);
+  ASSERT_EQ(exact, expected) << what << ": SIMD vs brute force";
+  const uint32_t early = simd(true);
+  ASSERT_EQ(early != 0, expected != 0) << what << ": early exit";
+  ASSERT_EQ(early & ~expected, 0u) << what << ": early exit must be a subset";
+}
+
+// A unit vector, uniformly random.
+inline Vector3 RandomDirection(std::mt19937& rng) {
+  std::normal_distribution<float> n;
+  Vector3 v{n(rng), n(rng), n(rng)};
+  const float len = v.Norm();
+  return (1.0f / len) * v;
+}
+
+// A distance within a few float ulps of `d`, or exactly `d`.
+inline float NearlyTouching(float d, std::mt19937& rng) {
+  const int k = std::uniform_int_distribution<int>(-3, 3)(rng);
+  float v = d;
+  for (int i = 0; i < std::abs(k); ++i) v = std::nextafter(v, k > 0 ? 1e9f : 0.0f);
+  return v;
+}
+
+}  // namespace collision_test
+}  // namespace vamrmp
+#endif  // VAMRMP_ROBOTS_COLLISION_TEST_SHARED_
+
+HWY_BEFORE_NAMESPACE();
+namespace vamrmp {
+namespace HWY_NAMESPACE {
+namespace {
+
+using namespace collision_test;  // NOLINT
+
+void TestPandaSelfAndCageMatchReference() {
+  const RobotModel panda = PandaModel();
+  const Mount mount = test_scenes::CageMount(0, false);
+  const Environment env_B = test_scenes::CageCylinders().InFrame(mount.X_WB().Inverse());
+  const EnvironmentView env = env_B.view();
+  std::mt19937 rng(21);
+  SphereBatch s(panda), scratch(panda);
+  float q[kPandaDof * kW];
+  long self_hits = 0, env_hits = 0;
+  for (int n = 0; n < kBatches; ++n) {
+    RandomBatch(panda, rng, q);
+    ComputeSpheres(panda, q, &s);
+    const uint32_t self = reference::SelfCollisionBruteForce(panda, s);
+    ExpectMasks(
+        self, reference::SelfCollision(panda, s),
+        [&](bool early) { return SelfCollisionMask(panda, s, early); }, "self");
+    const uint32_t envm = reference::EnvironmentCollisionBruteForce(panda, s, env);
+    ExpectMasks(
+        envm, reference::EnvironmentCollision(panda, s, env),
+        [&](bool early) { return EnvironmentCollisionMask(panda, s, env, early); }, "environment");
+    ExpectMasks(
+        self | envm, self | envm,
+        [&](bool early) { return StateCollisionMask(panda, q, env, early, &scratch); }, "state");
+    self_hits += __builtin_popcount(self);
+    env_hits += __builtin_popcount(envm);
+  }
+  std::printf("%s: Panda self-collision %.3f, cage collision %.3f of %d states\n",
+              hwy::TargetName(HWY_TARGET), self_hits / double(kBatches * kW),
+              env_hits / double(kBatches * kW), kBatches * static_cast<int>(kW));
+}
+
+void TestPandaNearTouchingObstacles() {
+  const RobotModel panda = PandaModel();
+  std::mt19937 rng(22);
+  SphereBatch s(panda);
+  float q[kPandaDof * kW];
+  std::uniform_real_distribution<float> radius(0.005f, 0.1f);
+  for (int n = 0; n < kNearCases; ++n) {
+    RandomBatch(panda, rng, q);
+    ComputeSpheres(panda, q, &s);
+    // An obstacle sphere touching (to a few ulps) sphere i of one lane.
+    const std::size_t i = rng() % panda.num_spheres(), lane = rng() % kW;
+    const float r = radius(rng);
+    const float d = NearlyTouching(panda.layout().sphere_radius[i] + r, rng);
+    const Vector3 c = s.sphere(i, lane) + d * RandomDirection(rng);
+    Environment env_B;
+    ASSERT_TRUE(env_B.AddSphere({c, r}).ok());
+    // And a capsule and cuboid grazing the same sphere from another side.
+    const Vector3 e = s.sphere(i, lane) + NearlyTouching(panda.layout().sphere_radius[i] + r, rng) *
+                                              RandomDirection(rng);
+    ASSERT_TRUE(env_B.AddCapsule({e, e + Vector3{0.0f, 0.0f, 0.1f}, r}).ok());
+    const EnvironmentView env = env_B.view();
+    ExpectMasks(
+        reference::EnvironmentCollisionBruteForce(panda, s, env),
+        reference::EnvironmentCollision(panda, s, env),
+        [&](bool early) { return EnvironmentCollisionMask(panda, s, env, early); },
+        "near-touching environment");
+  }
+}
+
+void TestPandaPairsMatchReference() {
+  const RobotModel panda = PandaModel();
+  std::mt19937 rng(23);
+  SphereBatch a_B(panda), b_B(panda), a_W(panda), b_W(panda);
+  float qa[kPandaDof * kW], qb[kPandaDof * kW];
+  // Facing across the cage, side by side on a level, floor vs ceiling, and
+  // close enough to collide often.
+  const Mount mounts[] = {test_scenes::CageMount(2, false), test_scenes::CageMount(1, true),
+                          test_scenes::CageMount(1, false), test_scenes::CageMount(0, true),
+                          Mount::Floor({0.0f, 0.0f, 0.0f}, 0.0f)};
+  const Mount mount_a = test_scenes::CageMount(0, false);
+  long hits = 0;
+  for (int n = 0; n < kBatches; ++n) {
+    RandomBatch(panda, rng, qa);
+    RandomBatch(panda, rng, qb);
+    ComputeSpheres(panda, qa, &a_B);
+    ComputeSpheres(panda, qb, &b_B);
+    SpheresToWorld(panda, mount_a, a_B, &a_W);
+    SpheresToWorld(panda, mounts[n % 5], b_B, &b_W);
+    const uint32_t expected = reference::RobotRobotCollisionBruteForce(panda, a_W, panda, b_W);
+    ExpectMasks(
+        expected, reference::RobotRobotCollision(panda, a_W, panda, b_W),
+        [&](bool early) { return RobotRobotCollisionMask(panda, a_W, panda, b_W, early); },
+        "panda-panda");
+    hits += __builtin_popcount(expected);
+  }
+  std::printf("%s: Panda-Panda collision rate %.3f\n", hwy::TargetName(HWY_TARGET),
+              hits / double(kBatches * kW));
+}
+
+void TestPointRobotsMatchReference() {
+  const RobotModel disc = *MobileSphereModel(0.25f, {-1.0f, -1.0f}, {1.0f, 1.0f});
+  const RobotModel ball = *FlyingSphereModel(0.06f, {-1.0f, -1.0f, 0.0f}, {1.0f, 1.0f, 1.5f});
+  const RobotModel panda = PandaModel();
+  const Environment cage = test_scenes::CageCylinders();
+  const EnvironmentView cage_view = cage.view();
+  std::mt19937 rng(24);
+  SphereBatch d1(disc), d2(disc), d1w(disc), d2w(disc), b(ball), bw(ball);
+  SphereBatch p(panda), pw(panda);
+  float q1[2 * kW], q2[2 * kW], q3[3 * kW], qp[kPandaDof * kW];
+  const Mount identity;
+  for (int n = 0; n < kBatches; ++n) {
+    RandomBatch(disc, rng, q1);
+    RandomBatch(disc, rng, q2);
+    ComputeSpheres(disc, q1, &d1);
+    ComputeSpheres(disc, q2, &d2);
+    SpheresToWorld(disc, identity, d1, &d1w);
+    SpheresToWorld(disc, identity, d2, &d2w);
+    ExpectMasks(
+        reference::RobotRobotCollisionBruteForce(disc, d1w, disc, d2w),
+        reference::RobotRobotCollision(disc, d1w, disc, d2w),
+        [&](bool early) { return RobotRobotCollisionMask(disc, d1w, disc, d2w, early); },
+        "disc-disc");
+    ASSERT_EQ(SelfCollisionMask(disc, d1, false), 0u);
+
+    RandomBatch(ball, rng, q3);
+    ComputeSpheres(ball, q3, &b);
+    SpheresToWorld(ball, identity, b, &bw);
+    ExpectMasks(
+        reference::EnvironmentCollisionBruteForce(ball, b, cage_view),
+        reference::EnvironmentCollision(ball, b, cage_view),
+        [&](bool early) { return EnvironmentCollisionMask(ball, b, cage_view, early); },
+        "ball-cage");
+    // Heterogeneous: a flying sphere among a Panda's links.
+    RandomBatch(panda, rng, qp);
+    ComputeSpheres(panda, qp, &p);
+    SpheresToWorld(panda, identity, p, &pw);
+    ExpectMasks(
+        reference::RobotRobotCollisionBruteForce(panda, pw, ball, bw),
+        reference::RobotRobotCollision(panda, pw, ball, bw),
+        [&](bool early) { return RobotRobotCollisionMask(panda, pw, ball, bw, early); },
+        "panda-ball");
+  }
+}
+
+void TestNearTouchingRobots() {
+  const RobotModel disc = *MobileSphereModel(0.25f);
+  const RobotModel ball = *FlyingSphereModel(0.06f);
+  const RobotModel panda = PandaModel();
+  std::mt19937 rng(25);
+  SphereBatch d1(disc), d2(disc), p(panda), pw(panda), b(ball), bw(ball);
+  float q1[2 * kW], q2[2 * kW], qp[kPandaDof * kW], q3[3 * kW];
+  const Mount identity;
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f), angle(0.0f, 2 * kPi);
+  for (int n = 0; n < kNearCases; ++n) {
+    // Discs exactly or nearly touching in every lane.
+    for (std::size_t lane = 0; lane < kW; ++lane) {
+      const float x = u(rng), y = u(rng), t = angle(rng), d = NearlyTouching(0.5f, rng);
+      q1[lane] = x;
+      q1[kW + lane] = y;
+      q2[lane] = x + d * std::cos(t);
+      q2[kW + lane] = y + d * std::sin(t);
+    }
+    ComputeSpheres(disc, q1, &d1);
+    ComputeSpheres(disc, q2, &d2);
+    SpheresToWorld(disc, identity, d1, &d1);
+    SpheresToWorld(disc, identity, d2, &d2);
+    ExpectMasks(
+        reference::RobotRobotCollisionBruteForce(disc, d1, disc, d2),
+        reference::RobotRobotCollision(disc, d1, disc, d2),
+        [&](bool early) { return RobotRobotCollisionMask(disc, d1, disc, d2, early); },
+        "near-touching discs");
+
+    // A flying sphere grazing one Panda sphere per lane.
+    RandomBatch(panda, rng, qp);
+    ComputeSpheres(panda, qp, &p);
+    SpheresToWorld(panda, identity, p, &pw);
+    for (std::size_t lane = 0; lane < kW; ++lane) {
+      const std::size_t i = rng() % panda.num_spheres();
+      const Vector3 c =
+          pw.sphere(i, lane) +
+          NearlyTouching(panda.layout().sphere_radius[i] + 0.06f, rng) * RandomDirection(rng);
+      q3[lane] = c.x;
+      q3[kW + lane] = c.y;
+      q3[2 * kW + lane] = c.z;
+    }
+    ComputeSpheres(ball, q3, &b);
+    SpheresToWorld(ball, identity, b, &bw);
+    ExpectMasks(
+        reference::RobotRobotCollisionBruteForce(panda, pw, ball, bw),
+        reference::RobotRobotCollision(panda, pw, ball, bw),
+        [&](bool early) { return RobotRobotCollisionMask(panda, pw, ball, bw, early); },
+        "near-touching panda-ball");
+  }
+}
+
+}  // namespace
+}  // namespace HWY_NAMESPACE
+}  // namespace vamrmp
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vamrmp {
+namespace {
+HWY_BEFORE_TEST(CollisionTest);
+HWY_EXPORT_AND_TEST_P(CollisionTest, TestPandaSelfAndCageMatchReference);
+HWY_EXPORT_AND_TEST_P(CollisionTest, TestPandaNearTouchingObstacles);
+HWY_EXPORT_AND_TEST_P(CollisionTest, TestPandaPairsMatchReference);
+HWY_EXPORT_AND_TEST_P(CollisionTest, TestPointRobotsMatchReference);
+HWY_EXPORT_AND_TEST_P(CollisionTest, TestNearTouchingRobots);
+}  // namespace
+}  // namespace vamrmp
+#endif

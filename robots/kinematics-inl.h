@@ -1,0 +1,172 @@
+// Per-target FK kernels: Panda sphere FK, single-sphere robots, and the
+// base-to-world transform with the whole-robot bounding sphere per lane.
+//
+// Include inside a Highway per-target section (see simd/batch-inl.h); the
+// dispatched entry points are in robots/kinematics.h. Tests include this to
+// call one target's kernel directly:
+//
+//   hn::PandaSinCos(q_soa, c, s);
+//   hn::PandaSpheresFromSinCos(c, s, out);   // what PandaSpheresKernel does
+//
+// Every lane's numbers are exact functions of (q, target): the scalar
+// reference (robots/reference.h) reproduces them bit for bit given this
+// target's sin/cos values and whether its MulAdd is fused (HWY_NATIVE_FMA).
+
+#if defined(VAMRMP_ROBOTS_KINEMATICS_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef VAMRMP_ROBOTS_KINEMATICS_INL_H_
+#undef VAMRMP_ROBOTS_KINEMATICS_INL_H_
+#else
+#define VAMRMP_ROBOTS_KINEMATICS_INL_H_
+#endif
+
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+#include <utility>
+
+#include "geometry/pose.h"
+#include "hwy/highway.h"
+#include "robots/internal/panda_spheres.h"
+#include "robots/robot_model.h"
+#include "robots/sphere_batch.h"
+#include "simd/batch-inl.h"
+#include "simd/width.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace vamrmp {
+namespace HWY_NAMESPACE {
+
+namespace panda_fk {
+using Real = FloatBatch<kBatchWidth>;
+HWY_INLINE Real K(float v) { return Real::Broadcast(v); }
+#include "robots/internal/panda_fk_chain.inc"
+
+struct StoreSink {
+  const SphereBatchView& out;
+  HWY_INLINE void Sphere(std::size_t i, const Real& x, const Real& y, const Real& z) {
+    x.Store(out.x + i * kBatchWidth);
+    y.Store(out.y + i * kBatchWidth);
+    z.Store(out.z + i * kBatchWidth);
+  }
+  HWY_INLINE void Group(std::size_t i, const Real& x, const Real& y, const Real& z) {
+    x.Store(out.gx + i * kBatchWidth);
+    y.Store(out.gy + i * kBatchWidth);
+    z.Store(out.gz + i * kBatchWidth);
+  }
+};
+}  // namespace panda_fk
+
+// cos and sin of the 7 joints of kBatchWidth configurations q[j * W + lane].
+HWY_INLINE void PandaSinCos(const float* HWY_RESTRICT q, FloatBatch<kBatchWidth>* c,
+                            FloatBatch<kBatchWidth>* s) {
+  using FB = FloatBatch<kBatchWidth>;
+  for (int j = 0; j < panda_internal::kDof; ++j) {
+    const FB x = FB::Load(q + j * kBatchWidth);
+    c[j] = Cos(x);
+    s[j] = Sin(x);
+  }
+}
+
+HWY_INLINE void PandaSpheresFromSinCos(const FloatBatch<kBatchWidth>* c,
+                                       const FloatBatch<kBatchWidth>* s,
+                                       const SphereBatchView& out) {
+  panda_fk::StoreSink sink{out};
+  panda_fk::PandaChain(c, s, sink);
+}
+
+HWY_INLINE void PandaSpheresKernel(const float* HWY_RESTRICT q, const SphereBatchView& out) {
+  FloatBatch<kBatchWidth> c[panda_internal::kDof], s[panda_internal::kDof];
+  PandaSinCos(q, c, s);
+  PandaSpheresFromSinCos(c, s, out);
+}
+
+// Mobile (dims = 2, z = 0) and flying (dims = 3) spheres: the centre is q.
+HWY_INLINE void PointSpheresKernel(const float* HWY_RESTRICT q, std::size_t dims,
+                                   const SphereBatchView& out) {
+  using FB = FloatBatch<kBatchWidth>;
+  const FB x = FB::Load(q), y = FB::Load(q + kBatchWidth);
+  const FB z = dims == 3 ? FB::Load(q + 2 * kBatchWidth) : FB::Zero();
+  x.Store(out.x);
+  y.Store(out.y);
+  z.Store(out.z);
+  x.Store(out.gx);
+  y.Store(out.gy);
+  z.Store(out.gz);
+}
+
+// p_W = R p_B + t as MulAdd(r0, x, MulAdd(r1, y, MulAdd(r2, z, t))), the
+// order of Mount::ToWorld.
+HWY_INLINE void TransformPoints(const Pose& X_WB, const float* x, const float* y, const float* z,
+                                std::size_t n, float* ox, float* oy,
+                                float* oz) {  // no restrict: in place is allowed
+  using FB = FloatBatch<kBatchWidth>;
+  const Rotation3& R = X_WB.rotation();
+  const Vector3& t = X_WB.translation();
+  FB r[3][3];
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[i][j] = FB::Broadcast(R.r[i][j]);
+  }
+  const FB tx = FB::Broadcast(t.x), ty = FB::Broadcast(t.y), tz = FB::Broadcast(t.z);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t o = i * kBatchWidth;
+    const FB px = FB::Load(x + o), py = FB::Load(y + o), pz = FB::Load(z + o);
+    MulAdd(r[0][0], px, MulAdd(r[0][1], py, MulAdd(r[0][2], pz, tx))).Store(ox + o);
+    MulAdd(r[1][0], px, MulAdd(r[1][1], py, MulAdd(r[1][2], pz, ty))).Store(oy + o);
+    MulAdd(r[2][0], px, MulAdd(r[2][1], py, MulAdd(r[2][2], pz, tz))).Store(oz + o);
+  }
+}
+
+// Whole-robot bounding sphere per lane, from the group bounds: centre = the
+// middle of their bounding box, radius = the farthest group surface plus a
+// margin for the rounding of the square root (the group bounds already hold
+// their spheres with 1 mm to spare, so containment survives rounding).
+inline constexpr float kLaneBoundPad = 1e-4f;
+
+// The lane bound from group centres gx, gy, gz ([g * W + lane]).
+HWY_INLINE void LaneBound(const RobotLayout& L, const float* gx, const float* gy, const float* gz,
+                          FloatBatch<kBatchWidth>* c, FloatBatch<kBatchWidth>* radius) {
+  using FB = FloatBatch<kBatchWidth>;
+  FB lo[3], hi[3];
+  const float* g[3] = {gx, gy, gz};
+  for (std::size_t i = 0; i < L.num_groups; ++i) {
+    const FB r = FB::Broadcast(L.group_radius[i]);
+    for (int k = 0; k < 3; ++k) {
+      const FB v = FB::Load(g[k] + i * kBatchWidth);
+      lo[k] = i == 0 ? v - r : Min(lo[k], v - r);
+      hi[k] = i == 0 ? v + r : Max(hi[k], v + r);
+    }
+  }
+  const FB half = FB::Broadcast(0.5f);
+  for (int k = 0; k < 3; ++k) c[k] = half * (lo[k] + hi[k]);
+  FB rad = FB::Zero();
+  for (std::size_t i = 0; i < L.num_groups; ++i) {
+    const FB dx = FB::Load(gx + i * kBatchWidth) - c[0];
+    const FB dy = FB::Load(gy + i * kBatchWidth) - c[1];
+    const FB dz = FB::Load(gz + i * kBatchWidth) - c[2];
+    const FB e = Sqrt((dx * dx + dy * dy) + dz * dz) + FB::Broadcast(L.group_radius[i]);
+    rad = Max(rad, e);
+  }
+  *radius = rad + FB::Broadcast(kLaneBoundPad);
+}
+
+HWY_INLINE void LaneBoundKernel(const RobotLayout& L, const SphereBatchView& s) {
+  FloatBatch<kBatchWidth> c[3], r;
+  LaneBound(L, s.gx, s.gy, s.gz, c, &r);
+  c[0].Store(s.bx);
+  c[1].Store(s.by);
+  c[2].Store(s.bz);
+  r.Store(s.br);
+}
+
+HWY_INLINE void ToWorldKernel(const Pose& X_WB, const RobotLayout& L, const SphereBatch& in,
+                              const SphereBatchView& out) {
+  TransformPoints(X_WB, in.x(), in.y(), in.z(), L.num_spheres, out.x, out.y, out.z);
+  TransformPoints(X_WB, in.gx(), in.gy(), in.gz(), L.num_groups, out.gx, out.gy, out.gz);
+  LaneBoundKernel(L, out);
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace vamrmp
+HWY_AFTER_NAMESPACE();
+
+#endif  // per-target include guard

@@ -1,0 +1,44 @@
+// Batched forward kinematics (SIMD, dispatched to the best target of this
+// CPU): sphere and group-bound centres of kBatchWidth configurations, in the
+// robot's base frame, and their transform into the world frame.
+//
+//   vamrmp::SphereBatch spheres_B(panda), spheres_W(panda);
+//   vamrmp::ComputeSpheres(panda, q_soa, &spheres_B);           // q_soa[j * 8 + lane]
+//   vamrmp::SpheresToWorld(panda, mount, spheres_B, &spheres_W);
+//
+// The unchecked functions are the hot path: inputs must already be valid
+// (CheckBatch), and `out` must be sized for the model.
+#ifndef VAMRMP_ROBOTS_KINEMATICS_H_
+#define VAMRMP_ROBOTS_KINEMATICS_H_
+
+#include "absl/status/status.h"
+#include "absl/types/span.h"
+#include "robots/mount.h"
+#include "robots/robot_model.h"
+#include "robots/sphere_batch.h"
+
+namespace vamrmp {
+
+// FK of kBatchWidth configurations q_soa[j * kBatchWidth + lane]: sphere and
+// group centres in the base frame. The whole-robot bound is left unset.
+void ComputeSpheres(const RobotModel& model, const float* q_soa, SphereBatch* out) noexcept;
+
+// The Panda kernel alone (what ComputeSpheres runs for a Panda).
+void PandaSpheresBatch(const float* q_soa, SphereBatch* out) noexcept;
+
+// Sphere and group centres mapped by the mount into the world frame, and the
+// whole-robot bounding sphere of every lane (SphereBatch::bx() ... br()).
+void SpheresToWorld(const RobotModel& model, const Mount& mount, const SphereBatch& spheres_B,
+                    SphereBatch* spheres_W) noexcept;
+
+// Checked versions for callers at the API boundary: the batch must have
+// dof() * kBatchWidth finite values within the joint bounds, and the batches
+// must be sized for the model.
+absl::Status ComputeSpheresChecked(const RobotModel& model, absl::Span<const float> q_soa,
+                                   SphereBatch* out);
+absl::Status SpheresToWorldChecked(const RobotModel& model, const Mount& mount,
+                                   const SphereBatch& spheres_B, SphereBatch* spheres_W);
+
+}  // namespace vamrmp
+
+#endif  // VAMRMP_ROBOTS_KINEMATICS_H_

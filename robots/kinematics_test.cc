@@ -1,0 +1,208 @@
+// The batched FK and world transform against the scalar reference, bit for
+// bit, on every compiled target this CPU supports (hwy_gtest runs each test
+// once per target).
+//
+// Why bit-exact is possible: the SIMD kernel and the reference run the same
+// chain source (internal/panda_fk_chain.inc) with the same float operations.
+// Two things differ by target and are fed to the reference explicitly:
+//  * sin/cos: Highway's polynomials are not libm's. The test takes the
+//    target's own Sin/Cos of the batch (the function the kernel calls) and
+//    gives those values to the reference chain; the kernel's full output
+//    (its own sin/cos) must equal the SinCos-fed kernel output bit for bit.
+//    Against libm sin/cos (PandaSpheresScalar) the error is bounded instead.
+//  * MulAdd fuses (one rounding) exactly when HWY_NATIVE_FMA; the reference
+//    uses std::fma or a separate multiply and add to match.
+
+// clang-format off
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "robots/kinematics_test.cc"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
+
+#include "robots/kinematics.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "hwy/highway.h"
+#include "hwy/tests/hwy_gtest.h"
+#include "robots/kinematics-inl.h"
+#include "robots/mount.h"
+#include "robots/panda.h"
+#include "robots/point_robots.h"
+#include "robots/reference.h"
+#include "simd/batch-inl.h"
+
+#ifndef VAMRMP_ROBOTS_KINEMATICS_TEST_SHARED_
+#define VAMRMP_ROBOTS_KINEMATICS_TEST_SHARED_
+namespace vamrmp {
+namespace kinematics_test {
+
+constexpr std::size_t kW = kBatchWidth;
+#ifdef NDEBUG
+constexpr int kConfigs = 100000;  // per robot type, as the model's contract requires
+#else
+constexpr int kConfigs = 10000;  // sanitizer builds: same coverage pattern, fewer cases
+#endif
+constexpr int kBatches = kConfigs / static_cast<int>(kW);
+
+inline void RandomBatch(const RobotModel& m, std::mt19937& rng, float* q_soa) {
+  for (std::size_t j = 0; j < m.dof(); ++j) {
+    std::uniform_real_distribution<float> d(m.description().lower[j], m.description().upper[j]);
+    for (std::size_t lane = 0; lane < kW; ++lane) q_soa[j * kW + lane] = d(rng);
+  }
+}
+
+inline bool SameBits(const float* a, const float* b, std::size_t n, std::size_t* where) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::memcmp(a + i, b + i, sizeof(float)) != 0) {
+      *where = i;
+      return false;
+    }
+  }
+  return true;
+}
+
+// Every array of two batches (centres, group centres, lane bounds) equal.
+inline void ExpectSameBatch(const SphereBatch& a, const SphereBatch& b, bool lane_bounds) {
+  std::size_t where = 0;
+  const std::size_t ns = a.num_spheres() * kW, ng = a.num_groups() * kW;
+  ASSERT_TRUE(SameBits(a.x(), b.x(), ns, &where))
+      << "x[" << where << "] " << a.x()[where] << " vs " << b.x()[where];
+  ASSERT_TRUE(SameBits(a.y(), b.y(), ns, &where)) << "y[" << where << "]";
+  ASSERT_TRUE(SameBits(a.z(), b.z(), ns, &where)) << "z[" << where << "]";
+  ASSERT_TRUE(SameBits(a.gx(), b.gx(), ng, &where)) << "gx[" << where << "]";
+  ASSERT_TRUE(SameBits(a.gy(), b.gy(), ng, &where)) << "gy[" << where << "]";
+  ASSERT_TRUE(SameBits(a.gz(), b.gz(), ng, &where)) << "gz[" << where << "]";
+  if (lane_bounds) {
+    ASSERT_TRUE(SameBits(a.bx(), b.bx(), 4 * kW, &where)) << "lane bound [" << where << "]";
+  }
+}
+
+inline Mount RandomMount(std::mt19937& rng) {
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  const int kind = std::uniform_int_distribution<int>(0, 2)(rng);
+  const Vector3 p{u(rng), u(rng), 1.0f + u(rng)};
+  if (kind == 0) return Mount::Floor(p, 3 * u(rng));
+  if (kind == 1) return Mount::Ceiling(p, 3 * u(rng));
+  return *Mount::FromPose(Pose::FromRpy(3 * u(rng), 1.5f * u(rng), 3 * u(rng), p));
+}
+
+}  // namespace kinematics_test
+}  // namespace vamrmp
+#endif  // VAMRMP_ROBOTS_KINEMATICS_TEST_SHARED_
+
+HWY_BEFORE_NAMESPACE();
+namespace vamrmp {
+namespace HWY_NAMESPACE {
+namespace {
+
+using namespace kinematics_test;  // NOLINT
+using FB = FloatBatch<kBatchWidth>;
+
+void TestPandaFkMatchesScalarExactly() {
+  const RobotModel panda = PandaModel();
+  std::mt19937 rng(11);
+  SphereBatch simd(panda), from_sincos(panda), scalar(panda), dispatched(panda);
+  float q[kPandaDof * kW], c[kPandaDof * kW], s[kPandaDof * kW];
+  double worst_libm = 0;
+  for (int n = 0; n < kBatches; ++n) {
+    RandomBatch(panda, rng, q);
+    PandaSpheresKernel(q, simd.view());
+    FB cb[kPandaDof], sb[kPandaDof];
+    PandaSinCos(q, cb, sb);
+    for (std::size_t j = 0; j < kPandaDof; ++j) {
+      cb[j].Store(c + j * kW);
+      sb[j].Store(s + j * kW);
+    }
+    PandaSpheresFromSinCos(cb, sb, from_sincos.view());
+    ExpectSameBatch(simd, from_sincos, false);
+    reference::PandaSpheresBatchFromSinCos(c, s, HWY_NATIVE_FMA != 0, &scalar);
+    ExpectSameBatch(simd, scalar, false);
+    // The dispatched entry point runs this same target (hwy_gtest sets it).
+    ComputeSpheres(panda, q, &dispatched);
+    ExpectSameBatch(simd, dispatched, false);
+    if (n % 16 == 0) {
+      // Against libm sin/cos: bounded, not exact.
+      for (std::size_t lane = 0; lane < kW; ++lane) {
+        float ql[kPandaDof];
+        for (std::size_t j = 0; j < kPandaDof; ++j) ql[j] = q[j * kW + lane];
+        Vector3 sp[kPandaNumSpheres];
+        PandaSpheresScalar(ql, sp, nullptr);
+        for (std::size_t i = 0; i < kPandaNumSpheres; ++i) {
+          const double e = (sp[i] - simd.sphere(i, lane)).Norm();
+          worst_libm = std::max(worst_libm, e);
+          ASSERT_LT(e, 1e-5) << "sphere " << i;
+        }
+      }
+    }
+  }
+  std::printf("%s: worst SIMD-vs-libm FK difference %.3g m\n", hwy::TargetName(HWY_TARGET),
+              worst_libm);
+}
+
+void TestPointRobotFkMatchesScalarExactly() {
+  const RobotModel models[] = {*MobileSphereModel(0.25f), *FlyingSphereModel(0.06f)};
+  std::mt19937 rng(12);
+  for (const RobotModel& m : models) {
+    SphereBatch simd(m), scalar(m);
+    float q[3 * kW];
+    for (int n = 0; n < kBatches; ++n) {
+      RandomBatch(m, rng, q);
+      ComputeSpheres(m, q, &simd);
+      reference::PointSpheresBatch(m, q, &scalar);
+      ExpectSameBatch(simd, scalar, false);
+    }
+    // Mobile robots live in the plane.
+    if (m.kind() == RobotKind::kMobileSphere) {
+      for (std::size_t lane = 0; lane < kW; ++lane) ASSERT_EQ(simd.z()[lane], 0.0f);
+    }
+  }
+}
+
+void TestSpheresToWorldMatchesScalarExactly() {
+  const RobotModel panda = PandaModel();
+  std::mt19937 rng(13);
+  SphereBatch base(panda), simd(panda), scalar(panda), in_place(panda);
+  float q[kPandaDof * kW];
+  for (int n = 0; n < kBatches / 8; ++n) {
+    RandomBatch(panda, rng, q);
+    ComputeSpheres(panda, q, &base);
+    const Mount mount = RandomMount(rng);
+    SpheresToWorld(panda, mount, base, &simd);
+    reference::SpheresToWorld(panda, mount, base, HWY_NATIVE_FMA != 0, &scalar);
+    ExpectSameBatch(simd, scalar, true);
+    // In place gives the same result.
+    ComputeSpheres(panda, q, &in_place);
+    SpheresToWorld(panda, mount, in_place, &in_place);
+    ExpectSameBatch(simd, in_place, true);
+    // The lane bound holds every group bound (so every sphere).
+    for (std::size_t lane = 0; lane < kW; ++lane) {
+      const Vector3 c{simd.bx()[lane], simd.by()[lane], simd.bz()[lane]};
+      for (std::size_t g = 0; g < panda.num_groups(); ++g) {
+        ASSERT_LE((simd.group(g, lane) - c).Norm() + panda.layout().group_radius[g],
+                  simd.br()[lane]);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace HWY_NAMESPACE
+}  // namespace vamrmp
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vamrmp {
+namespace {
+HWY_BEFORE_TEST(KinematicsTest);
+HWY_EXPORT_AND_TEST_P(KinematicsTest, TestPandaFkMatchesScalarExactly);
+HWY_EXPORT_AND_TEST_P(KinematicsTest, TestPointRobotFkMatchesScalarExactly);
+HWY_EXPORT_AND_TEST_P(KinematicsTest, TestSpheresToWorldMatchesScalarExactly);
+}  // namespace
+}  // namespace vamrmp
+#endif

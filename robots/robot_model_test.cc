@@ -1,0 +1,104 @@
+// Models' descriptions and the input checks at the API boundary.
+#include "robots/robot_model.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "robots/kinematics.h"
+#include "robots/panda.h"
+#include "robots/point_robots.h"
+#include "simd/width.h"
+
+namespace vamrmp {
+namespace {
+
+bool Contains(const absl::Status& s, const std::string& text) {
+  return std::string(s.message()).find(text) != std::string::npos;
+}
+
+TEST(RobotModelTest, PointRobots) {
+  const auto disc = MobileSphereModel(0.25f);
+  ASSERT_TRUE(disc.ok()) << disc.status();
+  EXPECT_EQ(disc->dof(), 2u);
+  EXPECT_EQ(disc->num_spheres(), 1u);
+  EXPECT_EQ(disc->num_groups(), 1u);
+  EXPECT_EQ(disc->kind(), RobotKind::kMobileSphere);
+  EXPECT_GE(disc->layout().group_radius[0], disc->layout().sphere_radius[0]);
+  const auto ball = FlyingSphereModel(0.06f);
+  ASSERT_TRUE(ball.ok());
+  EXPECT_EQ(ball->dof(), 3u);
+  EXPECT_TRUE(ball->CheckConfiguration({0.0f, 0.0f, 0.5f}).ok());
+
+  const auto bad = MobileSphereModel(-0.1f);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_TRUE(Contains(bad.status(), "radius -0.1")) << bad.status();
+  EXPECT_FALSE(FlyingSphereModel(0.1f, {1, 0, 0}, {0, 1, 1}).ok());  // lower > upper
+}
+
+TEST(RobotModelTest, ConfigurationChecksNameTheValue) {
+  const auto disc = *MobileSphereModel(0.25f);
+  absl::Status s = disc.CheckConfiguration({1.0f});
+  EXPECT_TRUE(Contains(s, "1 values, expected 2")) << s;
+  s = disc.CheckConfiguration({1.0f, 7.5f});
+  EXPECT_EQ(s.code(), absl::StatusCode::kOutOfRange);
+  EXPECT_TRUE(Contains(s, "y (index 1) = 7.5 is outside [-5, 5]")) << s;
+  s = disc.CheckConfiguration({std::nanf(""), 0.0f});
+  EXPECT_TRUE(Contains(s, "x (index 0) is nan")) << s;
+  s = disc.CheckConfiguration({INFINITY, 0.0f});
+  EXPECT_TRUE(Contains(s, "inf")) << s;
+
+  // Batches say which lane is bad.
+  std::vector<float> batch(2 * kBatchWidth, 0.0f);
+  EXPECT_TRUE(disc.CheckBatch(batch).ok());
+  batch[kBatchWidth + 3] = -9.0f;
+  s = disc.CheckBatch(batch);
+  EXPECT_TRUE(Contains(s, "lane 3")) << s;
+  EXPECT_TRUE(Contains(s, "-9")) << s;
+  batch.pop_back();
+  EXPECT_TRUE(Contains(disc.CheckBatch(batch), "expected 2 x 8")) << disc.CheckBatch(batch);
+}
+
+TEST(RobotModelTest, CheckedKinematicsRejectBadInput) {
+  const RobotModel panda = PandaModel();
+  const RobotModel disc = *MobileSphereModel(0.25f);
+  SphereBatch out(panda), wrong(disc);
+  std::vector<float> q(kPandaDof * kBatchWidth);
+  const auto ready = PandaReadyConfiguration();
+  for (std::size_t j = 0; j < kPandaDof; ++j) {
+    for (std::size_t lane = 0; lane < kBatchWidth; ++lane) q[j * kBatchWidth + lane] = ready[j];
+  }
+  EXPECT_TRUE(ComputeSpheresChecked(panda, q, &out).ok());
+  absl::Status s = ComputeSpheresChecked(panda, q, &wrong);
+  EXPECT_TRUE(Contains(s, "holds 1 spheres")) << s;
+  q[5 * kBatchWidth + 2] = 4.0f;  // joint 6 upper limit is 3.7525
+  s = ComputeSpheresChecked(panda, q, &out);
+  EXPECT_TRUE(Contains(s, "lane 2: panda: panda_joint6 (index 5) = 4")) << s;
+  EXPECT_FALSE(SpheresToWorldChecked(panda, Mount(), wrong, &out).ok());
+}
+
+TEST(RobotModelTest, ValidateRejectsInconsistentDescriptions) {
+  RobotDescription d = PandaModel().description();
+  EXPECT_TRUE(RobotModel::Validate(d).ok());
+  RobotDescription gap = d;
+  gap.groups[1].begin += 1;
+  EXPECT_TRUE(Contains(RobotModel::Validate(gap), "group link1"));
+  RobotDescription pair = d;
+  pair.self_collision_pairs.push_back({3, 3});
+  EXPECT_TRUE(Contains(RobotModel::Validate(pair), "bad self-collision pair (3, 3)"));
+  RobotDescription radius = d;
+  radius.spheres[4].radius = 0;
+  EXPECT_TRUE(Contains(RobotModel::Validate(radius), "sphere 4 has radius 0"));
+}
+
+TEST(RobotModelTest, CopiesKeepTheirOwnLayout) {
+  const RobotModel a = PandaModel();
+  RobotModel b = a;
+  EXPECT_NE(a.layout().sphere_radius, b.layout().sphere_radius);
+  EXPECT_EQ(b.layout().num_self_pairs, 24u);
+  EXPECT_EQ(b.layout().sphere_radius[0], a.layout().sphere_radius[0]);
+}
+
+}  // namespace
+}  // namespace vamrmp

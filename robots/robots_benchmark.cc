@@ -1,0 +1,258 @@
+// Panda FK and collision checks, SIMD against the one-lane scalar reference.
+//
+//   bazel run //robots:robots_benchmark -- --benchmark_repetitions=5 \
+//       --benchmark_report_aggregates_only=true
+//
+// Items are configurations (FK, FK + self + environment) or timesteps
+// (robot pairs), so items_per_second converts to ns per configuration.
+// Every SIMD benchmark is registered once per target this CPU supports
+// (suffix AVX3 = AVX-512, AVX2, SSE4, SCALAR/EMU128), next to the scalar
+// reference, and checks that both agree before it is timed.
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "benchmark/benchmark.h"
+#include "geometry/environment.h"
+#include "hwy/targets.h"
+#include "robots/collision.h"
+#include "robots/internal/test_scenes.h"
+#include "robots/kinematics.h"
+#include "robots/panda.h"
+#include "robots/reference.h"
+#include "simd/width.h"
+
+namespace vamrmp {
+namespace {
+
+constexpr std::size_t kW = kBatchWidth;
+constexpr std::size_t kPoolBatches = 256;  // 2048 configurations: fits in L2
+
+const RobotModel& Panda() {
+  static const RobotModel* const m = new RobotModel(PandaModel());
+  return *m;
+}
+const Mount& MountA() {
+  static const Mount m = test_scenes::CageMount(0, false);
+  return m;
+}
+const Mount& MountB() {  // facing A across the cage
+  static const Mount m = test_scenes::CageMount(2, false);
+  return m;
+}
+const Environment& CageInBaseFrame() {
+  static const Environment* const env =
+      new Environment(test_scenes::CageCylinders().InFrame(MountA().X_WB().Inverse()));
+  return *env;
+}
+
+// Batches of collision-free configurations (self and cage, robot at the
+// cage's +x side), q[b][j * kW + lane]: the common case of a validity check,
+// where nothing stops early.
+const std::vector<std::vector<float>>& FreePool() {
+  static const auto* const pool = [] {
+    auto* p = new std::vector<std::vector<float>>();
+    std::mt19937 rng(31);
+    SphereBatch s(Panda());
+    std::vector<float> batch(kPandaDof * kW), free_q;
+    const EnvironmentView env = CageInBaseFrame().view();
+    while (p->size() < kPoolBatches) {
+      for (std::size_t j = 0; j < kPandaDof; ++j) {
+        std::uniform_real_distribution<float> d(kPandaLower[j], kPandaUpper[j]);
+        for (std::size_t lane = 0; lane < kW; ++lane) batch[j * kW + lane] = d(rng);
+      }
+      reference::PandaSpheresBatch(batch.data(), true, &s);
+      const uint32_t hit = reference::SelfCollisionBruteForce(Panda(), s) |
+                           reference::EnvironmentCollisionBruteForce(Panda(), s, env);
+      for (std::size_t lane = 0; lane < kW; ++lane) {
+        if ((hit >> lane) & 1u) continue;
+        for (std::size_t j = 0; j < kPandaDof; ++j) free_q.push_back(batch[j * kW + lane]);
+        if (free_q.size() == kPandaDof * kW) {
+          // Back to structure of arrays.
+          std::vector<float> soa(kPandaDof * kW);
+          for (std::size_t l = 0; l < kW; ++l) {
+            for (std::size_t j = 0; j < kPandaDof; ++j) soa[j * kW + l] = free_q[l * kPandaDof + j];
+          }
+          p->push_back(soa);
+          free_q.clear();
+        }
+      }
+    }
+    return p;
+  }();
+  return *pool;
+}
+
+void BM_PandaFk_Scalar(benchmark::State& state) {
+  SphereBatch out(Panda());
+  std::size_t b = 0;
+  for (auto _ : state) {
+    reference::PandaSpheresBatch(FreePool()[b].data(), /*fused=*/true, &out);
+    benchmark::DoNotOptimize(out.x());
+    b = (b + 1) % kPoolBatches;
+  }
+  state.SetItemsProcessed(state.iterations() * kW);
+}
+BENCHMARK(BM_PandaFk_Scalar);
+
+void BM_PandaFk_Simd(benchmark::State& state, int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  SphereBatch out(Panda()), ref(Panda());
+  // Agreement check: FK within 1e-5 m of the libm scalar reference.
+  PandaSpheresBatch(FreePool()[0].data(), &out);
+  reference::PandaSpheresBatch(FreePool()[0].data(), true, &ref);
+  for (std::size_t i = 0; i < kPandaNumSpheres * kW; ++i) {
+    if (std::abs(out.x()[i] - ref.x()[i]) > 1e-5f) state.SkipWithError("SIMD FK disagrees");
+  }
+  std::size_t b = 0;
+  for (auto _ : state) {
+    PandaSpheresBatch(FreePool()[b].data(), &out);
+    benchmark::DoNotOptimize(out.x());
+    b = (b + 1) % kPoolBatches;
+  }
+  state.SetItemsProcessed(state.iterations() * kW);
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+// FK + self-collision + cage, as a state-validity check asks it.
+void BM_PandaFkSelfCage_Scalar(benchmark::State& state) {
+  SphereBatch s(Panda());
+  const EnvironmentView env = CageInBaseFrame().view();
+  std::size_t b = 0;
+  for (auto _ : state) {
+    reference::PandaSpheresBatch(FreePool()[b].data(), true, &s);
+    uint32_t hit = reference::SelfCollision(Panda(), s);
+    hit |= reference::EnvironmentCollision(Panda(), s, env);
+    benchmark::DoNotOptimize(hit);
+    b = (b + 1) % kPoolBatches;
+  }
+  state.SetItemsProcessed(state.iterations() * kW);
+}
+BENCHMARK(BM_PandaFkSelfCage_Scalar);
+
+void BM_PandaFkSelfCage_Simd(benchmark::State& state, int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  SphereBatch s(Panda());
+  const EnvironmentView env = CageInBaseFrame().view();
+  for (std::size_t b = 0; b < kPoolBatches; ++b) {
+    if (StateCollisionMask(Panda(), FreePool()[b].data(), env, false, &s) != 0) {
+      state.SkipWithError("a collision-free state was reported colliding");
+    }
+  }
+  std::size_t b = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(StateCollisionMask(Panda(), FreePool()[b].data(), env,
+                                                /*early_exit=*/true, &s));
+    b = (b + 1) % kPoolBatches;
+  }
+  state.SetItemsProcessed(state.iterations() * kW);
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+// Two Pandas facing each other across the cage, both sides FK'd beforehand;
+// per timestep: both world transforms and the pair check. Robot A's lanes
+// use pool batch b, robot B's batch b + 1.
+struct PairData {
+  std::vector<SphereBatch> base;
+  PairData() {
+    for (std::size_t b = 0; b < kPoolBatches; ++b) {
+      base.emplace_back(Panda());
+      PandaSpheresBatch(FreePool()[b].data(), &base.back());
+    }
+  }
+};
+const PairData& Pairs() {
+  static const PairData* const d = new PairData();
+  return *d;
+}
+
+void BM_PandaPair_Scalar(benchmark::State& state) {
+  SphereBatch a(Panda()), bw(Panda());
+  std::size_t b = 0;
+  for (auto _ : state) {
+    reference::SpheresToWorld(Panda(), MountA(), Pairs().base[b], true, &a);
+    reference::SpheresToWorld(Panda(), MountB(), Pairs().base[(b + 1) % kPoolBatches], true, &bw);
+    benchmark::DoNotOptimize(reference::RobotRobotCollision(Panda(), a, Panda(), bw));
+    b = (b + 1) % kPoolBatches;
+  }
+  state.SetItemsProcessed(state.iterations() * kW);
+}
+BENCHMARK(BM_PandaPair_Scalar);
+
+void BM_PandaPair_Simd(benchmark::State& state, int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  SphereBatch a(Panda()), bw(Panda());
+  long colliding = 0;
+  for (std::size_t b = 0; b < kPoolBatches; ++b) {
+    SpheresToWorld(Panda(), MountA(), Pairs().base[b], &a);
+    SpheresToWorld(Panda(), MountB(), Pairs().base[(b + 1) % kPoolBatches], &bw);
+    const uint32_t m = RobotRobotCollisionMask(Panda(), a, Panda(), bw, false);
+    if (m != reference::RobotRobotCollisionBruteForce(Panda(), a, Panda(), bw)) {
+      state.SkipWithError("SIMD and scalar robot-pair masks differ");
+    }
+    colliding += __builtin_popcount(m);
+  }
+  std::size_t b = 0;
+  for (auto _ : state) {
+    SpheresToWorld(Panda(), MountA(), Pairs().base[b], &a);
+    SpheresToWorld(Panda(), MountB(), Pairs().base[(b + 1) % kPoolBatches], &bw);
+    benchmark::DoNotOptimize(RobotRobotCollisionMask(Panda(), a, Panda(), bw, true));
+    b = (b + 1) % kPoolBatches;
+  }
+  state.counters["colliding"] = static_cast<double>(colliding) / (kPoolBatches * kW);
+  state.SetItemsProcessed(state.iterations() * kW);
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+// The two checks alone, on spheres computed beforehand (where the time of
+// FK + self + cage goes).
+void BM_PandaSelfOnly_Simd(benchmark::State& state, int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  std::size_t b = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(SelfCollisionMask(Panda(), Pairs().base[b], true));
+    b = (b + 1) % kPoolBatches;
+  }
+  state.SetItemsProcessed(state.iterations() * kW);
+  hwy::SetSupportedTargetsForTest(0);
+}
+void BM_PandaCageOnly_Simd(benchmark::State& state, int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  const EnvironmentView env = CageInBaseFrame().view();
+  std::size_t b = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(EnvironmentCollisionMask(Panda(), Pairs().base[b], env, true));
+    b = (b + 1) % kPoolBatches;
+  }
+  state.SetItemsProcessed(state.iterations() * kW);
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+void RegisterPerTarget() {
+  for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
+    const std::string name = hwy::TargetName(target);
+    benchmark::RegisterBenchmark(("BM_PandaFk_Simd/" + name).c_str(), BM_PandaFk_Simd, target);
+    benchmark::RegisterBenchmark(("BM_PandaFkSelfCage_Simd/" + name).c_str(),
+                                 BM_PandaFkSelfCage_Simd, target);
+    benchmark::RegisterBenchmark(("BM_PandaPair_Simd/" + name).c_str(), BM_PandaPair_Simd, target);
+    benchmark::RegisterBenchmark(("BM_PandaSelfOnly_Simd/" + name).c_str(), BM_PandaSelfOnly_Simd,
+                                 target);
+    benchmark::RegisterBenchmark(("BM_PandaCageOnly_Simd/" + name).c_str(), BM_PandaCageOnly_Simd,
+                                 target);
+  }
+}
+
+}  // namespace
+}  // namespace vamrmp
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("simd_config", vamrmp::SimdBuildConfig());
+  benchmark::AddCustomContext("simd_active_target", vamrmp::ActiveSimdTargetName());
+  vamrmp::RegisterPerTarget();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
