@@ -7,8 +7,8 @@
 namespace vamrmp {
 namespace {
 
-// Behaviour, not speed: the median of a call that sleeps ~2 ms is at least
-// 2 ms, and every sample ran the call (counted).
+// Behaviour, not speed: the median of a call that sleeps ~0.5 ms is at least
+// 0.5 ms, and every sample ran the call (counted).
 TEST(TimingTest, MedianCoversTheCall) {
   int calls = 0;
   TimingOptions options;
@@ -16,11 +16,26 @@ TEST(TimingTest, MedianCoversTheCall) {
   const double s = MedianSeconds(
       [&] {
         ++calls;
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        std::this_thread::sleep_for(std::chrono::microseconds(500));
       },
       options);
-  EXPECT_GE(s, 2e-3);
+  EXPECT_GE(s, 5e-4);
   EXPECT_GE(calls, 1 + 1 + 3) << "warm-up, calibration and three samples";
+}
+
+// A call far above the clock's resolution is timed once after the warm-up.
+TEST(TimingTest, LongCallsAreTimedOnce) {
+  int calls = 0;
+  TimingOptions options;
+  options.long_call_seconds = 1e-3;
+  const double s = MedianSeconds(
+      [&] {
+        ++calls;
+        std::this_thread::sleep_for(std::chrono::milliseconds(3));
+      },
+      options);
+  EXPECT_GE(s, 3e-3);
+  EXPECT_EQ(calls, 2) << "one warm-up and one timed call";
 }
 
 TEST(TimingTest, FastCallsAreRepeatedPerSample) {

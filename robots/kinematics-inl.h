@@ -8,9 +8,9 @@
 //   hn::PandaSinCos(q_soa, c, s);
 //   hn::PandaSpheresFromSinCos(c, s, out);   // what PandaSpheresKernel does
 //
-// Every lane's numbers are exact functions of (q, target): the scalar
-// reference (robots/reference.h) reproduces them bit for bit given this
-// target's sin/cos values and whether its MulAdd is fused (HWY_NATIVE_FMA).
+// Every lane's numbers are exact functions of q, the same on every target
+// (SinCos and unfused multiply-adds): the scalar reference (robots/reference.h)
+// and PandaSpheresScalar reproduce them bit for bit.
 
 #if defined(VAMRMP_ROBOTS_KINEMATICS_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef VAMRMP_ROBOTS_KINEMATICS_INL_H_
@@ -39,6 +39,12 @@ namespace HWY_NAMESPACE {
 namespace panda_fk {
 using Real = FloatBatch<kBatchWidth>;
 HWY_INLINE Real K(float v) { return Real::Broadcast(v); }
+// Unfused on every target, like scalar_unfused (robots/internal/scalar_ops.h):
+// the sphere centres are then the same bits on AVX-512, AVX2, SSE4 and the
+// portable target, and equal to PandaSpheresScalar's, so the "ss" baseline
+// and every CPU make the same collision decisions.
+HWY_INLINE Real MulAdd(const Real& a, const Real& b, const Real& c) { return a * b + c; }
+HWY_INLINE Real NegMulAdd(const Real& a, const Real& b, const Real& c) { return c - a * b; }
 #include "robots/internal/panda_fk_chain.inc"
 
 struct StoreSink {
@@ -60,10 +66,10 @@ struct StoreSink {
 HWY_INLINE void PandaSinCos(const float* HWY_RESTRICT q, FloatBatch<kBatchWidth>* c,
                             FloatBatch<kBatchWidth>* s) {
   using FB = FloatBatch<kBatchWidth>;
+  // SinCos (simd/batch-inl.h): the same bits on every target and as
+  // ScalarSinCos, unlike Highway's contrib Sin/Cos (FMA where available).
   for (int j = 0; j < panda_internal::kDof; ++j) {
-    const FB x = FB::Load(q + j * kBatchWidth);
-    c[j] = Cos(x);
-    s[j] = Sin(x);
+    SinCos(FB::Load(q + j * kBatchWidth), &s[j], &c[j]);
   }
 }
 
@@ -94,8 +100,8 @@ HWY_INLINE void PointSpheresKernel(const float* HWY_RESTRICT q, std::size_t dims
   z.Store(out.gz);
 }
 
-// p_W = R p_B + t as MulAdd(r0, x, MulAdd(r1, y, MulAdd(r2, z, t))), the
-// order of Mount::ToWorld.
+// p_W = R p_B + t as r0 x + (r1 y + (r2 z + t)), unfused, in the order of
+// Mount::ToWorld.
 HWY_INLINE void TransformPoints(const Pose& X_WB, const float* x, const float* y, const float* z,
                                 std::size_t n, float* ox, float* oy,
                                 float* oz) {  // no restrict: in place is allowed
@@ -110,9 +116,9 @@ HWY_INLINE void TransformPoints(const Pose& X_WB, const float* x, const float* y
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t o = i * kBatchWidth;
     const FB px = FB::Load(x + o), py = FB::Load(y + o), pz = FB::Load(z + o);
-    MulAdd(r[0][0], px, MulAdd(r[0][1], py, MulAdd(r[0][2], pz, tx))).Store(ox + o);
-    MulAdd(r[1][0], px, MulAdd(r[1][1], py, MulAdd(r[1][2], pz, ty))).Store(oy + o);
-    MulAdd(r[2][0], px, MulAdd(r[2][1], py, MulAdd(r[2][2], pz, tz))).Store(oz + o);
+    (r[0][0] * px + (r[0][1] * py + (r[0][2] * pz + tx))).Store(ox + o);
+    (r[1][0] * px + (r[1][1] * py + (r[1][2] * pz + ty))).Store(oy + o);
+    (r[2][0] * px + (r[2][1] * py + (r[2][2] * pz + tz))).Store(oz + o);
   }
 }
 

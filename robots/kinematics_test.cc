@@ -3,15 +3,12 @@
 // once per target).
 //
 // Why bit-exact is possible: the SIMD kernel and the reference run the same
-// chain source (internal/panda_fk_chain.inc) with the same float operations.
-// Two things differ by target and are fed to the reference explicitly:
-//  * sin/cos: Highway's polynomials are not libm's. The test takes the
-//    target's own Sin/Cos of the batch (the function the kernel calls) and
-//    gives those values to the reference chain; the kernel's full output
-//    (its own sin/cos) must equal the SinCos-fed kernel output bit for bit.
-//    Against libm sin/cos (PandaSpheresScalar) the error is bounded instead.
-//  * MulAdd fuses (one rounding) exactly when HWY_NATIVE_FMA; the reference
-//    uses std::fma or a separate multiply and add to match.
+// chain source (internal/panda_fk_chain.inc) with the same float operations:
+// SinCos (bit-identical on every target and to ScalarSinCos) and unfused
+// multiply-adds everywhere, built with -ffp-contract=off. So the answers do
+// not depend on the CPU, and PandaSpheresScalar (the "ss" baseline's FK) and
+// Mount::ToWorld give the kernel's bits too. Accuracy against an Eigen DH
+// chain in double is panda_test's job.
 
 // clang-format off
 #undef HWY_TARGET_INCLUDE
@@ -55,6 +52,13 @@ inline void RandomBatch(const RobotModel& m, std::mt19937& rng, float* q_soa) {
     std::uniform_real_distribution<float> d(m.description().lower[j], m.description().upper[j]);
     for (std::size_t lane = 0; lane < kW; ++lane) q_soa[j * kW + lane] = d(rng);
   }
+}
+
+inline bool SameBits(float a, float b) {
+  uint32_t ua, ub;
+  std::memcpy(&ua, &a, 4);
+  std::memcpy(&ub, &b, 4);
+  return ua == ub;
 }
 
 inline bool SameBits(const float* a, const float* b, std::size_t n, std::size_t* where) {
@@ -109,7 +113,6 @@ void TestPandaFkMatchesScalarExactly() {
   std::mt19937 rng(11);
   SphereBatch simd(panda), from_sincos(panda), scalar(panda), dispatched(panda);
   float q[kPandaDof * kW], c[kPandaDof * kW], s[kPandaDof * kW];
-  double worst_libm = 0;
   for (int n = 0; n < kBatches; ++n) {
     RandomBatch(panda, rng, q);
     PandaSpheresKernel(q, simd.view());
@@ -121,28 +124,31 @@ void TestPandaFkMatchesScalarExactly() {
     }
     PandaSpheresFromSinCos(cb, sb, from_sincos.view());
     ExpectSameBatch(simd, from_sincos, false);
-    reference::PandaSpheresBatchFromSinCos(c, s, HWY_NATIVE_FMA != 0, &scalar);
+    reference::PandaSpheresBatchFromSinCos(c, s, /*fused=*/false, &scalar);
     ExpectSameBatch(simd, scalar, false);
     // The dispatched entry point runs this same target (hwy_gtest sets it).
     ComputeSpheres(panda, q, &dispatched);
     ExpectSameBatch(simd, dispatched, false);
-    if (n % 16 == 0) {
-      // Against libm sin/cos: bounded, not exact.
+    if (n % 4 == 0) {
+      // The one-configuration scalar FK of the "ss" baseline: the same bits.
       for (std::size_t lane = 0; lane < kW; ++lane) {
         float ql[kPandaDof];
         for (std::size_t j = 0; j < kPandaDof; ++j) ql[j] = q[j * kW + lane];
-        Vector3 sp[kPandaNumSpheres];
-        PandaSpheresScalar(ql, sp, nullptr);
+        Vector3 sp[kPandaNumSpheres], gp[kPandaNumGroups];
+        PandaSpheresScalar(ql, sp, gp);
         for (std::size_t i = 0; i < kPandaNumSpheres; ++i) {
-          const double e = (sp[i] - simd.sphere(i, lane)).Norm();
-          worst_libm = std::max(worst_libm, e);
-          ASSERT_LT(e, 1e-5) << "sphere " << i;
+          const Vector3 v = simd.sphere(i, lane);
+          ASSERT_TRUE(SameBits(sp[i].x, v.x) && SameBits(sp[i].y, v.y) && SameBits(sp[i].z, v.z))
+              << "sphere " << i << " lane " << lane;
+        }
+        for (std::size_t g = 0; g < kPandaNumGroups; ++g) {
+          const Vector3 v = simd.group(g, lane);
+          ASSERT_TRUE(SameBits(gp[g].x, v.x) && SameBits(gp[g].y, v.y) && SameBits(gp[g].z, v.z))
+              << "group " << g << " lane " << lane;
         }
       }
     }
   }
-  std::printf("%s: worst SIMD-vs-libm FK difference %.3g m\n", hwy::TargetName(HWY_TARGET),
-              worst_libm);
 }
 
 void TestPointRobotFkMatchesScalarExactly() {
@@ -174,7 +180,7 @@ void TestSpheresToWorldMatchesScalarExactly() {
     ComputeSpheres(panda, q, &base);
     const Mount mount = RandomMount(rng);
     SpheresToWorld(panda, mount, base, &simd);
-    reference::SpheresToWorld(panda, mount, base, HWY_NATIVE_FMA != 0, &scalar);
+    reference::SpheresToWorld(panda, mount, base, /*fused=*/false, &scalar);
     ExpectSameBatch(simd, scalar, true);
     // In place gives the same result.
     ComputeSpheres(panda, q, &in_place);

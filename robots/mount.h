@@ -32,15 +32,15 @@ class Mount {
 
   const Pose& X_WB() const { return X_WB_; }
 
-  // p_W = R_WB p_B + p_WB with fused multiply-adds in the same order as the
-  // batched SpheresToWorld on FMA targets (innermost term first: z, y, x).
+  // p_W = R_WB p_B + p_WB as r0 x + (r1 y + (r2 z + t)), unfused: the
+  // bits of the batched SpheresToWorld on every target (build with
+  // -ffp-contract=off, as our copts do).
   Vector3 ToWorld(const Vector3& p_B) const {
     const Rotation3& R = X_WB_.rotation();
     const Vector3& t = X_WB_.translation();
-    return {
-        std::fma(R.r[0][0], p_B.x, std::fma(R.r[0][1], p_B.y, std::fma(R.r[0][2], p_B.z, t.x))),
-        std::fma(R.r[1][0], p_B.x, std::fma(R.r[1][1], p_B.y, std::fma(R.r[1][2], p_B.z, t.y))),
-        std::fma(R.r[2][0], p_B.x, std::fma(R.r[2][1], p_B.y, std::fma(R.r[2][2], p_B.z, t.z)))};
+    return {R.r[0][0] * p_B.x + (R.r[0][1] * p_B.y + (R.r[0][2] * p_B.z + t.x)),
+            R.r[1][0] * p_B.x + (R.r[1][1] * p_B.y + (R.r[1][2] * p_B.z + t.y)),
+            R.r[2][0] * p_B.x + (R.r[2][1] * p_B.y + (R.r[2][2] * p_B.z + t.z))};
   }
   void ToWorld(const Vector3* p_B, std::size_t n, Vector3* p_W) const {
     for (std::size_t i = 0; i < n; ++i) p_W[i] = ToWorld(p_B[i]);

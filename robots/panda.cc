@@ -8,10 +8,12 @@
 #include "absl/strings/str_cat.h"
 #include "robots/internal/panda_spheres.h"
 #include "robots/internal/scalar_ops.h"
+#include "simd/scalar_batch.h"
 
 namespace vamrmp {
-namespace panda_scalar_fused {
-using namespace ::vamrmp::scalar_fused;  // NOLINT: the chain's Real, K, MulAdd
+// Unfused, with ScalarSinCos: the bits of the SIMD kernel on every target.
+namespace panda_scalar {
+using namespace ::vamrmp::scalar_unfused;  // NOLINT: the chain's Real, K, MulAdd
 #include "robots/internal/panda_fk_chain.inc"
 
 struct ArraySink {
@@ -27,10 +29,7 @@ struct ArraySink {
 
 void Run(const float* q, Vector3* spheres, Vector3* groups, PandaFrame* frames) {
   float c[kPandaDof], s[kPandaDof];
-  for (std::size_t j = 0; j < kPandaDof; ++j) {
-    c[j] = std::cos(q[j]);
-    s[j] = std::sin(q[j]);
-  }
+  for (std::size_t j = 0; j < kPandaDof; ++j) ScalarSinCos(q[j], &s[j], &c[j]);
   ArraySink sink{spheres, groups};
   PandaChain(c, s, sink, frames);
 }
@@ -48,7 +47,7 @@ Pose Frame8Pose(const float* q, float z) {
                   std::fma(z, f.ax[2][2], f.o[2])};
   return Pose(R, p);
 }
-}  // namespace panda_scalar_fused
+}  // namespace panda_scalar
 
 RobotModel PandaModel() {
   namespace pi = panda_internal;
@@ -81,7 +80,7 @@ std::array<float, kPandaDof> PandaReadyConfiguration() {
 }
 
 void PandaSpheresScalar(const float* q, Vector3* spheres_B, Vector3* groups_B) {
-  panda_scalar_fused::Run(q, spheres_B, groups_B, nullptr);
+  panda_scalar::Run(q, spheres_B, groups_B, nullptr);
 }
 
 namespace {
@@ -100,10 +99,10 @@ absl::StatusOr<PandaSpheresResult> PandaSpheres(absl::Span<const float> q) {
 }
 
 Pose PandaHandPoseScalar(const float* q) {
-  return panda_scalar_fused::Frame8Pose(q, panda_internal::kFlangeZ);
+  return panda_scalar::Frame8Pose(q, panda_internal::kFlangeZ);
 }
 Pose PandaTcpPoseScalar(const float* q) {
-  return panda_scalar_fused::Frame8Pose(q, panda_internal::kFlangeZ + panda_internal::kTcpZ);
+  return panda_scalar::Frame8Pose(q, panda_internal::kFlangeZ + panda_internal::kTcpZ);
 }
 absl::StatusOr<Pose> PandaTcpPose(absl::Span<const float> q) {
   if (absl::Status s = CheckPanda(q); !s.ok()) return s;

@@ -35,9 +35,9 @@ RobotModel PandaModel();
 std::array<float, kPandaDof> PandaReadyConfiguration();
 
 // Scalar FK in the base frame: centres of the spheres and group bounding
-// spheres (radii in PandaModel()). std::sin / std::cos and fused
-// multiply-adds (std::fma); the SIMD FK agrees to ~1e-6 m (Highway's sin and
-// cos differ from libm in the last bits). No checks: q must hold 7 finite
+// spheres (radii in PandaModel()). ScalarSinCos and unfused multiply-adds:
+// the same bits as the SIMD FK on every target (tested), so the "ss"
+// baseline decides exactly as "vamrmp". No checks: q must hold 7 finite
 // values; see PandaSpheres for the checked version.
 void PandaSpheresScalar(const float* q, Vector3* spheres_B, Vector3* groups_B);
 

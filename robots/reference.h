@@ -2,7 +2,7 @@
 // tests compare the kernels against bit for bit, and the scalar baselines of
 // robots_benchmark (this library is built with the auto-vectoriser off).
 //
-//   vamrmp::reference::PandaSpheresBatch(q_soa, /*fused=*/true, &spheres);
+//   vamrmp::reference::PandaSpheresBatch(q_soa, /*fused=*/false, &spheres);
 //   uint32_t hits = vamrmp::reference::SelfCollision(panda, spheres);
 //
 // `fused` selects whether MulAdd rounds once (std::fma; what AVX2 and

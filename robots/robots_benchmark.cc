@@ -88,7 +88,7 @@ void BM_PandaFk_Scalar(benchmark::State& state) {
   SphereBatch out(Panda());
   std::size_t b = 0;
   for (auto _ : state) {
-    reference::PandaSpheresBatch(FreePool()[b].data(), /*fused=*/true, &out);
+    reference::PandaSpheresBatch(FreePool()[b].data(), /*fused=*/false, &out);
     benchmark::DoNotOptimize(out.x());
     b = (b + 1) % kPoolBatches;
   }
