@@ -29,7 +29,8 @@
 
 ABSL_FLAG(std::string, planners, "composite_rrt_connect,pp_st_rrt",
           "planners to run (registry names), comma-separated");
-ABSL_FLAG(std::string, scenarios, "cage-4,cage-8,cage-16,cross-4,cross-8,cross-16,cross-32,hetero-4",
+ABSL_FLAG(std::string, scenarios,
+          "cage-4,cage-8,cage-16,cross-4,cross-8,cross-16,cross-32,hetero-4",
           "scenario labels (cage-N, cage-N-empty, cross-N, hetero-N), comma-separated");
 ABSL_FLAG(std::string, backends, "vamrmp,ss",
           "validation backends: vamrmp, ss (fcl once //primitives:backends is available)");
@@ -47,7 +48,8 @@ ABSL_FLAG(uint64_t, seed, 1, "seed of the first planner run");
 ABSL_FLAG(std::string, planner_params, "",
           "overrides of the per-scenario defaults: planner.name=value,... "
           "(e.g. pp_st_rrt.range=1.5,composite_rrt_connect.range=2)");
-ABSL_FLAG(int, fcl_max_robots, 8, "run fcl only on scenarios with at most this many robots (-1: all)");
+ABSL_FLAG(int, fcl_max_robots, 8,
+          "run fcl only on scenarios with at most this many robots (-1: all)");
 ABSL_FLAG(bool, check, true, "check every solution with the exhaustive ss checker");
 ABSL_FLAG(std::string, output, "", "write every trial here (.csv or .json)");
 
@@ -90,7 +92,8 @@ int Main() {
     o.hetero_seeds = absl::GetFlag(FLAGS_hetero_seeds);
   }
   for (const auto& [name, limit] : o.time_limit) {
-    if (!(limit > 0)) return Fail(absl::StrFormat("--%s_time_limit: %g is not positive", name, limit));
+    if (!(limit > 0))
+      return Fail(absl::StrFormat("--%s_time_limit: %g is not positive", name, limit));
   }
   if (o.cage_tasks <= 0 || o.cage_seeds <= 0 || o.cross_seeds <= 0 || o.hetero_seeds <= 0) {
     return Fail("--cage_tasks, --cage_seeds, --cross_seeds and --hetero_seeds must be positive");

@@ -106,9 +106,8 @@ absl::StatusOr<std::unique_ptr<ValidationBackend>> MakeSphereBackend(
   if (team == nullptr) return absl::InvalidArgumentError("no team given");
   if (name == "vamrmp") return MakeVamrmpBackend(std::move(team));
   if (name == "ss") return MakeSequentialSphereBackend(std::move(team));
-  return absl::InvalidArgumentError(
-      absl::StrFormat("unknown or unavailable validation backend '%s' (known here: vamrmp, ss)",
-                      name));
+  return absl::InvalidArgumentError(absl::StrFormat(
+      "unknown or unavailable validation backend '%s' (known here: vamrmp, ss)", name));
 }
 
 PlannerParams DefaultPlannerParams(const std::string& planner, const std::string& scenario) {
@@ -220,8 +219,8 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
                 trial.solved = false;
                 trial.status = "CHECK FAILED: " + check.ToString();
                 result.notes.push_back(absl::StrFormat("%s %s %s task %d seed %d: %s",
-                                                       trial.planner, trial.scenario,
-                                                       trial.backend, t, po.seed, trial.status));
+                                                       trial.planner, trial.scenario, trial.backend,
+                                                       t, po.seed, trial.status));
               }
             }
           }
@@ -258,9 +257,8 @@ MarkdownTable PlannerSummaryTable(const PlannerBenchmarkResult& r) {
     groups[key].push_back(&t);
   }
   // Rows grouped by planner, then scenario (first appearance), then backend.
-  std::stable_sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
-    return std::get<0>(a) < std::get<0>(b);
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
   for (const auto& key : order) {
     const std::vector<const PlannerTrial*>& trials = groups[key];
     int solved = 0, under_1s = 0;

@@ -5,9 +5,9 @@
 // trial in CSV or JSON. Planners come from the registry by name, so new
 // planners need no change here.
 //
-//   PlannerBenchmarkOptions o;  o.planners = {"composite_rrt_connect"};  o.scenarios = {{"cage", 4}};
-//   absl::StatusOr<PlannerBenchmarkResult> r = RunPlannerBenchmark(o, &std::cerr);
-//   std::cout << PlannerSummaryTable(*r).ToString();
+//   PlannerBenchmarkOptions o;  o.planners = {"composite_rrt_connect"};  o.scenarios = {{"cage",
+//   4}}; absl::StatusOr<PlannerBenchmarkResult> r = RunPlannerBenchmark(o, &std::cerr); std::cout
+//   << PlannerSummaryTable(*r).ToString();
 #ifndef VAMRMP_EXPERIMENTS_PLANNER_BENCHMARK_LIB_H_
 #define VAMRMP_EXPERIMENTS_PLANNER_BENCHMARK_LIB_H_
 

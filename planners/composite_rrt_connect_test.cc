@@ -1,0 +1,122 @@
+#include "planners/composite_rrt_connect.h"
+
+#include "gtest/gtest.h"
+#include "planners/internal/planner_test_util.h"
+#include "planners/solution_checker.h"
+
+namespace vamrmp {
+namespace {
+
+using planners_testing::DiscSwap;
+using planners_testing::PandaRing;
+using planners_testing::RandomProblem;
+using planners_testing::SamePaths;
+
+PlannerOptions Options(uint64_t seed) {
+  PlannerOptions o;
+  o.seed = seed;
+  // Large enough never to bind in a test: the iteration cap decides, so the
+  // outcome does not depend on the machine's speed or on the backend.
+  o.time_limit_seconds = 60;
+  o.max_iterations = 100000;
+  return o;
+}
+
+CompositeRrtConnectParams CompositeRange(double range) {
+  CompositeRrtConnectParams params;
+  params.range = range;
+  return params;
+}
+
+// Solved, checked, reproducible, and identical with both sphere backends.
+void ExpectSolvedIdentically(const PlanningProblem& p, const CompositeRrtConnectParams& params,
+                             uint64_t seed) {
+  std::unique_ptr<ValidationBackend> vamrmp = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(p.team);
+  CompositeRrtConnectPlanner planner(params);
+  const PlanResult a = planner.Plan(p, Options(seed), *vamrmp);
+  ASSERT_TRUE(a.solved()) << a.status;
+  EXPECT_TRUE(CheckSolution(p, a.paths).ok()) << CheckSolution(p, a.paths);
+  const PlanResult again = planner.Plan(p, Options(seed), *vamrmp);
+  EXPECT_TRUE(SamePaths(a.paths, again.paths));
+  const PlanResult b = planner.Plan(p, Options(seed), *ss);
+  ASSERT_TRUE(b.solved()) << b.status;
+  EXPECT_TRUE(SamePaths(a.paths, b.paths)) << "seed " << seed;
+  EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+  EXPECT_EQ(a.stats.primitives.mv_calls, b.stats.primitives.mv_calls);
+  EXPECT_GT(a.stats.primitives.mv_calls, 0u);
+  EXPECT_LE(a.stats.primitives.mv_ffc_seconds(), a.stats.wall_seconds);
+}
+
+TEST(CompositeRrtConnectTest, SolvesADiscSwap) {
+  const PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
+  for (uint64_t seed = 1; seed <= (planners_testing::kSanitizer ? 1u : 5u); ++seed) {
+    ExpectSolvedIdentically(p, CompositeRange(4.0), seed);
+  }
+}
+
+TEST(CompositeRrtConnectTest, SolvesTwoPandas) {
+  const std::shared_ptr<const Team> team = PandaRing(2);
+  for (uint64_t seed = 1; seed <= (planners_testing::kSanitizer ? 1u : 5u); ++seed) {
+    ExpectSolvedIdentically(RandomProblem(team, seed), {}, seed);
+  }
+}
+
+TEST(CompositeRrtConnectTest, TriesTheDirectEdgeFirst) {
+  PlanningProblem p = DiscSwap(2);
+  p.goal = {{-1, -3}, {1, 3}};  // a free straight motion
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  const PlanResult r = CompositeRrtConnectPlanner().Plan(p, Options(1), *mv);
+  ASSERT_TRUE(r.solved()) << r.status;
+  EXPECT_EQ(r.stats.primitives.mv_calls, 1u);
+  EXPECT_EQ(r.paths[0].size(), 129u);  // |(-1, 0)| = 1 unit = 128 timesteps
+  EXPECT_TRUE(SamePaths(r.paths, *DiscretiseCompositeMotion(p.start, p.goal)));
+}
+
+TEST(CompositeRrtConnectTest, HonoursTheTimeLimit) {
+  const PlanningProblem p = planners_testing::WalledDiscSwap(4);
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  PlannerOptions o;
+  o.time_limit_seconds = 0.2;
+  const PlanResult r = CompositeRrtConnectPlanner().Plan(p, o, *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << r.status;
+  EXPECT_LT(r.stats.wall_seconds, 0.2 + 0.05);
+  EXPECT_GT(r.stats.iterations, 10u);
+}
+
+TEST(CompositeRrtConnectTest, RejectsInvalidInputBeforeAnySearch) {
+  PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  CompositeRrtConnectPlanner planner;
+  PlanningProblem bad = p;
+  bad.goal[0] = {0.2f, 0.1f};  // in the obstacle
+  PlanResult r = planner.Plan(bad, Options(1), *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(r.status.message().find("goal: robot 0"), absl::string_view::npos) << r.status;
+  EXPECT_EQ(r.stats.iterations, 0u);
+  bad = p;
+  bad.start[3] = {6, 0};
+  r = planner.Plan(bad, Options(1), *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(r.stats.iterations, 0u);
+  bad = p;
+  bad.start[3] = {1};
+  r = planner.Plan(bad, Options(1), *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(r.stats.primitives.mv_calls, 0u);
+  r = CompositeRrtConnectPlanner(CompositeRange(-1)).Plan(p, Options(1), *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST(CompositeRrtConnectTest, ReportsTheIterationCap) {
+  const PlanningProblem p = planners_testing::WalledDiscSwap(2);
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  PlannerOptions o = Options(1);
+  o.max_iterations = 50;
+  const PlanResult r = CompositeRrtConnectPlanner().Plan(p, o, *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kResourceExhausted) << r.status;
+  EXPECT_EQ(r.stats.iterations, 50u);
+}
+
+}  // namespace
+}  // namespace vamrmp
