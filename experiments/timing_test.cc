@@ -13,6 +13,7 @@ TEST(TimingTest, MedianCoversTheCall) {
   int calls = 0;
   TimingOptions options;
   options.samples = 3;
+  options.long_call_seconds = 10;  // a loaded machine may oversleep: keep the sampled path
   const double s = MedianSeconds(
       [&] {
         ++calls;
@@ -43,6 +44,7 @@ TEST(TimingTest, FastCallsAreRepeatedPerSample) {
   TimingOptions options;
   options.samples = 3;
   options.min_sample_seconds = 1e-4;
+  options.long_call_seconds = 10;  // a preempted warm-up must not switch paths
   const double s = MedianSeconds([&] { ++calls; }, options);
   EXPECT_GT(calls, 3 * 10) << "a nanosecond call must be repeated within a sample";
   EXPECT_LT(s, 1e-4);
