@@ -10,7 +10,8 @@
 // 2 tasks x 3 seeds, cross 5 seeds, hetero 3 seeds) and shorter time limits
 // (cage and hetero 10 s, cross 2 s). --paper restores DESIGN.md section 7
 // (cage 5 x 10, cross 30, hetero 10 trials; 150 s / 10 s / 150 s limits);
-// with more than a few hours to spare, add fcl to --backends once available.
+// FCL runs on scenarios of at most --fcl_max_robots robots (default 8); with
+// hours to spare, --fcl_max_robots=-1 runs it everywhere.
 // Planner names come from the registry (planners/planner_registry.h), so
 // new planners are benchmarked by naming them in --planners.
 #include <iostream>
@@ -32,8 +33,8 @@ ABSL_FLAG(std::string, planners, "composite_rrt_connect,pp_st_rrt",
 ABSL_FLAG(std::string, scenarios,
           "cage-4,cage-8,cage-16,cross-4,cross-8,cross-16,cross-32,hetero-4",
           "scenario labels (cage-N, cage-N-empty, cross-N, hetero-N), comma-separated");
-ABSL_FLAG(std::string, backends, "vamrmp,ss",
-          "validation backends: vamrmp, ss (fcl once //primitives:backends is available)");
+ABSL_FLAG(std::string, backends, "vamrmp,ss,fcl",
+          "validation backends: vamrmp, ss, fcl (fcl only up to --fcl_max_robots)");
 ABSL_FLAG(double, cage_time_limit, 10, "seconds per cage trial (the paper: 150)");
 ABSL_FLAG(double, cross_time_limit, 2, "seconds per cross trial (the paper: 10)");
 ABSL_FLAG(double, hetero_time_limit, 10, "seconds per hetero trial (the paper: 150)");
@@ -111,9 +112,6 @@ int Main() {
     if (!p.ok()) return Fail("--planner_params: " + std::string(p.status().message()));
     for (const auto& [k, v] : *p) o.param_overrides[parts[0]][k] = v;
   }
-  // "fcl" needs //primitives:backends, which this binary does not link yet
-  // (MakeSphereBackend knows vamrmp and ss); asking for it fails clearly.
-  o.make_backend = MakeSphereBackend;
   const std::string output = absl::GetFlag(FLAGS_output);
   if (!output.empty() && !absl::EndsWith(output, ".csv") && !absl::EndsWith(output, ".json")) {
     return Fail(absl::StrFormat("--output: '%s' must end in .csv or .json", output));
@@ -137,8 +135,7 @@ int Main() {
                    absl::StrJoin(o.backends, ", "),
                    o.check_solutions ? "checked by the exhaustive ss checker" : "not checked");
   if (std::find(o.backends.begin(), o.backends.end(), "fcl") == o.backends.end()) {
-    std::cout << " FCL did not run (not available to this binary yet), so the vs-FCL columns "
-                 "are empty.";
+    std::cout << " FCL did not run (not in --backends), so the vs-FCL columns are empty.";
   }
   std::cout << "\n\n" << PlannerSummaryTable(*r).ToString();
   for (const std::string& note : r->notes) std::cout << "\nNote: " << note;

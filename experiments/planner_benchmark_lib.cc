@@ -12,8 +12,6 @@
 #include "absl/strings/str_join.h"
 #include "experiments/timing.h"
 #include "planners/solution_checker.h"
-#include "primitives/baselines/sequential_sphere.h"
-#include "primitives/motion_validation.h"
 
 namespace vamrmp {
 namespace {
@@ -100,15 +98,6 @@ std::string JsonEscape(const std::string& s) {
 }
 
 }  // namespace
-
-absl::StatusOr<std::unique_ptr<ValidationBackend>> MakeSphereBackend(
-    const std::string& name, std::shared_ptr<const Team> team) {
-  if (team == nullptr) return absl::InvalidArgumentError("no team given");
-  if (name == "vamrmp") return MakeVamrmpBackend(std::move(team));
-  if (name == "ss") return MakeSequentialSphereBackend(std::move(team));
-  return absl::InvalidArgumentError(absl::StrFormat(
-      "unknown or unavailable validation backend '%s' (known here: vamrmp, ss)", name));
-}
 
 PlannerParams DefaultPlannerParams(const std::string& planner, const std::string& scenario) {
   // Ranges in each scenario's C-space units: radians for Panda joints,

@@ -24,6 +24,7 @@
 #include "experiments/markdown_table.h"
 #include "experiments/scenarios.h"
 #include "planners/planner_registry.h"
+#include "primitives/backends.h"
 #include "primitives/validation_backend.h"
 
 namespace vamrmp {
@@ -31,16 +32,11 @@ namespace vamrmp {
 using BackendFactory = std::function<absl::StatusOr<std::unique_ptr<ValidationBackend>>(
     const std::string& name, std::shared_ptr<const Team> team)>;
 
-// "vamrmp" and "ss" (the backends this library links); the binary passes a
-// factory that also knows "fcl" once that backend is available.
-absl::StatusOr<std::unique_ptr<ValidationBackend>> MakeSphereBackend(
-    const std::string& name, std::shared_ptr<const Team> team);
-
 struct PlannerBenchmarkOptions {
   std::vector<std::string> planners = {"composite_rrt_connect", "pp_st_rrt"};
   std::vector<ScenarioSpec> scenarios;
   std::vector<std::string> backends = {"vamrmp", "ss"};
-  BackendFactory make_backend = MakeSphereBackend;
+  BackendFactory make_backend = MakeValidationBackend;
   // Per scenario name ("cage", "cross", "hetero"): time limit in seconds.
   std::map<std::string, double> time_limit = {{"cage", 150}, {"cross", 10}, {"hetero", 150}};
   // Trials: cage runs tasks x seeds; cross has one fixed task; hetero one

@@ -39,8 +39,8 @@ TEST(PlannerScenarioTest, CageFourIsSolvedIdenticallyByBothSphereBackends) {
       o.seed = 1 + k;
       o.time_limit_seconds = 120;
       o.max_iterations = 20000;  // decides instead of the clock: backend-independent
-      std::unique_ptr<ValidationBackend> vamrmp = *MakeSphereBackend("vamrmp", cage.team);
-      std::unique_ptr<ValidationBackend> ss = *MakeSphereBackend("ss", cage.team);
+      std::unique_ptr<ValidationBackend> vamrmp = *MakeValidationBackend("vamrmp", cage.team);
+      std::unique_ptr<ValidationBackend> ss = *MakeValidationBackend("ss", cage.team);
       const PlanResult a = planner->Plan(problem, o, *vamrmp);
       const PlanResult b = planner->Plan(problem, o, *ss);
       EXPECT_EQ(a.status, b.status) << name << " task " << k;
@@ -57,7 +57,7 @@ TEST(PlannerScenarioTest, SixteenPandasHonourAShortTimeLimit) {
   const Scenario cage = *MakeScenario({"cage", 16, true});
   const Task task = *SampleTask(cage, 1);
   const PlanningProblem problem{cage.team, task.start, task.goal};
-  std::unique_ptr<ValidationBackend> mv = *MakeSphereBackend("vamrmp", cage.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", cage.team);
   for (const std::string name : {"composite_rrt_connect", "pp_st_rrt"}) {
     std::unique_ptr<Planner> planner = *MakePlanner(name, DefaultPlannerParams(name, "cage"));
     PlannerOptions o;
