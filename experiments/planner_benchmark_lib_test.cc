@@ -103,7 +103,7 @@ TEST(PlannerBenchmarkTest, RejectsUnknownNames) {
   o.planners = {"st_cbs_not_yet"};
   EXPECT_EQ(RunPlannerBenchmark(o, nullptr).status().code(), absl::StatusCode::kInvalidArgument);
   o.planners = {"pp_st_rrt"};
-  o.backends = {"fcl"};
+  o.backends = {"bullet"};  // not a backend
   EXPECT_EQ(RunPlannerBenchmark(o, nullptr).status().code(), absl::StatusCode::kInvalidArgument);
 }
 
