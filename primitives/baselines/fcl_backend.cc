@@ -11,6 +11,7 @@
 #include "fcl/geometry/shape/sphere.h"
 #include "fcl/math/bv/AABB.h"
 #include "primitives/baselines/fcl_geometry.h"
+#include "primitives/baselines/sequential_scan.h"
 #include "primitives/baselines/sphere_hull_mesh.h"
 
 namespace vamrmp {
@@ -95,10 +96,10 @@ fcl::Transform3d ToTransform(const Frame& F) {
   std::abort();
 }
 
-class FclBackend final : public ValidationBackend {
+class FclBackend final : public SequentialScanBackend {
  public:
   FclBackend(std::shared_ptr<const Team> team, int resolution)
-      : ValidationBackend(std::move(team)) {
+      : SequentialScanBackend(std::move(team)) {
     const Team& t = this->team();
     for (const Sphere& s : t.world().spheres()) Check(obstacles_.Add(s));
     for (const Capsule& c : t.world().capsules()) Check(obstacles_.Add(c));
@@ -149,96 +150,6 @@ class FclBackend final : public ValidationBackend {
 
   std::string name() const override { return "fcl"; }
 
- protected:
-  bool DoMotionValidation(const PathSet& paths, const MvOptions& o, Effort* effort) override {
-    const std::size_t n = paths.size(), t_max = MaxTimesteps(paths);
-    uint64_t executed = 0;
-    bool valid = true;
-    for (std::size_t t = 0; t < t_max && (valid || !o.early_termination); ++t) {
-      for (std::size_t i = 0; i < n; ++i) PlaceRobot(i, paths[i].StateAt(t));
-      if (o.check_environment) {
-        for (std::size_t i = 0; i < n && (valid || !o.early_termination); ++i) {
-          ++executed;
-          if (EnvironmentOrSelf(i)) valid = false;
-        }
-      }
-      for (std::size_t i = 0; i + 1 < n; ++i) {
-        for (std::size_t j = i + 1; j < n && (valid || !o.early_termination); ++j) {
-          ++executed;
-          if (Pair(i, j)) valid = false;
-        }
-      }
-    }
-    if (effort != nullptr) {
-      effort->executed += executed;
-      effort->available += t_max * ((o.check_environment ? n : 0) + n * (n - 1) / 2);
-    }
-    return valid;
-  }
-
-  std::optional<Conflict> DoFindFirstConflict(const PathSet& paths, Effort* effort) override {
-    const std::size_t n = paths.size(), t_max = MaxTimesteps(paths);
-    uint64_t executed = 0;
-    std::optional<Conflict> found;
-    for (std::size_t t = 0; t < t_max && !found; ++t) {
-      for (std::size_t i = 0; i < n; ++i) PlaceRobot(i, paths[i].StateAt(t));
-      for (std::size_t i = 0; i + 1 < n && !found; ++i) {
-        for (std::size_t j = i + 1; j < n && !found; ++j) {
-          ++executed;
-          if (Pair(i, j)) found = Conflict{t, static_cast<int>(i), static_cast<int>(j)};
-        }
-      }
-    }
-    if (effort != nullptr) {
-      effort->executed += executed;
-      effort->available += t_max * (n * (n - 1) / 2);
-    }
-    return found;
-  }
-
-  bool DoRobotMotionValid(int robot, const RobotPath& path, Effort* effort) override {
-    uint64_t executed = 0;
-    bool valid = true;
-    for (std::size_t t = 0; t < path.size() && valid; ++t) {
-      PlaceRobot(robot, path.StateAt(t));
-      ++executed;
-      valid = !EnvironmentOrSelf(robot);
-    }
-    if (effort != nullptr) {
-      effort->executed += executed;
-      effort->available += path.size();
-    }
-    return valid;
-  }
-
-  bool DoPrioritizedMotionValid(int robot, const RobotPath& segment, std::size_t t0,
-                                absl::Span<const int> others,
-                                absl::Span<const RobotPath* const> others_paths,
-                                bool check_environment, Effort* effort) override {
-    uint64_t executed = 0;
-    bool valid = true;
-    for (std::size_t t = 0; t < segment.size() && valid; ++t) {
-      PlaceRobot(robot, segment.StateAt(t));
-      if (check_environment) {
-        ++executed;
-        if (EnvironmentOrSelf(robot)) {
-          valid = false;
-          break;
-        }
-      }
-      for (std::size_t k = 0; k < others.size() && valid; ++k) {
-        PlaceRobot(others[k], others_paths[k]->StateAt(t0 + t));
-        ++executed;
-        valid = !(robot < others[k] ? Pair(robot, others[k]) : Pair(others[k], robot));
-      }
-    }
-    if (effort != nullptr) {
-      effort->executed += executed;
-      effort->available += segment.size() * ((check_environment ? 1 : 0) + others.size());
-    }
-    return valid;
-  }
-
  private:
   struct Robot {
     RobotKind kind;
@@ -247,15 +158,29 @@ class FclBackend final : public ValidationBackend {
     std::vector<int> link_frame;
     std::vector<std::pair<uint32_t, uint32_t>> self_pairs;
     fcl::AABBd bound;  // of all links at the current state
+    const float* q = nullptr;  // the current state
+    bool placed = false;       // links are at q
   };
 
   static void Check(const absl::Status& s) {
     if (!s.ok()) Die(std::string(s.message()));
   }
 
+  // Links are placed lazily, when a check first needs them.
+  void SetState(std::size_t i, const float* q) override {
+    robots_[i].q = q;
+    robots_[i].placed = false;
+  }
+  const Robot& Placed(std::size_t i) {
+    Robot& r = robots_[i];
+    if (!r.placed) PlaceRobot(i, r.q);
+    return r;
+  }
+
   // Places robot i's links at configuration q (and its overall AABB).
   void PlaceRobot(std::size_t i, const float* q) {
     Robot& r = robots_[i];
+    r.placed = true;
     if (r.kind == RobotKind::kPanda) {
       std::array<Frame, kPandaFrames> X_BF;
       PandaFrames(q, &X_BF);
@@ -277,8 +202,8 @@ class FclBackend final : public ValidationBackend {
     for (std::size_t g = 1; g < r.links.size(); ++g) r.bound += r.links[g]->getAABB();
   }
 
-  bool EnvironmentOrSelf(std::size_t i) const {
-    const Robot& r = robots_[i];
+  bool EnvironmentOrSelf(std::size_t i) override {
+    const Robot& r = Placed(i);
     for (const auto& [a, b] : r.self_pairs) {
       if (r.links[a]->getAABB().overlap(r.links[b]->getAABB()) &&
           FclCollide(*r.links[a], *r.links[b])) {
@@ -292,9 +217,9 @@ class FclBackend final : public ValidationBackend {
     return false;
   }
 
-  bool Pair(std::size_t i, std::size_t j) const {
-    const Robot& a = robots_[i];
-    const Robot& b = robots_[j];
+  bool Pair(std::size_t i, std::size_t j) override {
+    const Robot& a = Placed(i);
+    const Robot& b = Placed(j);
     if (!a.bound.overlap(b.bound)) return false;
     for (const auto& la : a.links) {
       if (!la->getAABB().overlap(b.bound)) continue;

@@ -5,15 +5,16 @@
 
 #include "geometry/collision_scalar.h"
 #include "geometry/overlap.h"
+#include "primitives/baselines/sequential_scan.h"
 #include "robots/panda.h"
 
 namespace vamrmp {
 namespace {
 
-class SequentialSphereBackend final : public ValidationBackend {
+class SequentialSphereBackend final : public SequentialScanBackend {
  public:
   explicit SequentialSphereBackend(std::shared_ptr<const Team> team)
-      : ValidationBackend(std::move(team)) {
+      : SequentialScanBackend(std::move(team)) {
     const std::size_t n = this->team().size();
     scratch_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -27,97 +28,6 @@ class SequentialSphereBackend final : public ValidationBackend {
   }
 
   std::string name() const override { return "ss"; }
-
- protected:
-  bool DoMotionValidation(const PathSet& paths, const MvOptions& o, Effort* effort) override {
-    const std::size_t n = paths.size(), t_max = MaxTimesteps(paths);
-    uint64_t executed = 0;
-    bool valid = true;
-    for (std::size_t t = 0; t < t_max && (valid || !o.early_termination); ++t) {
-      BeginTimestep(paths, t);
-      if (o.check_environment) {
-        for (std::size_t i = 0; i < n && (valid || !o.early_termination); ++i) {
-          ++executed;
-          if (EnvironmentOrSelf(i)) valid = false;
-        }
-      }
-      for (std::size_t i = 0; i + 1 < n; ++i) {
-        for (std::size_t j = i + 1; j < n && (valid || !o.early_termination); ++j) {
-          ++executed;
-          if (Pair(i, j)) valid = false;
-        }
-      }
-    }
-    if (effort != nullptr) {
-      effort->executed += executed;
-      effort->available += t_max * ((o.check_environment ? n : 0) + n * (n - 1) / 2);
-    }
-    return valid;
-  }
-
-  std::optional<Conflict> DoFindFirstConflict(const PathSet& paths, Effort* effort) override {
-    const std::size_t n = paths.size(), t_max = MaxTimesteps(paths);
-    uint64_t executed = 0;
-    std::optional<Conflict> found;
-    for (std::size_t t = 0; t < t_max && !found; ++t) {
-      BeginTimestep(paths, t);
-      for (std::size_t i = 0; i + 1 < n && !found; ++i) {
-        for (std::size_t j = i + 1; j < n && !found; ++j) {
-          ++executed;
-          if (Pair(i, j)) found = Conflict{t, static_cast<int>(i), static_cast<int>(j)};
-        }
-      }
-    }
-    if (effort != nullptr) {
-      effort->executed += executed;
-      effort->available += t_max * (n * (n - 1) / 2);
-    }
-    return found;
-  }
-
-  bool DoRobotMotionValid(int robot, const RobotPath& path, Effort* effort) override {
-    uint64_t executed = 0;
-    bool valid = true;
-    for (std::size_t t = 0; t < path.size() && valid; ++t) {
-      Fk(robot, path.StateAt(t));
-      ++executed;
-      valid = !EnvironmentOrSelf(robot);
-    }
-    if (effort != nullptr) {
-      effort->executed += executed;
-      effort->available += path.size();
-    }
-    return valid;
-  }
-
-  bool DoPrioritizedMotionValid(int robot, const RobotPath& segment, std::size_t t0,
-                                absl::Span<const int> others,
-                                absl::Span<const RobotPath* const> others_paths,
-                                bool check_environment, Effort* effort) override {
-    uint64_t executed = 0;
-    bool valid = true;
-    for (std::size_t t = 0; t < segment.size() && valid; ++t) {
-      Fk(robot, segment.StateAt(t));
-      if (check_environment) {
-        ++executed;
-        if (EnvironmentOrSelf(robot)) {
-          valid = false;
-          break;
-        }
-      }
-      for (std::size_t k = 0; k < others.size() && valid; ++k) {
-        const int j = others[k];
-        Fk(j, others_paths[k]->StateAt(t0 + t));
-        ++executed;
-        valid = !(robot < j ? Pair(robot, j) : Pair(j, robot));
-      }
-    }
-    if (effort != nullptr) {
-      effort->executed += executed;
-      effort->available += segment.size() * ((check_environment ? 1 : 0) + others.size());
-    }
-    return valid;
-  }
 
  private:
   struct Scratch {
@@ -144,13 +54,11 @@ class SequentialSphereBackend final : public ValidationBackend {
     return {c, r + 1e-4f};
   }
 
-  // Forward kinematics is lazy within a timestep: a robot's spheres are
-  // computed when a check first needs them, as a sequential checker would.
-  void BeginTimestep(const PathSet& paths, std::size_t t) {
-    for (std::size_t i = 0; i < paths.size(); ++i) {
-      scratch_[i].q = paths[i].StateAt(t);
-      scratch_[i].ready = false;
-    }
+  // Forward kinematics is lazy: a robot's spheres are computed when a check
+  // first needs them, as a sequential checker would.
+  void SetState(std::size_t i, const float* q) override {
+    scratch_[i].q = q;
+    scratch_[i].ready = false;
   }
   const Scratch& Spheres(std::size_t i) {
     Scratch& s = scratch_[i];
@@ -182,7 +90,7 @@ class SequentialSphereBackend final : public ValidationBackend {
   }
 
   // Robot i (after Fk) against the environment and itself, sphere by sphere.
-  bool EnvironmentOrSelf(std::size_t i) {
+  bool EnvironmentOrSelf(std::size_t i) override {
     const RobotLayout& L = team().model(i).layout();
     const Scratch& s = Spheres(i);
     for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
@@ -216,7 +124,7 @@ class SequentialSphereBackend final : public ValidationBackend {
   }
 
   // Robots i < j (after Fk), every sphere pair, in the world frame.
-  bool Pair(std::size_t i, std::size_t j) {
+  bool Pair(std::size_t i, std::size_t j) override {
     const RobotLayout& La = team().model(i).layout();
     const RobotLayout& Lb = team().model(j).layout();
     const Scratch& a = Spheres(i);
