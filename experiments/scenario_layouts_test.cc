@@ -54,7 +54,9 @@ TEST(CageTest, MountsFaceTheCentreFromTheSideMidlines) {
         EXPECT_EQ(p.z, kCageCeilingHeight);
         EXPECT_NEAR(z_axis.z, -1.0f, 1e-6) << "ceiling mounts hang down";
       }
-      if (n < 16) EXPECT_NEAR(HorizontalDistance(p), kCageMountDistance, 1e-5);
+      if (n < 16) {
+        EXPECT_NEAR(HorizontalDistance(p), kCageMountDistance, 1e-5);
+      }
     }
     EXPECT_EQ(floor, n / 2);
     EXPECT_EQ(ceiling, n / 2);

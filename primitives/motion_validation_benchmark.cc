@@ -1,8 +1,7 @@
 // MotionValidation and FindFirstConflict of every backend on the same random
 // Panda motions, in one binary, so the ratios come from one run:
 //
-//   bazel run //primitives:motion_validation_benchmark -- --benchmark_repetitions=5 \
-//       --benchmark_report_aggregates_only=true
+//   bazel run //primitives:motion_validation_benchmark -- --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // Teams of 2, 4 and 8 floor-mounted Pandas on a circle of radius 0.75 m
 // facing its centre (the arms' workspaces overlap), 64 random straight-line

@@ -141,14 +141,18 @@ void ExpectAgreesWithBruteForce(const Team& team, Backends& b, const PathSet& pa
           const uint64_t available = t_max * ((check_env ? n : 0) + n * (n - 1) / 2);
           ASSERT_EQ(e.available, available);
           ASSERT_LE(e.executed, available);
-          if (!early) ASSERT_EQ(e.executed, available) << "exhaustive checks everything";
+          if (!early) {
+            ASSERT_EQ(e.executed, available) << "exhaustive checks everything";
+          }
         }
       }
       Effort e;
       const absl::StatusOr<bool> ss = b.ss->MotionValidation(paths, {MvOrder::kCombined, Packing::kRake, check_env, early}, &e);
       ASSERT_TRUE(ss.ok());
       ASSERT_EQ(*ss, ref.valid(check_env)) << what << " ss env=" << check_env;
-      if (!early) ASSERT_EQ(e.executed, e.available);
+      if (!early) {
+        ASSERT_EQ(e.executed, e.available);
+      }
     }
   }
   for (ValidationBackend* backend : {b.vamrmp.get(), b.ss.get()}) {
@@ -229,7 +233,9 @@ void RunShard(const Shard& shard, uint32_t seed) {
       const std::string what = "n=" + std::to_string(n) + " case " + std::to_string(c);
       const BruteForceResult ref = BruteForce(*team, paths);
       ASSERT_NO_FATAL_FAILURE(ExpectAgreesWithBruteForce(*team, b, paths, ref, what));
-      if (c % 4 == 0) ASSERT_NO_FATAL_FAILURE(ExpectVariantsAgree(*team, b, paths, rng));
+      if (c % 4 == 0) {
+        ASSERT_NO_FATAL_FAILURE(ExpectVariantsAgree(*team, b, paths, rng));
+      }
       valid += ref.valid(true);
       ++total;
     }
