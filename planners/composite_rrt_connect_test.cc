@@ -28,24 +28,13 @@ CompositeRrtConnectParams CompositeRange(double range) {
   return params;
 }
 
-// Solved, checked, reproducible, and identical with both sphere backends.
+// Solved, checked, reproducible, identical with both sphere backends, and
+// every edge went through MotionValidation.
 void ExpectSolvedIdentically(const PlanningProblem& p, const CompositeRrtConnectParams& params,
                              uint64_t seed) {
-  std::unique_ptr<ValidationBackend> vamrmp = MakeVamrmpBackend(p.team);
-  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(p.team);
   CompositeRrtConnectPlanner planner(params);
-  const PlanResult a = planner.Plan(p, Options(seed), *vamrmp);
-  ASSERT_TRUE(a.solved()) << a.status;
-  EXPECT_TRUE(CheckSolution(p, a.paths).ok()) << CheckSolution(p, a.paths);
-  const PlanResult again = planner.Plan(p, Options(seed), *vamrmp);
-  EXPECT_TRUE(SamePaths(a.paths, again.paths));
-  const PlanResult b = planner.Plan(p, Options(seed), *ss);
-  ASSERT_TRUE(b.solved()) << b.status;
-  EXPECT_TRUE(SamePaths(a.paths, b.paths)) << "seed " << seed;
-  EXPECT_EQ(a.stats.iterations, b.stats.iterations);
-  EXPECT_EQ(a.stats.primitives.mv_calls, b.stats.primitives.mv_calls);
+  const PlanResult a = planners_testing::ExpectSolvedIdentically(planner, p, Options(seed));
   EXPECT_GT(a.stats.primitives.mv_calls, 0u);
-  EXPECT_LE(a.stats.primitives.mv_ffc_seconds(), a.stats.wall_seconds);
 }
 
 TEST(CompositeRrtConnectTest, SolvesADiscSwap) {

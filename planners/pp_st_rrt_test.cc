@@ -28,19 +28,8 @@ PpStRrtParams Range(double range) {
 }
 
 void ExpectSolvedIdentically(const PlanningProblem& p, const PpStRrtParams& params, uint64_t seed) {
-  std::unique_ptr<ValidationBackend> vamrmp = MakeVamrmpBackend(p.team);
-  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(p.team);
   PpStRrtPlanner planner(params);
-  const PlanResult a = planner.Plan(p, Options(seed), *vamrmp);
-  ASSERT_TRUE(a.solved()) << a.status;
-  EXPECT_TRUE(CheckSolution(p, a.paths).ok()) << CheckSolution(p, a.paths);
-  const PlanResult again = planner.Plan(p, Options(seed), *vamrmp);
-  EXPECT_TRUE(SamePaths(a.paths, again.paths));
-  const PlanResult b = planner.Plan(p, Options(seed), *ss);
-  ASSERT_TRUE(b.solved()) << b.status;
-  EXPECT_TRUE(SamePaths(a.paths, b.paths)) << "seed " << seed;
-  EXPECT_EQ(a.stats.iterations, b.stats.iterations);
-  EXPECT_EQ(a.stats.primitives.total_calls(), b.stats.primitives.total_calls());
+  planners_testing::ExpectSolvedIdentically(planner, p, Options(seed));
 }
 
 TEST(PpStRrtTest, SolvesDiscSwaps) {

@@ -119,6 +119,28 @@ inline bool SamePaths(const PathSet& a, const PathSet& b) {
   return true;
 }
 
+// Plans p with `planner` on vamrmp twice and on ss once: the result is
+// solved, passes the checker, is reproducible, and is identical on both
+// sphere backends (same paths, same iterations, same primitive calls).
+// Returns the vamrmp result for further checks.
+inline PlanResult ExpectSolvedIdentically(Planner& planner, const PlanningProblem& p,
+                                          const PlannerOptions& options) {
+  std::unique_ptr<ValidationBackend> vamrmp = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(p.team);
+  const PlanResult a = planner.Plan(p, options, *vamrmp);
+  EXPECT_TRUE(a.solved()) << a.status;
+  if (!a.solved()) return a;
+  EXPECT_TRUE(CheckSolution(p, a.paths).ok()) << CheckSolution(p, a.paths);
+  const PlanResult again = planner.Plan(p, options, *vamrmp);
+  EXPECT_TRUE(SamePaths(a.paths, again.paths));
+  const PlanResult b = planner.Plan(p, options, *ss);
+  EXPECT_TRUE(b.solved()) << b.status;
+  EXPECT_TRUE(SamePaths(a.paths, b.paths)) << "seed " << options.seed;
+  EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+  EXPECT_EQ(a.stats.primitives.total_calls(), b.stats.primitives.total_calls());
+  return a;
+}
+
 #if defined(__SANITIZE_ADDRESS__)
 inline constexpr bool kSanitizer = true;
 #else
