@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "benchmark/benchmark.h"
+#include "simd/benchmark_main.h"
 #include "geometry/collision.h"
 #include "geometry/collision_benchmark_scalar.h"
 #include "geometry/environment.h"
@@ -117,11 +118,7 @@ void BM_CageSphereVsEnvironment_Simd(benchmark::State& state, int64_t target) {
 }
 
 void RegisterPerTarget() {
-  for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
-    const std::string name = hwy::TargetName(target);
-    benchmark::RegisterBenchmark(("BM_CageSphereVsEnvironment_Simd/" + name).c_str(),
-                                 BM_CageSphereVsEnvironment_Simd, target);
-  }
+  RegisterPerSimdTarget("BM_CageSphereVsEnvironment_Simd", BM_CageSphereVsEnvironment_Simd);
 }
 
 }  // namespace
@@ -129,12 +126,5 @@ void RegisterPerTarget() {
 }  // namespace vamrmp
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::AddCustomContext("simd_config", vamrmp::SimdBuildConfig());
-  benchmark::AddCustomContext("simd_active_target", vamrmp::ActiveSimdTargetName());
-  vamrmp::bench::RegisterPerTarget();
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return vamrmp::RunBenchmarks(argc, argv, vamrmp::bench::RegisterPerTarget);
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "benchmark/benchmark.h"
+#include "simd/benchmark_main.h"
 #include "geometry/environment.h"
 #include "hwy/targets.h"
 #include "robots/collision.h"
@@ -229,29 +230,16 @@ void BM_PandaCageOnly_Simd(benchmark::State& state, int64_t target) {
 }
 
 void RegisterPerTarget() {
-  for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
-    const std::string name = hwy::TargetName(target);
-    benchmark::RegisterBenchmark(("BM_PandaFk_Simd/" + name).c_str(), BM_PandaFk_Simd, target);
-    benchmark::RegisterBenchmark(("BM_PandaFkSelfCage_Simd/" + name).c_str(),
-                                 BM_PandaFkSelfCage_Simd, target);
-    benchmark::RegisterBenchmark(("BM_PandaPair_Simd/" + name).c_str(), BM_PandaPair_Simd, target);
-    benchmark::RegisterBenchmark(("BM_PandaSelfOnly_Simd/" + name).c_str(), BM_PandaSelfOnly_Simd,
-                                 target);
-    benchmark::RegisterBenchmark(("BM_PandaCageOnly_Simd/" + name).c_str(), BM_PandaCageOnly_Simd,
-                                 target);
-  }
+  RegisterPerSimdTarget("BM_PandaFk_Simd", BM_PandaFk_Simd);
+  RegisterPerSimdTarget("BM_PandaFkSelfCage_Simd", BM_PandaFkSelfCage_Simd);
+  RegisterPerSimdTarget("BM_PandaPair_Simd", BM_PandaPair_Simd);
+  RegisterPerSimdTarget("BM_PandaSelfOnly_Simd", BM_PandaSelfOnly_Simd);
+  RegisterPerSimdTarget("BM_PandaCageOnly_Simd", BM_PandaCageOnly_Simd);
 }
 
 }  // namespace
 }  // namespace vamrmp
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::AddCustomContext("simd_config", vamrmp::SimdBuildConfig());
-  benchmark::AddCustomContext("simd_active_target", vamrmp::ActiveSimdTargetName());
-  vamrmp::RegisterPerTarget();
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return vamrmp::RunBenchmarks(argc, argv, vamrmp::RegisterPerTarget);
 }

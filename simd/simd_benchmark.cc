@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "benchmark/benchmark.h"
+#include "simd/benchmark_main.h"
 #include "hwy/targets.h"
 #include "simd/simd_benchmark_kernels.h"
 #include "simd/peak.h"
@@ -150,15 +151,10 @@ void BM_FmaPeak_Simd(benchmark::State& state, int64_t target) {
 }
 
 void RegisterPerTarget() {
-  for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
-    const std::string name = hwy::TargetName(target);
-    benchmark::RegisterBenchmark(("BM_AllPairsSpheres_Simd/" + name).c_str(),
-                                 BM_AllPairsSpheres_Simd, target);
-    benchmark::RegisterBenchmark(("BM_SinCos_Simd/" + name).c_str(), BM_SinCos_Simd, target);
-    benchmark::RegisterBenchmark(("BM_SinCosBitExact_Simd/" + name).c_str(),
-                                 BM_SinCosBitExact_Simd, target);
-    benchmark::RegisterBenchmark(("BM_FmaPeak_Simd/" + name).c_str(), BM_FmaPeak_Simd, target);
-  }
+  RegisterPerSimdTarget("BM_AllPairsSpheres_Simd", BM_AllPairsSpheres_Simd);
+  RegisterPerSimdTarget("BM_SinCos_Simd", BM_SinCos_Simd);
+  RegisterPerSimdTarget("BM_SinCosBitExact_Simd", BM_SinCosBitExact_Simd);
+  RegisterPerSimdTarget("BM_FmaPeak_Simd", BM_FmaPeak_Simd);
 }
 
 }  // namespace
@@ -166,12 +162,5 @@ void RegisterPerTarget() {
 }  // namespace vamrmp
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::AddCustomContext("simd_config", vamrmp::SimdBuildConfig());
-  benchmark::AddCustomContext("simd_active_target", vamrmp::ActiveSimdTargetName());
-  vamrmp::bench::RegisterPerTarget();
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return vamrmp::RunBenchmarks(argc, argv, vamrmp::bench::RegisterPerTarget);
 }
