@@ -99,21 +99,6 @@ std::string JsonEscape(const std::string& s) {
 
 }  // namespace
 
-PlannerParams DefaultPlannerParams(const std::string& planner, const std::string& scenario) {
-  // Ranges in each scenario's C-space units: radians for Panda joints,
-  // metres for the discs and spheres. Composite ranges are in the product
-  // space, so they are larger than single-robot ones.
-  if (planner == "composite_rrt_connect") {
-    if (scenario == "cross") return {{"range", 4.0}};
-    return {{"range", 3.0}};
-  }
-  if (planner == "pp_st_rrt" || planner == "rrt_connect") {
-    if (scenario == "cross") return {{"range", 3.0}};
-    return {{"range", 2.0}};
-  }
-  return {};
-}
-
 absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmarkOptions& o,
                                                            std::ostream* progress) {
   const Clock::time_point start = Clock::now();
@@ -148,9 +133,18 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
       if (!made.ok()) return made.status();
       backends.emplace_back(b, *std::move(made));
     }
+    std::unique_ptr<ValidationBackend> checker;
+    if (o.check_solutions) {
+      absl::StatusOr<std::unique_ptr<ValidationBackend>> made =
+          o.make_backend(o.checker_backend, scenario->team);
+      if (!made.ok()) return made.status();
+      checker = *std::move(made);
+    }
     std::vector<std::unique_ptr<Planner>> planners;
     for (const std::string& p : o.planners) {
-      PlannerParams params = DefaultPlannerParams(p, spec.name);
+      absl::StatusOr<PlannerParams> defaults = DefaultPlannerParams(p, spec.name);
+      if (!defaults.ok()) return defaults.status();
+      PlannerParams params = *std::move(defaults);
       if (auto it = o.param_overrides.find(p); it != o.param_overrides.end()) {
         for (const auto& [k, v] : it->second) params[k] = v;
       }
@@ -202,7 +196,7 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
           if (r.solved()) {
             trial.path_timesteps = r.paths[0].size();
             if (o.check_solutions) {
-              const absl::Status check = CheckSolution(problem, r.paths);
+              const absl::Status check = CheckSolution(problem, r.paths, *checker);
               trial.checked = check.ok();
               if (!check.ok()) {
                 trial.solved = false;

@@ -48,15 +48,14 @@ struct PlannerBenchmarkOptions {
   // Backends that only run on scenarios of at most this many robots (the
   // slow reference would otherwise dominate a default run); -1 = all.
   std::map<std::string, int> max_robots_for_backend;
-  // Parameters on top of DefaultPlannerParams, for every scenario.
+  // Parameters on top of the registry's DefaultPlannerParams (per scenario
+  // family), for every scenario.
   std::map<std::string, PlannerParams> param_overrides;
-  // Check every returned solution with CheckSolution (outside the timing).
+  // Check every returned solution with CheckSolution (outside the timing)
+  // on this backend (made with make_backend once per scenario).
   bool check_solutions = true;
+  std::string checker_backend = "ss";
 };
-
-// The per-scenario tuning (the paper tunes per scenario, constant across
-// backends): the range in each scenario's C-space.
-PlannerParams DefaultPlannerParams(const std::string& planner, const std::string& scenario);
 
 struct PlannerTrial {
   std::string planner, scenario, backend;

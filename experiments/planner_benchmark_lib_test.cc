@@ -31,7 +31,7 @@ bool SamePaths(const PathSet& a, const PathSet& b) {
 TEST(PlannerScenarioTest, CageFourIsSolvedIdenticallyByBothSphereBackends) {
   const Scenario cage = *MakeScenario({"cage", 4, true});
   for (const std::string name : {"composite_rrt_connect", "pp_st_rrt"}) {
-    std::unique_ptr<Planner> planner = *MakePlanner(name, DefaultPlannerParams(name, "cage"));
+    std::unique_ptr<Planner> planner = *MakePlanner(name, *DefaultPlannerParams(name, "cage"));
     for (int k = 0; k < kTrials; ++k) {
       const Task task = *SampleTask(cage, 1 + k);
       const PlanningProblem problem{cage.team, task.start, task.goal};
@@ -47,7 +47,7 @@ TEST(PlannerScenarioTest, CageFourIsSolvedIdenticallyByBothSphereBackends) {
       EXPECT_EQ(a.stats.iterations, b.stats.iterations);
       if (!a.solved()) continue;
       EXPECT_TRUE(SamePaths(a.paths, b.paths)) << name << " task " << k;
-      const absl::Status check = CheckSolution(problem, a.paths);
+      const absl::Status check = CheckSolution(problem, a.paths, *ss);
       EXPECT_TRUE(check.ok()) << name << " task " << k << ": " << check;
     }
   }
@@ -59,7 +59,7 @@ TEST(PlannerScenarioTest, SixteenPandasHonourAShortTimeLimit) {
   const PlanningProblem problem{cage.team, task.start, task.goal};
   std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", cage.team);
   for (const std::string name : {"composite_rrt_connect", "pp_st_rrt"}) {
-    std::unique_ptr<Planner> planner = *MakePlanner(name, DefaultPlannerParams(name, "cage"));
+    std::unique_ptr<Planner> planner = *MakePlanner(name, *DefaultPlannerParams(name, "cage"));
     PlannerOptions o;
     o.time_limit_seconds = 0.2;
     const PlanResult r = planner->Plan(problem, o, *mv);

@@ -33,7 +33,9 @@ CompositeRrtConnectParams CompositeRange(double range) {
 void ExpectSolvedIdentically(const PlanningProblem& p, const CompositeRrtConnectParams& params,
                              uint64_t seed) {
   CompositeRrtConnectPlanner planner(params);
-  const PlanResult a = planners_testing::ExpectSolvedIdentically(planner, p, Options(seed));
+  planners_testing::SphereBackends be(p.team);
+  const PlanResult a =
+      planners_testing::ExpectSolvedIdentically(planner, p, Options(seed), *be.vamrmp, *be.ss);
   EXPECT_GT(a.stats.primitives.mv_calls, 0u);
 }
 
@@ -46,15 +48,16 @@ TEST(CompositeRrtConnectTest, SolvesADiscSwap) {
 
 TEST(CompositeRrtConnectTest, SolvesTwoPandas) {
   const std::shared_ptr<const Team> team = PandaRing(2);
+  planners_testing::SphereBackends be(team);
   for (uint64_t seed = 1; seed <= (planners_testing::kSanitizer ? 1u : 5u); ++seed) {
-    ExpectSolvedIdentically(RandomProblem(team, seed), {}, seed);
+    ExpectSolvedIdentically(RandomProblem(team, seed, *be.vamrmp), {}, seed);
   }
 }
 
 TEST(CompositeRrtConnectTest, TriesTheDirectEdgeFirst) {
   PlanningProblem p = DiscSwap(2);
   p.goal = {{-1, -3}, {1, 3}};  // a free straight motion
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   const PlanResult r = CompositeRrtConnectPlanner().Plan(p, Options(1), *mv);
   ASSERT_TRUE(r.solved()) << r.status;
   EXPECT_EQ(r.stats.primitives.mv_calls, 1u);
@@ -64,7 +67,7 @@ TEST(CompositeRrtConnectTest, TriesTheDirectEdgeFirst) {
 
 TEST(CompositeRrtConnectTest, HonoursTheTimeLimit) {
   const PlanningProblem p = planners_testing::WalledDiscSwap(4);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlannerOptions o;
   o.time_limit_seconds = 0.2;
   const PlanResult r = CompositeRrtConnectPlanner().Plan(p, o, *mv);
@@ -75,7 +78,7 @@ TEST(CompositeRrtConnectTest, HonoursTheTimeLimit) {
 
 TEST(CompositeRrtConnectTest, RejectsInvalidInputBeforeAnySearch) {
   PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   CompositeRrtConnectPlanner planner;
   PlanningProblem bad = p;
   bad.goal[0] = {0.2f, 0.1f};  // in the obstacle
@@ -99,7 +102,7 @@ TEST(CompositeRrtConnectTest, RejectsInvalidInputBeforeAnySearch) {
 
 TEST(CompositeRrtConnectTest, ReportsTheIterationCap) {
   const PlanningProblem p = planners_testing::WalledDiscSwap(2);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlannerOptions o = Options(1);
   o.max_iterations = 50;
   const PlanResult r = CompositeRrtConnectPlanner().Plan(p, o, *mv);

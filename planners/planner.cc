@@ -1,6 +1,7 @@
 #include "planners/planner.h"
 
-#include <cmath>
+#include <algorithm>
+#include <string>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -8,12 +9,6 @@
 
 namespace vamrmp {
 namespace {
-
-using SteadyClock = std::chrono::steady_clock;
-
-double Since(SteadyClock::time_point t0) {
-  return std::chrono::duration<double>(SteadyClock::now() - t0).count();
-}
 
 absl::Status CheckConfigurationFree(const char* which, const CompositeConfig& q,
                                     ValidationBackend& backend) {
@@ -43,33 +38,34 @@ absl::Status CheckConfigurationFree(const char* which, const CompositeConfig& q,
   return absl::OkStatus();
 }
 
-}  // namespace
-
-void PrimitiveStats::Add(const PrimitiveStats& o) {
-  mv_calls += o.mv_calls;
-  ffc_calls += o.ffc_calls;
-  prioritized_calls += o.prioritized_calls;
-  robot_motion_calls += o.robot_motion_calls;
-  state_calls += o.state_calls;
-  mv_seconds += o.mv_seconds;
-  ffc_seconds += o.ffc_seconds;
-  prioritized_seconds += o.prioritized_seconds;
-  robot_motion_seconds += o.robot_motion_seconds;
-  state_seconds += o.state_seconds;
-  effort.Add(o.effort);
-}
-
-absl::Status ValidateOptions(const PlannerOptions& options) {
-  if (!(options.time_limit_seconds > 0)) {  // also rejects NaN
-    return absl::InvalidArgumentError(
-        absl::StrFormat("time limit must be positive, got %f s", options.time_limit_seconds));
+// Plan's contract with its caller, checked on what DoPlan returned: cheap
+// (shape and endpoints only; CheckSolution checks the rest).
+absl::Status CheckReturnedPaths(const std::string& planner, const PlanningProblem& problem,
+                                const PathSet& paths) {
+  const Team& team = *problem.team;
+  if (absl::Status s = ValidatePathSet(paths, team.dimensions()); !s.ok()) {
+    return absl::InternalError(
+        absl::StrCat(planner, " returned a malformed solution: ", s.message()));
   }
-  if (options.max_nodes < 2) {
-    return absl::InvalidArgumentError(
-        absl::StrFormat("node cap must be at least 2 (the two roots), got %d", options.max_nodes));
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const RobotPath& p = paths[i];
+    const std::size_t dim = p.dimension();
+    if (p.size() != paths[0].size()) {
+      return absl::InternalError(
+          absl::StrFormat("%s returned paths of different lengths", planner));
+    }
+    if (!std::equal(p.StateAt(0), p.StateAt(0) + dim, problem.start[i].begin()) ||
+        !std::equal(p.StateAt(p.size() - 1), p.StateAt(p.size() - 1) + dim,
+                    problem.goal[i].begin())) {
+      return absl::InternalError(absl::StrFormat(
+          "%s returned a path for robot %d that does not run from its start to its goal", planner,
+          i));
+    }
   }
   return absl::OkStatus();
 }
+
+}  // namespace
 
 absl::Status ValidateProblem(const PlanningProblem& problem, ValidationBackend& backend) {
   if (problem.team == nullptr) return absl::InvalidArgumentError("the problem has no team");
@@ -88,60 +84,29 @@ absl::Status ValidateProblem(const PlanningProblem& problem, ValidationBackend& 
   return CheckConfigurationFree("goal", problem.goal, backend);
 }
 
-bool MeteredBackend::MotionValidation(const PathSet& paths, const MvOptions& options) {
-  if (!error_.ok()) return false;
-  const SteadyClock::time_point t0 = SteadyClock::now();
-  absl::StatusOr<bool> r = backend_.MotionValidation(paths, options, &stats_->effort);
-  stats_->mv_seconds += Since(t0);
-  ++stats_->mv_calls;
-  if (!r.ok()) error_ = r.status();
-  return r.ok() && *r;
-}
-
-std::optional<Conflict> MeteredBackend::FindFirstConflict(const PathSet& paths) {
-  if (!error_.ok()) return std::nullopt;
-  const SteadyClock::time_point t0 = SteadyClock::now();
-  absl::StatusOr<std::optional<Conflict>> r = backend_.FindFirstConflict(paths, &stats_->effort);
-  stats_->ffc_seconds += Since(t0);
-  ++stats_->ffc_calls;
-  if (!r.ok()) {
-    error_ = r.status();
-    return std::nullopt;
+PlanResult Planner::Plan(const PlanningProblem& problem, const PlannerOptions& options,
+                         ValidationBackend& backend) {
+  const Deadline deadline(options.time_limit_seconds);
+  PlanResult result;
+  result.status = ValidateOptions(options);
+  if (result.status.ok()) result.status = CheckParams();
+  if (result.status.ok() && problem.team != nullptr) result.status = DoCheckSupported(problem);
+  if (result.status.ok()) result.status = ValidateProblem(problem, backend);
+  if (result.status.ok()) {
+    MeteredBackend metered(backend, &result.stats.primitives);
+    Rng rng(options.seed);
+    SearchContext ctx(options, deadline, metered, rng, result.stats);
+    result.status = DoPlan(problem, ctx, &result.paths);
+    // A failed backend call invalidates whatever the search concluded.
+    if (absl::Status s = ctx.BackendStatus(); !s.ok()) result.status = s;
+    if (result.status.ok()) {
+      PadToCommonLength(&result.paths);
+      result.status = CheckReturnedPaths(name(), problem, result.paths);
+    }
+    if (!result.status.ok()) result.paths.clear();
   }
-  return *r;
-}
-
-bool MeteredBackend::StateValid(int robot, absl::Span<const float> q) {
-  if (!error_.ok()) return false;
-  const SteadyClock::time_point t0 = SteadyClock::now();
-  absl::StatusOr<bool> r = backend_.StateValid(robot, q);
-  stats_->state_seconds += Since(t0);
-  ++stats_->state_calls;
-  if (!r.ok()) error_ = r.status();
-  return r.ok() && *r;
-}
-
-bool MeteredBackend::RobotMotionValid(int robot, const RobotPath& path) {
-  if (!error_.ok()) return false;
-  const SteadyClock::time_point t0 = SteadyClock::now();
-  absl::StatusOr<bool> r = backend_.RobotMotionValid(robot, path, &stats_->effort);
-  stats_->robot_motion_seconds += Since(t0);
-  ++stats_->robot_motion_calls;
-  if (!r.ok()) error_ = r.status();
-  return r.ok() && *r;
-}
-
-bool MeteredBackend::PrioritizedMotionValid(int robot, const RobotPath& segment, std::size_t t0,
-                                            absl::Span<const int> others,
-                                            absl::Span<const RobotPath* const> others_paths) {
-  if (!error_.ok()) return false;
-  const SteadyClock::time_point start = SteadyClock::now();
-  absl::StatusOr<bool> r = backend_.PrioritizedMotionValid(robot, segment, t0, others, others_paths,
-                                                           true, &stats_->effort);
-  stats_->prioritized_seconds += Since(start);
-  ++stats_->prioritized_calls;
-  if (!r.ok()) error_ = r.status();
-  return r.ok() && *r;
+  result.stats.wall_seconds = deadline.Elapsed();
+  return result;
 }
 
 void PadToCommonLength(PathSet* paths) {

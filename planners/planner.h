@@ -2,10 +2,12 @@
 // seed, time limit), the result (timestep-synchronised paths or a failure
 // reason, plus statistics) and the boundary checks of start and goal.
 //
-//   std::unique_ptr<Planner> planner = *MakePlanner("composite_rrt_connect");  //
-//   planner_registry.h PlanResult r = planner->Plan({team, start, goal}, {.seed = 7,
-//   .time_limit_seconds = 1.0}, *mv); if (r.solved()) UsePaths(r.paths);  else std::cerr <<
-//   r.status;
+//   std::unique_ptr<Planner> planner = *MakePlanner("composite_rrt_connect");  // registry
+//   PlanResult r = planner->Plan({team, start, goal}, options, *backend);
+//   if (r.solved()) UsePaths(r.paths); else std::cerr << r.status;
+//
+// The options, statistics, deadline, metered backend and the per-search
+// context are in planners/search_context.h (included here).
 //
 // Planners know the primitives only through ValidationBackend, so the same
 // seeded search runs with "vamrmp", "ss" or "fcl"; "vamrmp" and "ss" answer
@@ -14,16 +16,15 @@
 #ifndef VAMRMP_PLANNERS_PLANNER_H_
 #define VAMRMP_PLANNERS_PLANNER_H_
 
-#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "absl/status/status.h"
 #include "absl/types/span.h"
+#include "planners/search_context.h"
 #include "primitives/path.h"
 #include "primitives/team.h"
 #include "primitives/validation_backend.h"
@@ -36,46 +37,6 @@ using CompositeConfig = std::vector<std::vector<float>>;
 struct PlanningProblem {
   std::shared_ptr<const Team> team;
   CompositeConfig start, goal;
-};
-
-struct PlannerOptions {
-  // Seeds the planner's own generator; the same seed (and backend answers)
-  // gives the same search and the same paths.
-  uint64_t seed = 1;
-  // Wall-clock budget for the whole Plan() call, start/goal checks included.
-  double time_limit_seconds = 10.0;
-  // 0 = unlimited. With a large time limit, an iteration cap makes a run
-  // independent of the machine's speed (tests of determinism use it).
-  uint64_t max_iterations = 0;
-  // Caps the memory of the search trees; reaching it is kResourceExhausted.
-  std::size_t max_nodes = 2'000'000;
-};
-
-// Wall time and call counts of each primitive, measured around every
-// backend call the planner makes.
-struct PrimitiveStats {
-  uint64_t mv_calls = 0, ffc_calls = 0, prioritized_calls = 0, robot_motion_calls = 0,
-           state_calls = 0;
-  double mv_seconds = 0, ffc_seconds = 0, prioritized_seconds = 0, robot_motion_seconds = 0,
-         state_seconds = 0;
-  Effort effort;  // summed over the calls that report it
-
-  // The paper's "MV+FFC" share counts the multi-robot primitives: Alg. 1,
-  // Alg. 2 and the prioritized variant of Alg. 1.
-  double mv_ffc_seconds() const { return mv_seconds + ffc_seconds + prioritized_seconds; }
-  // Everything spent inside the backend, single-robot checks included.
-  double total_seconds() const { return mv_ffc_seconds() + robot_motion_seconds + state_seconds; }
-  uint64_t total_calls() const {
-    return mv_calls + ffc_calls + prioritized_calls + robot_motion_calls + state_calls;
-  }
-  void Add(const PrimitiveStats& o);
-};
-
-struct PlannerStats {
-  uint64_t iterations = 0;  // samples drawn (summed over robots / subproblems)
-  uint64_t nodes = 0;       // tree nodes created, roots included
-  double wall_seconds = 0;  // the whole Plan() call
-  PrimitiveStats primitives;
 };
 
 struct PlanResult {
@@ -94,15 +55,51 @@ struct PlanResult {
   bool solved() const { return status.ok(); }
 };
 
+// A planner. Plan() is the same for every planner: it checks the options
+// (ValidateOptions), the planner's parameters (DoCheckParams), that it
+// handles the problem (DoCheckSupported) and the problem itself (ValidateProblem),
+// starts the deadline, seeds the generator with options.seed, meters the
+// backend into the result's statistics, runs DoPlan, pads the paths to a
+// common length and records the wall time. A planner implements only the
+// private hooks:
+//
+//   class MyPlanner : public Planner {
+//    public:
+//     std::string name() const override { return "my_planner"; }
+//    private:
+//     absl::Status DoCheckParams() const override;        // optional
+//     absl::Status DoPlan(const PlanningProblem& problem, SearchContext& ctx,
+//                         PathSet* paths) override;         // the search
+//   };
 class Planner {
  public:
   virtual ~Planner() = default;
   // The registry name, e.g. "composite_rrt_connect".
   virtual std::string name() const = 0;
-  // Checks the problem (ValidateProblem) before any search. `backend` must
-  // have been made for problem.team.
-  virtual PlanResult Plan(const PlanningProblem& problem, const PlannerOptions& options,
-                          ValidationBackend& backend) = 0;
+  // `backend` must have been made for problem.team. Bad options, parameters
+  // or start/goal are kInvalidArgument before any search (zero iterations).
+  PlanResult Plan(const PlanningProblem& problem, const PlannerOptions& options,
+                  ValidationBackend& backend);
+  // The planner's own parameters (e.g. a positive range): OK or
+  // kInvalidArgument naming the parameter and its value. Plan checks them
+  // too; MakePlanner (planner_registry.h) checks them when it makes one.
+  absl::Status CheckParams() const { return DoCheckParams(); }
+
+ private:
+  virtual absl::Status DoCheckParams() const { return absl::OkStatus(); }
+  // Problems the planner does not handle (e.g. rrt_connect and a team of
+  // two), kInvalidArgument. Called with a non-null team, before
+  // ValidateProblem.
+  virtual absl::Status DoCheckSupported(const PlanningProblem& problem) const {
+    return absl::OkStatus();
+  }
+  // The search, on a validated problem. On OK, `paths` (empty on entry)
+  // holds one path per robot from exactly problem.start to exactly
+  // problem.goal on the 1/128 grid (Plan pads them to one length and checks
+  // their shape and endpoints: a violation is kInternal). Otherwise the
+  // status is as for PlanResult::status, usually ctx.CheckLimits(...).
+  virtual absl::Status DoPlan(const PlanningProblem& problem, SearchContext& ctx,
+                              PathSet* paths) = 0;
 };
 
 // The boundary checks every planner runs first: a team, a backend for that
@@ -111,57 +108,6 @@ class Planner {
 // and no two robots in contact. The message names the configuration
 // ("start"/"goal"), the robot(s) and the reason.
 absl::Status ValidateProblem(const PlanningProblem& problem, ValidationBackend& backend);
-
-// A positive time limit (infinity allowed) and a positive node cap.
-absl::Status ValidateOptions(const PlannerOptions& options);
-
-// Wraps the backend: times and counts every call into PrimitiveStats and
-// turns a backend error (which the planner's checked inputs never cause)
-// into a sticky error the search loop reports as kInternal.
-class MeteredBackend {
- public:
-  MeteredBackend(ValidationBackend& backend, PrimitiveStats* stats)
-      : backend_(backend), stats_(stats) {}
-
-  bool MotionValidation(const PathSet& paths, const MvOptions& options = {});
-  // nullopt also on error (check ok()).
-  std::optional<Conflict> FindFirstConflict(const PathSet& paths);
-  bool StateValid(int robot, absl::Span<const float> q);
-  bool RobotMotionValid(int robot, const RobotPath& path);
-  bool PrioritizedMotionValid(int robot, const RobotPath& segment, std::size_t t0,
-                              absl::Span<const int> others,
-                              absl::Span<const RobotPath* const> others_paths);
-
-  // The first backend error, if any; once set, every call answers false.
-  const absl::Status& error() const { return error_; }
-  bool ok() const { return error_.ok(); }
-  ValidationBackend& backend() { return backend_; }
-
- private:
-  ValidationBackend& backend_;
-  PrimitiveStats* stats_;
-  absl::Status error_;
-};
-
-// A wall-clock deadline checked in search loops.
-class Deadline {
- public:
-  // Limits above a year (or infinite) are treated as a year, so the
-  // conversion to clock ticks cannot overflow.
-  explicit Deadline(double seconds)
-      : start_(std::chrono::steady_clock::now()),
-        end_(start_ +
-             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                 std::chrono::duration<double>(seconds < kMaxSeconds ? seconds : kMaxSeconds))) {}
-  bool Expired() const { return std::chrono::steady_clock::now() >= end_; }
-  double Elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  static constexpr double kMaxSeconds = 365.0 * 24 * 3600;
-  std::chrono::steady_clock::time_point start_, end_;
-};
 
 // Pads every path with its last state to the longest one's size, as the
 // result contract requires.

@@ -1,7 +1,7 @@
 #include "planners/planner_registry.h"
 
+#include <algorithm>
 #include <cmath>
-#include <functional>
 #include <utility>
 
 #include "absl/strings/numbers.h"
@@ -16,50 +16,126 @@
 namespace vamrmp {
 namespace {
 
-// Binds parameter names to fields of a planner's params struct.
-class ParamBinder {
- public:
-  ParamBinder(const std::string& planner, const PlannerParams& params)
-      : planner_(planner), params_(params) {}
-
-  void Double(const std::string& name, double* field) {
-    known_.push_back(name);
-    if (auto it = params_.find(name); it != params_.end()) *field = it->second;
-  }
-  void Int(const std::string& name, int* field) {
-    known_.push_back(name);
-    if (auto it = params_.find(name); it != params_.end()) {
-      if (it->second != std::floor(it->second) || std::fabs(it->second) > 1e9) {
-        bad_ = absl::InvalidArgumentError(absl::StrFormat(
-            "%s: parameter %s must be an integer, got %g", planner_, name, it->second));
-      }
-      *field = static_cast<int>(it->second);
-    }
-  }
-  absl::Status Finish() const {
-    if (!bad_.ok()) return bad_;
-    for (const auto& [name, value] : params_) {
-      if (std::find(known_.begin(), known_.end(), name) == known_.end()) {
-        return absl::InvalidArgumentError(absl::StrFormat(
-            "%s has no parameter '%s' (known: %s)", planner_, name, absl::StrJoin(known_, ", ")));
-      }
-    }
-    return absl::OkStatus();
-  }
-
- private:
-  std::string planner_;
-  const PlannerParams& params_;
-  std::vector<std::string> known_;
-  absl::Status bad_;
-};
+// The table. Ranges are in each scenario's C-space units: radians for Panda
+// joints, metres for the discs and spheres; composite ranges are in the
+// product space, so they are larger than single-robot ones.
+std::vector<PlannerEntry> Rows() {
+  std::vector<PlannerEntry> rows;
+  rows.push_back(PlannerRow<CompositeRrtConnectParams, CompositeRrtConnectPlanner>(
+      "composite_rrt_connect", "RRT-Connect in the team's composite C-space, edges by MV",
+      [](ParamBinder& b, CompositeRrtConnectParams& p) { b.Double("range", &p.range); },
+      {{"cage", {{"range", 3.0}}}, {"cross", {{"range", 4.0}}}, {"hetero", {{"range", 3.0}}}}));
+  rows.push_back(PlannerRow<PpStRrtParams, PpStRrtPlanner>(
+      "pp_st_rrt", "prioritized planning, a space-time RRT per robot",
+      [](ParamBinder& b, PpStRrtParams& p) {
+        b.Double("range", &p.range);
+        b.Int("batch_iterations", &p.batch_iterations);
+        b.Double("initial_bound_factor", &p.initial_bound_factor);
+        b.Double("bound_growth", &p.bound_growth);
+        b.Double("max_bound_factor", &p.max_bound_factor);
+        b.Int("goal_roots_per_batch", &p.goal_roots_per_batch);
+        b.Int("sample_attempts", &p.sample_attempts);
+      },
+      {{"cage", {{"range", 2.0}}}, {"cross", {{"range", 3.0}}}, {"hetero", {{"range", 2.0}}}}));
+  rows.push_back(PlannerRow<RrtConnectParams, RrtConnectPlanner>(
+      "rrt_connect", "single-robot RRT-Connect (teams of one robot)",
+      [](ParamBinder& b, RrtConnectParams& p) { b.Double("range", &p.range); },
+      {{"cage", {{"range", 2.0}}}, {"cross", {{"range", 3.0}}}, {"hetero", {{"range", 2.0}}}}));
+  return rows;
+}
 
 }  // namespace
 
+void ParamBinder::Double(const std::string& name, double* field) {
+  names_.push_back(name);
+  if (auto it = params_.find(name); it != params_.end()) *field = it->second;
+}
+
+void ParamBinder::Int(const std::string& name, int* field) {
+  names_.push_back(name);
+  auto it = params_.find(name);
+  if (it == params_.end()) return;
+  if (it->second != std::floor(it->second) || std::fabs(it->second) > 1e9) {
+    if (bad_.ok()) {
+      bad_ = absl::InvalidArgumentError(absl::StrFormat(
+          "%s: parameter %s must be an integer, got %g", planner_, name, it->second));
+    }
+    return;
+  }
+  *field = static_cast<int>(it->second);
+}
+
+void ParamBinder::Bool(const std::string& name, bool* field) {
+  names_.push_back(name);
+  auto it = params_.find(name);
+  if (it == params_.end()) return;
+  if (it->second != 0 && it->second != 1) {
+    if (bad_.ok()) {
+      bad_ = absl::InvalidArgumentError(absl::StrFormat(
+          "%s: parameter %s must be 0 or 1, got %g", planner_, name, it->second));
+    }
+    return;
+  }
+  *field = it->second == 1;
+}
+
+absl::Status ParamBinder::Finish() const {
+  if (!bad_.ok()) return bad_;
+  for (const auto& [name, value] : params_) {
+    if (std::find(names_.begin(), names_.end(), name) == names_.end()) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "%s has no parameter '%s' (known: %s)", planner_, name, absl::StrJoin(names_, ", ")));
+    }
+  }
+  return absl::OkStatus();
+}
+
+const std::vector<PlannerEntry>& RegisteredPlanners() {
+  static const std::vector<PlannerEntry>* rows = new std::vector<PlannerEntry>(Rows());
+  return *rows;
+}
+
 const std::vector<std::string>& PlannerNames() {
-  static const std::vector<std::string> names = {"composite_rrt_connect", "pp_st_rrt",
-                                                 "rrt_connect"};
-  return names;
+  static const std::vector<std::string>* names = [] {
+    auto* v = new std::vector<std::string>;
+    for (const PlannerEntry& e : RegisteredPlanners()) v->push_back(e.name);
+    return v;
+  }();
+  return *names;
+}
+
+absl::StatusOr<const PlannerEntry*> FindPlanner(const std::string& name) {
+  for (const PlannerEntry& e : RegisteredPlanners()) {
+    if (e.name == name) return &e;
+  }
+  return absl::InvalidArgumentError(absl::StrFormat("unknown planner '%s' (known: %s)", name,
+                                                    absl::StrJoin(PlannerNames(), ", ")));
+}
+
+absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const std::string& name,
+                                                     const PlannerParams& params) {
+  absl::StatusOr<const PlannerEntry*> entry = FindPlanner(name);
+  if (!entry.ok()) return entry.status();
+  return (*entry)->make(params);
+}
+
+const std::vector<std::string>& ScenarioFamilies() {
+  static const std::vector<std::string>* families =
+      new std::vector<std::string>{"cage", "cross", "hetero"};
+  return *families;
+}
+
+absl::StatusOr<PlannerParams> DefaultPlannerParams(const std::string& planner,
+                                                   const std::string& family) {
+  absl::StatusOr<const PlannerEntry*> entry = FindPlanner(planner);
+  if (!entry.ok()) return entry.status();
+  auto it = (*entry)->defaults.find(family);
+  if (it == (*entry)->defaults.end()) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("%s has no defaults for scenario family '%s' (known: %s)", planner, family,
+                        absl::StrJoin(ScenarioFamilies(), ", ")));
+  }
+  return it->second;
 }
 
 absl::StatusOr<PlannerParams> ParsePlannerParams(const std::string& text) {
@@ -77,36 +153,6 @@ absl::StatusOr<PlannerParams> ParsePlannerParams(const std::string& text) {
     params[kv[0]] = value;
   }
   return params;
-}
-
-absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const std::string& name,
-                                                     const PlannerParams& params) {
-  ParamBinder bind(name, params);
-  std::unique_ptr<Planner> planner;
-  if (name == "rrt_connect") {
-    RrtConnectParams p;
-    bind.Double("range", &p.range);
-    planner = std::make_unique<RrtConnectPlanner>(p);
-  } else if (name == "composite_rrt_connect") {
-    CompositeRrtConnectParams p;
-    bind.Double("range", &p.range);
-    planner = std::make_unique<CompositeRrtConnectPlanner>(p);
-  } else if (name == "pp_st_rrt") {
-    PpStRrtParams p;
-    bind.Double("range", &p.range);
-    bind.Int("batch_iterations", &p.batch_iterations);
-    bind.Double("initial_bound_factor", &p.initial_bound_factor);
-    bind.Double("bound_growth", &p.bound_growth);
-    bind.Double("max_bound_factor", &p.max_bound_factor);
-    bind.Int("goal_roots_per_batch", &p.goal_roots_per_batch);
-    bind.Int("sample_attempts", &p.sample_attempts);
-    planner = std::make_unique<PpStRrtPlanner>(p);
-  } else {
-    return absl::InvalidArgumentError(absl::StrFormat("unknown planner '%s' (known: %s)", name,
-                                                      absl::StrJoin(PlannerNames(), ", ")));
-  }
-  if (absl::Status s = bind.Finish(); !s.ok()) return s;
-  return planner;
 }
 
 }  // namespace vamrmp

@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "planners/planner.h"
 #include "planners/random.h"
 #include "primitives/team.h"
@@ -55,14 +56,19 @@ struct PpStRrtParams {
 // kind kPanda moved before all others (order kept within each kind).
 std::vector<int> SamplePriorityOrder(const Team& team, Rng& rng);
 
+// kInvalidArgument naming the bad parameter(s).
+absl::Status CheckPpStRrtParams(const PpStRrtParams& params);
+
 class PpStRrtPlanner : public Planner {
  public:
   explicit PpStRrtPlanner(const PpStRrtParams& params = {}) : params_(params) {}
   std::string name() const override { return "pp_st_rrt"; }
-  PlanResult Plan(const PlanningProblem& problem, const PlannerOptions& options,
-                  ValidationBackend& backend) override;
 
  private:
+  absl::Status DoCheckParams() const override;
+  absl::Status DoPlan(const PlanningProblem& problem, SearchContext& ctx,
+                      PathSet* paths) override;
+
   PpStRrtParams params_;
 };
 

@@ -29,7 +29,8 @@ PpStRrtParams Range(double range) {
 
 void ExpectSolvedIdentically(const PlanningProblem& p, const PpStRrtParams& params, uint64_t seed) {
   PpStRrtPlanner planner(params);
-  planners_testing::ExpectSolvedIdentically(planner, p, Options(seed));
+  planners_testing::SphereBackends be(p.team);
+  planners_testing::ExpectSolvedIdentically(planner, p, Options(seed), *be.vamrmp, *be.ss);
 }
 
 TEST(PpStRrtTest, SolvesDiscSwaps) {
@@ -42,8 +43,9 @@ TEST(PpStRrtTest, SolvesDiscSwaps) {
 
 TEST(PpStRrtTest, SolvesPandas) {
   const std::shared_ptr<const Team> team = PandaRing(3);
+  planners_testing::SphereBackends be(team);
   for (uint64_t seed = 1; seed <= (planners_testing::kSanitizer ? 1u : 4u); ++seed) {
-    ExpectSolvedIdentically(RandomProblem(team, seed), {}, seed);
+    ExpectSolvedIdentically(RandomProblem(team, seed, *be.vamrmp), {}, seed);
   }
 }
 
@@ -54,10 +56,10 @@ TEST(PpStRrtTest, WaitsAtTheGoalOnlyWhereItIsSafe) {
   p.start = {{-2, 0}, {0, -3}};
   p.goal = {{0, 0}, {0, 3}};
   for (uint64_t seed = 1; seed <= 6; ++seed) {
-    std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+    std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
     const PlanResult r = PpStRrtPlanner(Range(3.0)).Plan(p, Options(seed), *mv);
     ASSERT_TRUE(r.solved()) << r.status;
-    EXPECT_TRUE(CheckSolution(p, r.paths).ok()) << CheckSolution(p, r.paths);
+    EXPECT_TRUE(planners_testing::CheckWithSs(p, r.paths).ok()) << planners_testing::CheckWithSs(p, r.paths);
   }
 }
 
@@ -85,7 +87,7 @@ TEST(PpStRrtTest, PriorityOrderPutsPandasFirst) {
 
 TEST(PpStRrtTest, HonoursTheTimeLimit) {
   const PlanningProblem p = planners_testing::WalledDiscSwap(4);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlannerOptions o;
   o.time_limit_seconds = 0.2;
   const PlanResult r = PpStRrtPlanner().Plan(p, o, *mv);
@@ -95,7 +97,7 @@ TEST(PpStRrtTest, HonoursTheTimeLimit) {
 
 TEST(PpStRrtTest, RejectsInvalidInputBeforeAnySearch) {
   const PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlanningProblem bad = p;
   bad.start[2] = {0, 0.3f};
   PlanResult r = PpStRrtPlanner().Plan(bad, Options(1), *mv);

@@ -5,7 +5,7 @@
 //
 //   RrtConnectPlanner planner({.range = 2.0});
 //   PlanResult r = planner.Plan({team_of_one, {q_start}, {q_goal}}, {.seed = 3}, *backend);
-//   // or, inside another planner (ARC): PlanRobotRrtConnect(metered, robot, ...)
+//   // inside another planner (ARC): PlanRobotRrtConnect(ctx, robot, q_start, q_goal, {}, &path)
 //
 // Only robot-obstacle and self collisions are checked: as a Planner it takes
 // teams of exactly one robot; PlanRobotRrtConnect plans one robot of a team
@@ -18,7 +18,7 @@
 #include "absl/status/status.h"
 #include "absl/types/span.h"
 #include "planners/planner.h"
-#include "planners/random.h"
+#include "planners/search_context.h"
 #include "primitives/path.h"
 
 namespace vamrmp {
@@ -29,23 +29,30 @@ struct RrtConnectParams {
   double range = 2.0;
 };
 
-// Plans `robot` of the backend's team from `start` to `goal` against the
-// environment and itself. Inputs are trusted (the Planner boundary checked
-// them). On success `path` (dimension of the robot) holds the states on the
-// time grid; the status is as for PlanResult::status.
-absl::Status PlanRobotRrtConnect(MeteredBackend& backend, int robot, absl::Span<const float> start,
-                                 absl::Span<const float> goal, const RrtConnectParams& params,
-                                 const PlannerOptions& options, const Deadline& deadline, Rng& rng,
-                                 RobotPath* path, PlannerStats* stats);
+// kInvalidArgument naming a bad parameter (range must be positive).
+absl::Status CheckRrtConnectParams(const RrtConnectParams& params);
+
+// Plans `robot` of ctx.team() from `start` to `goal` against the environment
+// and itself, with ctx's generator, deadline, caps and statistics (the
+// iterations and nodes add to ctx.stats()). Inputs are trusted: the caller
+// checked them (Plan's ValidateProblem, CheckRrtConnectParams). On success
+// `path` (the robot's dimension) runs from start to goal on the time grid;
+// the status is ctx.CheckLimits' otherwise.
+absl::Status PlanRobotRrtConnect(const SearchContext& ctx, int robot,
+                                 absl::Span<const float> start, absl::Span<const float> goal,
+                                 const RrtConnectParams& params, RobotPath* path);
 
 class RrtConnectPlanner : public Planner {
  public:
   explicit RrtConnectPlanner(const RrtConnectParams& params = {}) : params_(params) {}
   std::string name() const override { return "rrt_connect"; }
-  PlanResult Plan(const PlanningProblem& problem, const PlannerOptions& options,
-                  ValidationBackend& backend) override;
 
  private:
+  absl::Status DoCheckParams() const override { return CheckRrtConnectParams(params_); }
+  absl::Status DoCheckSupported(const PlanningProblem& problem) const override;
+  absl::Status DoPlan(const PlanningProblem& problem, SearchContext& ctx,
+                      PathSet* paths) override;
+
   RrtConnectParams params_;
 };
 

@@ -14,18 +14,19 @@ using planners_testing::SamePaths;
 TEST(RrtConnectTest, SolvesSinglePandaQueriesDeterministically) {
   const int queries = planners_testing::kSanitizer ? 3 : 20;
   const std::shared_ptr<const Team> team = PandaRing(1);
-  std::unique_ptr<ValidationBackend> vamrmp = MakeVamrmpBackend(team);
-  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(team);
+  std::unique_ptr<ValidationBackend> vamrmp = *MakeValidationBackend("vamrmp", team);
+  std::unique_ptr<ValidationBackend> ss = *MakeValidationBackend("ss", team);
   RrtConnectPlanner planner;
   PlannerOptions o;
   o.time_limit_seconds = 20;
   o.max_iterations = 200000;
   for (int q = 0; q < queries; ++q) {
-    const PlanningProblem p = RandomProblem(team, 100 + q);
+    const PlanningProblem p = RandomProblem(team, 100 + q, *vamrmp);
     o.seed = q;
     const PlanResult a = planner.Plan(p, o, *vamrmp);
     ASSERT_TRUE(a.solved()) << a.status;
-    EXPECT_TRUE(CheckSolution(p, a.paths).ok()) << CheckSolution(p, a.paths);
+    const absl::Status check = CheckSolution(p, a.paths, *ss);
+    EXPECT_TRUE(check.ok()) << check;
     const PlanResult again = planner.Plan(p, o, *vamrmp);
     EXPECT_TRUE(SamePaths(a.paths, again.paths));
     const PlanResult b = planner.Plan(p, o, *ss);
@@ -38,24 +39,27 @@ TEST(RrtConnectTest, SolvesSinglePandaQueriesDeterministically) {
 
 TEST(RrtConnectTest, RejectsTeamsOfMoreThanOneRobot) {
   const std::shared_ptr<const Team> team = PandaRing(2);
-  const PlanningProblem p = RandomProblem(team, 1);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", team);
+  const PlanningProblem p = RandomProblem(team, 1, *mv);
   const PlanResult r = RrtConnectPlanner().Plan(p, {}, *mv);
   EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(RrtConnectTest, PlansOneRobotOfATeam) {
   const std::shared_ptr<const Team> team = PandaRing(2);
-  const PlanningProblem p = RandomProblem(team, 3);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", team);
+  const PlanningProblem p = RandomProblem(team, 3, *mv);
   PlannerStats stats;
   MeteredBackend metered(*mv, &stats.primitives);
   Rng rng(5);
+  const PlannerOptions o;
+  const SearchContext ctx(o, Deadline(10), metered, rng, stats);
   RobotPath path(7);
-  PlannerOptions o;
-  const absl::Status s = PlanRobotRrtConnect(metered, 1, p.start[1], p.goal[1], {}, o, Deadline(10),
-                                             rng, &path, &stats);
+  const absl::Status s = PlanRobotRrtConnect(ctx, 1, p.start[1], p.goal[1], {}, &path);
   ASSERT_TRUE(s.ok()) << s;
+  EXPECT_GT(stats.iterations, 0u);
+  EXPECT_GT(stats.primitives.robot_motion_calls, 0u);
+  EXPECT_EQ(path.StateAt(0)[0], p.start[1][0]);
   for (std::size_t t = 0; t < path.size(); ++t) {
     EXPECT_TRUE(*mv->StateValid(1, {path.StateAt(t), 7}));
   }

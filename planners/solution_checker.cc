@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <optional>
 
 #include "absl/strings/str_format.h"
-#include "primitives/baselines/sequential_sphere.h"
 
 namespace vamrmp {
 namespace {
@@ -27,8 +25,14 @@ constexpr float kBoundTolerance = 1e-5f;
 
 }  // namespace
 
-absl::Status CheckSolution(const PlanningProblem& problem, const PathSet& paths) {
+absl::Status CheckSolution(const PlanningProblem& problem, const PathSet& paths,
+                           ValidationBackend& checker) {
   if (problem.team == nullptr) return absl::InvalidArgumentError("the problem has no team");
+  if (&checker.team() != problem.team.get()) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "the '%s' checker backend was made for a different team than the problem's",
+        checker.name()));
+  }
   const Team& team = *problem.team;
   if (absl::Status s = ValidatePathSet(paths, team.dimensions()); !s.ok()) return s;
   if (problem.start.size() != team.size() || problem.goal.size() != team.size()) {
@@ -83,13 +87,12 @@ absl::Status CheckSolution(const PlanningProblem& problem, const PathSet& paths)
       }
     }
   }
-  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(problem.team);
   MvOptions exhaustive;
   exhaustive.early_termination = false;
-  absl::StatusOr<bool> valid = ss->MotionValidation(paths, exhaustive);
+  absl::StatusOr<bool> valid = checker.MotionValidation(paths, exhaustive);
   if (!valid.ok()) return valid.status();
   if (*valid) return absl::OkStatus();
-  absl::StatusOr<std::optional<Conflict>> conflict = ss->FindFirstConflict(paths);
+  absl::StatusOr<std::optional<Conflict>> conflict = checker.FindFirstConflict(paths);
   if (!conflict.ok()) return conflict.status();
   if (conflict->has_value()) {
     return absl::FailedPreconditionError(
@@ -100,7 +103,7 @@ absl::Status CheckSolution(const PlanningProblem& problem, const PathSet& paths)
   for (std::size_t i = 0; i < team.size(); ++i) {
     for (std::size_t t = 0; t < n; ++t) {
       absl::StatusOr<bool> ok =
-          ss->StateValid(int(i), {paths[i].StateAt(t), std::size_t(paths[i].dimension())});
+          checker.StateValid(int(i), {paths[i].StateAt(t), std::size_t(paths[i].dimension())});
       if (ok.ok() && !*ok) {
         return absl::FailedPreconditionError(absl::StrFormat(
             "robot %d collides with the environment or itself at timestep %d", i, t));

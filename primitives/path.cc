@@ -35,16 +35,29 @@ absl::StatusOr<RobotPath> RobotPath::FromStates(int dimension, std::vector<float
 void RobotPath::Append(const float* q) { states_.insert(states_.end(), q, q + dimension_); }
 
 void RobotPath::AppendMotion(const float* q_b, int timesteps) {
-  const std::size_t start = states_.size() - dimension_;
-  states_.reserve(states_.size() + static_cast<std::size_t>(timesteps) * dimension_);
-  for (int t = 1; t <= timesteps; ++t) {
-    // The last state is q_b exactly, not q_a + 1.0 * (q_b - q_a).
-    const float s = static_cast<float>(t) / static_cast<float>(timesteps);
-    for (int j = 0; j < dimension_; ++j) {
-      const float a = states_[start + j];
-      states_.push_back(t == timesteps ? q_b[j] : a + s * (q_b[j] - a));
-    }
+  const std::size_t first = states_.size();
+  states_.resize(first + static_cast<std::size_t>(timesteps) * dimension_);
+  const float* a = states_.data() + first - dimension_;
+  float* out = states_.data() + first;
+  const float steps = static_cast<float>(timesteps);
+  for (int t = 1; t < timesteps; ++t, out += dimension_) {
+    const float s = static_cast<float>(t) / steps;
+    for (int j = 0; j < dimension_; ++j) out[j] = a[j] + s * (q_b[j] - a[j]);
   }
+  // The last state is q_b exactly, not q_a + 1.0 * (q_b - q_a).
+  std::copy(q_b, q_b + dimension_, out);
+}
+
+void RobotPath::AssignMotion(const float* q_a, const float* q_b, int timesteps) {
+  states_.clear();
+  states_.reserve(static_cast<std::size_t>(timesteps + 1) * dimension_);
+  states_.insert(states_.end(), q_a, q_a + dimension_);
+  AppendMotion(q_b, timesteps);
+}
+
+void RobotPath::AppendPath(const RobotPath& other, std::size_t first) {
+  if (first >= other.size()) return;
+  states_.insert(states_.end(), other.states_.begin() + first * dimension_, other.states_.end());
 }
 
 int MotionTimesteps(absl::Span<const float> q_a, absl::Span<const float> q_b) {

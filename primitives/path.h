@@ -53,9 +53,28 @@ class RobotPath {
   // on states they produced; use FromStates for user input.
   void Append(const float* q);
   // Appends the straight-line motion from the last state to q_b, sampled on
-  // the time grid of `timesteps` steps (states at t = 1..timesteps). Requires
-  // !empty() and timesteps >= 1.
+  // the time grid of `timesteps` steps (states at t = 1..timesteps): state t
+  // is a + (t / T) (q_b - a) in float (s = float(t) / float(T) first), the
+  // last one q_b exactly. Requires !empty() and timesteps >= 1. Grows the
+  // storage once per call.
   void AppendMotion(const float* q_b, int timesteps);
+  // The path becomes the motion q_a -> q_b over `timesteps` (timesteps + 1
+  // states, q_a first), the same states as Append(q_a) then AppendMotion.
+  // Reuses the storage: refilling one path per edge allocates nothing once
+  // the capacity suffices. q_a and q_b must not point into this path.
+  void AssignMotion(const float* q_a, const float* q_b, int timesteps);
+  // Appends states first..size()-1 of `other` (same dimension, not this path).
+  void AppendPath(const RobotPath& other, std::size_t first = 0);
+
+  // Removes every state (keeps the capacity and the dimension).
+  void Clear() { states_.clear(); }
+  // Room for `timesteps` states without reallocating.
+  void Reserve(std::size_t timesteps) { states_.reserve(timesteps * dimension_); }
+  // Exactly `timesteps` states: extra ones dropped, new ones zero (to be
+  // written through MutableStateAt). One allocation at most.
+  void Resize(std::size_t timesteps) { states_.resize(timesteps * dimension_); }
+  // Writable state t < size() (not padded).
+  float* MutableStateAt(std::size_t t) { return states_.data() + t * dimension_; }
 
  private:
   int dimension_;

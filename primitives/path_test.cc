@@ -99,6 +99,94 @@ TEST(DiscretiseTest, RejectsBadInput) {
               HasSubstr("finite"));
 }
 
+// The grid's defining formula, written out independently of RobotPath:
+// state t of a -> b over T steps is a + (float(t) / float(T)) (b - a) in
+// float, the last state b itself.
+std::vector<float> ReferenceMotion(const std::vector<float>& a, const std::vector<float>& b,
+                                   int timesteps) {
+  std::vector<float> out(a);
+  for (int t = 1; t <= timesteps; ++t) {
+    const float s = static_cast<float>(t) / static_cast<float>(timesteps);
+    for (std::size_t j = 0; j < a.size(); ++j) {
+      out.push_back(t == timesteps ? b[j] : a[j] + s * (b[j] - a[j]));
+    }
+  }
+  return out;
+}
+
+TEST(RobotPathTest, AssignAndAppendMotionMatchDiscretiseCompositeMotionExactly) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  RobotPath reused(1);
+  int inexact = 0;  // states that differ from the double-precision line
+  for (int trial = 0; trial < 300; ++trial) {
+    const int dim = 1 + trial % 7;
+    std::vector<float> a(dim), b(dim), c(dim), other(2);
+    for (int j = 0; j < dim; ++j) {
+      a[j] = u(rng);
+      b[j] = u(rng);
+      c[j] = u(rng);
+    }
+    for (float& x : other) x = u(rng);
+    // A composite motion with a second robot that may be the slower one.
+    const PathSet composite = *DiscretiseCompositeMotion({a, other}, {b, {0.0f, 0.0f}});
+    const int timesteps = static_cast<int>(composite[0].size()) - 1;
+    if (reused.dimension() != dim) reused = RobotPath(dim);
+    reused.AssignMotion(a.data(), b.data(), timesteps);
+    const std::vector<float> reference = ReferenceMotion(a, b, timesteps);
+    ASSERT_EQ(reused.size(), composite[0].size());
+    for (std::size_t k = 0; k < reference.size(); ++k) {
+      ASSERT_EQ(reused.states()[k], composite[0].states()[k]) << trial << " " << k;
+      ASSERT_EQ(reused.states()[k], reference[k]) << trial << " " << k;
+      const std::size_t t = k / dim, j = k % dim;
+      const double exact = double(a[j]) + double(t) / timesteps * (double(b[j]) - double(a[j]));
+      inexact += reused.states()[k] != static_cast<float>(exact);
+    }
+    // Appending a second motion continues from the last state, b.
+    const int more = MotionTimesteps(b, c);
+    reused.AppendMotion(c.data(), more);
+    std::vector<float> tail = ReferenceMotion(b, c, more);
+    std::vector<float> expected = reference;
+    expected.insert(expected.end(), tail.begin() + dim, tail.end());
+    ASSERT_EQ(reused.states().size(), expected.size());
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      ASSERT_EQ(reused.states()[k], expected[k]) << trial << " " << k;
+    }
+  }
+  EXPECT_GT(inexact, 0);  // the float formula, not a more exact one
+}
+
+TEST(RobotPathTest, ClearReserveResizeAndAppendPath) {
+  RobotPath p(2);
+  p.Reserve(100);
+  const float a[] = {1, 2}, b[] = {3, 4};
+  p.AssignMotion(a, b, 4);
+  ASSERT_EQ(p.size(), 5u);
+  const float* data = p.states().data();
+  p.Clear();
+  EXPECT_TRUE(p.empty());
+  EXPECT_EQ(p.dimension(), 2);
+  p.AssignMotion(b, a, 10);  // within the reserve: no reallocation
+  EXPECT_EQ(p.states().data(), data);
+  EXPECT_EQ(p.StateAt(0)[0], 3);
+  EXPECT_EQ(p.StateAt(10)[1], 2);
+
+  RobotPath q(2);
+  q.Resize(3);
+  EXPECT_EQ(q.size(), 3u);
+  EXPECT_EQ(q.StateAt(2)[1], 0.0f);
+  q.MutableStateAt(1)[0] = 7;
+  EXPECT_EQ(q.StateAt(1)[0], 7);
+  q.AppendPath(p, 9);  // states 9 and 10 of p
+  ASSERT_EQ(q.size(), 5u);
+  EXPECT_EQ(q.StateAt(3)[0], p.StateAt(9)[0]);
+  EXPECT_EQ(q.StateAt(4)[1], 2);
+  q.AppendPath(p, 11);  // past the end: nothing
+  EXPECT_EQ(q.size(), 5u);
+  q.Resize(1);
+  EXPECT_EQ(q.size(), 1u);
+}
+
 TEST(ValidatePathSetTest, NamesTheOffendingRobot) {
   PathSet paths;
   paths.push_back(*RobotPath::FromStates(2, {0, 0}));

@@ -1,6 +1,11 @@
 // Test fixtures for the planners: small teams built from primitives and
 // robots only (the experiments' scenarios depend on planners, not the other
-// way round), seeded valid problems, and both sphere backends.
+// way round), seeded valid problems, and the solve-identically check on two
+// backends the caller makes (usually "vamrmp" and "ss", by name through
+// primitives/backends.h).
+//
+//   SphereBackends be(p.team);
+//   planners_testing::ExpectSolvedIdentically(planner, p, options, *be.vamrmp, *be.ss);
 #ifndef VAMRMP_PLANNERS_INTERNAL_PLANNER_TEST_UTIL_H_
 #define VAMRMP_PLANNERS_INTERNAL_PLANNER_TEST_UTIL_H_
 
@@ -14,8 +19,7 @@
 #include "gtest/gtest.h"
 #include "planners/planner.h"
 #include "planners/solution_checker.h"
-#include "primitives/baselines/sequential_sphere.h"
-#include "primitives/motion_validation.h"
+#include "primitives/backends.h"
 #include "robots/panda.h"
 #include "robots/point_robots.h"
 
@@ -99,13 +103,28 @@ inline CompositeConfig SampleValid(const Team& team, ValidationBackend& mv, std:
   return q;
 }
 
-inline PlanningProblem RandomProblem(std::shared_ptr<const Team> team, uint64_t seed) {
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(team);
+// The two sphere backends of a team: "vamrmp" (SIMD) and "ss" (scalar; the
+// solution checker's usual backend).
+struct SphereBackends {
+  explicit SphereBackends(std::shared_ptr<const Team> team)
+      : vamrmp(*MakeValidationBackend("vamrmp", team)), ss(*MakeValidationBackend("ss", team)) {}
+  std::unique_ptr<ValidationBackend> vamrmp, ss;
+};
+
+// CheckSolution with a fresh "ss" backend for p's team.
+inline absl::Status CheckWithSs(const PlanningProblem& p, const PathSet& paths) {
+  return CheckSolution(p, paths, **MakeValidationBackend("ss", p.team));
+}
+
+// A problem with valid start and goal, sampled with `backend`'s answers.
+inline PlanningProblem RandomProblem(std::shared_ptr<const Team> team, uint64_t seed,
+                                     ValidationBackend& backend) {
+  ValidationBackend& mv = backend;
   std::mt19937_64 rng(seed);
   PlanningProblem p;
   p.team = team;
-  p.start = SampleValid(*team, *mv, rng);
-  p.goal = SampleValid(*team, *mv, rng);
+  p.start = SampleValid(*team, mv, rng);
+  p.goal = SampleValid(*team, mv, rng);
   return p;
 }
 
@@ -119,21 +138,22 @@ inline bool SamePaths(const PathSet& a, const PathSet& b) {
   return true;
 }
 
-// Plans p with `planner` on vamrmp twice and on ss once: the result is
-// solved, passes the checker, is reproducible, and is identical on both
-// sphere backends (same paths, same iterations, same primitive calls).
-// Returns the vamrmp result for further checks.
+// Plans p with `planner` on `first` twice and on `second` once: the result
+// is solved, passes CheckSolution on `second` (pass the scalar "ss" there),
+// is reproducible, and is identical on both backends (same paths, same
+// iterations, same primitive calls). Returns the first result for further
+// checks.
 inline PlanResult ExpectSolvedIdentically(Planner& planner, const PlanningProblem& p,
-                                          const PlannerOptions& options) {
-  std::unique_ptr<ValidationBackend> vamrmp = MakeVamrmpBackend(p.team);
-  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(p.team);
-  const PlanResult a = planner.Plan(p, options, *vamrmp);
+                                          const PlannerOptions& options, ValidationBackend& first,
+                                          ValidationBackend& second) {
+  const PlanResult a = planner.Plan(p, options, first);
   EXPECT_TRUE(a.solved()) << a.status;
   if (!a.solved()) return a;
-  EXPECT_TRUE(CheckSolution(p, a.paths).ok()) << CheckSolution(p, a.paths);
-  const PlanResult again = planner.Plan(p, options, *vamrmp);
+  const absl::Status check = CheckSolution(p, a.paths, second);
+  EXPECT_TRUE(check.ok()) << check;
+  const PlanResult again = planner.Plan(p, options, first);
   EXPECT_TRUE(SamePaths(a.paths, again.paths));
-  const PlanResult b = planner.Plan(p, options, *ss);
+  const PlanResult b = planner.Plan(p, options, second);
   EXPECT_TRUE(b.solved()) << b.status;
   EXPECT_TRUE(SamePaths(a.paths, b.paths)) << "seed " << options.seed;
   EXPECT_EQ(a.stats.iterations, b.stats.iterations);

@@ -1,0 +1,91 @@
+// The tree nodes of every sampling-based planner, in structure-of-arrays
+// form (coordinate j of every node contiguous, so the nearest-neighbour scan
+// is a unit-stride loop per dimension the compiler vectorises), with a parent
+// and an integer timestep per node; and the one Steer.
+//
+//   NodeStore tree(space.dimension(), /*reserve=*/1 << 14);
+//   tree.Add(start, /*parent=*/-1);                  // space-time: Add(q, -1, t)
+//   const int near = tree.Nearest(q_rand);           // or NearestReachable(q, t, kForward)
+//
+// Steer(from, to, range, space, out) moves at most `range` towards `to`,
+// clamped to the bounds of a ConfigurationSampler (planners/sampler.h).
+#ifndef VAMRMP_PLANNERS_NODE_STORE_H_
+#define VAMRMP_PLANNERS_NODE_STORE_H_
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "planners/sampler.h"
+
+namespace vamrmp {
+
+// Which nodes NearestReachable considers.
+enum class TimeDirection {
+  kForward,   // nodes earlier than t (a start tree: edges go node -> sample)
+  kBackward,  // nodes later than t (a goal tree: edges go sample -> node)
+};
+
+class NodeStore {
+ public:
+  NodeStore() = default;
+  NodeStore(int dimension, std::size_t reserve) { Init(dimension, reserve); }
+  // Empties the store for nodes of `dimension` coordinates; storage for
+  // `reserve` nodes is allocated up front (more grow by amortised doubling).
+  void Init(int dimension, std::size_t reserve);
+
+  std::size_t size() const { return parent_.size(); }
+  bool empty() const { return parent_.empty(); }
+  int dimension() const { return dimension_; }
+  int parent(std::size_t i) const { return parent_[i]; }
+  int64_t time(std::size_t i) const { return time_[i]; }
+  float coordinate(std::size_t i, int j) const { return coords_[j][i]; }
+
+  // Adds a node (dimension() floats at q); returns its index. parent -1: a root.
+  int Add(const float* q, int parent, int64_t time = 0);
+  // Copies node i's coordinates into q.
+  void Get(std::size_t i, float* q) const {
+    for (int j = 0; j < dimension_; ++j) q[j] = coords_[j][i];
+  }
+  // The node indices from its root down to `node` (root first).
+  std::vector<int> RootPath(int node) const;
+
+  // The node nearest to q by squared Euclidean distance (float); ties go to
+  // the lowest index, so the answer does not depend on vectorisation.
+  // Requires !empty(). A linear scan: for the trees these planners grow
+  // (hundreds to tens of thousands of nodes) a few microseconds, with no
+  // rebalancing or per-node heap objects.
+  int Nearest(const float* q) const;
+
+  // Space-time trees: among the nodes from which (q, t) can be reached under
+  // the 1/128 speed rule (kForward: time(i) < t and 128 |q_i - q| <= t -
+  // time(i); kBackward: the same with time running the other way), the one
+  // nearest by |q_i - q|^2 + (dt / 128)^2 (time measured as the distance a
+  // robot could cover in it), in float; ties to the lowest index; -1 if none.
+  // The float filter only preselects: check the edge exactly with
+  // MotionTimesteps.
+  int NearestReachable(const float* q, int64_t t, TimeDirection direction) const;
+
+ private:
+  // dist_[i] = |node i - q|^2 in float, accumulated coordinate by coordinate.
+  void SquaredDistances(const float* q) const;
+
+  int dimension_ = 0;
+  std::vector<std::vector<float>> coords_;
+  std::vector<int> parent_;
+  std::vector<int64_t> time_;
+  mutable std::vector<float> dist_;
+};
+
+// Moves at most `range` (Euclidean, computed in double) from `from` towards
+// `to`: if |to - from| <= range, out = to exactly and the result is true;
+// otherwise out = from + s (to - from) with s = float(range / |to - from|),
+// clamped to the bounds of `space` (rounding must not leave the bounds the
+// endpoints obey), and false. `fraction` (optional) gets 1 or range / |to - from|.
+// dimension = space.dimension(); out may not alias from or to.
+bool Steer(const float* from, const float* to, double range, const ConfigurationSampler& space,
+           float* out, double* fraction = nullptr);
+
+}  // namespace vamrmp
+
+#endif  // VAMRMP_PLANNERS_NODE_STORE_H_

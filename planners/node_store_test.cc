@@ -1,0 +1,194 @@
+#include "planners/node_store.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "Eigen/Core"
+#include "gtest/gtest.h"
+#include "planners/random.h"
+#include "planners/sampler.h"
+
+namespace vamrmp {
+namespace {
+
+// Coordinates on a coarse grid, so exact ties between nodes are common.
+std::vector<float> GridPoint(Rng& rng, int dim) {
+  std::vector<float> q(dim);
+  for (float& x : q) x = 0.25f * static_cast<float>(rng.UniformInt(-4, 4));
+  return q;
+}
+
+TEST(NodeStoreTest, NearestMatchesABruteForceScanWithTiesToTheLowestIndex) {
+  Rng rng(11);
+  int ties = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int dim = 1 + trial % 7;
+    std::vector<std::vector<float>> nodes;
+    NodeStore store(dim, 4);  // small reserve: growth beyond it is exercised
+    const int n = 1 + trial * 3;
+    for (int k = 0; k < n; ++k) {
+      nodes.push_back(GridPoint(rng, dim));
+      EXPECT_EQ(store.Add(nodes.back().data(), k - 1), k);
+    }
+    for (int query = 0; query < 20; ++query) {
+      const std::vector<float> q = GridPoint(rng, dim);
+      int best = -1, count_best = 0;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < n; ++k) {
+        double d = 0;  // exact on the grid, in double
+        for (int j = 0; j < dim; ++j) d += double(nodes[k][j] - q[j]) * (nodes[k][j] - q[j]);
+        if (d < best_d) {
+          best_d = d;
+          best = k;
+          count_best = 1;
+        } else if (d == best_d) {
+          ++count_best;
+        }
+      }
+      ties += count_best > 1;
+      ASSERT_EQ(store.Nearest(q.data()), best) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(ties, 50);  // the tie rule was exercised
+}
+
+TEST(NodeStoreTest, KeepsCoordinatesParentsTimesAndRootPaths) {
+  NodeStore store(2, 1);
+  const float a[] = {1, 2}, b[] = {3, 4}, c[] = {5, 6};
+  store.Add(a, -1, 0);
+  store.Add(b, 0, 7);
+  store.Add(c, 1, 9);
+  float q[2];
+  store.Get(2, q);
+  EXPECT_EQ(q[0], 5);
+  EXPECT_EQ(q[1], 6);
+  EXPECT_EQ(store.coordinate(1, 1), 4);
+  EXPECT_EQ(store.parent(2), 1);
+  EXPECT_EQ(store.time(1), 7);
+  EXPECT_EQ(store.RootPath(2), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(store.RootPath(0), (std::vector<int>{0}));
+}
+
+// The brute-force reference of NearestReachable, in double.
+int ReachableReference(const std::vector<std::vector<float>>& q, const std::vector<int64_t>& t,
+                       const std::vector<float>& x, int64_t tx, bool forward) {
+  int best = -1;
+  double best_s = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double dt = double(forward ? tx - t[i] : t[i] - tx);
+    double d = 0;
+    for (std::size_t j = 0; j < x.size(); ++j) d += double(q[i][j] - x[j]) * (q[i][j] - x[j]);
+    if (dt <= 0 || 128.0 * 128.0 * d > dt * dt) continue;
+    const double s = d + dt * dt / (128.0 * 128.0);
+    if (s < best_s) {
+      best_s = s;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+TEST(NodeStoreTest, NearestReachableOnlyConsidersEarlierOrLaterReachableNodes) {
+  Rng rng(5);
+  int none = 0, found = 0, closer_but_later = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int dim = 1 + trial % 3;
+    std::vector<std::vector<float>> q;
+    std::vector<int64_t> t;
+    NodeStore store(dim, 8);
+    for (int k = 0; k < 30; ++k) {
+      // Coordinates on a 1/32 grid and times up to 400: distances and
+      // scores are exact in float and double, so only the rule can differ.
+      std::vector<float> x(dim);
+      for (float& v : x) v = static_cast<float>(rng.UniformInt(-32, 32)) / 32.0f;
+      q.push_back(x);
+      t.push_back(rng.UniformInt(0, 400));
+      store.Add(x.data(), -1, t.back());
+    }
+    for (int query = 0; query < 30; ++query) {
+      std::vector<float> x(dim);
+      for (float& v : x) v = static_cast<float>(rng.UniformInt(-32, 32)) / 32.0f;
+      const int64_t tx = rng.UniformInt(0, 400);
+      for (const bool forward : {true, false}) {
+        const int expected = ReachableReference(q, t, x, tx, forward);
+        const int got = store.NearestReachable(
+            x.data(), tx, forward ? TimeDirection::kForward : TimeDirection::kBackward);
+        ASSERT_EQ(got, expected) << trial << " " << query << " " << forward;
+        if (got < 0) {
+          ++none;
+          continue;
+        }
+        ++found;
+        EXPECT_TRUE(forward ? t[got] < tx : t[got] > tx);
+        // The plain nearest may be a node on the wrong side of tx.
+        closer_but_later += store.Nearest(x.data()) != got;
+      }
+    }
+  }
+  EXPECT_GT(none, 0);
+  EXPECT_GT(found, 100);
+  EXPECT_GT(closer_but_later, 0);
+}
+
+TEST(SteerTest, MatchesAnEigenReferenceAndStaysInBounds) {
+  Rng rng(3);
+  const ConfigurationSampler space({-1, -2, -3, -0.5f, -4}, {1, 2, 3, 0.5f, 4});
+  int reached = 0, stepped = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<float> from(5), to(5), out(5);
+    space.Sample(rng, from.data());
+    space.Sample(rng, to.data());
+    const double range = 0.1 + 5.0 * rng.Uniform01();
+    double fraction = -1;
+    const bool r = Steer(from.data(), to.data(), range, space, out.data(), &fraction);
+    const Eigen::VectorXd a = Eigen::Map<const Eigen::VectorXf>(from.data(), 5).cast<double>();
+    const Eigen::VectorXd b = Eigen::Map<const Eigen::VectorXf>(to.data(), 5).cast<double>();
+    const double d = (b - a).norm();
+    EXPECT_EQ(r, d <= range) << trial;
+    if (r) {
+      ++reached;
+      EXPECT_EQ(fraction, 1.0);
+      for (int j = 0; j < 5; ++j) EXPECT_EQ(out[j], to[j]);
+      continue;
+    }
+    ++stepped;
+    EXPECT_NEAR(fraction, range / d, 1e-12);
+    const Eigen::VectorXd expected = a + (range / d) * (b - a);
+    for (int j = 0; j < 5; ++j) {
+      EXPECT_NEAR(out[j], expected[j], 1e-5) << trial;
+      EXPECT_GE(out[j], space.lower()[j]);
+      EXPECT_LE(out[j], space.upper()[j]);
+    }
+    EXPECT_NEAR((Eigen::Map<const Eigen::VectorXf>(out.data(), 5).cast<double>() - a).norm(),
+                range, 1e-5);
+  }
+  EXPECT_GT(reached, 100);
+  EXPECT_GT(stepped, 100);
+}
+
+TEST(SteerTest, ClampsRoundingAtTheBounds) {
+  // Steering almost all the way to a target on the upper bound: the float
+  // interpolation from + s (to - from) can round past the bound; the result
+  // never does.
+  const ConfigurationSampler space({-3, -3}, {3, 3});
+  Rng rng(9);
+  int raw_outside = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const float from[] = {rng.Uniform(-3, 3), rng.Uniform(-3, 3)};
+    const float to[] = {3.0f, rng.Uniform(-3, 3)};
+    const double d = std::hypot(double(to[0]) - from[0], double(to[1]) - from[1]);
+    const double range = d * (1 - 1e-7 * rng.Uniform01());
+    float out[2];
+    if (Steer(from, to, range, space, out)) continue;
+    const float s = static_cast<float>(range / d);
+    raw_outside += from[0] + s * (to[0] - from[0]) > 3.0f;
+    ASSERT_LE(out[0], 3.0f);
+    ASSERT_GE(out[1], -3.0f);
+    ASSERT_LE(out[1], 3.0f);
+  }
+  EXPECT_GT(raw_outside, 0);  // the clamp was needed
+}
+
+}  // namespace
+}  // namespace vamrmp

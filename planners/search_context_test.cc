@@ -1,0 +1,114 @@
+#include "planners/search_context.h"
+
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "gtest/gtest.h"
+#include "planners/internal/planner_test_util.h"
+#include "primitives/backends.h"
+
+namespace vamrmp {
+namespace {
+
+struct Fixture {
+  Fixture() : problem(planners_testing::DiscSwap(2)) {
+    backend = *MakeValidationBackend("ss", problem.team);
+  }
+  PlanningProblem problem;
+  std::unique_ptr<ValidationBackend> backend;
+};
+
+TEST(SearchContextTest, CheckLimitsReportsIterationsNodesAndTheDeadline) {
+  Fixture f;
+  PlannerStats stats;
+  MeteredBackend metered(*f.backend, &stats.primitives);
+  Rng rng(1);
+  PlannerOptions o;
+  o.max_iterations = 10;
+  o.max_nodes = 100;
+  const SearchContext ctx(o, Deadline(60), metered, rng, stats);
+  EXPECT_TRUE(ctx.CheckLimits(99).ok());
+  EXPECT_EQ(ctx.CheckLimits(100).code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_NE(ctx.CheckLimits(100).message().find("node cap 100"), absl::string_view::npos);
+  stats.iterations = 10;
+  const absl::Status s = ctx.CheckLimits(0);
+  EXPECT_EQ(s.code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_NE(s.message().find("iteration cap 10"), absl::string_view::npos) << s;
+
+  const SearchContext expired(o, Deadline(1e-9), metered, rng, stats);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_EQ(expired.CheckLimits(0).code(), absl::StatusCode::kDeadlineExceeded);
+  EXPECT_EQ(&expired.rng(), &ctx.rng());
+  EXPECT_EQ(&expired.stats(), &stats);
+  EXPECT_EQ(&ctx.team(), f.problem.team.get());
+}
+
+TEST(SearchContextTest, ABackendErrorComesFirst) {
+  Fixture f;
+  PlannerStats stats;
+  MeteredBackend metered(*f.backend, &stats.primitives);
+  Rng rng(1);
+  const PlannerOptions o;
+  const SearchContext ctx(o, Deadline(60), metered, rng, stats);
+  EXPECT_TRUE(ctx.BackendStatus().ok());
+  const float q[] = {0, 0, 0};  // wrong dimension: the backend fails
+  EXPECT_FALSE(metered.StateValid(0, q));
+  EXPECT_FALSE(metered.ok());
+  EXPECT_EQ(ctx.CheckLimits(0).code(), absl::StatusCode::kInternal);
+  EXPECT_EQ(stats.primitives.state_calls, 1u);
+}
+
+TEST(SearchContextTest, ChildrenShareStateButNarrowTheirLimits) {
+  Fixture f;
+  PlannerStats stats;
+  MeteredBackend metered(*f.backend, &stats.primitives);
+  Rng rng(1);
+  PlannerOptions o;
+  o.max_iterations = 100;
+  const SearchContext ctx(o, Deadline(60), metered, rng, stats);
+  stats.iterations = 40;
+  const SearchContext budget = ctx.WithIterationBudget(5);
+  stats.iterations = 44;
+  EXPECT_TRUE(budget.CheckLimits(0).ok());
+  stats.iterations = 45;
+  EXPECT_EQ(budget.CheckLimits(0).code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_TRUE(ctx.CheckLimits(0).ok());
+  // A budget beyond the parent's cap stops at the cap; a zero budget at once.
+  EXPECT_TRUE(ctx.WithIterationBudget(1000).CheckLimits(0).ok());
+  stats.iterations = 100;
+  EXPECT_FALSE(ctx.WithIterationBudget(1000).CheckLimits(0).ok());
+  stats.iterations = 0;
+  EXPECT_FALSE(ctx.WithIterationBudget(0).CheckLimits(0).ok());
+  EXPECT_TRUE(ctx.WithIterationBudget(~uint64_t{0}).CheckLimits(0).ok());
+
+  const SearchContext soon = ctx.WithTimeLimit(1e-9);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_EQ(soon.CheckLimits(0).code(), absl::StatusCode::kDeadlineExceeded);
+  EXPECT_TRUE(ctx.CheckLimits(0).ok());
+  // A longer limit cannot extend the parent's deadline.
+  const SearchContext short_parent(o, Deadline(1e-9), metered, rng, stats);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_FALSE(short_parent.WithTimeLimit(100).CheckLimits(0).ok());
+  EXPECT_GT(ctx.deadline().Remaining(), 50);
+  EXPECT_LE(ctx.WithTimeLimit(2).deadline().Remaining(), 2);
+
+  // Another backend, metered into the same statistics.
+  std::unique_ptr<ValidationBackend> other = *MakeValidationBackend("vamrmp", f.problem.team);
+  MeteredBackend other_metered(*other, &stats.primitives);
+  const SearchContext swapped = ctx.WithBackend(other_metered);
+  EXPECT_EQ(&swapped.backend(), &other_metered);
+  EXPECT_TRUE(swapped.backend().StateValid(0, f.problem.start[0]));
+  EXPECT_EQ(stats.primitives.state_calls, 1u);
+  EXPECT_EQ(&ctx.backend(), &metered);
+}
+
+TEST(DeadlineTest, TreatsHugeAndInfiniteLimitsAsAYear) {
+  EXPECT_FALSE(Deadline(std::numeric_limits<double>::infinity()).Expired());
+  EXPECT_FALSE(Deadline(1e300).Expired());
+  EXPECT_GT(Deadline(1e300).Remaining(), 364.0 * 24 * 3600);
+  EXPECT_LT(Deadline(10).Elapsed(), 1.0);
+}
+
+}  // namespace
+}  // namespace vamrmp
