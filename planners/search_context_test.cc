@@ -11,19 +11,24 @@
 namespace vamrmp {
 namespace {
 
+// A search's parts on a two-disc team: the context's borrowed state.
 struct Fixture {
-  Fixture() : problem(planners_testing::DiscSwap(2)) {
-    backend = *MakeValidationBackend("ss", problem.team);
-  }
+  Fixture()
+      : problem(planners_testing::DiscSwap(2)),
+        backend(*MakeValidationBackend("ss", problem.team)),
+        metered(*backend, &stats.primitives) {}
   PlanningProblem problem;
   std::unique_ptr<ValidationBackend> backend;
+  PlannerStats stats;
+  MeteredBackend metered;
+  Rng rng{1};
 };
 
 TEST(SearchContextTest, CheckLimitsReportsIterationsNodesAndTheDeadline) {
   Fixture f;
-  PlannerStats stats;
-  MeteredBackend metered(*f.backend, &stats.primitives);
-  Rng rng(1);
+  PlannerStats& stats = f.stats;
+  MeteredBackend& metered = f.metered;
+  Rng& rng = f.rng;
   PlannerOptions o;
   o.max_iterations = 10;
   o.max_nodes = 100;
@@ -46,9 +51,9 @@ TEST(SearchContextTest, CheckLimitsReportsIterationsNodesAndTheDeadline) {
 
 TEST(SearchContextTest, ABackendErrorComesFirst) {
   Fixture f;
-  PlannerStats stats;
-  MeteredBackend metered(*f.backend, &stats.primitives);
-  Rng rng(1);
+  PlannerStats& stats = f.stats;
+  MeteredBackend& metered = f.metered;
+  Rng& rng = f.rng;
   const PlannerOptions o;
   const SearchContext ctx(o, Deadline(60), metered, rng, stats);
   EXPECT_TRUE(ctx.BackendStatus().ok());
@@ -61,9 +66,9 @@ TEST(SearchContextTest, ABackendErrorComesFirst) {
 
 TEST(SearchContextTest, ChildrenShareStateButNarrowTheirLimits) {
   Fixture f;
-  PlannerStats stats;
-  MeteredBackend metered(*f.backend, &stats.primitives);
-  Rng rng(1);
+  PlannerStats& stats = f.stats;
+  MeteredBackend& metered = f.metered;
+  Rng& rng = f.rng;
   PlannerOptions o;
   o.max_iterations = 100;
   const SearchContext ctx(o, Deadline(60), metered, rng, stats);

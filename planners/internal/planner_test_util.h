@@ -11,13 +11,14 @@
 
 #include <cstdint>
 #include <memory>
-#include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "gtest/gtest.h"
 #include "planners/planner.h"
+#include "planners/random.h"
+#include "planners/sampler.h"
 #include "planners/solution_checker.h"
 #include "primitives/backends.h"
 #include "robots/panda.h"
@@ -78,17 +79,15 @@ inline std::shared_ptr<const Team> PandaRing(int n) {
 }
 
 // A valid composite configuration, rejection-sampled robot by robot.
-inline CompositeConfig SampleValid(const Team& team, ValidationBackend& mv, std::mt19937_64& rng) {
+inline CompositeConfig SampleValid(const Team& team, ValidationBackend& mv, Rng& rng) {
   CompositeConfig q(team.size());
   std::vector<RobotPath> paths;
   std::vector<int> placed;
   for (std::size_t i = 0; i < team.size(); ++i) {
-    const RobotDescription& d = team.model(i).description();
+    const ConfigurationSampler space = ConfigurationSampler::ForRobot(team.model(i));
     for (;;) {
-      std::vector<float> c(d.dof());
-      for (std::size_t j = 0; j < c.size(); ++j) {
-        c[j] = std::uniform_real_distribution<float>(d.lower[j], d.upper[j])(rng);
-      }
+      std::vector<float> c(space.dimension());
+      space.Sample(rng, c.data());
       const RobotPath state = *RobotPath::FromStates(int(c.size()), c);
       std::vector<const RobotPath*> others;
       for (const RobotPath& p : paths) others.push_back(&p);
@@ -119,12 +118,11 @@ inline absl::Status CheckWithSs(const PlanningProblem& p, const PathSet& paths) 
 // A problem with valid start and goal, sampled with `backend`'s answers.
 inline PlanningProblem RandomProblem(std::shared_ptr<const Team> team, uint64_t seed,
                                      ValidationBackend& backend) {
-  ValidationBackend& mv = backend;
-  std::mt19937_64 rng(seed);
+  Rng rng(seed);
   PlanningProblem p;
   p.team = team;
-  p.start = SampleValid(*team, mv, rng);
-  p.goal = SampleValid(*team, mv, rng);
+  p.start = SampleValid(*team, backend, rng);
+  p.goal = SampleValid(*team, backend, rng);
   return p;
 }
 
