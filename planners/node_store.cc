@@ -86,6 +86,17 @@ int NodeStore::NearestReachable(const float* q, int64_t t, TimeDirection directi
   return best;
 }
 
+void NodeStore::NearestK(const float* q, std::size_t k, std::vector<int>* out) const {
+  SquaredDistances(q);
+  const std::size_t n = std::min(k, size());
+  out->resize(size());
+  for (std::size_t i = 0; i < size(); ++i) (*out)[i] = static_cast<int>(i);
+  const float* d = dist_.data();
+  auto closer = [d](int a, int b) { return d[a] < d[b] || (d[a] == d[b] && a < b); };
+  std::partial_sort(out->begin(), out->begin() + n, out->end(), closer);
+  out->resize(n);
+}
+
 bool Steer(const float* from, const float* to, double range, const ConfigurationSampler& space,
            float* out, double* fraction) {
   const int dim = space.dimension();
@@ -108,6 +119,28 @@ bool Steer(const float* from, const float* to, double range, const Configuration
   }
   if (fraction != nullptr) *fraction = lambda;
   return false;
+}
+
+bool SteerSpaceTime(const float* q_near, int64_t t_near, const float* q_s, int64_t t_s,
+                    TimeDirection direction, double range, const ConfigurationSampler& space,
+                    float* q_new, int64_t* t_new, bool* reached) {
+  const bool forward = direction == TimeDirection::kForward;
+  const int64_t span = forward ? t_s - t_near : t_near - t_s;
+  if (span < 1) return false;
+  const std::size_t dim = static_cast<std::size_t>(space.dimension());
+  double lambda = 1;
+  if (Steer(q_near, q_s, range, space, q_new, &lambda)) {
+    *t_new = t_s;
+    *reached = true;
+    return MotionTimesteps({q_near, dim}, {q_new, dim}) <= span;
+  }
+  const int64_t steps =
+      std::max<int64_t>(static_cast<int64_t>(std::ceil(lambda * static_cast<double>(span))),
+                        MotionTimesteps({q_near, dim}, {q_new, dim}));
+  if (steps > span) return false;
+  *t_new = forward ? t_near + steps : t_near - steps;
+  *reached = false;
+  return true;
 }
 
 }  // namespace vamrmp

@@ -8,7 +8,8 @@
 //   const int near = tree.Nearest(q_rand);           // or NearestReachable(q, t, kForward)
 //
 // Steer(from, to, range, space, out) moves at most `range` towards `to`,
-// clamped to the bounds of a ConfigurationSampler (planners/sampler.h).
+// clamped to the bounds of a ConfigurationSampler (planners/sampler.h);
+// SteerSpaceTime does the same for (q, t) nodes under the 1/128 rule.
 #ifndef VAMRMP_PLANNERS_NODE_STORE_H_
 #define VAMRMP_PLANNERS_NODE_STORE_H_
 
@@ -66,6 +67,11 @@ class NodeStore {
   // MotionTimesteps.
   int NearestReachable(const float* q, int64_t t, TimeDirection direction) const;
 
+  // The min(k, size()) nodes nearest to q, nearest first (squared Euclidean
+  // distance in float; ties to the lower index), into `out` (roadmaps: the
+  // k nearest neighbours of a new vertex).
+  void NearestK(const float* q, std::size_t k, std::vector<int>* out) const;
+
  private:
   // dist_[i] = |node i - q|^2 in float, accumulated coordinate by coordinate.
   void SquaredDistances(const float* q) const;
@@ -85,6 +91,19 @@ class NodeStore {
 // dimension = space.dimension(); out may not alias from or to.
 bool Steer(const float* from, const float* to, double range, const ConfigurationSampler& space,
            float* out, double* fraction = nullptr);
+
+// Steer in space-time, from a tree node (q_near, t_near) towards a sample
+// (q_s, t_s) that lies in `direction` of it (kForward: t_s > t_near): at
+// most `range` in space (Steer), the time taken in proportion to the
+// distance covered and rounded up (slower, never faster than the whole
+// edge), and at least the 1/128 rule's MotionTimesteps. False when the
+// sample is not after (kForward) or before (kBackward) the node, or the
+// step cannot obey the speed rule in the time available; otherwise
+// (q_new, t_new) is the new node and `reached` tells whether it is the
+// sample itself.
+bool SteerSpaceTime(const float* q_near, int64_t t_near, const float* q_s, int64_t t_s,
+                    TimeDirection direction, double range, const ConfigurationSampler& space,
+                    float* q_new, int64_t* t_new, bool* reached);
 
 }  // namespace vamrmp
 

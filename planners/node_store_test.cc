@@ -1,6 +1,8 @@
 #include "planners/node_store.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <limits>
 #include <vector>
 
@@ -51,6 +53,34 @@ TEST(NodeStoreTest, NearestMatchesABruteForceScanWithTiesToTheLowestIndex) {
     }
   }
   EXPECT_GT(ties, 50);  // the tie rule was exercised
+}
+
+TEST(NodeStoreTest, NearestKMatchesASortedBruteForceScan) {
+  Rng rng(21);
+  std::vector<int> got;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int dim = 1 + trial % 4;
+    std::vector<std::vector<float>> nodes;
+    NodeStore store(dim, 2);
+    for (int k = 0; k < 1 + trial; ++k) {
+      nodes.push_back(GridPoint(rng, dim));
+      store.Add(nodes.back().data(), -1);
+    }
+    const std::vector<float> q = GridPoint(rng, dim);
+    std::vector<std::pair<double, int>> ranked;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      double d = 0;
+      for (int j = 0; j < dim; ++j) d += double(nodes[k][j] - q[j]) * (nodes[k][j] - q[j]);
+      ranked.push_back({d, static_cast<int>(k)});
+    }
+    std::sort(ranked.begin(), ranked.end());  // by distance, then index
+    for (const std::size_t k : {std::size_t{1}, std::size_t{5}, std::size_t{100}}) {
+      store.NearestK(q.data(), k, &got);
+      ASSERT_EQ(got.size(), std::min(k, nodes.size()));
+      for (std::size_t r = 0; r < got.size(); ++r) ASSERT_EQ(got[r], ranked[r].second) << trial;
+    }
+    EXPECT_EQ(got.empty() ? -1 : got[0], store.Nearest(q.data()));
+  }
 }
 
 TEST(NodeStoreTest, KeepsCoordinatesParentsTimesAndRootPaths) {
@@ -188,6 +218,64 @@ TEST(SteerTest, ClampsRoundingAtTheBounds) {
     ASSERT_LE(out[1], 3.0f);
   }
   EXPECT_GT(raw_outside, 0);  // the clamp was needed
+}
+
+TEST(SteerSpaceTimeTest, ObeysTheSpeedRuleAndScalesTimeWithTheDistance) {
+  Rng rng(17);
+  const ConfigurationSampler space({-2, -2, -2}, {2, 2, 2});
+  int reached = 0, stepped = 0, refused = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    float q_near[3], q_s[3], q_new[3];
+    space.Sample(rng, q_near);
+    space.Sample(rng, q_s);
+    const int64_t t_near = rng.UniformInt(0, 1000);
+    const int64_t t_s = rng.UniformInt(0, 1000);
+    const bool forward = trial % 2 == 0;
+    const double range = 0.2 + 3.0 * rng.Uniform01();
+    int64_t t_new = -1;
+    bool r = false;
+    const bool ok = SteerSpaceTime(q_near, t_near, q_s, t_s,
+                                   forward ? TimeDirection::kForward : TimeDirection::kBackward,
+                                   range, space, q_new, &t_new, &r);
+    // The reference, in double.
+    const int64_t span = forward ? t_s - t_near : t_near - t_s;
+    double d = 0, step = 0;
+    for (int j = 0; j < 3; ++j) d += (double(q_s[j]) - q_near[j]) * (double(q_s[j]) - q_near[j]);
+    d = std::sqrt(d);
+    if (span < 1) {
+      EXPECT_FALSE(ok);
+      ++refused;
+      continue;
+    }
+    if (!ok) {
+      ++refused;
+      // Refused only when even the spatial step needs more time than the span.
+      const double lambda = std::min(1.0, range / d);
+      EXPECT_GT(std::max(std::ceil(lambda * span - 1e-9), std::ceil(128 * lambda * d - 1e-6)),
+                double(span) - 1e-9);
+      continue;
+    }
+    for (int j = 0; j < 3; ++j) step += (double(q_new[j]) - q_near[j]) * (double(q_new[j]) - q_near[j]);
+    step = std::sqrt(step);
+    const int64_t dt = forward ? t_new - t_near : t_near - t_new;
+    EXPECT_GE(dt, 1);
+    EXPECT_LE(dt, span);
+    EXPECT_LE(std::ceil(128 * step - 1e-6), double(dt));  // the 1/128 rule
+    EXPECT_LE(step, range + 1e-5);
+    EXPECT_EQ(r, d <= range);
+    if (r) {
+      ++reached;
+      EXPECT_EQ(t_new, t_s);
+      for (int j = 0; j < 3; ++j) EXPECT_EQ(q_new[j], q_s[j]);
+    } else {
+      ++stepped;
+      // Time in proportion to the distance covered, rounded up.
+      EXPECT_GE(double(dt), std::ceil(range / d * span) - 1);
+    }
+  }
+  EXPECT_GT(reached, 100);
+  EXPECT_GT(stepped, 100);
+  EXPECT_GT(refused, 100);
 }
 
 }  // namespace

@@ -220,22 +220,8 @@ class StRrt {
   // than the full edge). `reached` iff the result is (q_s, t_s) itself.
   bool SpaceTimeSteer(const SpaceTimeTree& tree, int near, const float* q_near, const float* q_s,
                       int64_t t_s, float* q_new, int64_t* t_new, bool* reached) const {
-    const int64_t t_near = tree.nodes.time(near);
-    const int64_t span = tree.forward ? t_s - t_near : t_near - t_s;
-    if (span < 1) return false;
-    double lambda = 1;
-    if (Steer(q_near, q_s, params_.range, space_, q_new, &lambda)) {
-      *t_new = t_s;
-      *reached = true;
-      return Timesteps(q_near, q_new, dim_) <= span;
-    }
-    const int64_t steps =
-        std::max<int64_t>(static_cast<int64_t>(std::ceil(lambda * static_cast<double>(span))),
-                          Timesteps(q_near, q_new, dim_));
-    if (steps > span) return false;
-    *t_new = tree.forward ? t_near + steps : t_near - steps;
-    *reached = false;
-    return true;
+    return SteerSpaceTime(q_near, tree.nodes.time(near), q_s, t_s, tree.direction(),
+                          params_.range, space_, q_new, t_new, reached);
   }
 
   // Grows tree `b` greedily towards node `target` of tree `a`. On reaching
