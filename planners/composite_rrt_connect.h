@@ -9,8 +9,9 @@
 //   // r.paths: the discretised concatenation of the composite edges
 //
 // Inside another planner (ARC's local subproblems), on robots R of a team:
-// make a backend for the sub-team R (ValidationBackend::ForTeam), meter it
-// into the same statistics and plan with a child context:
+// make a backend for the sub-team R (a Team of those robots in the same
+// environment; e.g. MakeValidationBackend(name, sub_team)), meter it into
+// the same statistics and plan with a child context:
 //
 //   MeteredBackend sub(*sub_backend, &ctx.stats().primitives);
 //   absl::Status s = PlanCompositeRrtConnect(ctx.WithBackend(sub).WithIterationBudget(n),

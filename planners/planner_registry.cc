@@ -143,14 +143,19 @@ absl::StatusOr<PlannerParams> ParsePlannerParams(const std::string& text) {
   if (text.empty()) return params;
   for (absl::string_view entry : absl::StrSplit(text, ',')) {
     entry = absl::StripAsciiWhitespace(entry);
-    const std::vector<std::string> kv = absl::StrSplit(entry, absl::MaxSplits('=', 1));
+    const std::vector<absl::string_view> kv = absl::StrSplit(entry, absl::MaxSplits('=', 1));
     double value = 0;
-    if (kv.size() != 2 || kv[0].empty() || !absl::SimpleAtod(kv[1], &value) ||
-        !std::isfinite(value)) {
+    if (kv.size() != 2 || absl::StripAsciiWhitespace(kv[0]).empty() ||
+        !absl::SimpleAtod(kv[1], &value) || !std::isfinite(value)) {
       return absl::InvalidArgumentError(
           absl::StrFormat("planner parameter '%s' is not name=number", entry));
     }
-    params[kv[0]] = value;
+    const std::string name(absl::StripAsciiWhitespace(kv[0]));
+    if (params.count(name) != 0) {
+      return absl::InvalidArgumentError(
+          absl::StrFormat("planner parameter '%s' is given twice", name));
+    }
+    params[name] = value;
   }
   return params;
 }

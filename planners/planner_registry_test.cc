@@ -105,6 +105,9 @@ TEST(PlannerRegistryTest, ParsesParameters) {
   EXPECT_FALSE(ParsePlannerParams("range=fast").ok());
   EXPECT_FALSE(ParsePlannerParams("=3").ok());
   EXPECT_FALSE(ParsePlannerParams("range=nan").ok());
+  EXPECT_EQ(ParsePlannerParams("range = 2")->at("range"), 2);
+  const absl::Status twice = ParsePlannerParams("range=1,range=2").status();
+  EXPECT_NE(twice.message().find("twice"), absl::string_view::npos) << twice;
 }
 
 }  // namespace

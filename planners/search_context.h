@@ -168,9 +168,9 @@ class SearchContext {
   //   at most `iterations` more iterations (counted in the shared
   //   stats().iterations), within this context's own cap;
   SearchContext WithIterationBudget(uint64_t iterations) const;
-  //   another backend (e.g. one made for a sub-team of the robots with
-  //   ValidationBackend::ForTeam), metered into the same stats().primitives
-  //   by the caller: `MeteredBackend m(*sub, &ctx.stats().primitives);`.
+  //   another backend (e.g. one made for a sub-team of the robots),
+  //   metered into the same stats().primitives by the caller:
+  //   `MeteredBackend m(*sub, &ctx.stats().primitives);`.
   SearchContext WithBackend(MeteredBackend& backend) const {
     SearchContext c = *this;
     c.backend_ = &backend;
