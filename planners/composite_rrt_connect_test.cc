@@ -110,5 +110,52 @@ TEST(CompositeRrtConnectTest, ReportsTheIterationCap) {
   EXPECT_EQ(r.stats.iterations, 50u);
 }
 
+// The way ARC calls it: robots {1, 2} of a four-disc team as a sub-team,
+// inside the outer search's context (same generator and statistics), with
+// an iteration budget of their own.
+TEST(CompositeRrtConnectTest, PlansASubTeamInsideAnotherSearch) {
+  const PlanningProblem full = DiscSwap(4, /*obstacle=*/true);
+  PlanningProblem sub;
+  std::vector<TeamMember> members;
+  for (const int i : {1, 2}) {
+    members.push_back({full.team->model(i), full.team->mount(i)});
+    sub.start.push_back(full.start[i]);
+    sub.goal.push_back(full.goal[i]);
+  }
+  Environment env;
+  ASSERT_TRUE(env.AddSphere({{0, 0, 0}, 0.5f}).ok());
+  sub.team = *Team::Create(std::move(members), std::move(env));
+
+  planners_testing::SphereBackends outer(full.team), inner(sub.team);
+  PlannerStats stats;
+  MeteredBackend metered(*outer.vamrmp, &stats.primitives);
+  MeteredBackend sub_metered(*inner.vamrmp, &stats.primitives);
+  Rng rng(3);
+  const PlannerOptions o = Options(3);
+  const SearchContext ctx(o, Deadline(60), metered, rng, stats);
+  stats.iterations = 7;  // what the outer search had spent
+  PathSet local;
+  const absl::Status s = PlanCompositeRrtConnect(ctx.WithBackend(sub_metered), sub.start,
+                                                 sub.goal, CompositeRange(4.0), &local);
+  ASSERT_TRUE(s.ok()) << s;
+  ASSERT_EQ(local.size(), 2u);
+  EXPECT_EQ(local[0].size(), local[1].size());
+  const absl::Status check = CheckSolution(sub, local, *inner.ss);
+  EXPECT_TRUE(check.ok()) << check;
+  EXPECT_GT(stats.iterations, 7u);
+  EXPECT_GT(stats.primitives.mv_calls, 0u);
+
+  // Robots 0 and 1 of a walled swap cannot meet their goals: the budget ends it.
+  const PlanningProblem walled = planners_testing::WalledDiscSwap(2);
+  planners_testing::SphereBackends wall(walled.team);
+  MeteredBackend wall_metered(*wall.vamrmp, &stats.primitives);
+  const uint64_t before = stats.iterations;
+  const absl::Status budget =
+      PlanCompositeRrtConnect(ctx.WithBackend(wall_metered).WithIterationBudget(40), walled.start,
+                              walled.goal, {}, &local);
+  EXPECT_EQ(budget.code(), absl::StatusCode::kResourceExhausted) << budget;
+  EXPECT_EQ(stats.iterations, before + 40);
+}
+
 }  // namespace
 }  // namespace vamrmp
