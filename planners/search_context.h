@@ -19,7 +19,9 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
+#include <string>
 
 #include "absl/status/status.h"
 #include "absl/types/span.h"
@@ -71,6 +73,9 @@ struct PlannerStats {
   uint64_t nodes = 0;       // tree nodes created, roots included
   double wall_seconds = 0;  // the whole Plan() call
   PrimitiveStats primitives;
+  // Figures particular to one planner, by name (e.g. ARC's "subproblems"),
+  // for reports; the planner's header lists its names.
+  std::map<std::string, double> counters;
 };
 
 // Wraps the backend: times and counts every call into PrimitiveStats and
