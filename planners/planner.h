@@ -45,7 +45,10 @@ struct PlanResult {
   //                       or a problem the planner does not handle;
   //   kDeadlineExceeded   the time limit passed;
   //   kResourceExhausted  the iteration or node cap was reached;
-  //   kInternal           a backend call failed (a bug: inputs are checked).
+  //   kFailedPrecondition the planner's method cannot solve this problem
+  //                       (pp_st_rrt: the sampled priority order is infeasible);
+  //   kInternal           a backend call failed, or the planner returned paths
+  //                       that break this contract (a bug: inputs are checked).
   absl::Status status = absl::UnknownError("not run");
   // One path per robot on the 1/128 time grid, all of the same length
   // (shorter ones padded with their goal), from the start to the goal.
@@ -57,8 +60,8 @@ struct PlanResult {
 
 // A planner. Plan() is the same for every planner: it checks the options
 // (ValidateOptions), the planner's parameters (DoCheckParams), that it
-// handles the problem (DoCheckSupported) and the problem itself (ValidateProblem),
-// starts the deadline, seeds the generator with options.seed, meters the
+// handles the problem (DoCheckSupported) and the problem itself
+// (ValidateProblem), starts the deadline, seeds the generator with options.seed, meters the
 // backend into the result's statistics, runs DoPlan, pads the paths to a
 // common length and records the wall time. A planner implements only the
 // private hooks:
