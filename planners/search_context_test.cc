@@ -12,8 +12,9 @@ namespace vamrmp {
 namespace {
 
 // A search's parts on a two-disc team: the context's borrowed state.
-struct Fixture {
-  Fixture()
+class SearchContextTest : public ::testing::Test {
+ protected:
+  SearchContextTest()
       : problem(planners_testing::DiscSwap(2)),
         backend(*MakeValidationBackend("ss", problem.team)),
         metered(*backend, &stats.primitives) {}
@@ -24,11 +25,7 @@ struct Fixture {
   Rng rng{1};
 };
 
-TEST(SearchContextTest, CheckLimitsReportsIterationsNodesAndTheDeadline) {
-  Fixture f;
-  PlannerStats& stats = f.stats;
-  MeteredBackend& metered = f.metered;
-  Rng& rng = f.rng;
+TEST_F(SearchContextTest, CheckLimitsReportsIterationsNodesAndTheDeadline) {
   PlannerOptions o;
   o.max_iterations = 10;
   o.max_nodes = 100;
@@ -46,14 +43,10 @@ TEST(SearchContextTest, CheckLimitsReportsIterationsNodesAndTheDeadline) {
   EXPECT_EQ(expired.CheckLimits(0).code(), absl::StatusCode::kDeadlineExceeded);
   EXPECT_EQ(&expired.rng(), &ctx.rng());
   EXPECT_EQ(&expired.stats(), &stats);
-  EXPECT_EQ(&ctx.team(), f.problem.team.get());
+  EXPECT_EQ(&ctx.team(), problem.team.get());
 }
 
-TEST(SearchContextTest, ABackendErrorComesFirst) {
-  Fixture f;
-  PlannerStats& stats = f.stats;
-  MeteredBackend& metered = f.metered;
-  Rng& rng = f.rng;
+TEST_F(SearchContextTest, ABackendErrorComesFirst) {
   const PlannerOptions o;
   const SearchContext ctx(o, Deadline(60), metered, rng, stats);
   EXPECT_TRUE(ctx.BackendStatus().ok());
@@ -64,11 +57,7 @@ TEST(SearchContextTest, ABackendErrorComesFirst) {
   EXPECT_EQ(stats.primitives.state_calls, 1u);
 }
 
-TEST(SearchContextTest, ChildrenShareStateButNarrowTheirLimits) {
-  Fixture f;
-  PlannerStats& stats = f.stats;
-  MeteredBackend& metered = f.metered;
-  Rng& rng = f.rng;
+TEST_F(SearchContextTest, ChildrenShareStateButNarrowTheirLimits) {
   PlannerOptions o;
   o.max_iterations = 100;
   const SearchContext ctx(o, Deadline(60), metered, rng, stats);
@@ -99,11 +88,11 @@ TEST(SearchContextTest, ChildrenShareStateButNarrowTheirLimits) {
   EXPECT_LE(ctx.WithTimeLimit(2).deadline().Remaining(), 2);
 
   // Another backend, metered into the same statistics.
-  std::unique_ptr<ValidationBackend> other = *MakeValidationBackend("vamrmp", f.problem.team);
+  std::unique_ptr<ValidationBackend> other = *MakeValidationBackend("vamrmp", problem.team);
   MeteredBackend other_metered(*other, &stats.primitives);
   const SearchContext swapped = ctx.WithBackend(other_metered);
   EXPECT_EQ(&swapped.backend(), &other_metered);
-  EXPECT_TRUE(swapped.backend().StateValid(0, f.problem.start[0]));
+  EXPECT_TRUE(swapped.backend().StateValid(0, problem.start[0]));
   EXPECT_EQ(stats.primitives.state_calls, 1u);
   EXPECT_EQ(&ctx.backend(), &metered);
 }
