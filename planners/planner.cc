@@ -38,8 +38,9 @@ absl::Status CheckConfigurationFree(const char* which, const CompositeConfig& q,
   return absl::OkStatus();
 }
 
-// Plan's contract with its caller, checked on what DoPlan returned: cheap
-// (shape and endpoints only; CheckSolution checks the rest).
+// Plan's contract with its caller, checked on what DoPlan returned (after
+// padding, so the lengths agree): cheap, shape and endpoints only;
+// CheckSolution checks the rest.
 absl::Status CheckReturnedPaths(const std::string& planner, const PlanningProblem& problem,
                                 const PathSet& paths) {
   const Team& team = *problem.team;
@@ -50,10 +51,6 @@ absl::Status CheckReturnedPaths(const std::string& planner, const PlanningProble
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const RobotPath& p = paths[i];
     const std::size_t dim = p.dimension();
-    if (p.size() != paths[0].size()) {
-      return absl::InternalError(
-          absl::StrFormat("%s returned paths of different lengths", planner));
-    }
     if (!std::equal(p.StateAt(0), p.StateAt(0) + dim, problem.start[i].begin()) ||
         !std::equal(p.StateAt(p.size() - 1), p.StateAt(p.size() - 1) + dim,
                     problem.goal[i].begin())) {
