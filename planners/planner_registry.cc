@@ -12,6 +12,7 @@
 #include "planners/composite_rrt_connect.h"
 #include "planners/pp_st_rrt.h"
 #include "planners/rrt_connect.h"
+#include "planners/st_cbs.h"
 
 namespace vamrmp {
 namespace {
@@ -58,7 +59,7 @@ class ParamBinder {
 
 const std::vector<std::string>& PlannerNames() {
   static const std::vector<std::string> names = {"composite_rrt_connect", "pp_st_rrt",
-                                                 "rrt_connect"};
+                                                 "rrt_connect", "st_cbs"};
   return names;
 }
 
@@ -101,6 +102,18 @@ absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const std::string& name,
     bind.Int("goal_roots_per_batch", &p.goal_roots_per_batch);
     bind.Int("sample_attempts", &p.sample_attempts);
     planner = std::make_unique<PpStRrtPlanner>(p);
+  } else if (name == "st_cbs") {
+    StCbsParams p;
+    bind.Int("window", &p.window);
+    bind.Double("range", &p.range);
+    bind.Int("batch_iterations", &p.batch_iterations);
+    bind.Double("initial_bound_factor", &p.initial_bound_factor);
+    bind.Double("bound_growth", &p.bound_growth);
+    bind.Double("max_bound_factor", &p.max_bound_factor);
+    bind.Int("sample_attempts", &p.sample_attempts);
+    bind.Int("replan_samples", &p.replan_samples);
+    bind.Int("max_ct_nodes", &p.max_ct_nodes);
+    planner = std::make_unique<StCbsPlanner>(p);
   } else {
     return absl::InvalidArgumentError(absl::StrFormat("unknown planner '%s' (known: %s)", name,
                                                       absl::StrJoin(PlannerNames(), ", ")));

@@ -22,6 +22,9 @@ namespace vamrmp {
 //   rrt_connect, composite_rrt_connect: range
 //   pp_st_rrt: range, batch_iterations, initial_bound_factor, bound_growth,
 //              max_bound_factor, goal_roots_per_batch, sample_attempts
+//   st_cbs: window, range, batch_iterations, initial_bound_factor,
+//           bound_growth, max_bound_factor, sample_attempts, replan_samples,
+//           max_ct_nodes
 using PlannerParams = std::map<std::string, double>;
 
 // "name=value,name=value" (empty: no parameters); kInvalidArgument naming

@@ -14,9 +14,9 @@ TEST(PlannerRegistryTest, MakesEveryRegisteredPlanner) {
 }
 
 TEST(PlannerRegistryTest, RejectsUnknownNamesAndParameters) {
-  absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner("st_cbs");
+  absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner("no_such_planner");
   EXPECT_EQ(p.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_NE(p.status().message().find("st_cbs"), absl::string_view::npos);
+  EXPECT_NE(p.status().message().find("no_such_planner"), absl::string_view::npos);
   p = MakePlanner("composite_rrt_connect", {{"batch_iterations", 3}});
   EXPECT_NE(p.status().message().find("batch_iterations"), absl::string_view::npos);
   p = MakePlanner("pp_st_rrt", {{"batch_iterations", 3.5}});

@@ -1,0 +1,644 @@
+#include "planners/st_cbs.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <utility>
+
+#include "absl/strings/str_format.h"
+#include "planners/internal/discretise.h"
+#include "planners/random.h"
+#include "robots/robot_model.h"
+
+namespace vamrmp {
+namespace {
+
+// Added to the first time bound so a robot whose straight path is tiny
+// still gets room to wait for others.
+constexpr int64_t kBoundSlack = 64;
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kStepsPerUnitSquared = float(kTimestepsPerUnit * kTimestepsPerUnit);
+
+using SteadyClock = std::chrono::steady_clock;
+
+int Timesteps(const float* a, const float* b, int dim) {
+  return MotionTimesteps({a, std::size_t(dim)}, {b, std::size_t(dim)});
+}
+
+double Distance(const float* a, const float* b, int dim) {
+  double d2 = 0;
+  for (int j = 0; j < dim; ++j) {
+    const double e = double(b[j]) - double(a[j]);
+    d2 += e * e;
+  }
+  return std::sqrt(d2);
+}
+
+// A forward space-time tree in structure-of-arrays form: coordinate j of
+// every node contiguous, plus the node's timestep and parent.
+class ForwardTree {
+ public:
+  void Init(int dimension, std::size_t reserve) {
+    dimension_ = dimension;
+    coords_.assign(dimension, {});
+    for (std::vector<float>& c : coords_) c.reserve(reserve);
+    t_.clear();
+    t_.reserve(reserve);
+    parent_.clear();
+    parent_.reserve(reserve);
+  }
+  std::size_t size() const { return t_.size(); }
+  int64_t t(std::size_t i) const { return t_[i]; }
+  int parent(std::size_t i) const { return parent_[i]; }
+  void Get(std::size_t i, float* q) const {
+    for (int j = 0; j < dimension_; ++j) q[j] = coords_[j][i];
+  }
+  int Add(const float* q, int64_t t, int parent) {
+    for (int j = 0; j < dimension_; ++j) coords_[j].push_back(q[j]);
+    t_.push_back(t);
+    parent_.push_back(parent);
+    return static_cast<int>(t_.size() - 1);
+  }
+  // The nearest earlier node from which (q, t) is reachable under the speed
+  // bound, by |dq|^2 + (dt / 128)^2; -1 if none. The float filter only
+  // preselects; edges are checked exactly with MotionTimesteps.
+  int Nearest(const float* q, int64_t t) const {
+    const std::size_t n = size();
+    score_.assign(n, 0.0f);
+    float* d = score_.data();
+    for (int j = 0; j < dimension_; ++j) {
+      const float* c = coords_[j].data();
+      const float qj = q[j];
+      for (std::size_t i = 0; i < n; ++i) {
+        const float e = c[i] - qj;
+        d[i] += e * e;
+      }
+    }
+    int best = -1;
+    float best_score = kInf;
+    for (std::size_t i = 0; i < n; ++i) {
+      const float dt = static_cast<float>(t - t_[i]);
+      if (dt <= 0 || kStepsPerUnitSquared * d[i] > dt * dt) continue;
+      const float s = d[i] + dt * dt / kStepsPerUnitSquared;
+      if (s < best_score) {
+        best_score = s;
+        best = static_cast<int>(i);
+      }
+    }
+    return best;
+  }
+
+ private:
+  int dimension_ = 0;
+  std::vector<std::vector<float>> coords_;
+  std::vector<int64_t> t_;
+  std::vector<int> parent_;
+  mutable std::vector<float> score_;
+};
+
+// The constraints on one robot and the checks of its motions against them.
+// A constraint is checked with the prioritized MV, robot-robot only: the
+// robot's states inside the window against the other robot's stored
+// states, offset so that stored state k meets the robot's timestep lo + k.
+// These are low-level (single-robot) queries, so they are metered with
+// the robot-motion checks: the paper's MV+FFC share of ST-CBS is its FFC.
+class ConstraintChecker {
+ public:
+  ConstraintChecker(ValidationBackend& backend, PrimitiveStats* stats, int robot,
+                    std::vector<const StConstraint*> constraints)
+      : backend_(backend),
+        stats_(stats),
+        robot_(robot),
+        constraints_(std::move(constraints)),
+        empty_(backend.team().dimensions()[robot]),
+        window_(empty_) {
+    for (const StConstraint* c : constraints_) {
+      last_ = std::max<int64_t>(last_, static_cast<int64_t>(c->hi()));
+    }
+  }
+
+  // The latest constrained timestep; -1 without constraints.
+  int64_t last_timestep() const { return last_; }
+  const absl::Status& error() const { return error_; }
+
+  // `segment`'s state k is at timestep t0 + k.
+  bool Clears(const RobotPath& segment, std::size_t t0) {
+    const std::size_t t1 = t0 + segment.size() - 1;
+    for (const StConstraint* c : constraints_) {
+      const std::size_t a = std::max(t0, c->lo), b = std::min(t1, c->hi());
+      if (a > b) continue;
+      window_ = empty_;
+      for (std::size_t t = a; t <= b; ++t) window_.Append(segment.StateAt(t - t0));
+      if (!Check(*c, a)) return false;
+    }
+    return true;
+  }
+
+  // The earliest timestep from which waiting at q for ever clears every
+  // constraint. Waiting from t clears them iff waiting from any later t
+  // does, so per constraint a bisection finds it.
+  int64_t EarliestWait(const float* q) {
+    int64_t earliest = 0;
+    for (const StConstraint* c : constraints_) {
+      if (WaitClears(*c, q, c->lo)) continue;
+      // Waiting from lo does not clear c; from hi there is nothing left.
+      int64_t lo = static_cast<int64_t>(c->lo), hi = static_cast<int64_t>(c->hi()) + 1;
+      while (hi - lo > 1) {
+        const int64_t mid = lo + (hi - lo) / 2;
+        (WaitClears(*c, q, static_cast<std::size_t>(mid)) ? hi : lo) = mid;
+      }
+      earliest = std::max(earliest, hi);
+    }
+    return earliest;
+  }
+
+ private:
+  bool WaitClears(const StConstraint& c, const float* q, std::size_t from) {
+    window_ = empty_;
+    for (std::size_t t = from; t <= c.hi(); ++t) window_.Append(q);
+    return Check(c, from);
+  }
+
+  // window_ (its state k at timestep a + k, inside c's window) against c.
+  bool Check(const StConstraint& c, std::size_t a) {
+    if (!error_.ok()) return false;
+    const SteadyClock::time_point start = SteadyClock::now();
+    const RobotPath* other = &c.states;
+    absl::StatusOr<bool> r =
+        backend_.PrioritizedMotionValid(robot_, window_, a - c.lo, {&c.other, 1}, {&other, 1},
+                                        /*check_environment=*/false, &stats_->effort);
+    stats_->robot_motion_seconds +=
+        std::chrono::duration<double>(SteadyClock::now() - start).count();
+    ++stats_->robot_motion_calls;
+    if (!r.ok()) error_ = r.status();
+    return r.ok() && *r;
+  }
+
+  ValidationBackend& backend_;
+  PrimitiveStats* stats_;
+  const int robot_;
+  const std::vector<const StConstraint*> constraints_;
+  int64_t last_ = -1;
+  const RobotPath empty_;
+  RobotPath window_;  // assigned from empty_ to keep its capacity
+  absl::Status error_;
+};
+
+// One UST-RRT query of one robot under its constraints.
+class UstRrt {
+ public:
+  UstRrt(const StCbsParams& params, const PlannerOptions& options, const Deadline& deadline,
+         MeteredBackend& backend, Rng& rng, PlannerStats* stats, int robot,
+         ConstraintChecker& constraints)
+      : params_(params),
+        options_(options),
+        deadline_(deadline),
+        backend_(backend),
+        rng_(rng),
+        stats_(stats),
+        robot_(robot),
+        constraints_(constraints),
+        model_(backend.backend().team().model(robot)),
+        dim_(static_cast<int>(model_.dof())),
+        segment_(dim_) {}
+
+  // On success `path` runs from start at t = 0 to goal at its last state.
+  // kNotFound when `max_samples` (0 = no cap) samples found no path.
+  absl::Status Plan(const float* start, const float* goal, uint64_t max_samples, RobotPath* path) {
+    start_ = start;
+    goal_ = goal;
+    t_arrive_ = constraints_.EarliestWait(goal_);
+    if (absl::Status s = Errors(); !s.ok()) return s;
+    const int64_t t_lo = std::max<int64_t>(Timesteps(start_, goal_, dim_), t_arrive_);
+    tree_.Init(dim_, std::min<std::size_t>(options_.max_nodes, 1 << 12));
+    tree_.Add(start_, 0, -1);
+    ++stats_->iterations;
+    absl::Status status;
+    if (ConnectToGoal(0, path)) {
+      stats_->nodes += tree_.size();
+      return Errors();
+    }
+    int64_t bound =
+        static_cast<int64_t>(std::ceil(params_.initial_bound_factor * static_cast<double>(t_lo))) +
+        kBoundSlack;
+    const int64_t max_bound =
+        static_cast<int64_t>(std::ceil(params_.max_bound_factor * static_cast<double>(bound)));
+    std::vector<float> q_s(dim_), q_near(dim_), q_new(dim_);
+    uint64_t samples = 0;
+    int batch = 0;
+    for (;;) {
+      status = Limits(samples, max_samples);
+      if (!status.ok()) break;
+      if (++batch > params_.batch_iterations && bound < max_bound) {
+        batch = 0;
+        bound = std::min(max_bound, std::max(bound + 1, static_cast<int64_t>(std::ceil(
+                                                            params_.bound_growth *
+                                                            static_cast<double>(bound)))));
+      }
+      ++samples;
+      ++stats_->iterations;
+      int64_t t_s = 0;
+      if (!Sample(bound, q_s.data(), &t_s)) continue;
+      const int near = tree_.Nearest(q_s.data(), t_s);
+      if (near < 0) continue;
+      tree_.Get(near, q_near.data());
+      int64_t t_new = 0;
+      if (Steer(q_near.data(), tree_.t(near), q_s.data(), t_s, q_new.data(), &t_new) &&
+          EdgeValid(q_near.data(), tree_.t(near), q_new.data(), t_new)) {
+        const int added = tree_.Add(q_new.data(), t_new, near);
+        if (ConnectToGoal(added, path)) break;
+      }
+      status = Errors();
+      if (!status.ok()) break;
+    }
+    stats_->nodes += tree_.size();
+    if (!status.ok()) return status;
+    return Errors();
+  }
+
+ private:
+  absl::Status Errors() const {
+    if (!backend_.ok()) return absl::InternalError(backend_.error().message());
+    if (!constraints_.error().ok()) return absl::InternalError(constraints_.error().message());
+    return absl::OkStatus();
+  }
+
+  absl::Status Limits(uint64_t samples, uint64_t max_samples) const {
+    if (deadline_.Expired()) {
+      return absl::DeadlineExceededError(
+          absl::StrFormat("time limit reached while planning robot %d after %d iterations", robot_,
+                          stats_->iterations));
+    }
+    if (options_.max_iterations != 0 && stats_->iterations >= options_.max_iterations) {
+      return absl::ResourceExhaustedError(absl::StrFormat(
+          "iteration cap %d reached while planning robot %d", options_.max_iterations, robot_));
+    }
+    if (tree_.size() >= options_.max_nodes) {
+      return absl::ResourceExhaustedError(absl::StrFormat(
+          "node cap %d reached while planning robot %d", options_.max_nodes, robot_));
+    }
+    if (max_samples != 0 && samples >= max_samples) {
+      return absl::NotFoundError(
+          absl::StrFormat("no path for robot %d within %d samples", robot_, max_samples));
+    }
+    return absl::OkStatus();
+  }
+
+  // The edge (q1, t1) -> (q2, t2), t1 < t2, under the speed rule: free of
+  // the environment and itself at every timestep, and of the constraints.
+  bool EdgeValid(const float* q1, int64_t t1, const float* q2, int64_t t2) {
+    const int64_t dt = t2 - t1;
+    if (dt < 1 || Timesteps(q1, q2, dim_) > dt) return false;
+    segment_ = planners_internal::MotionPath(q1, q2, dim_, static_cast<int>(dt), &buffer_);
+    return backend_.RobotMotionValid(robot_, segment_) &&
+           constraints_.Clears(segment_, static_cast<std::size_t>(t1));
+  }
+
+  // The straight edge from `node` to the goal at the earliest arrival the
+  // speed rule and the constraints after arrival allow.
+  bool ConnectToGoal(int node, RobotPath* path) {
+    std::vector<float> q(dim_);
+    tree_.Get(node, q.data());
+    const int64_t t = tree_.t(node);
+    const int64_t t_goal = std::max<int64_t>(t + Timesteps(q.data(), goal_, dim_), t_arrive_);
+    if (!EdgeValid(q.data(), t, goal_, t_goal)) return false;
+    *path = Extract(node, t_goal);
+    return true;
+  }
+
+  // A state in bounds at a timestep from which the goal is reachable by
+  // `bound`, reachable from the start.
+  bool Sample(int64_t bound, float* q, int64_t* t) {
+    const RobotDescription& d = model_.description();
+    for (int attempt = 0; attempt < params_.sample_attempts; ++attempt) {
+      for (int j = 0; j < dim_; ++j) q[j] = rng_.Uniform(d.lower[j], d.upper[j]);
+      const int64_t lo = Timesteps(start_, q, dim_);
+      const int64_t hi = bound - Timesteps(q, goal_, dim_);
+      if (lo <= hi) {
+        *t = rng_.UniformInt(lo, hi);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // From (q_near, t_near) towards (q_s, t_s): at most `range` in space, time
+  // scaled in proportion (rounded up: never faster than the full edge).
+  bool Steer(const float* q_near, int64_t t_near, const float* q_s, int64_t t_s, float* q_new,
+             int64_t* t_new) const {
+    const int64_t span = t_s - t_near;
+    if (span < 1) return false;
+    const double d = Distance(q_near, q_s, dim_);
+    if (d <= params_.range) {
+      std::copy(q_s, q_s + dim_, q_new);
+      *t_new = t_s;
+      return Timesteps(q_near, q_new, dim_) <= span;
+    }
+    const RobotDescription& desc = model_.description();
+    const double lambda = params_.range / d;
+    const float s = static_cast<float>(lambda);
+    for (int j = 0; j < dim_; ++j) {
+      q_new[j] = std::clamp(q_near[j] + s * (q_s[j] - q_near[j]), desc.lower[j], desc.upper[j]);
+    }
+    const int64_t steps =
+        std::max<int64_t>(static_cast<int64_t>(std::ceil(lambda * static_cast<double>(span))),
+                          Timesteps(q_near, q_new, dim_));
+    if (steps > span) return false;
+    *t_new = t_near + steps;
+    return true;
+  }
+
+  // Root .. node, then the edge to the goal arriving at t_goal.
+  RobotPath Extract(int node, int64_t t_goal) const {
+    std::vector<int> chain;
+    for (int n = node; n >= 0; n = tree_.parent(n)) chain.push_back(n);
+    std::reverse(chain.begin(), chain.end());
+    std::vector<float> q(dim_), prev(dim_);
+    tree_.Get(chain[0], prev.data());
+    std::vector<float> states(prev);
+    for (std::size_t k = 1; k < chain.size(); ++k) {
+      tree_.Get(chain[k], q.data());
+      planners_internal::AppendMotionStates(
+          prev.data(), q.data(), dim_,
+          static_cast<int>(tree_.t(chain[k]) - tree_.t(chain[k - 1])), &states);
+      std::swap(prev, q);
+    }
+    planners_internal::AppendMotionStates(prev.data(), goal_, dim_,
+                                          static_cast<int>(t_goal - tree_.t(node)), &states);
+    return *RobotPath::FromStates(dim_, std::move(states));
+  }
+
+  const StCbsParams& params_;
+  const PlannerOptions& options_;
+  const Deadline& deadline_;
+  MeteredBackend& backend_;
+  Rng& rng_;
+  PlannerStats* stats_;
+  const int robot_;
+  ConstraintChecker& constraints_;
+  const RobotModel& model_;
+  const int dim_;
+  const float* start_ = nullptr;
+  const float* goal_ = nullptr;
+  int64_t t_arrive_ = 0;
+  ForwardTree tree_;
+  RobotPath segment_;
+  std::vector<float> buffer_;
+};
+
+absl::Status CheckParams(const StCbsParams& p) {
+  if (p.window < 0) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("window must be non-negative, got %d", p.window));
+  }
+  if (!(p.range > 0)) {
+    return absl::InvalidArgumentError(absl::StrFormat("range must be positive, got %f", p.range));
+  }
+  if (p.batch_iterations < 1 || p.sample_attempts < 1 || p.replan_samples < 1 ||
+      p.max_ct_nodes < 1) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "batch_iterations (%d), sample_attempts (%d), replan_samples (%d) and max_ct_nodes (%d) "
+        "must be positive",
+        p.batch_iterations, p.sample_attempts, p.replan_samples, p.max_ct_nodes));
+  }
+  if (!(p.initial_bound_factor >= 1) || !(p.bound_growth > 1) || !(p.max_bound_factor >= 1)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "initial_bound_factor (%f) and max_bound_factor (%f) must be >= 1, bound_growth (%f) > 1",
+        p.initial_bound_factor, p.max_bound_factor, p.bound_growth));
+  }
+  return absl::OkStatus();
+}
+
+// A constraint-tree node: one path per robot (shared with the parent where
+// unchanged) and every constraint so far, oldest first.
+struct CtNode {
+  std::vector<std::shared_ptr<const RobotPath>> paths;
+  std::vector<std::shared_ptr<const StConstraint>> constraints;
+  uint64_t cost = 0;
+  uint64_t id = 0;
+};
+
+// Sum over robots of the timestep of arrival.
+uint64_t Cost(const std::vector<std::shared_ptr<const RobotPath>>& paths) {
+  uint64_t c = 0;
+  for (const auto& p : paths) c += p->size() - 1;
+  return c;
+}
+
+// Orders the open list as a min-heap on (cost, id): ties go to the older
+// node, so the search order is fully determined by the seed.
+bool Later(const CtNode& a, const CtNode& b) {
+  return a.cost != b.cost ? a.cost > b.cost : a.id > b.id;
+}
+
+std::vector<const StConstraint*> ConstraintsOn(
+    int robot, const std::vector<std::shared_ptr<const StConstraint>>& all) {
+  std::vector<const StConstraint*> on;
+  for (const auto& c : all) {
+    if (c->robot == robot) on.push_back(c.get());
+  }
+  return on;
+}
+
+absl::Status PlanRobot(const PlanningProblem& problem, int robot,
+                       std::vector<const StConstraint*> constraints, const StCbsParams& params,
+                       const PlannerOptions& options, const Deadline& deadline,
+                       MeteredBackend& metered, Rng& rng, PlannerStats* stats,
+                       uint64_t max_samples, RobotPath* path) {
+  ConstraintChecker checker(metered.backend(), &stats->primitives, robot, std::move(constraints));
+  UstRrt search(params, options, deadline, metered, rng, stats, robot, checker);
+  return search.Plan(problem.start[robot].data(), problem.goal[robot].data(), max_samples, path);
+}
+
+}  // namespace
+
+namespace {
+
+// The constraints on `robot` among user-given ones, checked.
+absl::StatusOr<std::vector<const StConstraint*>> CheckedConstraintsOn(
+    const Team& team, int robot, const std::vector<StConstraint>& constraints) {
+  if (robot < 0 || static_cast<std::size_t>(robot) >= team.size()) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("robot %d is out of range for a team of %d", robot, team.size()));
+  }
+  std::vector<const StConstraint*> on;
+  for (const StConstraint& c : constraints) {
+    if (c.robot != robot) continue;
+    if (c.other < 0 || static_cast<std::size_t>(c.other) >= team.size() || c.other == robot ||
+        c.states.empty() || c.states.dimension() != team.dimensions()[c.other]) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "constraint on robot %d against robot %d is malformed (other robot out of range or "
+          "itself, or states empty or of the wrong dimension)",
+          robot, c.other));
+    }
+    on.push_back(&c);
+  }
+  return on;
+}
+
+}  // namespace
+
+absl::StatusOr<bool> PathClearsConstraints(int robot, const RobotPath& path,
+                                           const std::vector<StConstraint>& constraints,
+                                           ValidationBackend& backend) {
+  absl::StatusOr<std::vector<const StConstraint*>> on =
+      CheckedConstraintsOn(backend.team(), robot, constraints);
+  if (!on.ok()) return on.status();
+  if (path.empty() || path.dimension() != backend.team().dimensions()[robot]) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("path of robot %d is empty or of the wrong dimension", robot));
+  }
+  PrimitiveStats stats;
+  ConstraintChecker checker(backend, &stats, robot, *std::move(on));
+  // The path padded to the last constrained timestep: a robot at its goal
+  // stays there.
+  RobotPath padded = path;
+  while (static_cast<int64_t>(padded.size()) <= checker.last_timestep()) {
+    padded.Append(path.StateAt(path.size() - 1));
+  }
+  const bool clear = checker.Clears(padded, 0);
+  if (!checker.error().ok()) return checker.error();
+  return clear;
+}
+
+absl::StatusOr<RobotPath> PlanRobotUnderConstraints(const PlanningProblem& problem, int robot,
+                                                    const std::vector<StConstraint>& constraints,
+                                                    const StCbsParams& params,
+                                                    const PlannerOptions& options,
+                                                    uint64_t max_samples,
+                                                    ValidationBackend& backend) {
+  if (absl::Status s = CheckParams(params); !s.ok()) return s;
+  if (absl::Status s = ValidateOptions(options); !s.ok()) return s;
+  if (absl::Status s = ValidateProblem(problem, backend); !s.ok()) return s;
+  absl::StatusOr<std::vector<const StConstraint*>> on =
+      CheckedConstraintsOn(*problem.team, robot, constraints);
+  if (!on.ok()) return on.status();
+  const Deadline deadline(options.time_limit_seconds);
+  PlannerStats stats;
+  MeteredBackend metered(backend, &stats.primitives);
+  Rng rng(options.seed);
+  RobotPath path(problem.team->dimensions()[robot]);
+  if (absl::Status s = PlanRobot(problem, robot, *std::move(on), params, options, deadline,
+                                 metered, rng, &stats, max_samples, &path);
+      !s.ok()) {
+    return s;
+  }
+  return path;
+}
+
+PlanResult StCbsPlanner::Plan(const PlanningProblem& problem, const PlannerOptions& options,
+                              ValidationBackend& backend) {
+  const Deadline deadline(options.time_limit_seconds);
+  trace_ = StCbsTrace();
+  PlanResult result;
+  if (absl::Status s = CheckParams(params_); !s.ok()) {
+    result.status = s;
+  } else if (absl::Status s = ValidateOptions(options); !s.ok()) {
+    result.status = s;
+  } else {
+    result.status = ValidateProblem(problem, backend);
+  }
+  if (!result.status.ok()) {
+    result.stats.wall_seconds = deadline.Elapsed();
+    return result;
+  }
+  const Team& team = *problem.team;
+  const std::size_t n = team.size();
+  MeteredBackend metered(backend, &result.stats.primitives);
+  Rng rng(options.seed);
+  auto finish = [&](absl::Status status) {
+    result.status = std::move(status);
+    result.stats.wall_seconds = deadline.Elapsed();
+    return result;
+  };
+
+  // The root: every robot alone, without constraints and without a sample
+  // cap (only the deadline and the options' caps end it).
+  CtNode root;
+  for (std::size_t i = 0; i < n; ++i) {
+    RobotPath path(team.dimensions()[i]);
+    if (absl::Status s = PlanRobot(problem, static_cast<int>(i), {}, params_, options, deadline,
+                                   metered, rng, &result.stats, 0, &path);
+        !s.ok()) {
+      return finish(absl::Status(
+          s.code(), absl::StrFormat("root of the constraint tree: %s", s.message())));
+    }
+    root.paths.push_back(std::make_shared<const RobotPath>(std::move(path)));
+  }
+  root.cost = Cost(root.paths);
+  trace_.ct_nodes_generated = 1;
+  std::vector<CtNode> open;
+  open.push_back(std::move(root));
+
+  while (!open.empty()) {
+    if (deadline.Expired()) {
+      return finish(absl::DeadlineExceededError(absl::StrFormat(
+          "time limit reached after expanding %d constraint-tree nodes (%d open)",
+          trace_.ct_nodes_expanded, open.size())));
+    }
+    std::pop_heap(open.begin(), open.end(), Later);
+    CtNode node = std::move(open.back());
+    open.pop_back();
+    ++trace_.ct_nodes_expanded;
+    PathSet paths;
+    paths.reserve(n);
+    for (const auto& p : node.paths) paths.push_back(*p);
+    const std::optional<Conflict> conflict = metered.FindFirstConflict(paths);
+    if (!metered.ok()) return finish(absl::InternalError(metered.error().message()));
+    if (!conflict.has_value()) {
+      for (const auto& c : node.constraints) trace_.solution_constraints.push_back(*c);
+      PadToCommonLength(&paths);
+      result.paths = std::move(paths);
+      return finish(absl::OkStatus());
+    }
+    const std::size_t t = conflict->t;
+    const std::size_t lo = t >= static_cast<std::size_t>(params_.window) ? t - params_.window : 0;
+    const std::size_t hi = t + params_.window;
+    for (const int k : {conflict->robot_i, conflict->robot_j}) {
+      const int o = k == conflict->robot_i ? conflict->robot_j : conflict->robot_i;
+      if (trace_.ct_nodes_generated >= static_cast<uint64_t>(params_.max_ct_nodes)) {
+        return finish(absl::ResourceExhaustedError(absl::StrFormat(
+            "constraint-tree node cap %d reached (%d nodes expanded)", params_.max_ct_nodes,
+            trace_.ct_nodes_expanded)));
+      }
+      // Robot o's spheres over the window, as the parent placed them.
+      auto c = std::make_shared<StConstraint>();
+      c->robot = k;
+      c->other = o;
+      c->lo = lo;
+      c->states = RobotPath(team.dimensions()[o]);
+      for (std::size_t s = lo; s <= hi; ++s) c->states.Append(paths[o].StateAt(s));
+      CtNode child;
+      child.constraints = node.constraints;
+      child.constraints.push_back(std::move(c));
+      RobotPath path(team.dimensions()[k]);
+      const absl::Status s =
+          PlanRobot(problem, k, ConstraintsOn(k, child.constraints), params_, options, deadline,
+                    metered, rng, &result.stats, static_cast<uint64_t>(params_.replan_samples),
+                    &path);
+      if (absl::IsNotFound(s)) {
+        ++trace_.replans_failed;
+        continue;
+      }
+      if (!s.ok()) {
+        return finish(absl::Status(
+            s.code(), absl::StrFormat("%s (re-planning after conflict %s)", s.message(),
+                                      ToString(*conflict))));
+      }
+      child.paths = node.paths;
+      child.paths[k] = std::make_shared<const RobotPath>(std::move(path));
+      child.cost = Cost(child.paths);
+      child.id = trace_.ct_nodes_generated++;
+      open.push_back(std::move(child));
+      std::push_heap(open.begin(), open.end(), Later);
+    }
+  }
+  return finish(absl::NotFoundError(absl::StrFormat(
+      "the open list emptied after expanding %d constraint-tree nodes: no child's robot could be "
+      "re-planned within replan_samples = %d (%d re-plans failed)",
+      trace_.ct_nodes_expanded, params_.replan_samples, trace_.replans_failed)));
+}
+
+}  // namespace vamrmp

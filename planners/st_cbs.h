@@ -1,0 +1,127 @@
+// ST-CBS (paper Sec. III-C): conflict-based search over space-time paths.
+// The high level is a constraint tree searched best-first by cost (the sum
+// over robots of the timestep at which each reaches its goal); each node's
+// paths are checked with FindFirstConflict, and the earliest conflict
+// (t, i, j) makes two children, one constraining robot i away from robot j
+// and one the other way round. The low level re-plans only the constrained
+// robot with a unidirectional space-time RRT (UST-RRT) that respects all of
+// that robot's constraints.
+//
+//   StCbsPlanner planner({.window = 8});
+//   PlanResult r = planner.Plan({team, start, goal}, {.seed = 4, .time_limit_seconds = 10}, *mv);
+//   const StCbsTrace& why = planner.last_run();   // conflicts, tree sizes, constraints
+//
+// A constraint is a short-lived space-time obstacle: robot k must not touch
+// robot o's spheres as o was placed, in the parent node, at the timesteps
+// [t - window, t + window] around the conflict. It is checked with the
+// backend's prioritized MV (robot k's states in the window against o's
+// stored states, robot-robot only), so the three backends check constraints
+// with their own collision model and "vamrmp" and "ss" answer identically.
+//
+// UST-RRT (ST-RRT of Grothe et al. with one tree and no rewiring): nodes
+// (q, t) with integer timesteps t, rooted at (start, 0); a sample (q, t) is
+// drawn with t in [ceil(128 |q - start|), bound - ceil(128 |q - goal|)];
+// the time bound starts at initial_bound_factor times the earliest arrival
+// and grows by bound_growth after every batch_iterations samples without a
+// solution; edges go forward in time and obey the 1/128 rule (slower is
+// allowed: waiting); every edge is checked at every timestep against the
+// environment and itself (RobotMotionValid) and against each constraint
+// whose window it overlaps; after each insertion the new node tries the
+// straight edge to the goal. The robot stays at its goal once it arrives
+// (paths are padded), so arrival is only allowed from a timestep after
+// which waiting at the goal clears every constraint.
+#ifndef VAMRMP_PLANNERS_ST_CBS_H_
+#define VAMRMP_PLANNERS_ST_CBS_H_
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planners/planner.h"
+#include "primitives/path.h"
+
+namespace vamrmp {
+
+struct StCbsParams {
+  // Half-width of a constraint's time window, in timesteps: a conflict at t
+  // forbids [t - window, t + window].
+  int window = 8;
+  // Longest spatial length of a low-level tree edge, in the robot's C-space
+  // units.
+  double range = 2.0;
+  // Low-level samples per time bound before the bound grows.
+  int batch_iterations = 512;
+  // First time bound: factor * (earliest possible arrival) + a slack of 64.
+  double initial_bound_factor = 2.0;
+  double bound_growth = 2.0;
+  // The bound stops growing at this multiple of the first bound.
+  double max_bound_factor = 64.0;
+  // Rejection attempts for one space-time sample inside the reachable set.
+  int sample_attempts = 64;
+  // Low-level samples a child's re-plan may draw before the child is given
+  // up (a sampling planner cannot prove that no path exists). The root's
+  // plans have no such cap: without them there is no search at all.
+  int replan_samples = 20000;
+  // Constraint-tree nodes generated, root included; reaching it is
+  // kResourceExhausted.
+  int max_ct_nodes = 100000;
+};
+
+// One constraint on `robot`: at timestep lo + k it must not collide with
+// robot `other` at configuration states.StateAt(k), k = 0..states.size()-1.
+struct StConstraint {
+  int robot = 0;
+  int other = 0;
+  std::size_t lo = 0;
+  RobotPath states{1};
+
+  std::size_t hi() const { return lo + states.size() - 1; }
+};
+
+// What the last Plan() call did, for diagnostics and tests.
+struct StCbsTrace {
+  uint64_t ct_nodes_generated = 0;  // root included
+  uint64_t ct_nodes_expanded = 0;   // popped and checked with FFC
+  uint64_t replans_failed = 0;      // children given up by the low level
+  // Every constraint of the node whose paths were returned, in the order
+  // they were added.
+  std::vector<StConstraint> solution_constraints;
+};
+
+// True iff `path` (padded with its last state) clears every constraint in
+// `constraints` that is on `robot`: the low level's rule, exposed so tests
+// and users can check a path against constraints.
+absl::StatusOr<bool> PathClearsConstraints(int robot, const RobotPath& path,
+                                           const std::vector<StConstraint>& constraints,
+                                           ValidationBackend& backend);
+
+// The low level alone: one UST-RRT query for `robot` of `problem` (start
+// to goal) under the constraints on it in `constraints`, with a cap of
+// `max_samples` samples (0 = none; options' deadline and caps apply).
+// Exposed for tests; Plan() is the planner.
+absl::StatusOr<RobotPath> PlanRobotUnderConstraints(const PlanningProblem& problem, int robot,
+                                                    const std::vector<StConstraint>& constraints,
+                                                    const StCbsParams& params,
+                                                    const PlannerOptions& options,
+                                                    uint64_t max_samples,
+                                                    ValidationBackend& backend);
+
+class StCbsPlanner : public Planner {
+ public:
+  explicit StCbsPlanner(const StCbsParams& params = {}) : params_(params) {}
+  std::string name() const override { return "st_cbs"; }
+  // kNotFound when the open list empties (every child's re-plan failed).
+  PlanResult Plan(const PlanningProblem& problem, const PlannerOptions& options,
+                  ValidationBackend& backend) override;
+
+  const StCbsTrace& last_run() const { return trace_; }
+
+ private:
+  StCbsParams params_;
+  StCbsTrace trace_;
+};
+
+}  // namespace vamrmp
+
+#endif  // VAMRMP_PLANNERS_ST_CBS_H_
