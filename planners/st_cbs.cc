@@ -18,6 +18,8 @@ namespace {
 // Added to the first time bound so a robot whose straight path is tiny
 // still gets room to wait for others.
 constexpr int64_t kBoundSlack = 64;
+// A contact longer than this (in timesteps) is constrained in parts.
+constexpr std::size_t kMaxContact = 1024;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kStepsPerUnitSquared = float(kTimestepsPerUnit * kTimestepsPerUnit);
 
@@ -98,6 +100,50 @@ class ForwardTree {
   mutable std::vector<float> score_;
 };
 
+// `robot` following `segment` (state k at timestep t0 + k) against robot
+// `other` following `other_path` at the same timesteps, robot-robot only:
+// the prioritized MV with one higher-priority robot. These are the
+// constraint queries of ST-CBS; they are metered with the single-robot
+// motion checks, as the paper counts only FFC as ST-CBS's MV+FFC share.
+bool ClearOf(ValidationBackend& backend, PrimitiveStats* stats, int robot,
+             const RobotPath& segment, std::size_t t0, int other, const RobotPath& other_path,
+             absl::Status* error) {
+  if (!error->ok()) return false;
+  const SteadyClock::time_point start = SteadyClock::now();
+  const RobotPath* p = &other_path;
+  absl::StatusOr<bool> r = backend.PrioritizedMotionValid(
+      robot, segment, t0, {&other, 1}, {&p, 1}, /*check_environment=*/false, &stats->effort);
+  stats->robot_motion_seconds += std::chrono::duration<double>(SteadyClock::now() - start).count();
+  ++stats->robot_motion_calls;
+  if (!r.ok()) *error = r.status();
+  return r.ok() && *r;
+}
+
+// The end of the contact that starts at `c`: the last of the timesteps
+// c.t, c.t + stride, c.t + 2 stride, ... (at most `cap` after c.t) up to
+// which robots c.robot_i and c.robot_j still touch at each of them. The
+// true end is less than `stride` later if the contact is one interval, so
+// a window margin of at least `stride` covers it; probing every timestep
+// would cost one backend call each.
+std::size_t ContactEnd(ValidationBackend& backend, PrimitiveStats* stats, const PathSet& paths,
+                       const Conflict& c, std::size_t stride, std::size_t cap,
+                       absl::Status* error) {
+  const std::size_t last = MaxTimesteps(paths) - 1;
+  const RobotPath empty(paths[c.robot_i].dimension());
+  RobotPath state = empty;
+  std::size_t end = c.t;
+  while (end + stride <= last && end - c.t < cap) {
+    state = empty;
+    state.Append(paths[c.robot_i].StateAt(end + stride));
+    if (ClearOf(backend, stats, c.robot_i, state, end + stride, c.robot_j, paths[c.robot_j],
+                error)) {
+      break;
+    }
+    end += stride;
+  }
+  return end;
+}
+
 // The constraints on one robot and the checks of its motions against them.
 // A constraint is checked with the prioritized MV, robot-robot only: the
 // robot's states inside the window against the other robot's stored
@@ -163,17 +209,7 @@ class ConstraintChecker {
 
   // window_ (its state k at timestep a + k, inside c's window) against c.
   bool Check(const StConstraint& c, std::size_t a) {
-    if (!error_.ok()) return false;
-    const SteadyClock::time_point start = SteadyClock::now();
-    const RobotPath* other = &c.states;
-    absl::StatusOr<bool> r =
-        backend_.PrioritizedMotionValid(robot_, window_, a - c.lo, {&c.other, 1}, {&other, 1},
-                                        /*check_environment=*/false, &stats_->effort);
-    stats_->robot_motion_seconds +=
-        std::chrono::duration<double>(SteadyClock::now() - start).count();
-    ++stats_->robot_motion_calls;
-    if (!r.ok()) error_ = r.status();
-    return r.ok() && *r;
+    return ClearOf(backend_, stats_, robot_, window_, a - c.lo, c.other, c.states, &error_);
   }
 
   ValidationBackend& backend_;
@@ -548,6 +584,7 @@ PlanResult StCbsPlanner::Plan(const PlanningProblem& problem, const PlannerOptio
   const std::size_t n = team.size();
   MeteredBackend metered(backend, &result.stats.primitives);
   Rng rng(options.seed);
+  std::vector<CtNode> open;
   auto finish = [&](absl::Status status) {
     result.status = std::move(status);
     result.stats.wall_seconds = deadline.Elapsed();
@@ -569,7 +606,6 @@ PlanResult StCbsPlanner::Plan(const PlanningProblem& problem, const PlannerOptio
   }
   root.cost = Cost(root.paths);
   trace_.ct_nodes_generated = 1;
-  std::vector<CtNode> open;
   open.push_back(std::move(root));
 
   while (!open.empty()) {
@@ -593,9 +629,16 @@ PlanResult StCbsPlanner::Plan(const PlanningProblem& problem, const PlannerOptio
       result.paths = std::move(paths);
       return finish(absl::OkStatus());
     }
+    // The window: the whole contact that starts at the conflict, and
+    // `window` timesteps either side.
     const std::size_t t = conflict->t;
+    absl::Status error;
+    const std::size_t end =
+        ContactEnd(backend, &result.stats.primitives, paths, *conflict,
+                   std::max<std::size_t>(1, params_.window), kMaxContact, &error);
+    if (!error.ok()) return finish(absl::InternalError(error.message()));
     const std::size_t lo = t >= static_cast<std::size_t>(params_.window) ? t - params_.window : 0;
-    const std::size_t hi = t + params_.window;
+    const std::size_t hi = end + params_.window;
     for (const int k : {conflict->robot_i, conflict->robot_j}) {
       const int o = k == conflict->robot_i ? conflict->robot_j : conflict->robot_i;
       if (trace_.ct_nodes_generated >= static_cast<uint64_t>(params_.max_ct_nodes)) {

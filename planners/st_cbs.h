@@ -13,7 +13,11 @@
 //
 // A constraint is a short-lived space-time obstacle: robot k must not touch
 // robot o's spheres as o was placed, in the parent node, at the timesteps
-// [t - window, t + window] around the conflict. It is checked with the
+// [t - window, end + window], where end is where the contact that starts at
+// t ends (probed every `window` timesteps). A window around t alone makes
+// a long contact, such as two robots meeting head-on, take one branching
+// per window until it is resolved: on the 16-disc cross that searched ~2x
+// more nodes. It is checked with the
 // backend's prioritized MV (robot k's states in the window against o's
 // stored states, robot-robot only), so the three backends check constraints
 // with their own collision model and "vamrmp" and "ss" answer identically.
@@ -44,8 +48,8 @@
 namespace vamrmp {
 
 struct StCbsParams {
-  // Half-width of a constraint's time window, in timesteps: a conflict at t
-  // forbids [t - window, t + window].
+  // Margin of a constraint's time window, in timesteps: a conflict at t
+  // whose contact lasts until `end` forbids [t - window, end + window].
   int window = 8;
   // Longest spatial length of a low-level tree edge, in the robot's C-space
   // units.
@@ -62,7 +66,9 @@ struct StCbsParams {
   // Low-level samples a child's re-plan may draw before the child is given
   // up (a sampling planner cannot prove that no path exists). The root's
   // plans have no such cap: without them there is no search at all.
-  int replan_samples = 20000;
+  // 2000: on the 16-disc cross a cap of 20000 let a few hard re-plans eat
+  // the whole time limit (4/10 solved instead of 10/10).
+  int replan_samples = 2000;
   // Constraint-tree nodes generated, root included; reaching it is
   // kResourceExhausted.
   int max_ct_nodes = 100000;
