@@ -113,6 +113,9 @@ absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const std::string& name,
     bind.Int("sample_attempts", &p.sample_attempts);
     bind.Int("replan_samples", &p.replan_samples);
     bind.Int("max_ct_nodes", &p.max_ct_nodes);
+    int keep_prefix = p.keep_prefix ? 1 : 0;
+    bind.Int("keep_prefix", &keep_prefix);
+    p.keep_prefix = keep_prefix != 0;
     planner = std::make_unique<StCbsPlanner>(p);
   } else {
     return absl::InvalidArgumentError(absl::StrFormat("unknown planner '%s' (known: %s)", name,

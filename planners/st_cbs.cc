@@ -18,6 +18,8 @@ namespace {
 // Added to the first time bound so a robot whose straight path is tiny
 // still gets room to wait for others.
 constexpr int64_t kBoundSlack = 64;
+// Timesteps between the tree seeds taken from a re-planned robot's old path.
+constexpr std::size_t kPrefixStride = 8;
 // A contact longer than this (in timesteps) is constrained in parts.
 constexpr std::size_t kMaxContact = 1024;
 constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -242,17 +244,32 @@ class UstRrt {
 
   // On success `path` runs from start at t = 0 to goal at its last state.
   // kNotFound when `max_samples` (0 = no cap) samples found no path.
-  absl::Status Plan(const float* start, const float* goal, uint64_t max_samples, RobotPath* path) {
+  // `prefix` (may be null): a path from the start that clears all the
+  // constraints before timestep prefix_end; the tree is seeded with its
+  // states every kPrefixStride timesteps before that, so the new path may
+  // keep it up to any of them.
+  absl::Status Plan(const float* start, const float* goal, const RobotPath* prefix,
+                    std::size_t prefix_end, uint64_t max_samples, RobotPath* path) {
     start_ = start;
     goal_ = goal;
+    prefix_ = prefix;
     t_arrive_ = constraints_.EarliestWait(goal_);
     if (absl::Status s = Errors(); !s.ok()) return s;
     const int64_t t_lo = std::max<int64_t>(Timesteps(start_, goal_, dim_), t_arrive_);
     tree_.Init(dim_, std::min<std::size_t>(options_.max_nodes, 1 << 12));
     tree_.Add(start_, 0, -1);
+    num_prefix_ = 1;
+    if (prefix != nullptr) {
+      for (std::size_t t = kPrefixStride; t < prefix_end && t < prefix->size();
+           t += kPrefixStride) {
+        tree_.Add(prefix->StateAt(t), static_cast<int64_t>(t), num_prefix_ - 1);
+        ++num_prefix_;
+      }
+    }
     ++stats_->iterations;
     absl::Status status;
-    if (ConnectToGoal(0, path)) {
+    // Straight to the goal from the start, then from the latest prefix state.
+    if (ConnectToGoal(0, path) || (num_prefix_ > 1 && ConnectToGoal(num_prefix_ - 1, path))) {
       stats_->nodes += tree_.size();
       return Errors();
     }
@@ -386,15 +403,25 @@ class UstRrt {
     return true;
   }
 
-  // Root .. node, then the edge to the goal arriving at t_goal.
+  // Root .. node, then the edge to the goal arriving at t_goal. The prefix
+  // nodes on the way are copied from the prefix path, every timestep.
   RobotPath Extract(int node, int64_t t_goal) const {
     std::vector<int> chain;
     for (int n = node; n >= 0; n = tree_.parent(n)) chain.push_back(n);
     std::reverse(chain.begin(), chain.end());
+    std::size_t first = 0;  // the last prefix node of the chain
+    while (first + 1 < chain.size() && chain[first + 1] < num_prefix_) ++first;
     std::vector<float> q(dim_), prev(dim_);
-    tree_.Get(chain[0], prev.data());
-    std::vector<float> states(prev);
-    for (std::size_t k = 1; k < chain.size(); ++k) {
+    tree_.Get(chain[first], prev.data());
+    std::vector<float> states;
+    if (first == 0) {
+      states = prev;
+    } else {
+      const std::size_t end = static_cast<std::size_t>(tree_.t(chain[first])) + 1;
+      const absl::Span<const float> kept = prefix_->states().subspan(0, end * dim_);
+      states.assign(kept.begin(), kept.end());
+    }
+    for (std::size_t k = first + 1; k < chain.size(); ++k) {
       tree_.Get(chain[k], q.data());
       planners_internal::AppendMotionStates(
           prev.data(), q.data(), dim_,
@@ -419,6 +446,8 @@ class UstRrt {
   const float* start_ = nullptr;
   const float* goal_ = nullptr;
   int64_t t_arrive_ = 0;
+  const RobotPath* prefix_ = nullptr;
+  int num_prefix_ = 1;  // nodes 0 .. num_prefix_ - 1: the root and the prefix seeds
   ForwardTree tree_;
   RobotPath segment_;
   std::vector<float> buffer_;
@@ -482,10 +511,12 @@ absl::Status PlanRobot(const PlanningProblem& problem, int robot,
                        std::vector<const StConstraint*> constraints, const StCbsParams& params,
                        const PlannerOptions& options, const Deadline& deadline,
                        MeteredBackend& metered, Rng& rng, PlannerStats* stats,
-                       uint64_t max_samples, RobotPath* path) {
+                       const RobotPath* prefix, std::size_t prefix_end, uint64_t max_samples,
+                       RobotPath* path) {
   ConstraintChecker checker(metered.backend(), &stats->primitives, robot, std::move(constraints));
   UstRrt search(params, options, deadline, metered, rng, stats, robot, checker);
-  return search.Plan(problem.start[robot].data(), problem.goal[robot].data(), max_samples, path);
+  return search.Plan(problem.start[robot].data(), problem.goal[robot].data(), prefix, prefix_end,
+                     max_samples, path);
 }
 
 }  // namespace
@@ -557,7 +588,7 @@ absl::StatusOr<RobotPath> PlanRobotUnderConstraints(const PlanningProblem& probl
   Rng rng(options.seed);
   RobotPath path(problem.team->dimensions()[robot]);
   if (absl::Status s = PlanRobot(problem, robot, *std::move(on), params, options, deadline,
-                                 metered, rng, &stats, max_samples, &path);
+                                 metered, rng, &stats, nullptr, 0, max_samples, &path);
       !s.ok()) {
     return s;
   }
@@ -597,7 +628,7 @@ PlanResult StCbsPlanner::Plan(const PlanningProblem& problem, const PlannerOptio
   for (std::size_t i = 0; i < n; ++i) {
     RobotPath path(team.dimensions()[i]);
     if (absl::Status s = PlanRobot(problem, static_cast<int>(i), {}, params_, options, deadline,
-                                   metered, rng, &result.stats, 0, &path);
+                                   metered, rng, &result.stats, nullptr, 0, 0, &path);
         !s.ok()) {
       return finish(absl::Status(
           s.code(), absl::StrFormat("root of the constraint tree: %s", s.message())));
@@ -659,8 +690,8 @@ PlanResult StCbsPlanner::Plan(const PlanningProblem& problem, const PlannerOptio
       RobotPath path(team.dimensions()[k]);
       const absl::Status s =
           PlanRobot(problem, k, ConstraintsOn(k, child.constraints), params_, options, deadline,
-                    metered, rng, &result.stats, static_cast<uint64_t>(params_.replan_samples),
-                    &path);
+                    metered, rng, &result.stats, params_.keep_prefix ? &paths[k] : nullptr, lo,
+                    static_cast<uint64_t>(params_.replan_samples), &path);
       if (absl::IsNotFound(s)) {
         ++trace_.replans_failed;
         continue;

@@ -50,7 +50,7 @@ namespace vamrmp {
 struct StCbsParams {
   // Margin of a constraint's time window, in timesteps: a conflict at t
   // whose contact lasts until `end` forbids [t - window, end + window].
-  int window = 8;
+  int window = 32;
   // Longest spatial length of a low-level tree edge, in the robot's C-space
   // units.
   double range = 2.0;
@@ -69,6 +69,9 @@ struct StCbsParams {
   // 2000: on the 16-disc cross a cap of 20000 let a few hard re-plans eat
   // the whole time limit (4/10 solved instead of 10/10).
   int replan_samples = 2000;
+  // Seed a re-plan's tree with the robot's old path before the new
+  // constraint's window (every 8 timesteps), so it may keep that part.
+  bool keep_prefix = true;
   // Constraint-tree nodes generated, root included; reaching it is
   // kResourceExhausted.
   int max_ct_nodes = 100000;
