@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <utility>
 
 #include "absl/strings/str_format.h"
-#include "planners/internal/discretise.h"
-#include "planners/random.h"
-#include "robots/robot_model.h"
+#include "planners/node_store.h"
+#include "planners/sampler.h"
+#include "primitives/path.h"
 
 namespace vamrmp {
 namespace {
@@ -22,85 +21,12 @@ constexpr int64_t kBoundSlack = 64;
 constexpr std::size_t kPrefixStride = 8;
 // A contact longer than this (in timesteps) is constrained in parts.
 constexpr std::size_t kMaxContact = 1024;
-constexpr float kInf = std::numeric_limits<float>::infinity();
-constexpr float kStepsPerUnitSquared = float(kTimestepsPerUnit * kTimestepsPerUnit);
 
 using SteadyClock = std::chrono::steady_clock;
 
 int Timesteps(const float* a, const float* b, int dim) {
   return MotionTimesteps({a, std::size_t(dim)}, {b, std::size_t(dim)});
 }
-
-double Distance(const float* a, const float* b, int dim) {
-  double d2 = 0;
-  for (int j = 0; j < dim; ++j) {
-    const double e = double(b[j]) - double(a[j]);
-    d2 += e * e;
-  }
-  return std::sqrt(d2);
-}
-
-// A forward space-time tree in structure-of-arrays form: coordinate j of
-// every node contiguous, plus the node's timestep and parent.
-class ForwardTree {
- public:
-  void Init(int dimension, std::size_t reserve) {
-    dimension_ = dimension;
-    coords_.assign(dimension, {});
-    for (std::vector<float>& c : coords_) c.reserve(reserve);
-    t_.clear();
-    t_.reserve(reserve);
-    parent_.clear();
-    parent_.reserve(reserve);
-  }
-  std::size_t size() const { return t_.size(); }
-  int64_t t(std::size_t i) const { return t_[i]; }
-  int parent(std::size_t i) const { return parent_[i]; }
-  void Get(std::size_t i, float* q) const {
-    for (int j = 0; j < dimension_; ++j) q[j] = coords_[j][i];
-  }
-  int Add(const float* q, int64_t t, int parent) {
-    for (int j = 0; j < dimension_; ++j) coords_[j].push_back(q[j]);
-    t_.push_back(t);
-    parent_.push_back(parent);
-    return static_cast<int>(t_.size() - 1);
-  }
-  // The nearest earlier node from which (q, t) is reachable under the speed
-  // bound, by |dq|^2 + (dt / 128)^2; -1 if none. The float filter only
-  // preselects; edges are checked exactly with MotionTimesteps.
-  int Nearest(const float* q, int64_t t) const {
-    const std::size_t n = size();
-    score_.assign(n, 0.0f);
-    float* d = score_.data();
-    for (int j = 0; j < dimension_; ++j) {
-      const float* c = coords_[j].data();
-      const float qj = q[j];
-      for (std::size_t i = 0; i < n; ++i) {
-        const float e = c[i] - qj;
-        d[i] += e * e;
-      }
-    }
-    int best = -1;
-    float best_score = kInf;
-    for (std::size_t i = 0; i < n; ++i) {
-      const float dt = static_cast<float>(t - t_[i]);
-      if (dt <= 0 || kStepsPerUnitSquared * d[i] > dt * dt) continue;
-      const float s = d[i] + dt * dt / kStepsPerUnitSquared;
-      if (s < best_score) {
-        best_score = s;
-        best = static_cast<int>(i);
-      }
-    }
-    return best;
-  }
-
- private:
-  int dimension_ = 0;
-  std::vector<std::vector<float>> coords_;
-  std::vector<int64_t> t_;
-  std::vector<int> parent_;
-  mutable std::vector<float> score_;
-};
 
 // `robot` following `segment` (state k at timestep t0 + k) against robot
 // `other` following `other_path` at the same timesteps, robot-robot only:
@@ -227,19 +153,14 @@ class ConstraintChecker {
 // One UST-RRT query of one robot under its constraints.
 class UstRrt {
  public:
-  UstRrt(const StCbsParams& params, const PlannerOptions& options, const Deadline& deadline,
-         MeteredBackend& backend, Rng& rng, PlannerStats* stats, int robot,
+  UstRrt(const StCbsParams& params, const SearchContext& ctx, int robot,
          ConstraintChecker& constraints)
       : params_(params),
-        options_(options),
-        deadline_(deadline),
-        backend_(backend),
-        rng_(rng),
-        stats_(stats),
+        ctx_(ctx),
         robot_(robot),
         constraints_(constraints),
-        model_(backend.backend().team().model(robot)),
-        dim_(static_cast<int>(model_.dof())),
+        space_(ConfigurationSampler::ForRobot(ctx.team().model(robot))),
+        dim_(space_.dimension()),
         segment_(dim_) {}
 
   // On success `path` runs from start at t = 0 to goal at its last state.
@@ -256,21 +177,21 @@ class UstRrt {
     t_arrive_ = constraints_.EarliestWait(goal_);
     if (absl::Status s = Errors(); !s.ok()) return s;
     const int64_t t_lo = std::max<int64_t>(Timesteps(start_, goal_, dim_), t_arrive_);
-    tree_.Init(dim_, std::min<std::size_t>(options_.max_nodes, 1 << 12));
-    tree_.Add(start_, 0, -1);
+    tree_.Init(dim_, std::min<std::size_t>(ctx_.options().max_nodes, 1 << 12));
+    tree_.Add(start_, -1, 0);
     num_prefix_ = 1;
     if (prefix != nullptr) {
       for (std::size_t t = kPrefixStride; t < prefix_end && t < prefix->size();
            t += kPrefixStride) {
-        tree_.Add(prefix->StateAt(t), static_cast<int64_t>(t), num_prefix_ - 1);
+        tree_.Add(prefix->StateAt(t), num_prefix_ - 1, static_cast<int64_t>(t));
         ++num_prefix_;
       }
     }
-    ++stats_->iterations;
+    ++ctx_.stats().iterations;
     absl::Status status;
     // Straight to the goal from the start, then from the latest prefix state.
     if (ConnectToGoal(0, path) || (num_prefix_ > 1 && ConnectToGoal(num_prefix_ - 1, path))) {
-      stats_->nodes += tree_.size();
+      ctx_.stats().nodes += tree_.size();
       return Errors();
     }
     int64_t bound =
@@ -285,53 +206,46 @@ class UstRrt {
       status = Limits(samples, max_samples);
       if (!status.ok()) break;
       if (++batch > params_.batch_iterations && bound < max_bound) {
+        // ST-RRT's batches: open a later time range.
         batch = 0;
         bound = std::min(max_bound, std::max(bound + 1, static_cast<int64_t>(std::ceil(
                                                             params_.bound_growth *
                                                             static_cast<double>(bound)))));
       }
       ++samples;
-      ++stats_->iterations;
+      ++ctx_.stats().iterations;
       int64_t t_s = 0;
       if (!Sample(bound, q_s.data(), &t_s)) continue;
-      const int near = tree_.Nearest(q_s.data(), t_s);
+      const int near = tree_.NearestReachable(q_s.data(), t_s, TimeDirection::kForward);
       if (near < 0) continue;
       tree_.Get(near, q_near.data());
       int64_t t_new = 0;
-      if (Steer(q_near.data(), tree_.t(near), q_s.data(), t_s, q_new.data(), &t_new) &&
-          EdgeValid(q_near.data(), tree_.t(near), q_new.data(), t_new)) {
-        const int added = tree_.Add(q_new.data(), t_new, near);
+      if (SpaceTimeSteer(q_near.data(), tree_.time(near), q_s.data(), t_s, q_new.data(), &t_new) &&
+          EdgeValid(q_near.data(), tree_.time(near), q_new.data(), t_new)) {
+        const int added = tree_.Add(q_new.data(), near, t_new);
         if (ConnectToGoal(added, path)) break;
       }
       status = Errors();
       if (!status.ok()) break;
     }
-    stats_->nodes += tree_.size();
+    ctx_.stats().nodes += tree_.size();
     if (!status.ok()) return status;
     return Errors();
   }
 
  private:
   absl::Status Errors() const {
-    if (!backend_.ok()) return absl::InternalError(backend_.error().message());
+    if (absl::Status s = ctx_.BackendStatus(); !s.ok()) return s;
     if (!constraints_.error().ok()) return absl::InternalError(constraints_.error().message());
     return absl::OkStatus();
   }
 
   absl::Status Limits(uint64_t samples, uint64_t max_samples) const {
-    if (deadline_.Expired()) {
-      return absl::DeadlineExceededError(
-          absl::StrFormat("time limit reached while planning robot %d after %d iterations", robot_,
-                          stats_->iterations));
+    if (absl::Status s = ctx_.CheckLimits(tree_.size()); !s.ok()) {
+      return absl::Status(s.code(),
+                          absl::StrFormat("%s while planning robot %d", s.message(), robot_));
     }
-    if (options_.max_iterations != 0 && stats_->iterations >= options_.max_iterations) {
-      return absl::ResourceExhaustedError(absl::StrFormat(
-          "iteration cap %d reached while planning robot %d", options_.max_iterations, robot_));
-    }
-    if (tree_.size() >= options_.max_nodes) {
-      return absl::ResourceExhaustedError(absl::StrFormat(
-          "node cap %d reached while planning robot %d", options_.max_nodes, robot_));
-    }
+    if (!constraints_.error().ok()) return absl::InternalError(constraints_.error().message());
     if (max_samples != 0 && samples >= max_samples) {
       return absl::NotFoundError(
           absl::StrFormat("no path for robot %d within %d samples", robot_, max_samples));
@@ -344,33 +258,33 @@ class UstRrt {
   bool EdgeValid(const float* q1, int64_t t1, const float* q2, int64_t t2) {
     const int64_t dt = t2 - t1;
     if (dt < 1 || Timesteps(q1, q2, dim_) > dt) return false;
-    segment_ = planners_internal::MotionPath(q1, q2, dim_, static_cast<int>(dt), &buffer_);
-    return backend_.RobotMotionValid(robot_, segment_) &&
+    segment_.AssignMotion(q1, q2, static_cast<int>(dt));
+    return ctx_.backend().RobotMotionValid(robot_, segment_) &&
            constraints_.Clears(segment_, static_cast<std::size_t>(t1));
   }
 
   // The straight edge from `node` to the goal at the earliest arrival the
   // speed rule and the constraints after arrival allow.
   bool ConnectToGoal(int node, RobotPath* path) {
-    std::vector<float> q(dim_);
-    tree_.Get(node, q.data());
-    const int64_t t = tree_.t(node);
-    const int64_t t_goal = std::max<int64_t>(t + Timesteps(q.data(), goal_, dim_), t_arrive_);
-    if (!EdgeValid(q.data(), t, goal_, t_goal)) return false;
+    q_node_.resize(dim_);
+    tree_.Get(node, q_node_.data());
+    const int64_t t = tree_.time(node);
+    const int64_t t_goal =
+        std::max<int64_t>(t + Timesteps(q_node_.data(), goal_, dim_), t_arrive_);
+    if (!EdgeValid(q_node_.data(), t, goal_, t_goal)) return false;
     *path = Extract(node, t_goal);
     return true;
   }
 
-  // A state in bounds at a timestep from which the goal is reachable by
-  // `bound`, reachable from the start.
+  // A state in bounds at a timestep reachable from the start and from which
+  // the goal is reachable by `bound`.
   bool Sample(int64_t bound, float* q, int64_t* t) {
-    const RobotDescription& d = model_.description();
     for (int attempt = 0; attempt < params_.sample_attempts; ++attempt) {
-      for (int j = 0; j < dim_; ++j) q[j] = rng_.Uniform(d.lower[j], d.upper[j]);
+      space_.Sample(ctx_.rng(), q);
       const int64_t lo = Timesteps(start_, q, dim_);
       const int64_t hi = bound - Timesteps(q, goal_, dim_);
       if (lo <= hi) {
-        *t = rng_.UniformInt(lo, hi);
+        *t = ctx_.rng().UniformInt(lo, hi);
         return true;
       }
     }
@@ -379,81 +293,65 @@ class UstRrt {
 
   // From (q_near, t_near) towards (q_s, t_s): at most `range` in space, time
   // scaled in proportion (rounded up: never faster than the full edge).
-  bool Steer(const float* q_near, int64_t t_near, const float* q_s, int64_t t_s, float* q_new,
-             int64_t* t_new) const {
+  bool SpaceTimeSteer(const float* q_near, int64_t t_near, const float* q_s, int64_t t_s,
+                      float* q_new, int64_t* t_new) const {
     const int64_t span = t_s - t_near;
     if (span < 1) return false;
-    const double d = Distance(q_near, q_s, dim_);
-    if (d <= params_.range) {
-      std::copy(q_s, q_s + dim_, q_new);
+    double lambda = 1;
+    if (Steer(q_near, q_s, params_.range, space_, q_new, &lambda)) {
       *t_new = t_s;
       return Timesteps(q_near, q_new, dim_) <= span;
-    }
-    const RobotDescription& desc = model_.description();
-    const double lambda = params_.range / d;
-    const float s = static_cast<float>(lambda);
-    for (int j = 0; j < dim_; ++j) {
-      q_new[j] = std::clamp(q_near[j] + s * (q_s[j] - q_near[j]), desc.lower[j], desc.upper[j]);
     }
     const int64_t steps =
         std::max<int64_t>(static_cast<int64_t>(std::ceil(lambda * static_cast<double>(span))),
                           Timesteps(q_near, q_new, dim_));
-    if (steps > span) return false;
     *t_new = t_near + steps;
-    return true;
+    return steps <= span;
   }
 
   // Root .. node, then the edge to the goal arriving at t_goal. The prefix
   // nodes on the way are copied from the prefix path, every timestep.
   RobotPath Extract(int node, int64_t t_goal) const {
-    std::vector<int> chain;
-    for (int n = node; n >= 0; n = tree_.parent(n)) chain.push_back(n);
-    std::reverse(chain.begin(), chain.end());
+    const std::vector<int> chain = tree_.RootPath(node);
     std::size_t first = 0;  // the last prefix node of the chain
     while (first + 1 < chain.size() && chain[first + 1] < num_prefix_) ++first;
-    std::vector<float> q(dim_), prev(dim_);
-    tree_.Get(chain[first], prev.data());
-    std::vector<float> states;
+    RobotPath path(dim_);
+    std::vector<float> q(dim_);
     if (first == 0) {
-      states = prev;
+      tree_.Get(chain[0], q.data());
+      path.Append(q.data());
     } else {
-      const std::size_t end = static_cast<std::size_t>(tree_.t(chain[first])) + 1;
-      const absl::Span<const float> kept = prefix_->states().subspan(0, end * dim_);
-      states.assign(kept.begin(), kept.end());
+      const std::size_t end = static_cast<std::size_t>(tree_.time(chain[first])) + 1;
+      path.Reserve(end);
+      for (std::size_t t = 0; t < end; ++t) path.Append(prefix_->StateAt(t));
     }
     for (std::size_t k = first + 1; k < chain.size(); ++k) {
       tree_.Get(chain[k], q.data());
-      planners_internal::AppendMotionStates(
-          prev.data(), q.data(), dim_,
-          static_cast<int>(tree_.t(chain[k]) - tree_.t(chain[k - 1])), &states);
-      std::swap(prev, q);
+      path.AppendMotion(q.data(), static_cast<int>(tree_.time(chain[k]) - tree_.time(chain[k - 1])));
     }
-    planners_internal::AppendMotionStates(prev.data(), goal_, dim_,
-                                          static_cast<int>(t_goal - tree_.t(node)), &states);
-    return *RobotPath::FromStates(dim_, std::move(states));
+    path.AppendMotion(goal_, static_cast<int>(t_goal - tree_.time(node)));
+    return path;
   }
 
   const StCbsParams& params_;
-  const PlannerOptions& options_;
-  const Deadline& deadline_;
-  MeteredBackend& backend_;
-  Rng& rng_;
-  PlannerStats* stats_;
+  const SearchContext& ctx_;
   const int robot_;
   ConstraintChecker& constraints_;
-  const RobotModel& model_;
+  const ConfigurationSampler space_;
   const int dim_;
   const float* start_ = nullptr;
   const float* goal_ = nullptr;
   int64_t t_arrive_ = 0;
   const RobotPath* prefix_ = nullptr;
   int num_prefix_ = 1;  // nodes 0 .. num_prefix_ - 1: the root and the prefix seeds
-  ForwardTree tree_;
+  NodeStore tree_;
   RobotPath segment_;
-  std::vector<float> buffer_;
+  std::vector<float> q_node_;
 };
 
-absl::Status CheckParams(const StCbsParams& p) {
+}  // namespace
+
+absl::Status CheckStCbsParams(const StCbsParams& p) {
   if (p.window < 0) {
     return absl::InvalidArgumentError(
         absl::StrFormat("window must be non-negative, got %d", p.window));
@@ -475,6 +373,8 @@ absl::Status CheckParams(const StCbsParams& p) {
   }
   return absl::OkStatus();
 }
+
+namespace {
 
 // A constraint-tree node: one path per robot (shared with the parent where
 // unchanged) and every constraint so far, oldest first.
@@ -507,21 +407,16 @@ std::vector<const StConstraint*> ConstraintsOn(
   return on;
 }
 
-absl::Status PlanRobot(const PlanningProblem& problem, int robot,
-                       std::vector<const StConstraint*> constraints, const StCbsParams& params,
-                       const PlannerOptions& options, const Deadline& deadline,
-                       MeteredBackend& metered, Rng& rng, PlannerStats* stats,
-                       const RobotPath* prefix, std::size_t prefix_end, uint64_t max_samples,
-                       RobotPath* path) {
-  ConstraintChecker checker(metered.backend(), &stats->primitives, robot, std::move(constraints));
-  UstRrt search(params, options, deadline, metered, rng, stats, robot, checker);
-  return search.Plan(problem.start[robot].data(), problem.goal[robot].data(), prefix, prefix_end,
-                     max_samples, path);
+// One low-level query of `robot` under `constraints` (all on it).
+absl::Status PlanRobot(const SearchContext& ctx, int robot, absl::Span<const float> start,
+                       absl::Span<const float> goal, std::vector<const StConstraint*> constraints,
+                       const StCbsParams& params, const RobotPath* prefix, std::size_t prefix_end,
+                       uint64_t max_samples, RobotPath* path) {
+  ConstraintChecker checker(ctx.backend().backend(), &ctx.stats().primitives, robot,
+                            std::move(constraints));
+  UstRrt search(params, ctx, robot, checker);
+  return search.Plan(start.data(), goal.data(), prefix, prefix_end, max_samples, path);
 }
-
-}  // namespace
-
-namespace {
 
 // The constraints on `robot` among user-given ones, checked.
 absl::StatusOr<std::vector<const StConstraint*>> CheckedConstraintsOn(
@@ -570,80 +465,50 @@ absl::StatusOr<bool> PathClearsConstraints(int robot, const RobotPath& path,
   return clear;
 }
 
-absl::StatusOr<RobotPath> PlanRobotUnderConstraints(const PlanningProblem& problem, int robot,
-                                                    const std::vector<StConstraint>& constraints,
-                                                    const StCbsParams& params,
-                                                    const PlannerOptions& options,
-                                                    uint64_t max_samples,
-                                                    ValidationBackend& backend) {
-  if (absl::Status s = CheckParams(params); !s.ok()) return s;
-  if (absl::Status s = ValidateOptions(options); !s.ok()) return s;
-  if (absl::Status s = ValidateProblem(problem, backend); !s.ok()) return s;
+absl::Status PlanRobotUnderConstraints(const SearchContext& ctx, int robot,
+                                       absl::Span<const float> start,
+                                       absl::Span<const float> goal,
+                                       const std::vector<StConstraint>& constraints,
+                                       const StCbsParams& params, uint64_t max_samples,
+                                       RobotPath* path) {
+  if (absl::Status s = CheckStCbsParams(params); !s.ok()) return s;
   absl::StatusOr<std::vector<const StConstraint*>> on =
-      CheckedConstraintsOn(*problem.team, robot, constraints);
+      CheckedConstraintsOn(ctx.team(), robot, constraints);
   if (!on.ok()) return on.status();
-  const Deadline deadline(options.time_limit_seconds);
-  PlannerStats stats;
-  MeteredBackend metered(backend, &stats.primitives);
-  Rng rng(options.seed);
-  RobotPath path(problem.team->dimensions()[robot]);
-  if (absl::Status s = PlanRobot(problem, robot, *std::move(on), params, options, deadline,
-                                 metered, rng, &stats, nullptr, 0, max_samples, &path);
-      !s.ok()) {
-    return s;
-  }
-  return path;
+  return PlanRobot(ctx, robot, start, goal, *std::move(on), params, nullptr, 0, max_samples, path);
 }
 
-PlanResult StCbsPlanner::Plan(const PlanningProblem& problem, const PlannerOptions& options,
-                              ValidationBackend& backend) {
-  const Deadline deadline(options.time_limit_seconds);
+absl::Status StCbsPlanner::DoCheckParams() const { return CheckStCbsParams(params_); }
+
+absl::Status StCbsPlanner::DoPlan(const PlanningProblem& problem, SearchContext& ctx,
+                                  PathSet* result) {
   trace_ = StCbsTrace();
-  PlanResult result;
-  if (absl::Status s = CheckParams(params_); !s.ok()) {
-    result.status = s;
-  } else if (absl::Status s = ValidateOptions(options); !s.ok()) {
-    result.status = s;
-  } else {
-    result.status = ValidateProblem(problem, backend);
-  }
-  if (!result.status.ok()) {
-    result.stats.wall_seconds = deadline.Elapsed();
-    return result;
-  }
   const Team& team = *problem.team;
   const std::size_t n = team.size();
-  MeteredBackend metered(backend, &result.stats.primitives);
-  Rng rng(options.seed);
-  std::vector<CtNode> open;
-  auto finish = [&](absl::Status status) {
-    result.status = std::move(status);
-    result.stats.wall_seconds = deadline.Elapsed();
-    return result;
-  };
 
   // The root: every robot alone, without constraints and without a sample
   // cap (only the deadline and the options' caps end it).
   CtNode root;
   for (std::size_t i = 0; i < n; ++i) {
     RobotPath path(team.dimensions()[i]);
-    if (absl::Status s = PlanRobot(problem, static_cast<int>(i), {}, params_, options, deadline,
-                                   metered, rng, &result.stats, nullptr, 0, 0, &path);
+    if (absl::Status s = PlanRobot(ctx, static_cast<int>(i), problem.start[i], problem.goal[i], {},
+                                   params_, nullptr, 0, 0, &path);
         !s.ok()) {
-      return finish(absl::Status(
-          s.code(), absl::StrFormat("root of the constraint tree: %s", s.message())));
+      return absl::Status(s.code(),
+                          absl::StrFormat("root of the constraint tree: %s", s.message()));
     }
     root.paths.push_back(std::make_shared<const RobotPath>(std::move(path)));
   }
   root.cost = Cost(root.paths);
   trace_.ct_nodes_generated = 1;
+  std::vector<CtNode> open;
   open.push_back(std::move(root));
 
   while (!open.empty()) {
-    if (deadline.Expired()) {
-      return finish(absl::DeadlineExceededError(absl::StrFormat(
+    if (ctx.deadline().Expired()) {
+      return absl::DeadlineExceededError(absl::StrFormat(
           "time limit reached after expanding %d constraint-tree nodes (%d open)",
-          trace_.ct_nodes_expanded, open.size())));
+          trace_.ct_nodes_expanded, open.size()));
     }
     std::pop_heap(open.begin(), open.end(), Later);
     CtNode node = std::move(open.back());
@@ -652,30 +517,29 @@ PlanResult StCbsPlanner::Plan(const PlanningProblem& problem, const PlannerOptio
     PathSet paths;
     paths.reserve(n);
     for (const auto& p : node.paths) paths.push_back(*p);
-    const std::optional<Conflict> conflict = metered.FindFirstConflict(paths);
-    if (!metered.ok()) return finish(absl::InternalError(metered.error().message()));
+    const std::optional<Conflict> conflict = ctx.backend().FindFirstConflict(paths);
+    if (absl::Status s = ctx.BackendStatus(); !s.ok()) return s;
     if (!conflict.has_value()) {
       for (const auto& c : node.constraints) trace_.solution_constraints.push_back(*c);
-      PadToCommonLength(&paths);
-      result.paths = std::move(paths);
-      return finish(absl::OkStatus());
+      *result = std::move(paths);
+      return absl::OkStatus();
     }
     // The window: the whole contact that starts at the conflict, and
     // `window` timesteps either side.
     const std::size_t t = conflict->t;
     absl::Status error;
     const std::size_t end =
-        ContactEnd(backend, &result.stats.primitives, paths, *conflict,
+        ContactEnd(ctx.backend().backend(), &ctx.stats().primitives, paths, *conflict,
                    std::max<std::size_t>(1, params_.window), kMaxContact, &error);
-    if (!error.ok()) return finish(absl::InternalError(error.message()));
+    if (!error.ok()) return absl::InternalError(error.message());
     const std::size_t lo = t >= static_cast<std::size_t>(params_.window) ? t - params_.window : 0;
     const std::size_t hi = end + params_.window;
     for (const int k : {conflict->robot_i, conflict->robot_j}) {
       const int o = k == conflict->robot_i ? conflict->robot_j : conflict->robot_i;
       if (trace_.ct_nodes_generated >= static_cast<uint64_t>(params_.max_ct_nodes)) {
-        return finish(absl::ResourceExhaustedError(absl::StrFormat(
+        return absl::ResourceExhaustedError(absl::StrFormat(
             "constraint-tree node cap %d reached (%d nodes expanded)", params_.max_ct_nodes,
-            trace_.ct_nodes_expanded)));
+            trace_.ct_nodes_expanded));
       }
       // Robot o's spheres over the window, as the parent placed them.
       auto c = std::make_shared<StConstraint>();
@@ -683,23 +547,23 @@ PlanResult StCbsPlanner::Plan(const PlanningProblem& problem, const PlannerOptio
       c->other = o;
       c->lo = lo;
       c->states = RobotPath(team.dimensions()[o]);
+      c->states.Reserve(hi - lo + 1);
       for (std::size_t s = lo; s <= hi; ++s) c->states.Append(paths[o].StateAt(s));
       CtNode child;
       child.constraints = node.constraints;
       child.constraints.push_back(std::move(c));
       RobotPath path(team.dimensions()[k]);
-      const absl::Status s =
-          PlanRobot(problem, k, ConstraintsOn(k, child.constraints), params_, options, deadline,
-                    metered, rng, &result.stats, params_.keep_prefix ? &paths[k] : nullptr, lo,
-                    static_cast<uint64_t>(params_.replan_samples), &path);
+      const absl::Status s = PlanRobot(
+          ctx, k, problem.start[k], problem.goal[k], ConstraintsOn(k, child.constraints), params_,
+          params_.keep_prefix ? &paths[k] : nullptr, lo,
+          static_cast<uint64_t>(params_.replan_samples), &path);
       if (absl::IsNotFound(s)) {
         ++trace_.replans_failed;
         continue;
       }
       if (!s.ok()) {
-        return finish(absl::Status(
-            s.code(), absl::StrFormat("%s (re-planning after conflict %s)", s.message(),
-                                      ToString(*conflict))));
+        return absl::Status(s.code(), absl::StrFormat("%s (re-planning after conflict %s)",
+                                                      s.message(), ToString(*conflict)));
       }
       child.paths = node.paths;
       child.paths[k] = std::make_shared<const RobotPath>(std::move(path));
@@ -709,10 +573,10 @@ PlanResult StCbsPlanner::Plan(const PlanningProblem& problem, const PlannerOptio
       std::push_heap(open.begin(), open.end(), Later);
     }
   }
-  return finish(absl::NotFoundError(absl::StrFormat(
+  return absl::NotFoundError(absl::StrFormat(
       "the open list emptied after expanding %d constraint-tree nodes: no child's robot could be "
       "re-planned within replan_samples = %d (%d re-plans failed)",
-      trace_.ct_nodes_expanded, params_.replan_samples, trace_.replans_failed)));
+      trace_.ct_nodes_expanded, params_.replan_samples, trace_.replans_failed));
 }
 
 }  // namespace vamrmp

@@ -7,7 +7,7 @@
 // robot with a unidirectional space-time RRT (UST-RRT) that respects all of
 // that robot's constraints.
 //
-//   StCbsPlanner planner({.window = 8});
+//   StCbsPlanner planner({.window = 32});
 //   PlanResult r = planner.Plan({team, start, goal}, {.seed = 4, .time_limit_seconds = 10}, *mv);
 //   const StCbsTrace& why = planner.last_run();   // conflicts, tree sizes, constraints
 //
@@ -42,7 +42,11 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "absl/types/span.h"
 #include "planners/planner.h"
+#include "planners/search_context.h"
 #include "primitives/path.h"
 
 namespace vamrmp {
@@ -98,35 +102,45 @@ struct StCbsTrace {
   std::vector<StConstraint> solution_constraints;
 };
 
+// kInvalidArgument naming the bad parameter(s).
+absl::Status CheckStCbsParams(const StCbsParams& params);
+
 // True iff `path` (padded with its last state) clears every constraint in
 // `constraints` that is on `robot`: the low level's rule, exposed so tests
-// and users can check a path against constraints.
+// and users can check a path against constraints. kInvalidArgument for a
+// bad robot, path or constraint.
 absl::StatusOr<bool> PathClearsConstraints(int robot, const RobotPath& path,
                                            const std::vector<StConstraint>& constraints,
                                            ValidationBackend& backend);
 
-// The low level alone: one UST-RRT query for `robot` of `problem` (start
-// to goal) under the constraints on it in `constraints`, with a cap of
-// `max_samples` samples (0 = none; options' deadline and caps apply).
-// Exposed for tests; Plan() is the planner.
-absl::StatusOr<RobotPath> PlanRobotUnderConstraints(const PlanningProblem& problem, int robot,
-                                                    const std::vector<StConstraint>& constraints,
-                                                    const StCbsParams& params,
-                                                    const PlannerOptions& options,
-                                                    uint64_t max_samples,
-                                                    ValidationBackend& backend);
+// The low level alone, from inside a search (or a test): one UST-RRT query
+// for `robot` from `start` to `goal` under the constraints on it among
+// `constraints`, with at most `max_samples` samples (0 = no cap; then kNotFound).
+// Start and goal are trusted (the caller has checked them, as Plan's
+// ValidateProblem does); parameters and constraints are checked
+// (kInvalidArgument). Otherwise the status is ctx.CheckLimits'.
+absl::Status PlanRobotUnderConstraints(const SearchContext& ctx, int robot,
+                                       absl::Span<const float> start,
+                                       absl::Span<const float> goal,
+                                       const std::vector<StConstraint>& constraints,
+                                       const StCbsParams& params, uint64_t max_samples,
+                                       RobotPath* path);
 
 class StCbsPlanner : public Planner {
  public:
   explicit StCbsPlanner(const StCbsParams& params = {}) : params_(params) {}
   std::string name() const override { return "st_cbs"; }
-  // kNotFound when the open list empties (every child's re-plan failed).
-  PlanResult Plan(const PlanningProblem& problem, const PlannerOptions& options,
-                  ValidationBackend& backend) override;
 
+  // What the last search did (a Plan call rejected before any search
+  // leaves it as it was).
   const StCbsTrace& last_run() const { return trace_; }
 
  private:
+  absl::Status DoCheckParams() const override;
+  // kNotFound when the open list empties (every child's re-plan failed).
+  absl::Status DoPlan(const PlanningProblem& problem, SearchContext& ctx,
+                      PathSet* paths) override;
+
   StCbsParams params_;
   StCbsTrace trace_;
 };

@@ -7,13 +7,13 @@
 #include "planners/internal/planner_test_util.h"
 #include "planners/planner_registry.h"
 #include "planners/solution_checker.h"
-#include "primitives/baselines/fcl_backend.h"
-#include "primitives/baselines/sequential_sphere.h"
+#include "primitives/backends.h"
 #include "robots/point_robots.h"
 
 namespace vamrmp {
 namespace {
 
+using planners_testing::CheckWithSs;
 using planners_testing::DiscSwap;
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
@@ -37,7 +37,7 @@ StCbsParams Range(double range) {
 // `robot` at `q` and robot `other` at `q_other` touch.
 bool Touch(const PlanningProblem& p, int robot, const float* q, int other, const float* q_other) {
   EXPECT_EQ(p.team->size(), 2u);
-  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(p.team);
+  std::unique_ptr<ValidationBackend> ss = *MakeValidationBackend("ss", p.team);
   PathSet states;
   for (int i = 0; i < 2; ++i) {
     RobotPath s(p.team->dimensions()[i]);
@@ -71,31 +71,36 @@ RobotPath Straight(const std::vector<float>& a, const std::vector<float>& b) {
   return path;
 }
 
+void ExpectSolvedIdentically(const PlanningProblem& p, const StCbsParams& params, uint64_t seed) {
+  planners_testing::SphereBackends b(p.team);
+  StCbsPlanner planner(params);
+  planners_testing::ExpectSolvedIdentically(planner, p, Options(seed), *b.vamrmp, *b.ss);
+}
+
 TEST(StCbsTest, SolvesDiscSwapsIdentically) {
   for (uint64_t seed = 1; seed <= (planners_testing::kSanitizer ? 1u : 5u); ++seed) {
-    StCbsPlanner planner(Range(3.0));
-    planners_testing::ExpectSolvedIdentically(planner, DiscSwap(2), Options(seed));
-    planners_testing::ExpectSolvedIdentically(planner, DiscSwap(4, /*obstacle=*/true),
-                                              Options(seed));
+    ExpectSolvedIdentically(DiscSwap(2), Range(3.0), seed);
+    ExpectSolvedIdentically(DiscSwap(4, /*obstacle=*/true), Range(3.0), seed);
   }
 }
 
 TEST(StCbsTest, SolvesPandas) {
   const std::shared_ptr<const Team> team = PandaRing(3);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", team);
   for (uint64_t seed = 1; seed <= (planners_testing::kSanitizer ? 1u : 3u); ++seed) {
-    StCbsPlanner planner;
-    planners_testing::ExpectSolvedIdentically(planner, RandomProblem(team, seed), Options(seed));
+    ExpectSolvedIdentically(RandomProblem(team, seed, *mv), {}, seed);
   }
 }
 
 TEST(StCbsTest, SolvesWithFcl) {
   const PlanningProblem p = DiscSwap(2);
-  std::unique_ptr<ValidationBackend> fcl = MakeFclBackend(p.team);
+  std::unique_ptr<ValidationBackend> fcl = *MakeValidationBackend("fcl", p.team);
   StCbsPlanner planner(Range(3.0));
   const PlanResult r = planner.Plan(p, Options(3), *fcl);
   ASSERT_TRUE(r.solved()) << r.status;
-  EXPECT_TRUE(CheckSolution(p, r.paths).ok()) << CheckSolution(p, r.paths);
+  EXPECT_TRUE(CheckWithSs(p, r.paths).ok()) << CheckWithSs(p, r.paths);
   EXPECT_GT(r.stats.primitives.ffc_calls, 1u);
+  EXPECT_GE(planner.last_run().ct_nodes_expanded, 2u);
 }
 
 TEST(StCbsTest, BranchesOnASwapAndTheConstrainedRobotAvoidsTheConstraint) {
@@ -103,11 +108,11 @@ TEST(StCbsTest, BranchesOnASwapAndTheConstrainedRobotAvoidsTheConstraint) {
   // collide and only a constraint can separate them.
   const PlanningProblem p = DiscSwap(2);
   for (uint64_t seed = 1; seed <= 4; ++seed) {
-    std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+    std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
     StCbsPlanner planner(Range(3.0));
     const PlanResult r = planner.Plan(p, Options(seed), *mv);
     ASSERT_TRUE(r.solved()) << r.status;
-    EXPECT_TRUE(CheckSolution(p, r.paths).ok()) << CheckSolution(p, r.paths);
+    EXPECT_TRUE(CheckWithSs(p, r.paths).ok()) << CheckWithSs(p, r.paths);
     const StCbsTrace& trace = planner.last_run();
     EXPECT_GE(trace.ct_nodes_expanded, 2u);
     EXPECT_GE(trace.ct_nodes_generated, 3u);
@@ -133,7 +138,7 @@ TEST(StCbsTest, ARobotAtItsGoalMustClearLaterConstraints) {
   // goal during [900, 910]: a path that arrives first and waits there
   // breaks the constraint although its own states end before it.
   const PlanningProblem p = DiscSwap(2);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   StConstraint on_goal;
   on_goal.robot = 0;
   on_goal.other = 1;
@@ -152,9 +157,16 @@ TEST(StCbsTest, ARobotAtItsGoalMustClearLaterConstraints) {
   EXPECT_GT(ViolatedTimesteps(p, 0, straight, {on_goal}), 0);
 
   for (uint64_t seed = 1; seed <= 3; ++seed) {
-    const absl::StatusOr<RobotPath> path =
-        PlanRobotUnderConstraints(p, 0, {on_goal}, Range(3.0), Options(seed), 0, *mv);
-    ASSERT_TRUE(path.ok()) << path.status();
+    PlannerStats stats;
+    MeteredBackend metered(*mv, &stats.primitives);
+    Rng rng(seed);
+    const PlannerOptions o = Options(seed);
+    const SearchContext ctx(o, Deadline(60), metered, rng, stats);
+    RobotPath found(2);
+    const absl::Status s =
+        PlanRobotUnderConstraints(ctx, 0, p.start[0], p.goal[0], {on_goal}, Range(3.0), 0, &found);
+    ASSERT_TRUE(s.ok()) << s;
+    const RobotPath* path = &found;
     EXPECT_GT(path->size(), 911u);  // arrives after the window
     EXPECT_EQ(ViolatedTimesteps(p, 0, *path, {on_goal}), 0);
     const float* last = path->StateAt(path->size() - 1);
@@ -164,7 +176,7 @@ TEST(StCbsTest, ARobotAtItsGoalMustClearLaterConstraints) {
 
 TEST(StCbsTest, DeterministicPerSeed) {
   const PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   std::vector<PathSet> results;
   for (uint64_t seed = 1; seed <= 4; ++seed) {
     StCbsPlanner planner(Range(3.0));
@@ -192,7 +204,7 @@ TEST(StCbsTest, AnEmptyOpenListIsAClearFailure) {
   p.team = *Team::Create({{disc, Mount()}, {disc, Mount()}}, Environment());
   p.start = {{-0.26f, 0.0f}, {0.26f, 0.0f}};
   p.goal = {{0.26f, 0.0f}, {-0.26f, 0.0f}};
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   StCbsParams params;
   params.replan_samples = 300;
   StCbsPlanner planner(params);
@@ -205,7 +217,7 @@ TEST(StCbsTest, AnEmptyOpenListIsAClearFailure) {
 
 TEST(StCbsTest, CapsTheConstraintTree) {
   const PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   StCbsParams params = Range(3.0);
   params.max_ct_nodes = 1;  // the root only: its conflict cannot branch
   const PlanResult r = StCbsPlanner(params).Plan(p, Options(1), *mv);
@@ -216,7 +228,7 @@ TEST(StCbsTest, CapsTheConstraintTree) {
 
 TEST(StCbsTest, HonoursTheTimeLimit) {
   const PlanningProblem p = planners_testing::WalledDiscSwap(4);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlannerOptions o;
   o.time_limit_seconds = 0.2;
   const PlanResult r = StCbsPlanner().Plan(p, o, *mv);
@@ -226,7 +238,7 @@ TEST(StCbsTest, HonoursTheTimeLimit) {
 
 TEST(StCbsTest, RejectsInvalidInputBeforeAnySearch) {
   const PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlanningProblem bad = p;
   bad.start[2] = {0, 0.3f};
   PlanResult r = StCbsPlanner().Plan(bad, Options(1), *mv);
@@ -249,8 +261,15 @@ TEST(StCbsTest, RejectsInvalidInputBeforeAnySearch) {
   self.other = 1;
   self.states = RobotPath(2);
   self.states.Append(p.start[1].data());
-  EXPECT_EQ(PlanRobotUnderConstraints(p, 1, {self}, {}, Options(1), 0, *mv).status().code(),
-            absl::StatusCode::kInvalidArgument);
+  PlannerStats stats;
+  MeteredBackend metered(*mv, &stats.primitives);
+  Rng rng(1);
+  const PlannerOptions o = Options(1);
+  const SearchContext ctx(o, Deadline(60), metered, rng, stats);
+  RobotPath path(2);
+  EXPECT_EQ(
+      PlanRobotUnderConstraints(ctx, 1, p.start[1], p.goal[1], {self}, {}, 0, &path).code(),
+      absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(PathClearsConstraints(7, Straight(p.start[1], p.goal[1]), {}, *mv).status().code(),
             absl::StatusCode::kInvalidArgument);
 }
@@ -260,10 +279,10 @@ TEST(StCbsTest, TheRegistryMakesIt) {
   ASSERT_TRUE(made.ok()) << made.status();
   EXPECT_EQ((*made)->name(), "st_cbs");
   const PlanningProblem p = DiscSwap(2);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   const PlanResult r = (*made)->Plan(p, Options(2), *mv);
   ASSERT_TRUE(r.solved()) << r.status;
-  EXPECT_TRUE(CheckSolution(p, r.paths).ok());
+  EXPECT_TRUE(CheckWithSs(p, r.paths).ok());
   EXPECT_FALSE(MakePlanner("st_cbs", {{"window", 2.5}}).ok());
   EXPECT_FALSE(MakePlanner("st_cbs", {{"goal_roots_per_batch", 2}}).ok());
 }
