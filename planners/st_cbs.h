@@ -7,7 +7,7 @@
 // robot with a unidirectional space-time RRT (UST-RRT) that respects all of
 // that robot's constraints.
 //
-//   StCbsPlanner planner({.window = 32});
+//   StCbsPlanner planner({.window = 64});
 //   PlanResult r = planner.Plan({team, start, goal}, {.seed = 4, .time_limit_seconds = 10}, *mv);
 //   const StCbsTrace& why = planner.last_run();   // conflicts, tree sizes, constraints
 //
@@ -16,11 +16,17 @@
 // [t - window, end + window], where end is where the contact that starts at
 // t ends (probed every `window` timesteps). A window around t alone makes
 // a long contact, such as two robots meeting head-on, take one branching
-// per window until it is resolved: on the 16-disc cross that searched ~2x
-// more nodes. It is checked with the
-// backend's prioritized MV (robot k's states in the window against o's
-// stored states, robot-robot only), so the three backends check constraints
-// with their own collision model and "vamrmp" and "ss" answer identically.
+// per window (the 16-disc cross then solved 1/10 within 10 s). Constraints
+// are checked with the backend's prioritized MV (robot k's states in the
+// window against o's stored states, robot-robot only), so each backend uses
+// its own collision model and "vamrmp" and "ss" answer identically. These
+// queries are metered with the single-robot motion checks (robot_motion_*
+// in PrimitiveStats): the paper counts FFC alone as ST-CBS's MV+FFC share.
+//
+// A re-planned robot may keep its old path up to any of its states every 8
+// timesteps before the new window (they seed the tree), so a re-plan need
+// not create conflicts earlier than the one it resolves: on the 16-disc
+// cross this cut the median constraint-tree nodes expanded from 1244 to 741.
 //
 // UST-RRT (ST-RRT of Grothe et al. with one tree and no rewiring): nodes
 // (q, t) with integer timesteps t, rooted at (start, 0); a sample (q, t) is
@@ -54,14 +60,19 @@ namespace vamrmp {
 struct StCbsParams {
   // Margin of a constraint's time window, in timesteps: a conflict at t
   // whose contact lasts until `end` forbids [t - window, end + window].
-  int window = 32;
+  // 64 (half a metre or radian at full speed): on the 16-disc cross it
+  // needed a third of the backend calls of 32 and fewer than 96 or 128;
+  // on the 4-Panda cage and Heterogeneous 4+8 it is as good as 8 or 32.
+  int window = 64;
   // Longest spatial length of a low-level tree edge, in the robot's C-space
   // units.
   double range = 2.0;
   // Low-level samples per time bound before the bound grows.
   int batch_iterations = 512;
   // First time bound: factor * (earliest possible arrival) + a slack of 64.
-  double initial_bound_factor = 2.0;
+  // 3: room to wait out a constraint without growing the bound; with 2 the
+  // 16-disc cross needed 3x the backend calls, with 4 about the same as 3.
+  double initial_bound_factor = 3.0;
   double bound_growth = 2.0;
   // The bound stops growing at this multiple of the first bound.
   double max_bound_factor = 64.0;
@@ -70,8 +81,8 @@ struct StCbsParams {
   // Low-level samples a child's re-plan may draw before the child is given
   // up (a sampling planner cannot prove that no path exists). The root's
   // plans have no such cap: without them there is no search at all.
-  // 2000: on the 16-disc cross a cap of 20000 let a few hard re-plans eat
-  // the whole time limit (4/10 solved instead of 10/10).
+  // 2000: with 20000, a few hard re-plans took most of a 10 s trial on the
+  // 16-disc cross; 500 and 2000 measured alike.
   int replan_samples = 2000;
   // Seed a re-plan's tree with the robot's old path before the new
   // constraint's window (every 8 timesteps), so it may keep that part.
