@@ -236,6 +236,24 @@ TEST(StCbsTest, HonoursTheTimeLimit) {
   EXPECT_LT(r.stats.wall_seconds, 0.2 + 0.05);
 }
 
+TEST(StCbsTest, HonoursTheTimeLimitInsideTheConstraintTree) {
+  // Sixteen discs swapping rows: the root is planned at once, so the limit
+  // falls while the constraint tree is searched.
+  const PlanningProblem p = DiscSwap(16);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
+  for (const double limit : {0.05, 0.2}) {
+    PlannerOptions o;
+    o.time_limit_seconds = limit;
+    StCbsPlanner planner(Range(3.0));
+    const PlanResult r = planner.Plan(p, o, *mv);
+    EXPECT_LT(r.stats.wall_seconds, limit + 0.05);
+    if (!r.solved()) {
+      EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << r.status;
+      EXPECT_GE(planner.last_run().ct_nodes_expanded, 1u);
+    }
+  }
+}
+
 TEST(StCbsTest, RejectsInvalidInputBeforeAnySearch) {
   const PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
   std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
