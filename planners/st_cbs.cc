@@ -19,6 +19,9 @@ namespace {
 constexpr int64_t kBoundSlack = 64;
 // Timesteps between the tree seeds taken from a re-planned robot's old path.
 constexpr std::size_t kPrefixStride = 8;
+// The largest window margin accepted: a constraint stores 2 * window states
+// at least, so an absurd margin would exhaust memory.
+constexpr int kMaxWindow = 1 << 16;
 // A contact longer than this (in timesteps) is constrained in parts.
 constexpr std::size_t kMaxContact = 1024;
 
@@ -57,11 +60,10 @@ std::size_t ContactEnd(ValidationBackend& backend, PrimitiveStats* stats, const 
                        const Conflict& c, std::size_t stride, std::size_t cap,
                        absl::Status* error) {
   const std::size_t last = MaxTimesteps(paths) - 1;
-  const RobotPath empty(paths[c.robot_i].dimension());
-  RobotPath state = empty;
+  RobotPath state(paths[c.robot_i].dimension());
   std::size_t end = c.t;
   while (end + stride <= last && end - c.t < cap) {
-    state = empty;
+    state.Clear();
     state.Append(paths[c.robot_i].StateAt(end + stride));
     if (ClearOf(backend, stats, c.robot_i, state, end + stride, c.robot_j, paths[c.robot_j],
                 error)) {
@@ -72,12 +74,10 @@ std::size_t ContactEnd(ValidationBackend& backend, PrimitiveStats* stats, const 
   return end;
 }
 
-// The constraints on one robot and the checks of its motions against them.
-// A constraint is checked with the prioritized MV, robot-robot only: the
-// robot's states inside the window against the other robot's stored
-// states, offset so that stored state k meets the robot's timestep lo + k.
-// These are low-level (single-robot) queries, so they are metered with
-// the robot-motion checks: the paper's MV+FFC share of ST-CBS is its FFC.
+// The constraints on one robot and the checks of its motions against them:
+// the robot's states inside a constraint's window against the other
+// robot's stored states, offset so that stored state k meets the robot's
+// timestep lo + k (ClearOf).
 class ConstraintChecker {
  public:
   ConstraintChecker(ValidationBackend& backend, PrimitiveStats* stats, int robot,
@@ -86,8 +86,7 @@ class ConstraintChecker {
         stats_(stats),
         robot_(robot),
         constraints_(std::move(constraints)),
-        empty_(backend.team().dimensions()[robot]),
-        window_(empty_) {
+        window_(backend.team().dimensions()[robot]) {
     for (const StConstraint* c : constraints_) {
       last_ = std::max<int64_t>(last_, static_cast<int64_t>(c->hi()));
     }
@@ -103,7 +102,7 @@ class ConstraintChecker {
     for (const StConstraint* c : constraints_) {
       const std::size_t a = std::max(t0, c->lo), b = std::min(t1, c->hi());
       if (a > b) continue;
-      window_ = empty_;
+      window_.Clear();
       for (std::size_t t = a; t <= b; ++t) window_.Append(segment.StateAt(t - t0));
       if (!Check(*c, a)) return false;
     }
@@ -130,7 +129,7 @@ class ConstraintChecker {
 
  private:
   bool WaitClears(const StConstraint& c, const float* q, std::size_t from) {
-    window_ = empty_;
+    window_.Clear();
     for (std::size_t t = from; t <= c.hi(); ++t) window_.Append(q);
     return Check(c, from);
   }
@@ -145,8 +144,7 @@ class ConstraintChecker {
   const int robot_;
   const std::vector<const StConstraint*> constraints_;
   int64_t last_ = -1;
-  const RobotPath empty_;
-  RobotPath window_;  // assigned from empty_ to keep its capacity
+  RobotPath window_;  // scratch, cleared (keeping its capacity) per check
   absl::Status error_;
 };
 
@@ -352,9 +350,9 @@ class UstRrt {
 }  // namespace
 
 absl::Status CheckStCbsParams(const StCbsParams& p) {
-  if (p.window < 0) {
+  if (p.window < 0 || p.window > kMaxWindow) {
     return absl::InvalidArgumentError(
-        absl::StrFormat("window must be non-negative, got %d", p.window));
+        absl::StrFormat("window must be in [0, %d] timesteps, got %d", kMaxWindow, p.window));
   }
   if (!(p.range > 0)) {
     return absl::InvalidArgumentError(absl::StrFormat("range must be positive, got %f", p.range));

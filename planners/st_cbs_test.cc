@@ -274,6 +274,9 @@ TEST(StCbsTest, RejectsInvalidInputBeforeAnySearch) {
   r = StCbsPlanner(params).Plan(p, Options(1), *mv);
   EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(r.status.message().find("window"), absl::string_view::npos) << r.status;
+  params.window = 1 << 20;
+  EXPECT_EQ(StCbsPlanner(params).Plan(p, Options(1), *mv).status.code(),
+            absl::StatusCode::kInvalidArgument);
   StConstraint self;
   self.robot = 1;
   self.other = 1;
