@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <utility>
+#include <vector>
 
 #include "absl/strings/str_format.h"
 #include "planners/node_store.h"
@@ -36,9 +39,8 @@ int Timesteps(const float* a, const float* b, int dim) {
 // the prioritized MV with one higher-priority robot. These are the
 // constraint queries of ST-CBS; they are metered with the single-robot
 // motion checks, as the paper counts only FFC as ST-CBS's MV+FFC share.
-bool ClearOf(ValidationBackend& backend, PrimitiveStats* stats, int robot,
-             const RobotPath& segment, std::size_t t0, int other, const RobotPath& other_path,
-             absl::Status* error) {
+bool ClearOf(ValidationBackend& backend, PrimitiveStats* stats, int robot, const RobotPath& segment,
+             std::size_t t0, int other, const RobotPath& other_path, absl::Status* error) {
   if (!error->ok()) return false;
   const SteadyClock::time_point start = SteadyClock::now();
   const RobotPath* p = &other_path;
@@ -206,9 +208,10 @@ class UstRrt {
       if (++batch > params_.batch_iterations && bound < max_bound) {
         // ST-RRT's batches: open a later time range.
         batch = 0;
-        bound = std::min(max_bound, std::max(bound + 1, static_cast<int64_t>(std::ceil(
-                                                            params_.bound_growth *
-                                                            static_cast<double>(bound)))));
+        bound = std::min(
+            max_bound,
+            std::max(bound + 1, static_cast<int64_t>(
+                                    std::ceil(params_.bound_growth * static_cast<double>(bound)))));
       }
       ++samples;
       ++ctx_.stats().iterations;
@@ -267,8 +270,7 @@ class UstRrt {
     q_node_.resize(dim_);
     tree_.Get(node, q_node_.data());
     const int64_t t = tree_.time(node);
-    const int64_t t_goal =
-        std::max<int64_t>(t + Timesteps(q_node_.data(), goal_, dim_), t_arrive_);
+    const int64_t t_goal = std::max<int64_t>(t + Timesteps(q_node_.data(), goal_, dim_), t_arrive_);
     if (!EdgeValid(q_node_.data(), t, goal_, t_goal)) return false;
     *path = Extract(node, t_goal);
     return true;
@@ -325,7 +327,8 @@ class UstRrt {
     }
     for (std::size_t k = first + 1; k < chain.size(); ++k) {
       tree_.Get(chain[k], q.data());
-      path.AppendMotion(q.data(), static_cast<int>(tree_.time(chain[k]) - tree_.time(chain[k - 1])));
+      path.AppendMotion(q.data(),
+                        static_cast<int>(tree_.time(chain[k]) - tree_.time(chain[k - 1])));
     }
     path.AppendMotion(goal_, static_cast<int>(t_goal - tree_.time(node)));
     return path;
@@ -464,8 +467,7 @@ absl::StatusOr<bool> PathClearsConstraints(int robot, const RobotPath& path,
 }
 
 absl::Status PlanRobotUnderConstraints(const SearchContext& ctx, int robot,
-                                       absl::Span<const float> start,
-                                       absl::Span<const float> goal,
+                                       absl::Span<const float> start, absl::Span<const float> goal,
                                        const std::vector<StConstraint>& constraints,
                                        const StCbsParams& params, uint64_t max_samples,
                                        RobotPath* path) {
@@ -504,9 +506,9 @@ absl::Status StCbsPlanner::DoPlan(const PlanningProblem& problem, SearchContext&
 
   while (!open.empty()) {
     if (ctx.deadline().Expired()) {
-      return absl::DeadlineExceededError(absl::StrFormat(
-          "time limit reached after expanding %d constraint-tree nodes (%d open)",
-          trace_.ct_nodes_expanded, open.size()));
+      return absl::DeadlineExceededError(
+          absl::StrFormat("time limit reached after expanding %d constraint-tree nodes (%d open)",
+                          trace_.ct_nodes_expanded, open.size()));
     }
     std::pop_heap(open.begin(), open.end(), Later);
     CtNode node = std::move(open.back());
@@ -535,9 +537,9 @@ absl::Status StCbsPlanner::DoPlan(const PlanningProblem& problem, SearchContext&
     for (const int k : {conflict->robot_i, conflict->robot_j}) {
       const int o = k == conflict->robot_i ? conflict->robot_j : conflict->robot_i;
       if (trace_.ct_nodes_generated >= static_cast<uint64_t>(params_.max_ct_nodes)) {
-        return absl::ResourceExhaustedError(absl::StrFormat(
-            "constraint-tree node cap %d reached (%d nodes expanded)", params_.max_ct_nodes,
-            trace_.ct_nodes_expanded));
+        return absl::ResourceExhaustedError(
+            absl::StrFormat("constraint-tree node cap %d reached (%d nodes expanded)",
+                            params_.max_ct_nodes, trace_.ct_nodes_expanded));
       }
       // Robot o's spheres over the window, as the parent placed them.
       auto c = std::make_shared<StConstraint>();
@@ -551,10 +553,10 @@ absl::Status StCbsPlanner::DoPlan(const PlanningProblem& problem, SearchContext&
       child.constraints = node.constraints;
       child.constraints.push_back(std::move(c));
       RobotPath path(team.dimensions()[k]);
-      const absl::Status s = PlanRobot(
-          ctx, k, problem.start[k], problem.goal[k], ConstraintsOn(k, child.constraints), params_,
-          params_.keep_prefix ? &paths[k] : nullptr, lo,
-          static_cast<uint64_t>(params_.replan_samples), &path);
+      const absl::Status s =
+          PlanRobot(ctx, k, problem.start[k], problem.goal[k], ConstraintsOn(k, child.constraints),
+                    params_, params_.keep_prefix ? &paths[k] : nullptr, lo,
+                    static_cast<uint64_t>(params_.replan_samples), &path);
       if (absl::IsNotFound(s)) {
         ++trace_.replans_failed;
         continue;

@@ -16,7 +16,8 @@
 // [t - window, end + window], where end is where the contact that starts at
 // t ends (probed every `window` timesteps). A window around t alone makes
 // a long contact, such as two robots meeting head-on, take one branching
-// per window (the 16-disc cross then solved 1/10 within 10 s). Constraints
+// per window (an earlier version solved 1/10 to 3/10 16-disc crosses within
+// 10 s that way, for windows of 8 to 128 timesteps). Constraints
 // are checked with the backend's prioritized MV (robot k's states in the
 // window against o's stored states, robot-robot only), so each backend uses
 // its own collision model and "vamrmp" and "ss" answer identically. These
@@ -131,8 +132,7 @@ absl::StatusOr<bool> PathClearsConstraints(int robot, const RobotPath& path,
 // ValidateProblem does); parameters and constraints are checked
 // (kInvalidArgument). Otherwise the status is ctx.CheckLimits'.
 absl::Status PlanRobotUnderConstraints(const SearchContext& ctx, int robot,
-                                       absl::Span<const float> start,
-                                       absl::Span<const float> goal,
+                                       absl::Span<const float> start, absl::Span<const float> goal,
                                        const std::vector<StConstraint>& constraints,
                                        const StCbsParams& params, uint64_t max_samples,
                                        RobotPath* path);
@@ -149,8 +149,7 @@ class StCbsPlanner : public Planner {
  private:
   absl::Status DoCheckParams() const override;
   // kNotFound when the open list empties (every child's re-plan failed).
-  absl::Status DoPlan(const PlanningProblem& problem, SearchContext& ctx,
-                      PathSet* paths) override;
+  absl::Status DoPlan(const PlanningProblem& problem, SearchContext& ctx, PathSet* paths) override;
 
   StCbsParams params_;
   StCbsTrace trace_;

@@ -288,9 +288,8 @@ TEST(StCbsTest, RejectsInvalidInputBeforeAnySearch) {
   const PlannerOptions o = Options(1);
   const SearchContext ctx(o, Deadline(60), metered, rng, stats);
   RobotPath path(2);
-  EXPECT_EQ(
-      PlanRobotUnderConstraints(ctx, 1, p.start[1], p.goal[1], {self}, {}, 0, &path).code(),
-      absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(PlanRobotUnderConstraints(ctx, 1, p.start[1], p.goal[1], {self}, {}, 0, &path).code(),
+            absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(PathClearsConstraints(7, Straight(p.start[1], p.goal[1]), {}, *mv).status().code(),
             absl::StatusCode::kInvalidArgument);
 }
