@@ -12,6 +12,7 @@
 #include "planners/composite_rrt_connect.h"
 #include "planners/pp_st_rrt.h"
 #include "planners/rrt_connect.h"
+#include "planners/st_cbs.h"
 
 namespace vamrmp {
 namespace {
@@ -40,6 +41,21 @@ std::vector<PlannerEntry> Rows() {
   rows.push_back(PlannerRow<RrtConnectParams, RrtConnectPlanner>(
       "rrt_connect", "single-robot RRT-Connect (teams of one robot)",
       [](ParamBinder& b, RrtConnectParams& p) { b.Double("range", &p.range); },
+      {{"cage", {{"range", 2.0}}}, {"cross", {{"range", 3.0}}}, {"hetero", {{"range", 2.0}}}}));
+  rows.push_back(PlannerRow<StCbsParams, StCbsPlanner>(
+      "st_cbs", "conflict-based search, a space-time RRT per robot under constraints, FFC",
+      [](ParamBinder& b, StCbsParams& p) {
+        b.Int("window", &p.window);
+        b.Double("range", &p.range);
+        b.Int("batch_iterations", &p.batch_iterations);
+        b.Double("initial_bound_factor", &p.initial_bound_factor);
+        b.Double("bound_growth", &p.bound_growth);
+        b.Double("max_bound_factor", &p.max_bound_factor);
+        b.Int("sample_attempts", &p.sample_attempts);
+        b.Int("replan_samples", &p.replan_samples);
+        b.Int("max_ct_nodes", &p.max_ct_nodes);
+        b.Bool("keep_prefix", &p.keep_prefix);
+      },
       {{"cage", {{"range", 2.0}}}, {"cross", {{"range", 3.0}}}, {"hetero", {{"range", 2.0}}}}));
   return rows;
 }
