@@ -13,6 +13,7 @@
 #include "primitives/internal/mv_context.h"
 #include "robots/collision-inl.h"
 #include "robots/kinematics-inl.h"
+#include "simd/batch-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace vamrmp {
@@ -22,6 +23,30 @@ namespace {
 using primitives_internal::MvContext;
 using primitives_internal::RobotRuntime;
 using MB = MaskBatch<kBatchWidth>;
+using FB = FloatBatch<kBatchWidth>;
+
+// One robot's states at the batch's timesteps along the straight motion
+// a -> b over `timesteps`, in SoA form (q[j * W + lane]): lane by lane what
+// MotionStateAt (and so DiscretiseCompositeMotion) gives, bit for bit: the
+// same IEEE division, multiplication and addition (no FMA: -ffp-contract=off
+// and no MulAdd), and the endpoints copied exactly.
+void StraightMotionBatch(const BatchTimesteps& bt, int dof, const float* a, const float* b,
+                         int timesteps, float* q) {
+  alignas(64) float t_lanes[kBatchWidth];
+  // The same int-to-float conversion as the scalar path.
+  for (std::size_t lane = 0; lane < kBatchWidth; ++lane) t_lanes[lane] = static_cast<float>(bt.t[lane]);
+  const FB t = FB::Load(t_lanes);
+  const FB steps = FB::Broadcast(static_cast<float>(timesteps));
+  const FB s = t / steps;
+  const MB at_start = t == FB::Zero();
+  const MB at_goal = t >= steps;
+  for (int j = 0; j < dof; ++j) {
+    const FB aj = FB::Broadcast(a[j]);
+    const FB bj = FB::Broadcast(b[j]);
+    const FB between = aj + s * (bj - aj);
+    Select(at_goal, bj, Select(at_start, aj, between)).Store(q + j * kBatchWidth);
+  }
+}
 
 // One call's view of the robots for the current batch: FK in the base frame
 // and the world-frame spheres are computed at most once per robot and batch.
@@ -39,15 +64,20 @@ class BatchWork {
   void SetPath(std::size_t i, const RobotPath* path, std::size_t t_offset) {
     ctx_.path[i] = path;
     ctx_.t_offset[i] = t_offset;
+    ctx_.motion_a[i] = nullptr;
+  }
+  // Robot i follows the straight motion a -> b over `timesteps` (t = 0..T).
+  void SetMotion(std::size_t i, const float* a, const float* b, int timesteps) {
+    ctx_.motion_a[i] = a;
+    ctx_.motion_b[i] = b;
+    ctx_.motion_timesteps = timesteps;
   }
 
   const SphereBatch& Local(std::size_t i) {
     if (!ctx_.local_ready[i]) {
       const RobotRuntime& r = ctx_.robots[i];
-      const RobotPath& p = *ctx_.path[i];
-      const std::size_t off = ctx_.t_offset[i];
       float* q = ctx_.q_soa.data();
-      PackCfgBatch(*bt_, r.dof, [&](std::size_t t) { return p.StateAt(off + t); }, q);
+      PackStates(i, q);
       switch (r.kind) {
         case RobotKind::kPanda:
           PandaSpheresKernel(q, r.local->view());
@@ -62,6 +92,18 @@ class BatchWork {
       ctx_.local_ready[i] = 1;
     }
     return *ctx_.robots[i].local;
+  }
+
+  // Robot i's configurations of the current batch, SoA, into q.
+  void PackStates(std::size_t i, float* q) const {
+    const int dof = ctx_.robots[i].dof;
+    if (ctx_.motion_a[i] != nullptr) {
+      StraightMotionBatch(*bt_, dof, ctx_.motion_a[i], ctx_.motion_b[i], ctx_.motion_timesteps, q);
+      return;
+    }
+    const RobotPath& p = *ctx_.path[i];
+    const std::size_t off = ctx_.t_offset[i];
+    PackCfgBatch(*bt_, dof, [&](std::size_t t) { return p.StateAt(off + t); }, q);
   }
 
   const SphereBatch& World(std::size_t i) {
@@ -97,16 +139,13 @@ class BatchWork {
 
 uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
 
-bool MotionValidationImpl(MvContext& ctx, const PathSet& paths, const MvOptions& o,
-                          Effort* effort) {
-  const std::size_t n = paths.size();
-  const std::size_t t_max = MaxTimesteps(paths);
+// Alg. 1 over t_max timesteps of n robots whose state sources are set.
+bool ValidateBatches(BatchWork& work, std::size_t n, std::size_t t_max, const MvOptions& o,
+                     Effort* effort) {
   const std::size_t num_batches = NumBatches(t_max);
   const bool early = o.early_termination;
   uint64_t executed = 0;
   bool valid = true;
-  BatchWork work(ctx);
-  for (std::size_t i = 0; i < n; ++i) work.SetPath(i, &paths[i], 0);
 
   auto finish = [&](bool result) {
     if (effort != nullptr) {
@@ -156,6 +195,26 @@ bool MotionValidationImpl(MvContext& ctx, const PathSet& paths, const MvOptions&
   return finish(valid);
 }
 
+bool MotionValidationImpl(MvContext& ctx, const PathSet& paths, const MvOptions& o,
+                          Effort* effort) {
+  BatchWork work(ctx);
+  for (std::size_t i = 0; i < paths.size(); ++i) work.SetPath(i, &paths[i], 0);
+  return ValidateBatches(work, paths.size(), MaxTimesteps(paths), o, effort);
+}
+
+// q_a, q_b: composite configurations (robot i at the sum of the dofs before it).
+bool MotionValidationFromEndpointsImpl(MvContext& ctx, const float* q_a, const float* q_b,
+                                       int timesteps, const MvOptions& o, Effort* effort) {
+  BatchWork work(ctx);
+  const std::size_t n = ctx.robots.size();
+  std::size_t offset = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    work.SetMotion(i, q_a + offset, q_b + offset, timesteps);
+    offset += static_cast<std::size_t>(ctx.robots[i].dof);
+  }
+  return ValidateBatches(work, n, static_cast<std::size_t>(timesteps) + 1, o, effort);
+}
+
 // Alg. 2. Linear packing: batch b holds timesteps bW .. bW + W - 1, and a
 // padding lane repeats the last real timestep, so the lowest set lane of a
 // pair's exact mask is that pair's earliest conflict within the batch.
@@ -199,12 +258,9 @@ bool FindFirstConflictImpl(MvContext& ctx, const PathSet& paths, Effort* effort,
   return finish(false);
 }
 
-// Rake over one robot's path: environment and self only.
-bool RobotMotionImpl(MvContext& ctx, std::size_t robot, const RobotPath& path,
-                     Effort* effort) {
-  const std::size_t t_max = path.size();
-  BatchWork work(ctx);
-  work.SetPath(robot, &path, 0);
+// Rake over t_max timesteps of one robot whose state source is set:
+// environment and self only.
+bool ValidateRobotBatches(BatchWork& work, std::size_t robot, std::size_t t_max, Effort* effort) {
   uint64_t executed = 0;
   bool valid = true;
   for (std::size_t b = 0; b < NumBatches(t_max) && valid; ++b) {
@@ -218,6 +274,20 @@ bool RobotMotionImpl(MvContext& ctx, std::size_t robot, const RobotPath& path,
     effort->available += t_max;
   }
   return valid;
+}
+
+bool RobotMotionImpl(MvContext& ctx, std::size_t robot, const RobotPath& path,
+                     Effort* effort) {
+  BatchWork work(ctx);
+  work.SetPath(robot, &path, 0);
+  return ValidateRobotBatches(work, robot, path.size(), effort);
+}
+
+bool RobotMotionFromEndpointsImpl(MvContext& ctx, std::size_t robot, const float* q_a,
+                                  const float* q_b, int timesteps, Effort* effort) {
+  BatchWork work(ctx);
+  work.SetMotion(robot, q_a, q_b, timesteps);
+  return ValidateRobotBatches(work, robot, static_cast<std::size_t>(timesteps) + 1, effort);
 }
 
 // Prioritized MV: `robot`'s segment (its state k at timestep t0 + k) against
@@ -267,6 +337,8 @@ namespace vamrmp {
 HWY_EXPORT(MotionValidationImpl);
 HWY_EXPORT(FindFirstConflictImpl);
 HWY_EXPORT(RobotMotionImpl);
+HWY_EXPORT(MotionValidationFromEndpointsImpl);
+HWY_EXPORT(RobotMotionFromEndpointsImpl);
 HWY_EXPORT(PrioritizedImpl);
 
 namespace {
@@ -283,6 +355,11 @@ class VamrmpBackend final : public ValidationBackend {
                           Effort* effort) override {
     return HWY_DYNAMIC_DISPATCH(MotionValidationImpl)(ctx_, paths, options, effort);
   }
+  bool DoMotionValidationFromEndpoints(const float* q_a, const float* q_b, int timesteps,
+                                       const MvOptions& options, Effort* effort) override {
+    return HWY_DYNAMIC_DISPATCH(MotionValidationFromEndpointsImpl)(ctx_, q_a, q_b, timesteps,
+                                                                   options, effort);
+  }
   std::optional<Conflict> DoFindFirstConflict(const PathSet& paths, Effort* effort) override {
     Conflict c;
     if (!HWY_DYNAMIC_DISPATCH(FindFirstConflictImpl)(ctx_, paths, effort, &c)) {
@@ -292,6 +369,11 @@ class VamrmpBackend final : public ValidationBackend {
   }
   bool DoRobotMotionValid(int robot, const RobotPath& path, Effort* effort) override {
     return HWY_DYNAMIC_DISPATCH(RobotMotionImpl)(ctx_, robot, path, effort);
+  }
+  bool DoRobotMotionValidFromEndpoints(int robot, const float* q_a, const float* q_b,
+                                       int timesteps, Effort* effort) override {
+    return HWY_DYNAMIC_DISPATCH(RobotMotionFromEndpointsImpl)(ctx_, robot, q_a, q_b, timesteps,
+                                                              effort);
   }
   bool DoPrioritizedMotionValid(int robot, const RobotPath& segment, std::size_t t0,
                                 absl::Span<const int> others,

@@ -5,12 +5,15 @@
 //   std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(team);
 //   MvOptions options;                       // combined, rake, early termination
 //   absl::StatusOr<bool> ok = mv->MotionValidation(paths, options, &effort);
+//   absl::StatusOr<bool> edge = mv->MotionValidation(q_a, q_b, options);  // from endpoints
 //
 // What it does per batch (rake: timesteps b, b + B, ..., spread over the whole
 // motion; linear: consecutive): every robot's batched FK in its base frame,
 // robot-obstacle and self checks there against the environment the Team
 // pre-expressed in that frame, then the spheres mapped to the world frame
-// once per robot and batch and reused by all of that robot's pairs. The
+// once per robot and batch and reused by all of that robot's pairs. From
+// endpoints, each batch's configurations are interpolated in SIMD before its
+// FK, so a motion that fails early never has its later states computed. The
 // answers are those of a brute-force check of every relation at every
 // timestep, bit for bit, and identical to the "ss" backend's (tested).
 #ifndef VAMRMP_PRIMITIVES_MOTION_VALIDATION_H_

@@ -7,6 +7,13 @@
 // facing its centre (the arms' workspaces overlap), 64 random straight-line
 // motions each between uniformly random configurations, no obstacles. Each
 // iteration validates all 64 motions; items_per_second is motions per second.
+//
+// BM_CageMV: the 4-Panda cage (experiments/scenarios.h) and 64 motions
+// between valid composite configurations drawn as the validation experiment
+// draws them, validated (combined, rake, early termination) three ways:
+// "paths" = prebuilt paths (MV alone), "discretise+paths" = building them
+// with DiscretiseCompositeMotion too (what a caller with endpoints pays in the
+// path form), "endpoints" = MotionValidation(q_a, q_b).
 #include <cmath>
 #include <map>
 #include <memory>
@@ -15,6 +22,7 @@
 #include <vector>
 
 #include "benchmark/benchmark.h"
+#include "experiments/scenarios.h"
 #include "primitives/backends.h"
 #include "robots/panda.h"
 #include "simd/width.h"
@@ -66,6 +74,63 @@ void BM_MotionValidation(benchmark::State& state, std::string backend, MvOptions
   state.SetItemsProcessed(state.iterations() * kMotions);
 }
 
+enum class MotionForm { kPaths, kDiscretiseAndPaths, kEndpoints };
+
+struct CageFixture {
+  std::shared_ptr<const Team> team;
+  std::vector<std::vector<std::vector<float>>> a, b;  // per motion, per robot
+  std::vector<std::vector<float>> qa, qb;             // the same, concatenated
+  std::vector<PathSet> paths;
+};
+
+std::vector<float> Concatenated(const std::vector<std::vector<float>>& q) {
+  std::vector<float> c;
+  for (const std::vector<float>& qi : q) c.insert(c.end(), qi.begin(), qi.end());
+  return c;
+}
+
+const CageFixture& GetCage() {
+  static const CageFixture* fixture = [] {
+    auto* f = new CageFixture();
+    const Scenario cage = *MakeScenario({"cage", 4, /*obstacles=*/true});
+    f->team = cage.team;
+    for (int k = 0; k < kMotions; ++k) {
+      f->a.push_back(*SampleValidComposite(cage, 1000 + 2 * k, /*goal_region=*/true));
+      f->b.push_back(*SampleValidComposite(cage, 1001 + 2 * k, /*goal_region=*/true));
+      f->qa.push_back(Concatenated(f->a.back()));
+      f->qb.push_back(Concatenated(f->b.back()));
+      f->paths.push_back(*DiscretiseCompositeMotion(f->a.back(), f->b.back()));
+    }
+    return f;
+  }();
+  return *fixture;
+}
+
+void BM_CageMotionValidation(benchmark::State& state, std::string backend, MotionForm form) {
+  const CageFixture& f = GetCage();
+  auto mv = *MakeValidationBackend(backend, f.team);
+  const MvOptions options;  // combined, rake, early termination
+  int valid = 0;
+  for (auto _ : state) {
+    for (int k = 0; k < kMotions; ++k) {
+      switch (form) {
+        case MotionForm::kPaths:
+          valid += *mv->MotionValidation(f.paths[k], options);
+          break;
+        case MotionForm::kDiscretiseAndPaths:
+          valid += *mv->MotionValidation(*DiscretiseCompositeMotion(f.a[k], f.b[k]), options);
+          break;
+        case MotionForm::kEndpoints:
+          valid += *mv->MotionValidation(f.qa[k], f.qb[k], options);
+          break;
+      }
+    }
+  }
+  benchmark::DoNotOptimize(valid);
+  state.counters["valid_motions"] = valid / static_cast<double>(state.iterations());
+  state.SetItemsProcessed(state.iterations() * kMotions);
+}
+
 void BM_FindFirstConflict(benchmark::State& state, std::string backend) {
   const Fixture& f = Get(static_cast<int>(state.range(0)));
   auto mv = *MakeValidationBackend(backend, f.team);
@@ -89,6 +154,17 @@ void Register() {
     benchmark::RegisterBenchmark(("BM_MV/" + name).c_str(), BM_MotionValidation, spec.first,
                                  spec.second)
         ->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
+  }
+  const std::vector<std::pair<std::string, MotionForm>> forms = {
+      {"paths", MotionForm::kPaths},
+      {"discretise+paths", MotionForm::kDiscretiseAndPaths},
+      {"endpoints", MotionForm::kEndpoints}};
+  for (const std::string b : {"vamrmp", "ss"}) {
+    for (const auto& [form_name, form] : forms) {
+      benchmark::RegisterBenchmark(("BM_CageMV/" + b + "/" + form_name).c_str(),
+                                   BM_CageMotionValidation, b, form)
+          ->Unit(benchmark::kMicrosecond);
+    }
   }
   for (const std::string b : {"vamrmp", "ss", "fcl"}) {
     benchmark::RegisterBenchmark(("BM_FFC/" + b).c_str(), BM_FindFirstConflict, b)

@@ -1,10 +1,13 @@
 // Differential tests of the validation primitives: every MV variant and FFC
 // of the "vamrmp" and "ss" backends against a brute-force evaluation of
-// every relation at every timestep, on random motions of random teams.
+// every relation at every timestep, on random motions of random teams; a
+// straight motion is also validated from its endpoints, which must give the
+// path form's answer and effort exactly.
 
 #include "primitives/motion_validation.h"
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -90,17 +93,30 @@ std::vector<float> Near(const RobotModel& m, const std::vector<float>& q, float 
 
 float Step(const RobotModel& m) { return m.kind() == RobotKind::kPanda ? 0.35f : 0.4f; }
 
-// Either one composite straight-line motion, or independent multi-segment
-// paths of different lengths (padding), or a zero-length motion.
-PathSet RandomPaths(const Team& team, std::mt19937& rng, int style) {
+// A straight motion by its endpoints, per robot (empty for other paths).
+struct Endpoints {
+  std::vector<std::vector<float>> a, b;
+  bool empty() const { return a.empty(); }
+  static std::vector<float> Concatenated(const std::vector<std::vector<float>>& q) {
+    std::vector<float> c;
+    for (const auto& qi : q) c.insert(c.end(), qi.begin(), qi.end());
+    return c;
+  }
+};
+
+// Either one composite straight-line motion (its endpoints in *ends), or
+// independent multi-segment paths of different lengths (padding), or a
+// zero-length motion (endpoints too).
+PathSet RandomPaths(const Team& team, std::mt19937& rng, int style, Endpoints* ends) {
   const std::size_t n = team.size();
+  *ends = {};
   if (style == 0 || style == 2) {
-    std::vector<std::vector<float>> a, b;
     for (std::size_t i = 0; i < n; ++i) {
-      a.push_back(RandomConfig(team.model(i), rng));
-      b.push_back(style == 2 ? a.back() : Near(team.model(i), a.back(), Step(team.model(i)), rng));
+      ends->a.push_back(RandomConfig(team.model(i), rng));
+      ends->b.push_back(style == 2 ? ends->a.back()
+                                   : Near(team.model(i), ends->a.back(), Step(team.model(i)), rng));
     }
-    return *DiscretiseCompositeMotion(a, b);
+    return *DiscretiseCompositeMotion(ends->a, ends->b);
   }
   PathSet paths;
   for (std::size_t i = 0; i < n; ++i) {
@@ -123,8 +139,27 @@ struct Backends {
   std::unique_ptr<ValidationBackend> vamrmp, ss;
 };
 
+// The endpoint form of MotionValidation against the path form: the same
+// answer and the same effort, executed and available.
+void ExpectEndpointFormAgrees(ValidationBackend& backend, const Endpoints& ends,
+                              const MvOptions& o, bool path_answer, const Effort& path_effort,
+                              const std::string& what) {
+  if (ends.empty()) return;
+  Effort e;
+  const absl::StatusOr<bool> got = backend.MotionValidation(
+      Endpoints::Concatenated(ends.a), Endpoints::Concatenated(ends.b), o, &e);
+  ASSERT_TRUE(got.ok()) << got.status();
+  ASSERT_EQ(*got, path_answer) << what << " " << backend.name() << " endpoints "
+                               << MvOrderName(o.order) << "/" << PackingName(o.packing)
+                               << " env=" << o.check_environment
+                               << " early=" << o.early_termination;
+  ASSERT_EQ(e.executed, path_effort.executed) << what << " " << backend.name() << " endpoints";
+  ASSERT_EQ(e.available, path_effort.available) << what << " " << backend.name() << " endpoints";
+}
+
 void ExpectAgreesWithBruteForce(const Team& team, Backends& b, const PathSet& paths,
-                                const BruteForceResult& ref, const std::string& what) {
+                                const Endpoints& ends, const BruteForceResult& ref,
+                                const std::string& what) {
   const std::size_t n = team.size();
   const std::size_t t_max = MaxTimesteps(paths);
   for (const bool check_env : {true, false}) {
@@ -144,15 +179,18 @@ void ExpectAgreesWithBruteForce(const Team& team, Backends& b, const PathSet& pa
           if (!early) {
             ASSERT_EQ(e.executed, available) << "exhaustive checks everything";
           }
+          ASSERT_NO_FATAL_FAILURE(ExpectEndpointFormAgrees(*b.vamrmp, ends, o, *got, e, what));
         }
       }
+      const MvOptions o{MvOrder::kCombined, Packing::kRake, check_env, early};
       Effort e;
-      const absl::StatusOr<bool> ss = b.ss->MotionValidation(paths, {MvOrder::kCombined, Packing::kRake, check_env, early}, &e);
+      const absl::StatusOr<bool> ss = b.ss->MotionValidation(paths, o, &e);
       ASSERT_TRUE(ss.ok());
       ASSERT_EQ(*ss, ref.valid(check_env)) << what << " ss env=" << check_env;
       if (!early) {
         ASSERT_EQ(e.executed, e.available);
       }
+      ASSERT_NO_FATAL_FAILURE(ExpectEndpointFormAgrees(*b.ss, ends, o, *ss, e, what));
     }
   }
   for (ValidationBackend* backend : {b.vamrmp.get(), b.ss.get()}) {
@@ -169,16 +207,43 @@ void ExpectAgreesWithBruteForce(const Team& team, Backends& b, const PathSet& pa
   }
 }
 
+bool RobotPathFree(const Team& team, int robot, const RobotPath& path) {
+  for (std::size_t t = 0; t < path.size(); ++t) {
+    if (testing_internal::EnvironmentOrSelfCollides(
+            team, robot, testing_internal::SpheresAt(team, robot, path.StateAt(t)))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The single-robot motion check from endpoints: robot i's own straight
+// motion (its own MotionTimesteps, not the composite T), against the path
+// form on its discretisation and the brute force. Returns the answer.
+bool ExpectRobotEndpointFormAgrees(const Team& team, Backends& b, const Endpoints& ends, int robot,
+                                   const std::string& what) {
+  const RobotPath alone = (*DiscretiseCompositeMotion({ends.a[robot]}, {ends.b[robot]}))[0];
+  const bool expected = RobotPathFree(team, robot, alone);
+  for (ValidationBackend* backend : {b.vamrmp.get(), b.ss.get()}) {
+    Effort from_path, from_ends;
+    const absl::StatusOr<bool> p = backend->RobotMotionValid(robot, alone, &from_path);
+    const absl::StatusOr<bool> e =
+        backend->RobotMotionValid(robot, ends.a[robot], ends.b[robot], &from_ends);
+    EXPECT_TRUE(p.ok() && e.ok()) << what << " " << backend->name();
+    EXPECT_EQ(*p, expected) << what << " " << backend->name() << " robot path";
+    EXPECT_EQ(*e, expected) << what << " " << backend->name() << " robot endpoints";
+    EXPECT_EQ(from_ends.executed, from_path.executed) << what << " " << backend->name();
+    EXPECT_EQ(from_ends.available, from_path.available) << what << " " << backend->name();
+  }
+  return expected;
+}
+
 // Single-robot motion validity and the prioritized variant, against the
 // brute force restricted to the relations they cover.
 void ExpectVariantsAgree(const Team& team, Backends& b, const PathSet& paths, std::mt19937& rng) {
   const int n = static_cast<int>(team.size());
   const int robot = std::uniform_int_distribution<int>(0, n - 1)(rng);
-  bool env_free = true;
-  for (std::size_t t = 0; t < paths[robot].size(); ++t) {
-    env_free &= !testing_internal::EnvironmentOrSelfCollides(
-        team, robot, testing_internal::SpheresAt(team, robot, paths[robot].StateAt(t)));
-  }
+  const bool env_free = RobotPathFree(team, robot, paths[robot]);
   for (ValidationBackend* backend : {b.vamrmp.get(), b.ss.get()}) {
     ASSERT_EQ(*backend->RobotMotionValid(robot, paths[robot]), env_free) << backend->name();
     ASSERT_EQ(*backend->StateValid(robot, absl::MakeConstSpan(paths[robot].StateAt(0),
@@ -223,16 +288,25 @@ struct Shard {
 
 void RunShard(const Shard& shard, uint32_t seed) {
   std::mt19937 rng(seed);
-  int valid = 0, total = 0;
+  int valid = 0, total = 0, endpoint_cases = 0, endpoint_valid = 0, robot_valid = 0, robot_total = 0;
   for (const int n : shard.sizes) {
     const std::shared_ptr<const Team> team = MakeTeam(shard.kind, n);
     Backends b{MakeVamrmpBackend(team), MakeSequentialSphereBackend(team)};
     const int cases = std::max(1, shard.cases / static_cast<int>(shard.sizes.size()) / kScale);
     for (int c = 0; c < cases; ++c) {
-      const PathSet paths = RandomPaths(*team, rng, c % 5 == 4 ? 2 : c % 2);
+      Endpoints ends;
+      const PathSet paths = RandomPaths(*team, rng, c % 5 == 4 ? 2 : c % 2, &ends);
       const std::string what = "n=" + std::to_string(n) + " case " + std::to_string(c);
       const BruteForceResult ref = BruteForce(*team, paths);
-      ASSERT_NO_FATAL_FAILURE(ExpectAgreesWithBruteForce(*team, b, paths, ref, what));
+      ASSERT_NO_FATAL_FAILURE(ExpectAgreesWithBruteForce(*team, b, paths, ends, ref, what));
+      if (!ends.empty()) {
+        ++endpoint_cases;
+        endpoint_valid += ref.valid(true);
+        const int robot = static_cast<int>(c % n);
+        robot_valid += ExpectRobotEndpointFormAgrees(*team, b, ends, robot, what);
+        ++robot_total;
+        ASSERT_FALSE(::testing::Test::HasFailure());
+      }
       if (c % 4 == 0) {
         ASSERT_NO_FATAL_FAILURE(ExpectVariantsAgree(*team, b, paths, rng));
       }
@@ -244,6 +318,10 @@ void RunShard(const Shard& shard, uint32_t seed) {
   // from a constant one.
   EXPECT_GT(valid, 0) << "no valid motion among " << total;
   EXPECT_LT(valid, total) << "no invalid motion among " << total;
+  EXPECT_GT(endpoint_valid, 0) << "no valid straight motion among " << endpoint_cases;
+  EXPECT_LT(endpoint_valid, endpoint_cases) << "no invalid straight motion among " << endpoint_cases;
+  EXPECT_GT(robot_valid, 0) << "no valid single-robot motion among " << robot_total;
+  EXPECT_LT(robot_valid, robot_total) << "no invalid single-robot motion among " << robot_total;
 }
 
 // 10,000 motions in all.
@@ -269,6 +347,50 @@ TEST(MotionValidationTest, RejectsMalformedInput) {
   EXPECT_FALSE(mv->StateValid(0, std::vector<float>(6, 0)).ok());
   EXPECT_FALSE(mv->RobotMotionValid(0, RobotPath(7)).ok());
   EXPECT_FALSE(Team::Create({}, Environment()).ok());
+}
+
+// Bad endpoints: the error names the robot and the joint, on every backend.
+TEST(MotionValidationTest, RejectsBadEndpoints) {
+  const auto team = MakeTeam(TeamKind::kPandas, 2);
+  Backends b{MakeVamrmpBackend(team), MakeSequentialSphereBackend(team)};
+  const auto ready = PandaReadyConfiguration();
+  std::vector<float> ok(ready.begin(), ready.end());
+  ok.insert(ok.end(), ready.begin(), ready.end());
+  auto message = [](const absl::Status& s) { return std::string(s.message()); };
+  for (ValidationBackend* mv : {b.vamrmp.get(), b.ss.get()}) {
+    ASSERT_TRUE(mv->MotionValidation(ok, ok).ok()) << mv->name();
+    const std::vector<float> short_q(ok.begin(), ok.end() - 1);
+    const absl::Status short_goal = mv->MotionValidation(ok, short_q).status();
+    EXPECT_EQ(short_goal.code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_NE(message(short_goal).find("goal of 13"), std::string::npos) << message(short_goal);
+    EXPECT_NE(message(short_goal).find("has 14"), std::string::npos) << message(short_goal);
+
+    std::vector<float> nan = ok;
+    nan[9] = std::numeric_limits<float>::quiet_NaN();  // robot 1, joint index 2
+    const absl::Status s_nan = mv->MotionValidation(nan, ok).status();
+    EXPECT_EQ(s_nan.code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_NE(message(s_nan).find("motion start, robot 1"), std::string::npos) << message(s_nan);
+    EXPECT_NE(message(s_nan).find("index 2"), std::string::npos) << message(s_nan);
+
+    std::vector<float> far = ok;
+    far[3] = 5.0f;  // robot 0, joint index 3: outside the Panda's bounds
+    const absl::Status s_far = mv->MotionValidation(ok, far).status();
+    EXPECT_EQ(s_far.code(), absl::StatusCode::kOutOfRange);
+    EXPECT_NE(message(s_far).find("motion goal, robot 0"), std::string::npos) << message(s_far);
+    EXPECT_NE(message(s_far).find("index 3"), std::string::npos) << message(s_far);
+
+    const std::vector<float> q(ok.begin(), ok.begin() + 7);
+    EXPECT_TRUE(mv->RobotMotionValid(1, q, q).ok());
+    EXPECT_EQ(mv->RobotMotionValid(2, q, q).status().code(), absl::StatusCode::kInvalidArgument);
+    const absl::Status s_dim = mv->RobotMotionValid(0, q, std::vector<float>(q.begin(), q.end() - 1)).status();
+    EXPECT_NE(message(s_dim).find("motion goal, robot 0"), std::string::npos) << message(s_dim);
+    EXPECT_NE(message(s_dim).find("6 values"), std::string::npos) << message(s_dim);
+    const std::vector<float> q_nan(nan.begin() + 7, nan.end());
+    EXPECT_EQ(mv->RobotMotionValid(1, q_nan, q).status().code(),
+              absl::StatusCode::kInvalidArgument);
+    const std::vector<float> q_far(far.begin(), far.begin() + 7);
+    EXPECT_EQ(mv->RobotMotionValid(0, q, q_far).status().code(), absl::StatusCode::kOutOfRange);
+  }
 }
 
 }  // namespace

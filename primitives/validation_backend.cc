@@ -1,6 +1,7 @@
 #include "primitives/validation_backend.h"
 
 #include "absl/strings/str_format.h"
+#include "primitives/composite_motion.h"
 
 namespace vamrmp {
 
@@ -25,6 +26,39 @@ absl::StatusOr<bool> ValidationBackend::MotionValidation(const PathSet& paths,
                                                          Effort* effort) {
   if (absl::Status s = ValidatePathSet(paths, team_->dimensions()); !s.ok()) return s;
   return DoMotionValidation(paths, options, effort);
+}
+
+absl::Status ValidationBackend::CheckEndpoint(int robot, absl::Span<const float> q,
+                                              const char* which) const {
+  const RobotModel& model = team_->model(robot);
+  if (absl::Status s = model.CheckConfiguration(q); !s.ok()) {
+    return absl::Status(s.code(), absl::StrFormat("motion %s, robot %d: %s", which, robot,
+                                                  s.message()));
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<bool> ValidationBackend::MotionValidation(absl::Span<const float> q_a,
+                                                         absl::Span<const float> q_b,
+                                                         const MvOptions& options,
+                                                         Effort* effort) {
+  const std::size_t dim = static_cast<std::size_t>(team_->composite_dimension());
+  if (q_a.size() != dim || q_b.size() != dim) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "composite motion has a start of %d values and a goal of %d, the team's composite "
+        "configuration has %d",
+        q_a.size(), q_b.size(), dim));
+  }
+  std::size_t offset = 0;
+  for (std::size_t i = 0; i < team_->size(); ++i) {
+    const std::size_t d = static_cast<std::size_t>(team_->dimensions()[i]);
+    const int robot = static_cast<int>(i);
+    if (absl::Status s = CheckEndpoint(robot, q_a.subspan(offset, d), "start"); !s.ok()) return s;
+    if (absl::Status s = CheckEndpoint(robot, q_b.subspan(offset, d), "goal"); !s.ok()) return s;
+    offset += d;
+  }
+  const int timesteps = CompositeMotionTimesteps(team_->dimensions(), q_a.data(), q_b.data());
+  return DoMotionValidationFromEndpoints(q_a.data(), q_b.data(), timesteps, options, effort);
 }
 
 absl::StatusOr<std::optional<Conflict>> ValidationBackend::FindFirstConflict(const PathSet& paths,
@@ -56,6 +90,16 @@ absl::StatusOr<bool> ValidationBackend::RobotMotionValid(int robot, const RobotP
         team_->dimensions()[robot]));
   }
   return DoRobotMotionValid(robot, path, effort);
+}
+
+absl::StatusOr<bool> ValidationBackend::RobotMotionValid(int robot, absl::Span<const float> q_a,
+                                                         absl::Span<const float> q_b,
+                                                         Effort* effort) {
+  if (absl::Status s = CheckRobot(robot); !s.ok()) return s;
+  if (absl::Status s = CheckEndpoint(robot, q_a, "start"); !s.ok()) return s;
+  if (absl::Status s = CheckEndpoint(robot, q_b, "goal"); !s.ok()) return s;
+  return DoRobotMotionValidFromEndpoints(robot, q_a.data(), q_b.data(), MotionTimesteps(q_a, q_b),
+                                         effort);
 }
 
 absl::StatusOr<bool> ValidationBackend::PrioritizedMotionValid(

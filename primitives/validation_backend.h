@@ -8,13 +8,15 @@
 //   std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", team);
 //   absl::StatusOr<bool> ok = mv->MotionValidation(paths);                // Alg. 1
 //   absl::StatusOr<std::optional<Conflict>> c = mv->FindFirstConflict(paths);  // Alg. 2
+//   absl::StatusOr<bool> edge = mv->MotionValidation(q_a, q_b);  // straight motion, no paths
 //
 // Paths are RobotPath objects on the 1/128 time grid (primitives/path.h),
 // one per robot in team order, padded with their last state. A call checks
 // the structure of its input (team size, dimensions, empty paths) and
 // returns kInvalidArgument naming the robot; the states themselves are
 // trusted (RobotPath::FromStates and DiscretiseCompositeMotion validate user
-// input), so the hot path scans no floats twice.
+// input), so the hot path scans no floats twice. A straight motion given by
+// its endpoints is checked whole at the boundary (a few floats).
 //
 // A backend keeps scratch buffers: it is not thread-safe; use one per thread.
 #ifndef VAMRMP_PRIMITIVES_VALIDATION_BACKEND_H_
@@ -99,6 +101,16 @@ class ValidationBackend {
   absl::StatusOr<bool> MotionValidation(const PathSet& paths, const MvOptions& options = {},
                                         Effort* effort = nullptr);
 
+  // Alg. 1 on the composite straight-line motion q_a -> q_b: composite
+  // configurations (the robots' configurations concatenated in team order)
+  // on path.h's grid. Each batch's states are generated as it is checked, so
+  // a motion that fails in its first batch costs one batch. Answer and
+  // effort are those of MotionValidation(DiscretiseCompositeMotion(q_a, q_b)),
+  // bit for bit. kInvalidArgument on a wrong size or a non-finite value,
+  // kOutOfRange on a value outside a joint's bounds, naming robot and joint.
+  absl::StatusOr<bool> MotionValidation(absl::Span<const float> q_a, absl::Span<const float> q_b,
+                                        const MvOptions& options = {}, Effort* effort = nullptr);
+
   // Alg. 2: the earliest robot-robot collision, or nullopt. No robot-obstacle
   // checks: the paths are assumed free of them.
   absl::StatusOr<std::optional<Conflict>> FindFirstConflict(const PathSet& paths,
@@ -110,6 +122,11 @@ class ValidationBackend {
   // One robot along its own path (rake over its timesteps): environment and
   // self only, as single-robot planners need.
   absl::StatusOr<bool> RobotMotionValid(int robot, const RobotPath& path, Effort* effort = nullptr);
+  // The same along the straight motion q_a -> q_b of that robot alone
+  // (MotionTimesteps(q_a, q_b) timesteps), states generated per batch as
+  // above; errors as for the composite form.
+  absl::StatusOr<bool> RobotMotionValid(int robot, absl::Span<const float> q_a,
+                                        absl::Span<const float> q_b, Effort* effort = nullptr);
 
   // Prioritized MV: `robot` follows `segment`, whose state k is at timestep
   // t0 + k, against the paths of the higher-priority robots `others` (robot
@@ -127,8 +144,14 @@ class ValidationBackend {
   // The implementations; inputs already checked.
   virtual bool DoMotionValidation(const PathSet& paths, const MvOptions& options,
                                   Effort* effort) = 0;
+  // q_a, q_b: composite configurations; timesteps = CompositeMotionTimesteps.
+  virtual bool DoMotionValidationFromEndpoints(const float* q_a, const float* q_b, int timesteps,
+                                               const MvOptions& options, Effort* effort) = 0;
   virtual std::optional<Conflict> DoFindFirstConflict(const PathSet& paths, Effort* effort) = 0;
   virtual bool DoRobotMotionValid(int robot, const RobotPath& path, Effort* effort) = 0;
+  // q_a, q_b: the robot's configurations; timesteps = MotionTimesteps(q_a, q_b).
+  virtual bool DoRobotMotionValidFromEndpoints(int robot, const float* q_a, const float* q_b,
+                                               int timesteps, Effort* effort) = 0;
   virtual bool DoPrioritizedMotionValid(int robot, const RobotPath& segment, std::size_t t0,
                                         absl::Span<const int> others,
                                         absl::Span<const RobotPath* const> others_paths,
@@ -136,6 +159,8 @@ class ValidationBackend {
 
  private:
   absl::Status CheckRobot(int robot) const;
+  // Robot `robot`'s configuration q, the `which` ("start" or "goal") of a motion.
+  absl::Status CheckEndpoint(int robot, absl::Span<const float> q, const char* which) const;
 
   std::shared_ptr<const Team> team_;
 };

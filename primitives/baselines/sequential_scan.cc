@@ -1,14 +1,34 @@
 #include "primitives/baselines/sequential_scan.h"
 
+#include "primitives/composite_motion.h"
+
 namespace vamrmp {
 
-bool SequentialScanBackend::DoMotionValidation(const PathSet& paths, const MvOptions& o,
-                                               Effort* effort) {
-  const std::size_t n = paths.size(), t_max = MaxTimesteps(paths);
+SequentialScanBackend::SequentialScanBackend(std::shared_ptr<const Team> team)
+    : ValidationBackend(std::move(team)) {
+  std::size_t offset = 0;
+  for (const int d : this->team().dimensions()) {
+    offset_.push_back(offset);
+    offset += static_cast<std::size_t>(d);
+  }
+  motion_states_.resize(offset);
+}
+
+const float* SequentialScanBackend::MotionState(std::size_t i, const float* a, const float* b,
+                                                std::size_t t, int timesteps) {
+  float* q = motion_states_.data() + offset_[i];
+  MotionStateAt(a, b, team().dimensions()[i], t, timesteps, q);
+  return q;
+}
+
+template <class StateAt>
+bool SequentialScanBackend::Validate(std::size_t t_max, const StateAt& state_at,
+                                     const MvOptions& o, Effort* effort) {
+  const std::size_t n = team().size();
   uint64_t executed = 0;
   bool valid = true;
   for (std::size_t t = 0; t < t_max && (valid || !o.early_termination); ++t) {
-    for (std::size_t i = 0; i < n; ++i) SetState(i, paths[i].StateAt(t));
+    for (std::size_t i = 0; i < n; ++i) SetState(i, state_at(i, t));
     if (o.check_environment) {
       for (std::size_t i = 0; i < n && (valid || !o.early_termination); ++i) {
         ++executed;
@@ -27,6 +47,24 @@ bool SequentialScanBackend::DoMotionValidation(const PathSet& paths, const MvOpt
     effort->available += t_max * ((o.check_environment ? n : 0) + n * (n - 1) / 2);
   }
   return valid;
+}
+
+bool SequentialScanBackend::DoMotionValidation(const PathSet& paths, const MvOptions& o,
+                                               Effort* effort) {
+  return Validate(
+      MaxTimesteps(paths), [&](std::size_t i, std::size_t t) { return paths[i].StateAt(t); }, o,
+      effort);
+}
+
+bool SequentialScanBackend::DoMotionValidationFromEndpoints(const float* q_a, const float* q_b,
+                                                            int timesteps, const MvOptions& o,
+                                                            Effort* effort) {
+  return Validate(
+      static_cast<std::size_t>(timesteps) + 1,
+      [&](std::size_t i, std::size_t t) {
+        return MotionState(i, q_a + offset_[i], q_b + offset_[i], t, timesteps);
+      },
+      o, effort);
 }
 
 std::optional<Conflict> SequentialScanBackend::DoFindFirstConflict(const PathSet& paths,
@@ -50,19 +88,34 @@ std::optional<Conflict> SequentialScanBackend::DoFindFirstConflict(const PathSet
   return found;
 }
 
-bool SequentialScanBackend::DoRobotMotionValid(int robot, const RobotPath& path, Effort* effort) {
+template <class StateAt>
+bool SequentialScanBackend::ValidateRobot(int robot, std::size_t t_max, const StateAt& state_at,
+                                          Effort* effort) {
   uint64_t executed = 0;
   bool valid = true;
-  for (std::size_t t = 0; t < path.size() && valid; ++t) {
-    SetState(robot, path.StateAt(t));
+  for (std::size_t t = 0; t < t_max && valid; ++t) {
+    SetState(robot, state_at(t));
     ++executed;
     valid = !EnvironmentOrSelf(robot);
   }
   if (effort != nullptr) {
     effort->executed += executed;
-    effort->available += path.size();
+    effort->available += t_max;
   }
   return valid;
+}
+
+bool SequentialScanBackend::DoRobotMotionValid(int robot, const RobotPath& path, Effort* effort) {
+  return ValidateRobot(
+      robot, path.size(), [&](std::size_t t) { return path.StateAt(t); }, effort);
+}
+
+bool SequentialScanBackend::DoRobotMotionValidFromEndpoints(int robot, const float* q_a,
+                                                            const float* q_b, int timesteps,
+                                                            Effort* effort) {
+  return ValidateRobot(
+      robot, static_cast<std::size_t>(timesteps) + 1,
+      [&](std::size_t t) { return MotionState(robot, q_a, q_b, t, timesteps); }, effort);
 }
 
 bool SequentialScanBackend::DoPrioritizedMotionValid(

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "primitives/team.h"
 #include "primitives/validation_backend.h"
@@ -22,8 +23,7 @@ namespace vamrmp {
 
 class SequentialScanBackend : public ValidationBackend {
  protected:
-  explicit SequentialScanBackend(std::shared_ptr<const Team> team)
-      : ValidationBackend(std::move(team)) {}
+  explicit SequentialScanBackend(std::shared_ptr<const Team> team);
 
   // Robot i is at configuration q (dimension of its model) for the checks
   // that follow, until the next SetState(i, ...). q stays valid until then.
@@ -36,12 +36,32 @@ class SequentialScanBackend : public ValidationBackend {
  private:
   bool DoMotionValidation(const PathSet& paths, const MvOptions& options,
                           Effort* effort) final;
+  bool DoMotionValidationFromEndpoints(const float* q_a, const float* q_b, int timesteps,
+                                       const MvOptions& options, Effort* effort) final;
   std::optional<Conflict> DoFindFirstConflict(const PathSet& paths, Effort* effort) final;
   bool DoRobotMotionValid(int robot, const RobotPath& path, Effort* effort) final;
+  bool DoRobotMotionValidFromEndpoints(int robot, const float* q_a, const float* q_b,
+                                       int timesteps, Effort* effort) final;
   bool DoPrioritizedMotionValid(int robot, const RobotPath& segment, std::size_t t0,
                                 absl::Span<const int> others,
                                 absl::Span<const RobotPath* const> others_paths,
                                 bool check_environment, Effort* effort) final;
+
+  // The scans, over any source of states: state_at(i, t) points at robot
+  // i's configuration at timestep t, valid until the next call for robot i.
+  template <class StateAt>
+  bool Validate(std::size_t t_max, const StateAt& state_at, const MvOptions& options,
+                Effort* effort);
+  template <class StateAt>
+  bool ValidateRobot(int robot, std::size_t t_max, const StateAt& state_at, Effort* effort);
+
+  // Robot i's state along a straight motion, written into its slot of
+  // `motion_states_` (the composite offset_[i]).
+  const float* MotionState(std::size_t i, const float* q_a, const float* q_b, std::size_t t,
+                           int timesteps);
+
+  std::vector<std::size_t> offset_;
+  std::vector<float> motion_states_;
 };
 
 }  // namespace vamrmp

@@ -24,6 +24,8 @@ MvContext::MvContext(const Team& team) {
   world_ready.resize(n);
   path.resize(n);
   t_offset.resize(n);
+  motion_a.resize(n);
+  motion_b.resize(n);
 }
 
 }  // namespace primitives_internal

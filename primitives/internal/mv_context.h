@@ -35,8 +35,13 @@ struct MvContext {
   std::vector<float> q_soa;  // one robot's batch of configurations, SoA
   // Per robot, for the batch being checked.
   std::vector<char> local_ready, world_ready;
+  // Per robot, for the call: its states come from path[i] (from timestep
+  // t_offset[i]) or, when motion_a[i] is set, from the straight motion
+  // motion_a[i] -> motion_b[i] over motion_timesteps (generated per batch).
   std::vector<const RobotPath*> path;
   std::vector<std::size_t> t_offset;
+  std::vector<const float*> motion_a, motion_b;
+  int motion_timesteps = 0;
 };
 
 }  // namespace primitives_internal
