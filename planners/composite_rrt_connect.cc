@@ -7,23 +7,9 @@
 #include "absl/strings/str_format.h"
 #include "planners/internal/rrt_connect_core.h"
 #include "planners/sampler.h"
+#include "primitives/composite_motion.h"
 
 namespace vamrmp {
-namespace {
-
-// T of the composite motion a -> b (concatenated configurations): the
-// longest robot's MotionTimesteps, as in DiscretiseCompositeMotion.
-int CompositeTimesteps(const std::vector<int>& dims, const std::vector<int>& offsets,
-                       const float* a, const float* b) {
-  int timesteps = 1;
-  for (std::size_t i = 0; i < dims.size(); ++i) {
-    const std::size_t d = dims[i];
-    timesteps = std::max(timesteps, MotionTimesteps({a + offsets[i], d}, {b + offsets[i], d}));
-  }
-  return timesteps;
-}
-
-}  // namespace
 
 absl::Status CheckCompositeRrtConnectParams(const CompositeRrtConnectParams& params) {
   if (!(params.range > 0)) {
@@ -47,22 +33,20 @@ absl::Status PlanCompositeRrtConnect(const SearchContext& ctx, const CompositeCo
   }
   const ConfigurationSampler space = ConfigurationSampler::ForTeam(team);
 
-  // The composite edge, refilled in place per edge (no allocation once the
-  // paths are large enough).
-  PathSet edge;
-  for (const int d : dims) edge.emplace_back(d);
+  // Edges are validated from their endpoints: the backend generates each
+  // batch's states as it checks them, so an edge that fails early costs one
+  // batch and no edge is ever built as a path.
+  const std::size_t composite_dim = q_start.size();
   auto edge_valid = [&](const float* a, const float* b) {
-    const int timesteps = CompositeTimesteps(dims, offsets, a, b);
-    for (std::size_t i = 0; i < dims.size(); ++i) {
-      edge[i].AssignMotion(a + offsets[i], b + offsets[i], timesteps);
-    }
-    return ctx.backend().MotionValidation(edge, params.mv);
+    return ctx.backend().MotionValidation({a, composite_dim}, {b, composite_dim}, params.mv);
   };
   std::vector<std::vector<float>> waypoints;
   absl::Status s = planners_internal::RunRrtConnect(ctx, space, q_start.data(), q_goal.data(),
                                                     params.range, edge_valid, &waypoints);
   if (!s.ok()) return s;
-  // The solution is exactly the concatenation of the validated edges.
+  // The solution is exactly the concatenation of the validated edges: the
+  // grid and states MotionValidation(q_a, q_b) checked (primitives/
+  // composite_motion.h gives the same T and the same floats as AppendMotion).
   PathSet result;
   for (std::size_t i = 0; i < dims.size(); ++i) {
     result.emplace_back(dims[i]);
@@ -70,7 +54,7 @@ absl::Status PlanCompositeRrtConnect(const SearchContext& ctx, const CompositeCo
   }
   for (std::size_t k = 1; k < waypoints.size(); ++k) {
     const int timesteps =
-        CompositeTimesteps(dims, offsets, waypoints[k - 1].data(), waypoints[k].data());
+        CompositeMotionTimesteps(dims, waypoints[k - 1].data(), waypoints[k].data());
     for (std::size_t i = 0; i < dims.size(); ++i) {
       result[i].AppendMotion(waypoints[k].data() + offsets[i], timesteps);
     }

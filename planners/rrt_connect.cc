@@ -23,10 +23,9 @@ absl::Status PlanRobotRrtConnect(const SearchContext& ctx, int robot,
   const RobotModel& model = ctx.team().model(robot);
   const int dim = static_cast<int>(model.dof());
   const ConfigurationSampler space = ConfigurationSampler::ForRobot(model);
-  RobotPath edge(dim);  // refilled per edge: no allocation once it is large enough
+  // From the endpoints: states are generated per batch as they are checked.
   auto edge_valid = [&](const float* a, const float* b) {
-    edge.AssignMotion(a, b, MotionTimesteps({a, std::size_t(dim)}, {b, std::size_t(dim)}));
-    return ctx.backend().RobotMotionValid(robot, edge);
+    return ctx.backend().RobotMotionValid(robot, {a, std::size_t(dim)}, {b, std::size_t(dim)});
   };
   std::vector<std::vector<float>> waypoints;
   absl::Status s = planners_internal::RunRrtConnect(ctx, space, start.data(), goal.data(),

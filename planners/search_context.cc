@@ -51,6 +51,17 @@ bool MeteredBackend::MotionValidation(const PathSet& paths, const MvOptions& opt
   return r.ok() && *r;
 }
 
+bool MeteredBackend::MotionValidation(absl::Span<const float> q_a, absl::Span<const float> q_b,
+                                      const MvOptions& options) {
+  if (!error_.ok()) return false;
+  const SteadyClock::time_point t0 = SteadyClock::now();
+  absl::StatusOr<bool> r = backend_.MotionValidation(q_a, q_b, options, &stats_->effort);
+  stats_->mv_seconds += Since(t0);
+  ++stats_->mv_calls;
+  if (!r.ok()) error_ = r.status();
+  return r.ok() && *r;
+}
+
 std::optional<Conflict> MeteredBackend::FindFirstConflict(const PathSet& paths) {
   if (!error_.ok()) return std::nullopt;
   const SteadyClock::time_point t0 = SteadyClock::now();
@@ -78,6 +89,17 @@ bool MeteredBackend::RobotMotionValid(int robot, const RobotPath& path) {
   if (!error_.ok()) return false;
   const SteadyClock::time_point t0 = SteadyClock::now();
   absl::StatusOr<bool> r = backend_.RobotMotionValid(robot, path, &stats_->effort);
+  stats_->robot_motion_seconds += Since(t0);
+  ++stats_->robot_motion_calls;
+  if (!r.ok()) error_ = r.status();
+  return r.ok() && *r;
+}
+
+bool MeteredBackend::RobotMotionValid(int robot, absl::Span<const float> q_a,
+                                      absl::Span<const float> q_b) {
+  if (!error_.ok()) return false;
+  const SteadyClock::time_point t0 = SteadyClock::now();
+  absl::StatusOr<bool> r = backend_.RobotMotionValid(robot, q_a, q_b, &stats_->effort);
   stats_->robot_motion_seconds += Since(t0);
   ++stats_->robot_motion_calls;
   if (!r.ok()) error_ = r.status();

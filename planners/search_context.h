@@ -82,10 +82,16 @@ class MeteredBackend {
       : backend_(backend), stats_(stats) {}
 
   bool MotionValidation(const PathSet& paths, const MvOptions& options = {});
+  // The composite straight motion q_a -> q_b from its endpoints (composite
+  // configurations, robots concatenated in team order): no paths built.
+  bool MotionValidation(absl::Span<const float> q_a, absl::Span<const float> q_b,
+                        const MvOptions& options = {});
   // nullopt also on error (check ok()).
   std::optional<Conflict> FindFirstConflict(const PathSet& paths);
   bool StateValid(int robot, absl::Span<const float> q);
   bool RobotMotionValid(int robot, const RobotPath& path);
+  // One robot's straight motion q_a -> q_b from its endpoints.
+  bool RobotMotionValid(int robot, absl::Span<const float> q_a, absl::Span<const float> q_b);
   bool PrioritizedMotionValid(int robot, const RobotPath& segment, std::size_t t0,
                               absl::Span<const int> others,
                               absl::Span<const RobotPath* const> others_paths);
