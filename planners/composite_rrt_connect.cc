@@ -47,16 +47,23 @@ absl::Status PlanCompositeRrtConnect(const SearchContext& ctx, const CompositeCo
   // The solution is exactly the concatenation of the validated edges: the
   // grid and states MotionValidation(q_a, q_b) checked (primitives/
   // composite_motion.h gives the same T and the same floats as AppendMotion).
+  // Sized once: growing the paths edge by edge copied them (the profile's
+  // largest planner cost after the edges themselves).
+  std::vector<int> timesteps(waypoints.size(), 0);
+  std::size_t total = 1;
+  for (std::size_t k = 1; k < waypoints.size(); ++k) {
+    timesteps[k] = CompositeMotionTimesteps(dims, waypoints[k - 1].data(), waypoints[k].data());
+    total += static_cast<std::size_t>(timesteps[k]);
+  }
   PathSet result;
   for (std::size_t i = 0; i < dims.size(); ++i) {
     result.emplace_back(dims[i]);
+    result[i].Reserve(total);
     result[i].Append(waypoints[0].data() + offsets[i]);
   }
   for (std::size_t k = 1; k < waypoints.size(); ++k) {
-    const int timesteps =
-        CompositeMotionTimesteps(dims, waypoints[k - 1].data(), waypoints[k].data());
     for (std::size_t i = 0; i < dims.size(); ++i) {
-      result[i].AppendMotion(waypoints[k].data() + offsets[i], timesteps);
+      result[i].AppendMotion(waypoints[k].data() + offsets[i], timesteps[k]);
     }
   }
   *paths = std::move(result);
