@@ -15,6 +15,17 @@ double Since(SteadyClock::time_point t0) {
 
 }  // namespace
 
+template <class Call>
+bool MeteredBackend::Timed(double* seconds, uint64_t* calls, Call call) {
+  if (!error_.ok()) return false;
+  const SteadyClock::time_point t0 = SteadyClock::now();
+  absl::StatusOr<bool> r = call();
+  *seconds += Since(t0);
+  ++*calls;
+  if (!r.ok()) error_ = r.status();
+  return r.ok() && *r;
+}
+
 absl::Status ValidateOptions(const PlannerOptions& options) {
   if (!(options.time_limit_seconds > 0)) {  // also rejects NaN
     return absl::InvalidArgumentError(
@@ -42,24 +53,14 @@ void PrimitiveStats::Add(const PrimitiveStats& o) {
 }
 
 bool MeteredBackend::MotionValidation(const PathSet& paths, const MvOptions& options) {
-  if (!error_.ok()) return false;
-  const SteadyClock::time_point t0 = SteadyClock::now();
-  absl::StatusOr<bool> r = backend_.MotionValidation(paths, options, &stats_->effort);
-  stats_->mv_seconds += Since(t0);
-  ++stats_->mv_calls;
-  if (!r.ok()) error_ = r.status();
-  return r.ok() && *r;
+  return Timed(&stats_->mv_seconds, &stats_->mv_calls,
+               [&] { return backend_.MotionValidation(paths, options, &stats_->effort); });
 }
 
 bool MeteredBackend::MotionValidation(absl::Span<const float> q_a, absl::Span<const float> q_b,
                                       const MvOptions& options) {
-  if (!error_.ok()) return false;
-  const SteadyClock::time_point t0 = SteadyClock::now();
-  absl::StatusOr<bool> r = backend_.MotionValidation(q_a, q_b, options, &stats_->effort);
-  stats_->mv_seconds += Since(t0);
-  ++stats_->mv_calls;
-  if (!r.ok()) error_ = r.status();
-  return r.ok() && *r;
+  return Timed(&stats_->mv_seconds, &stats_->mv_calls,
+               [&] { return backend_.MotionValidation(q_a, q_b, options, &stats_->effort); });
 }
 
 std::optional<Conflict> MeteredBackend::FindFirstConflict(const PathSet& paths) {
@@ -76,47 +77,28 @@ std::optional<Conflict> MeteredBackend::FindFirstConflict(const PathSet& paths) 
 }
 
 bool MeteredBackend::StateValid(int robot, absl::Span<const float> q) {
-  if (!error_.ok()) return false;
-  const SteadyClock::time_point t0 = SteadyClock::now();
-  absl::StatusOr<bool> r = backend_.StateValid(robot, q);
-  stats_->state_seconds += Since(t0);
-  ++stats_->state_calls;
-  if (!r.ok()) error_ = r.status();
-  return r.ok() && *r;
+  return Timed(&stats_->state_seconds, &stats_->state_calls,
+               [&] { return backend_.StateValid(robot, q); });
 }
 
 bool MeteredBackend::RobotMotionValid(int robot, const RobotPath& path) {
-  if (!error_.ok()) return false;
-  const SteadyClock::time_point t0 = SteadyClock::now();
-  absl::StatusOr<bool> r = backend_.RobotMotionValid(robot, path, &stats_->effort);
-  stats_->robot_motion_seconds += Since(t0);
-  ++stats_->robot_motion_calls;
-  if (!r.ok()) error_ = r.status();
-  return r.ok() && *r;
+  return Timed(&stats_->robot_motion_seconds, &stats_->robot_motion_calls,
+               [&] { return backend_.RobotMotionValid(robot, path, &stats_->effort); });
 }
 
 bool MeteredBackend::RobotMotionValid(int robot, absl::Span<const float> q_a,
                                       absl::Span<const float> q_b) {
-  if (!error_.ok()) return false;
-  const SteadyClock::time_point t0 = SteadyClock::now();
-  absl::StatusOr<bool> r = backend_.RobotMotionValid(robot, q_a, q_b, &stats_->effort);
-  stats_->robot_motion_seconds += Since(t0);
-  ++stats_->robot_motion_calls;
-  if (!r.ok()) error_ = r.status();
-  return r.ok() && *r;
+  return Timed(&stats_->robot_motion_seconds, &stats_->robot_motion_calls,
+               [&] { return backend_.RobotMotionValid(robot, q_a, q_b, &stats_->effort); });
 }
 
 bool MeteredBackend::PrioritizedMotionValid(int robot, const RobotPath& segment, std::size_t t0,
                                             absl::Span<const int> others,
                                             absl::Span<const RobotPath* const> others_paths) {
-  if (!error_.ok()) return false;
-  const SteadyClock::time_point start = SteadyClock::now();
-  absl::StatusOr<bool> r = backend_.PrioritizedMotionValid(robot, segment, t0, others, others_paths,
-                                                           true, &stats_->effort);
-  stats_->prioritized_seconds += Since(start);
-  ++stats_->prioritized_calls;
-  if (!r.ok()) error_ = r.status();
-  return r.ok() && *r;
+  return Timed(&stats_->prioritized_seconds, &stats_->prioritized_calls, [&] {
+    return backend_.PrioritizedMotionValid(robot, segment, t0, others, others_paths, true,
+                                           &stats_->effort);
+  });
 }
 
 Deadline::Deadline(SteadyClock::time_point start, double seconds)

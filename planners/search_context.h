@@ -103,6 +103,11 @@ class MeteredBackend {
   const Team& team() const { return backend_.team(); }
 
  private:
+  // Runs one backend call answering a bool, adding its wall time to
+  // *seconds and one to *calls; a failed call becomes the sticky error.
+  template <class Call>
+  bool Timed(double* seconds, uint64_t* calls, Call call);
+
   ValidationBackend& backend_;
   PrimitiveStats* stats_;
   absl::Status error_;
