@@ -372,6 +372,10 @@ TEST(MotionValidationTest, RejectsBadEndpoints) {
     EXPECT_NE(message(s_nan).find("motion start, robot 1"), std::string::npos) << message(s_nan);
     EXPECT_NE(message(s_nan).find("index 2"), std::string::npos) << message(s_nan);
 
+    std::vector<float> inf = ok;
+    inf[0] = std::numeric_limits<float>::infinity();
+    EXPECT_FALSE(mv->MotionValidation(ok, inf).ok()) << mv->name();
+
     std::vector<float> far = ok;
     far[3] = 5.0f;  // robot 0, joint index 3: outside the Panda's bounds
     const absl::Status s_far = mv->MotionValidation(ok, far).status();

@@ -1,5 +1,7 @@
 #include "primitives/validation_backend.h"
 
+#include <cmath>
+
 #include "absl/strings/str_format.h"
 #include "primitives/composite_motion.h"
 
@@ -11,6 +13,14 @@ const char* MvOrderName(MvOrder order) {
 
 std::string ToString(const Conflict& c) {
   return absl::StrFormat("robots %d and %d at timestep %d", c.robot_i, c.robot_j, c.t);
+}
+
+ValidationBackend::ValidationBackend(std::shared_ptr<const Team> team) : team_(std::move(team)) {
+  for (std::size_t i = 0; i < team_->size(); ++i) {
+    const RobotDescription& d = team_->model(i).description();
+    composite_lower_.insert(composite_lower_.end(), d.lower.begin(), d.lower.end());
+    composite_upper_.insert(composite_upper_.end(), d.upper.begin(), d.upper.end());
+  }
 }
 
 absl::Status ValidationBackend::CheckRobot(int robot) const {
@@ -49,13 +59,22 @@ absl::StatusOr<bool> ValidationBackend::MotionValidation(absl::Span<const float>
         "configuration has %d",
         q_a.size(), q_b.size(), dim));
   }
-  std::size_t offset = 0;
-  for (std::size_t i = 0; i < team_->size(); ++i) {
-    const std::size_t d = static_cast<std::size_t>(team_->dimensions()[i]);
-    const int robot = static_cast<int>(i);
-    if (absl::Status s = CheckEndpoint(robot, q_a.subspan(offset, d), "start"); !s.ok()) return s;
-    if (absl::Status s = CheckEndpoint(robot, q_b.subspan(offset, d), "goal"); !s.ok()) return s;
-    offset += d;
+  // Bounds may be infinite, so finiteness is checked on its own.
+  bool inside = true;
+  for (std::size_t k = 0; k < dim; ++k) {
+    inside &= std::isfinite(q_a[k]) && std::isfinite(q_b[k]) && q_a[k] >= composite_lower_[k] &&
+              q_a[k] <= composite_upper_[k] && q_b[k] >= composite_lower_[k] &&
+              q_b[k] <= composite_upper_[k];
+  }
+  if (!inside) {
+    std::size_t offset = 0;
+    for (std::size_t i = 0; i < team_->size(); ++i) {
+      const std::size_t d = static_cast<std::size_t>(team_->dimensions()[i]);
+      const int robot = static_cast<int>(i);
+      if (absl::Status s = CheckEndpoint(robot, q_a.subspan(offset, d), "start"); !s.ok()) return s;
+      if (absl::Status s = CheckEndpoint(robot, q_b.subspan(offset, d), "goal"); !s.ok()) return s;
+      offset += d;
+    }
   }
   const int timesteps = CompositeMotionTimesteps(team_->dimensions(), q_a.data(), q_b.data());
   return DoMotionValidationFromEndpoints(q_a.data(), q_b.data(), timesteps, options, effort);

@@ -27,6 +27,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
@@ -139,7 +140,7 @@ class ValidationBackend {
                                               Effort* effort = nullptr);
 
  protected:
-  explicit ValidationBackend(std::shared_ptr<const Team> team) : team_(std::move(team)) {}
+  explicit ValidationBackend(std::shared_ptr<const Team> team);
 
   // The implementations; inputs already checked.
   virtual bool DoMotionValidation(const PathSet& paths, const MvOptions& options,
@@ -163,6 +164,9 @@ class ValidationBackend {
   absl::Status CheckEndpoint(int robot, absl::Span<const float> q, const char* which) const;
 
   std::shared_ptr<const Team> team_;
+  // The team's joint bounds, concatenated: one tight loop checks a composite
+  // endpoint (the detailed per-robot check only builds the error message).
+  std::vector<float> composite_lower_, composite_upper_;
 };
 
 }  // namespace vamrmp
