@@ -1,6 +1,9 @@
 #include "primitives/validation_backend.h"
 
+#include <cmath>
+
 #include "absl/strings/str_format.h"
+#include "primitives/composite_motion.h"
 
 namespace vamrmp {
 
@@ -10,6 +13,14 @@ const char* MvOrderName(MvOrder order) {
 
 std::string ToString(const Conflict& c) {
   return absl::StrFormat("robots %d and %d at timestep %d", c.robot_i, c.robot_j, c.t);
+}
+
+ValidationBackend::ValidationBackend(std::shared_ptr<const Team> team) : team_(std::move(team)) {
+  for (std::size_t i = 0; i < team_->size(); ++i) {
+    const RobotDescription& d = team_->model(i).description();
+    composite_lower_.insert(composite_lower_.end(), d.lower.begin(), d.lower.end());
+    composite_upper_.insert(composite_upper_.end(), d.upper.begin(), d.upper.end());
+  }
 }
 
 absl::Status ValidationBackend::CheckRobot(int robot) const {
@@ -25,6 +36,48 @@ absl::StatusOr<bool> ValidationBackend::MotionValidation(const PathSet& paths,
                                                          Effort* effort) {
   if (absl::Status s = ValidatePathSet(paths, team_->dimensions()); !s.ok()) return s;
   return DoMotionValidation(paths, options, effort);
+}
+
+absl::Status ValidationBackend::CheckEndpoint(int robot, absl::Span<const float> q,
+                                              const char* which) const {
+  const RobotModel& model = team_->model(robot);
+  if (absl::Status s = model.CheckConfiguration(q); !s.ok()) {
+    return absl::Status(s.code(), absl::StrFormat("motion %s, robot %d: %s", which, robot,
+                                                  s.message()));
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<bool> ValidationBackend::MotionValidation(absl::Span<const float> q_a,
+                                                         absl::Span<const float> q_b,
+                                                         const MvOptions& options,
+                                                         Effort* effort) {
+  const std::size_t dim = static_cast<std::size_t>(team_->composite_dimension());
+  if (q_a.size() != dim || q_b.size() != dim) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "composite motion has a start of %d values and a goal of %d, the team's composite "
+        "configuration has %d",
+        q_a.size(), q_b.size(), dim));
+  }
+  // Bounds may be infinite, so finiteness is checked on its own.
+  bool inside = true;
+  for (std::size_t k = 0; k < dim; ++k) {
+    inside &= std::isfinite(q_a[k]) && std::isfinite(q_b[k]) && q_a[k] >= composite_lower_[k] &&
+              q_a[k] <= composite_upper_[k] && q_b[k] >= composite_lower_[k] &&
+              q_b[k] <= composite_upper_[k];
+  }
+  if (!inside) {
+    std::size_t offset = 0;
+    for (std::size_t i = 0; i < team_->size(); ++i) {
+      const std::size_t d = static_cast<std::size_t>(team_->dimensions()[i]);
+      const int robot = static_cast<int>(i);
+      if (absl::Status s = CheckEndpoint(robot, q_a.subspan(offset, d), "start"); !s.ok()) return s;
+      if (absl::Status s = CheckEndpoint(robot, q_b.subspan(offset, d), "goal"); !s.ok()) return s;
+      offset += d;
+    }
+  }
+  const int timesteps = CompositeMotionTimesteps(team_->dimensions(), q_a.data(), q_b.data());
+  return DoMotionValidationFromEndpoints(q_a.data(), q_b.data(), timesteps, options, effort);
 }
 
 absl::StatusOr<std::optional<Conflict>> ValidationBackend::FindFirstConflict(const PathSet& paths,
@@ -56,6 +109,16 @@ absl::StatusOr<bool> ValidationBackend::RobotMotionValid(int robot, const RobotP
         team_->dimensions()[robot]));
   }
   return DoRobotMotionValid(robot, path, effort);
+}
+
+absl::StatusOr<bool> ValidationBackend::RobotMotionValid(int robot, absl::Span<const float> q_a,
+                                                         absl::Span<const float> q_b,
+                                                         Effort* effort) {
+  if (absl::Status s = CheckRobot(robot); !s.ok()) return s;
+  if (absl::Status s = CheckEndpoint(robot, q_a, "start"); !s.ok()) return s;
+  if (absl::Status s = CheckEndpoint(robot, q_b, "goal"); !s.ok()) return s;
+  return DoRobotMotionValidFromEndpoints(robot, q_a.data(), q_b.data(), MotionTimesteps(q_a, q_b),
+                                         effort);
 }
 
 absl::StatusOr<bool> ValidationBackend::PrioritizedMotionValid(
