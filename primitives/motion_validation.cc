@@ -48,17 +48,7 @@ class BatchWork {
       const std::size_t off = ctx_.t_offset[i];
       float* q = ctx_.q_soa.data();
       PackCfgBatch(*bt_, r.dof, [&](std::size_t t) { return p.StateAt(off + t); }, q);
-      switch (r.kind) {
-        case RobotKind::kPanda:
-          PandaSpheresKernel(q, r.local->view());
-          break;
-        case RobotKind::kMobileSphere:
-          PointSpheresKernel(q, 2, r.local->view());
-          break;
-        case RobotKind::kFlyingSphere:
-          PointSpheresKernel(q, 3, r.local->view());
-          break;
-      }
+      RobotSpheresKernel(*r.layout, q, r.local->view());
       ctx_.local_ready[i] = 1;
     }
     return *ctx_.robots[i].local;

@@ -41,11 +41,12 @@ const Fixture& Get(int n) {
   }
   f.team = *Team::Create(std::move(robots), Environment());
   std::mt19937 rng(42 + n);
+  const RobotDescription& panda = f.team->model(0).description();
   for (int k = 0; k < kMotions; ++k) {
     std::vector<std::vector<float>> a(n, std::vector<float>(7)), b = a;
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < 7; ++j) {
-        std::uniform_real_distribution<float> u(kPandaLower[j], kPandaUpper[j]);
+        std::uniform_real_distribution<float> u(panda.lower[j], panda.upper[j]);
         a[i][j] = u(rng);
         b[i][j] = u(rng);
       }

@@ -26,19 +26,9 @@ uint32_t RobotRobotImpl(const RobotLayout& La, const SphereBatch& a, const Robot
                         const SphereBatch& b, bool early_exit) {
   return RobotRobotCollisionKernel(La, a, Lb, b, early_exit).Bits();
 }
-uint32_t StateImpl(RobotKind kind, const RobotLayout& L, const float* q, const EnvironmentView& env,
+uint32_t StateImpl(const RobotLayout& L, const float* q, const EnvironmentView& env,
                    bool early_exit, SphereBatch* scratch) {
-  switch (kind) {
-    case RobotKind::kPanda:
-      PandaSpheresKernel(q, scratch->view());
-      break;
-    case RobotKind::kMobileSphere:
-      PointSpheresKernel(q, 2, scratch->view());
-      break;
-    case RobotKind::kFlyingSphere:
-      PointSpheresKernel(q, 3, scratch->view());
-      break;
-  }
+  RobotSpheresKernel(L, q, scratch->view());
   MaskBatch<kBatchWidth> hit = SelfCollisionKernel(L, *scratch, early_exit);
   if (early_exit ? hit.AnyTrue() : hit.AllTrue()) return hit.Bits();
   hit |= EnvironmentCollisionKernel(L, *scratch, env, early_exit);
@@ -79,8 +69,7 @@ uint32_t RobotRobotCollisionMask(const RobotModel& model_a, const SphereBatch& a
 uint32_t StateCollisionMask(const RobotModel& model, const float* q_soa,
                             const EnvironmentView& env_B, bool early_exit,
                             SphereBatch* scratch) noexcept {
-  return HWY_DYNAMIC_DISPATCH(StateImpl)(model.kind(), model.layout(), q_soa, env_B, early_exit,
-                                         scratch);
+  return HWY_DYNAMIC_DISPATCH(StateImpl)(model.layout(), q_soa, env_B, early_exit, scratch);
 }
 
 }  // namespace vamrmp

@@ -1,16 +1,16 @@
-// Per-target FK kernels: Panda sphere FK, single-sphere robots, and the
-// base-to-world transform with the whole-robot bounding sphere per lane.
+// Per-target FK kernels: the generic FK of any model (RobotSpheresKernel:
+// an arm's ChainProgram, or a single-sphere robot), and the base-to-world
+// transform with the whole-robot bounding sphere per lane.
 //
 // Include inside a Highway per-target section (see simd/batch-inl.h); the
-// dispatched entry points are in robots/kinematics.h. Tests include this to
-// call one target's kernel directly:
+// dispatched entry points are in robots/kinematics.h. Kernels of other
+// packages call one target's kernel directly:
 //
-//   hn::PandaSinCos(q_soa, c, s);
-//   hn::PandaSpheresFromSinCos(c, s, out);   // what PandaSpheresKernel does
+//   hn::RobotSpheresKernel(model.layout(), q_soa, spheres.view());
 //
 // Every lane's numbers are exact functions of q, the same on every target
-// (SinCos and unfused multiply-adds): the scalar reference (robots/reference.h)
-// and PandaSpheresScalar reproduce them bit for bit.
+// (SinCos and unfused multiply-adds): RobotSpheresScalar
+// (robots/scalar_kinematics.h) reproduces them bit for bit.
 
 #if defined(VAMRMP_ROBOTS_KINEMATICS_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef VAMRMP_ROBOTS_KINEMATICS_INL_H_
@@ -26,6 +26,7 @@
 
 #include "geometry/pose.h"
 #include "hwy/highway.h"
+#include "robots/internal/chain_program.h"
 #include "robots/internal/panda_spheres.h"
 #include "robots/robot_model.h"
 #include "robots/sphere_batch.h"
@@ -86,6 +87,42 @@ HWY_INLINE void PandaSpheresKernel(const float* HWY_RESTRICT q, const SphereBatc
   PandaSpheresFromSinCos(c, s, out);
 }
 
+namespace chain_fk {
+using Real = FloatBatch<kBatchWidth>;
+using robots_internal::ChainPoint;
+using robots_internal::ChainProgram;
+using robots_internal::ChainStep;
+using robots_internal::ChainValue;
+using robots_internal::kMaxChainSteps;
+using robots_internal::StepKind;
+HWY_INLINE Real K(float v) { return Real::Broadcast(v); }
+HWY_INLINE Real LoadDof(const float* q, int dof) { return Real::Load(q + dof * kBatchWidth); }
+HWY_INLINE void SinCosR(const Real& x, Real* s, Real* c) { SinCos(x, s, c); }
+#include "robots/internal/chain_fk.inc"
+
+// Stores at the offsets the program precomputed for a SphereBatch.
+struct BatchSink {
+  float* base;  // SphereBatchView::x: the start of the batch's storage
+  HWY_INLINE void Store(const ChainPoint& p, const Real& x, const Real& y, const Real& z) {
+    x.Store(base + p.offset[0]);
+    y.Store(base + p.offset[1]);
+    z.Store(base + p.offset[2]);
+  }
+  HWY_INLINE void StoreConstant(const ChainPoint& p) {
+    K(p.x).Store(base + p.offset[0]);
+    K(p.y).Store(base + p.offset[1]);
+    K(p.z).Store(base + p.offset[2]);
+  }
+};
+}  // namespace chain_fk
+
+// An arm's FK program over kBatchWidth configurations q[j * W + lane].
+HWY_INLINE void ChainSpheresKernel(const robots_internal::ChainProgram& prog,
+                                   const float* HWY_RESTRICT q, const SphereBatchView& out) {
+  chain_fk::BatchSink sink{out.x};
+  chain_fk::ChainRun(prog, q, sink);
+}
+
 // Mobile (dims = 2, z = 0) and flying (dims = 3) spheres: the centre is q.
 HWY_INLINE void PointSpheresKernel(const float* HWY_RESTRICT q, std::size_t dims,
                                    const SphereBatchView& out) {
@@ -98,6 +135,22 @@ HWY_INLINE void PointSpheresKernel(const float* HWY_RESTRICT q, std::size_t dims
   x.Store(out.gx);
   y.Store(out.gy);
   z.Store(out.gz);
+}
+
+// The spheres and group centres of any model, in its base frame.
+HWY_INLINE void RobotSpheresKernel(const RobotLayout& L, const float* HWY_RESTRICT q,
+                                   const SphereBatchView& out) {
+  switch (L.kind) {
+    case RobotKind::kArm:
+      ChainSpheresKernel(*L.chain, q, out);
+      return;
+    case RobotKind::kMobileSphere:
+      PointSpheresKernel(q, 2, out);
+      return;
+    case RobotKind::kFlyingSphere:
+      PointSpheresKernel(q, 3, out);
+      return;
+  }
 }
 
 // p_W = R p_B + t as r0 x + (r1 y + (r2 z + t)), unfused, in the order of

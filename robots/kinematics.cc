@@ -15,8 +15,8 @@ namespace HWY_NAMESPACE {
 namespace {
 
 void PandaSpheresImpl(const float* q, SphereBatchView out) { PandaSpheresKernel(q, out); }
-void PointSpheresImpl(const float* q, std::size_t dims, SphereBatchView out) {
-  PointSpheresKernel(q, dims, out);
+void RobotSpheresImpl(const RobotLayout& layout, const float* q, SphereBatchView out) {
+  RobotSpheresKernel(layout, q, out);
 }
 void ToWorldImpl(const Pose& X_WB, const RobotLayout& layout, const SphereBatch& in,
                  SphereBatchView out) {
@@ -34,7 +34,7 @@ HWY_AFTER_NAMESPACE();
 namespace vamrmp {
 
 HWY_EXPORT(PandaSpheresImpl);
-HWY_EXPORT(PointSpheresImpl);
+HWY_EXPORT(RobotSpheresImpl);
 HWY_EXPORT(ToWorldImpl);
 
 void PandaSpheresBatch(const float* q_soa, SphereBatch* out) noexcept {
@@ -42,17 +42,7 @@ void PandaSpheresBatch(const float* q_soa, SphereBatch* out) noexcept {
 }
 
 void ComputeSpheres(const RobotModel& model, const float* q_soa, SphereBatch* out) noexcept {
-  switch (model.kind()) {
-    case RobotKind::kPanda:
-      HWY_DYNAMIC_DISPATCH(PandaSpheresImpl)(q_soa, out->view());
-      return;
-    case RobotKind::kMobileSphere:
-      HWY_DYNAMIC_DISPATCH(PointSpheresImpl)(q_soa, 2, out->view());
-      return;
-    case RobotKind::kFlyingSphere:
-      HWY_DYNAMIC_DISPATCH(PointSpheresImpl)(q_soa, 3, out->view());
-      return;
-  }
+  HWY_DYNAMIC_DISPATCH(RobotSpheresImpl)(model.layout(), q_soa, out->view());
 }
 
 void SpheresToWorld(const RobotModel& model, const Mount& mount, const SphereBatch& spheres_B,

@@ -2,13 +2,13 @@
 // bit, on every compiled target this CPU supports (hwy_gtest runs each test
 // once per target).
 //
-// Why bit-exact is possible: the SIMD kernel and the reference run the same
-// chain source (internal/panda_fk_chain.inc) with the same float operations:
-// SinCos (bit-identical on every target and to ScalarSinCos) and unfused
-// multiply-adds everywhere, built with -ffp-contract=off. So the answers do
-// not depend on the CPU, and PandaSpheresScalar (the "ss" baseline's FK) and
-// Mount::ToWorld give the kernel's bits too. Accuracy against an Eigen DH
-// chain in double is panda_test's job.
+// Why bit-exact is possible: the SIMD kernel and its scalar twin run the
+// same program source (internal/chain_fk.inc) with the same float
+// operations: SinCos (bit-identical on every target and to ScalarSinCos)
+// and unfused multiply-adds everywhere, built with -ffp-contract=off. So the
+// answers do not depend on the CPU, and RobotSpheresScalar (the "ss"
+// baseline's FK) and Mount::ToWorld give the kernel's bits too. Accuracy
+// against an independent Eigen chain of the URDF is fk_reference_test's job.
 
 // clang-format off
 #undef HWY_TARGET_INCLUDE
@@ -27,11 +27,11 @@
 #include "gtest/gtest.h"
 #include "hwy/highway.h"
 #include "hwy/tests/hwy_gtest.h"
+#include "robots/internal/test_models.h"
 #include "robots/kinematics-inl.h"
 #include "robots/mount.h"
-#include "robots/panda.h"
-#include "robots/point_robots.h"
 #include "robots/reference.h"
+#include "robots/scalar_kinematics.h"
 #include "simd/batch-inl.h"
 
 #ifndef VAMRMP_ROBOTS_KINEMATICS_TEST_SHARED_
@@ -108,43 +108,35 @@ namespace {
 using namespace kinematics_test;  // NOLINT
 using FB = FloatBatch<kBatchWidth>;
 
-void TestPandaFkMatchesScalarExactly() {
-  const RobotModel panda = PandaModel();
+void TestArmFkMatchesScalarExactly() {
   std::mt19937 rng(11);
-  SphereBatch simd(panda), from_sincos(panda), scalar(panda), dispatched(panda);
-  float q[kPandaDof * kW], c[kPandaDof * kW], s[kPandaDof * kW];
-  for (int n = 0; n < kBatches; ++n) {
-    RandomBatch(panda, rng, q);
-    PandaSpheresKernel(q, simd.view());
-    FB cb[kPandaDof], sb[kPandaDof];
-    PandaSinCos(q, cb, sb);
-    for (std::size_t j = 0; j < kPandaDof; ++j) {
-      cb[j].Store(c + j * kW);
-      sb[j].Store(s + j * kW);
-    }
-    PandaSpheresFromSinCos(cb, sb, from_sincos.view());
-    ExpectSameBatch(simd, from_sincos, false);
-    reference::PandaSpheresBatchFromSinCos(c, s, /*fused=*/false, &scalar);
-    ExpectSameBatch(simd, scalar, false);
-    // The dispatched entry point runs this same target (hwy_gtest sets it).
-    ComputeSpheres(panda, q, &dispatched);
-    ExpectSameBatch(simd, dispatched, false);
-    if (n % 4 == 0) {
+  for (const RobotModel& arm : test_models::Arms()) {
+    SphereBatch simd(arm), scalar(arm), dispatched(arm);
+    std::vector<float> q(arm.dof() * kW);
+    std::vector<Vector3> sp(arm.num_spheres()), gp(arm.num_groups());
+    for (int n = 0; n < kBatches; ++n) {
+      RandomBatch(arm, rng, q.data());
+      RobotSpheresKernel(arm.layout(), q.data(), simd.view());
+      RobotSpheresBatchScalar(arm, q.data(), &scalar);
+      ExpectSameBatch(simd, scalar, false);
+      // The dispatched entry point runs this same target (hwy_gtest sets it).
+      ComputeSpheres(arm, q.data(), &dispatched);
+      ExpectSameBatch(simd, dispatched, false);
+      if (n % 4 != 0) continue;
       // The one-configuration scalar FK of the "ss" baseline: the same bits.
       for (std::size_t lane = 0; lane < kW; ++lane) {
-        float ql[kPandaDof];
-        for (std::size_t j = 0; j < kPandaDof; ++j) ql[j] = q[j * kW + lane];
-        Vector3 sp[kPandaNumSpheres], gp[kPandaNumGroups];
-        PandaSpheresScalar(ql, sp, gp);
-        for (std::size_t i = 0; i < kPandaNumSpheres; ++i) {
+        std::vector<float> ql(arm.dof());
+        for (std::size_t j = 0; j < arm.dof(); ++j) ql[j] = q[j * kW + lane];
+        RobotSpheresScalar(arm, ql.data(), sp.data(), gp.data());
+        for (std::size_t i = 0; i < arm.num_spheres(); ++i) {
           const Vector3 v = simd.sphere(i, lane);
           ASSERT_TRUE(SameBits(sp[i].x, v.x) && SameBits(sp[i].y, v.y) && SameBits(sp[i].z, v.z))
-              << "sphere " << i << " lane " << lane;
+              << arm.name() << " sphere " << i << " lane " << lane;
         }
-        for (std::size_t g = 0; g < kPandaNumGroups; ++g) {
+        for (std::size_t g = 0; g < arm.num_groups(); ++g) {
           const Vector3 v = simd.group(g, lane);
           ASSERT_TRUE(SameBits(gp[g].x, v.x) && SameBits(gp[g].y, v.y) && SameBits(gp[g].z, v.z))
-              << "group " << g << " lane " << lane;
+              << arm.name() << " group " << g << " lane " << lane;
         }
       }
     }
@@ -152,20 +144,21 @@ void TestPandaFkMatchesScalarExactly() {
 }
 
 void TestPointRobotFkMatchesScalarExactly() {
-  const RobotModel models[] = {*MobileSphereModel(0.25f), *FlyingSphereModel(0.06f)};
   std::mt19937 rng(12);
-  for (const RobotModel& m : models) {
+  for (const RobotModel& m : test_models::PointRobots()) {
     SphereBatch simd(m), scalar(m);
     float q[3 * kW];
     for (int n = 0; n < kBatches; ++n) {
       RandomBatch(m, rng, q);
       ComputeSpheres(m, q, &simd);
-      reference::PointSpheresBatch(m, q, &scalar);
+      RobotSpheresBatchScalar(m, q, &scalar);
       ExpectSameBatch(simd, scalar, false);
-    }
-    // Mobile robots live in the plane.
-    if (m.kind() == RobotKind::kMobileSphere) {
-      for (std::size_t lane = 0; lane < kW; ++lane) ASSERT_EQ(simd.z()[lane], 0.0f);
+      // The centre is the configuration; mobile robots live in the plane.
+      for (std::size_t lane = 0; lane < kW; ++lane) {
+        ASSERT_EQ(simd.x()[lane], q[lane]);
+        ASSERT_EQ(simd.y()[lane], q[kW + lane]);
+        ASSERT_EQ(simd.z()[lane], m.dof() == 3 ? q[2 * kW + lane] : 0.0f);
+      }
     }
   }
 }
@@ -206,7 +199,7 @@ HWY_AFTER_NAMESPACE();
 namespace vamrmp {
 namespace {
 HWY_BEFORE_TEST(KinematicsTest);
-HWY_EXPORT_AND_TEST_P(KinematicsTest, TestPandaFkMatchesScalarExactly);
+HWY_EXPORT_AND_TEST_P(KinematicsTest, TestArmFkMatchesScalarExactly);
 HWY_EXPORT_AND_TEST_P(KinematicsTest, TestPointRobotFkMatchesScalarExactly);
 HWY_EXPORT_AND_TEST_P(KinematicsTest, TestSpheresToWorldMatchesScalarExactly);
 }  // namespace

@@ -1,112 +1,66 @@
 #include "robots/panda.h"
 
-#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
-#include <type_traits>
 #include <utility>
 
-#include "absl/strings/str_cat.h"
-#include "robots/internal/panda_spheres.h"
-#include "robots/internal/scalar_ops.h"
-#include "simd/scalar_batch.h"
+#include "robots/robot_data.h"
+#include "robots/robot_loader.h"
 
 namespace vamrmp {
-// Unfused, with ScalarSinCos: the bits of the SIMD kernel on every target.
-namespace panda_scalar {
-using namespace ::vamrmp::scalar_unfused;  // NOLINT: the chain's Real, K, MulAdd
-#include "robots/internal/panda_fk_chain.inc"
+namespace {
 
-struct ArraySink {
-  Vector3* spheres;
-  Vector3* groups;
-  void Sphere(std::size_t i, float x, float y, float z) {
-    if (spheres != nullptr) spheres[i] = {x, y, z};
-  }
-  void Group(std::size_t i, float x, float y, float z) {
-    if (groups != nullptr) groups[i] = {x, y, z};
-  }
-};
 
-void Run(const float* q, Vector3* spheres, Vector3* groups, PandaFrame* frames) {
-  float c[kPandaDof], s[kPandaDof];
-  for (std::size_t j = 0; j < kPandaDof; ++j) ScalarSinCos(q[j], &s[j], &c[j]);
-  ArraySink sink{spheres, groups};
-  PandaChain(c, s, sink, frames);
+const RobotModel& DefaultPanda() {
+  static const RobotModel* const m = [] {
+    absl::StatusOr<RobotModel> p = LoadPanda();
+    if (!p.ok()) {
+      std::fprintf(stderr, "vamrmp: cannot load the default Panda: %s\n",
+                   std::string(p.status().message()).c_str());
+      std::abort();
+    }
+    return new RobotModel(*std::move(p));
+  }();
+  return *m;
 }
 
-// Pose of frame 8 (hand orientation at o7) shifted `z` along its z axis.
-Pose Frame8Pose(const float* q, float z) {
-  PandaFrame frames[panda_internal::kNumFrames];
-  Run(q, nullptr, nullptr, frames);
-  const PandaFrame& f = frames[panda_internal::kHandFrame];
-  Rotation3 R;
-  for (int a = 0; a < 3; ++a) {
-    for (int k = 0; k < 3; ++k) R.r[k][a] = f.ax[a][k];
-  }
-  const Vector3 p{std::fma(z, f.ax[2][0], f.o[0]), std::fma(z, f.ax[2][1], f.o[1]),
-                  std::fma(z, f.ax[2][2], f.o[2])};
-  return Pose(R, p);
+int TcpLink() {
+  static const int link = DefaultPanda().description().FindLink("panda_grasptarget");
+  return link;
 }
-}  // namespace panda_scalar
+}  // namespace
 
-RobotModel PandaModel() {
-  namespace pi = panda_internal;
-  RobotDescription d;
-  d.name = "panda";
-  d.kind = RobotKind::kPanda;
-  for (std::size_t j = 0; j < kPandaDof; ++j) {
-    d.joint_names.push_back(absl::StrCat("panda_joint", j + 1));
+absl::StatusOr<RobotModel> LoadPanda(PandaSpheres spheres) {
+  RobotFiles f;
+  for (auto [field, name] : {std::pair<std::string*, const char*>{&f.urdf, "panda/panda.urdf"},
+                             {&f.srdf, "panda/panda.srdf"},
+                             {&f.spheres_urdf, spheres == PandaSpheres::kVamp59
+                                                   ? "panda/panda_spherized.urdf"
+                                                   : "panda/panda_50.urdf"}}) {
+    absl::StatusOr<std::string> path = RobotDataPath(name);
+    if (!path.ok()) return path.status();
+    *field = *path;
   }
-  d.lower.assign(kPandaLower.begin(), kPandaLower.end());
-  d.upper.assign(kPandaUpper.begin(), kPandaUpper.end());
-  for (const pi::LocalSphere& s : pi::kSpheres) {
-    d.spheres.push_back({s.frame, {s.x, s.y, s.z}, s.r});
-  }
-  for (std::size_t g = 0; g < pi::kNumGroups; ++g) {
-    const pi::LocalSphere& b = pi::kGroupBounds[g];
-    d.groups.push_back({pi::kGroups[g].name,
-                        b.frame,
-                        {b.x, b.y, b.z},
-                        b.r,
-                        pi::kGroups[g].begin,
-                        pi::kGroups[g].end});
-  }
-  for (const pi::GroupPair& p : pi::kSelfPairs) d.self_collision_pairs.push_back({p.a, p.b});
-  return robot_model_internal::Factory::Make(std::move(d));
+  f.group = "panda_arm";
+  f.name = spheres == PandaSpheres::kVamp59 ? "panda" : "panda_50";
+  return LoadRobotModel(f);
 }
+
+RobotModel PandaModel() { return DefaultPanda(); }
 
 std::array<float, kPandaDof> PandaReadyConfiguration() {
   return {0.0f, -kPi / 4, 0.0f, -3 * kPi / 4, 0.0f, kPi / 2, kPi / 4};
 }
 
-void PandaSpheresScalar(const float* q, Vector3* spheres_B, Vector3* groups_B) {
-  panda_scalar::Run(q, spheres_B, groups_B, nullptr);
-}
-
-namespace {
-absl::Status CheckPanda(absl::Span<const float> q) {
-  // A static model, so the check needs no RobotModel instance.
-  static const RobotModel* const kModel = new RobotModel(PandaModel());
-  return kModel->CheckConfiguration(q);
-}
-}  // namespace
-
-absl::StatusOr<PandaSpheresResult> PandaSpheres(absl::Span<const float> q) {
-  if (absl::Status s = CheckPanda(q); !s.ok()) return s;
-  PandaSpheresResult r;
-  PandaSpheresScalar(q.data(), r.spheres_B.data(), r.groups_B.data());
-  return r;
-}
-
-Pose PandaHandPoseScalar(const float* q) {
-  return panda_scalar::Frame8Pose(q, panda_internal::kFlangeZ);
-}
 Pose PandaTcpPoseScalar(const float* q) {
-  return panda_scalar::Frame8Pose(q, panda_internal::kFlangeZ + panda_internal::kTcpZ);
+  return DefaultPanda().LinkPoses(absl::MakeConstSpan(q, kPandaDof))[TcpLink()].ToFloat();
 }
+
 absl::StatusOr<Pose> PandaTcpPose(absl::Span<const float> q) {
-  if (absl::Status s = CheckPanda(q); !s.ok()) return s;
-  return PandaTcpPoseScalar(q.data());
+  absl::StatusOr<LinkPose> X = DefaultPanda().LinkPoseChecked(q, "panda_grasptarget");
+  if (!X.ok()) return X.status();
+  return X->ToFloat();
 }
 
 }  // namespace vamrmp

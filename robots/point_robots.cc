@@ -30,7 +30,6 @@ absl::StatusOr<RobotModel> Make(const char* name, RobotKind kind, float radius, 
   // ~1000x the rounding error at the scenes' 10 m scale.
   constexpr float kBoundPad = 1e-4f;
   d.groups.push_back({"body", 0, {0, 0, 0}, radius + kBoundPad, 0, 1});
-  if (absl::Status s = RobotModel::Validate(d); !s.ok()) return s;
   return robot_model_internal::Factory::Make(std::move(d));
 }
 

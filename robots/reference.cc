@@ -8,8 +8,6 @@
 #include "geometry/collision_scalar.h"
 #include "geometry/overlap.h"
 #include "geometry/shapes.h"
-#include "robots/internal/panda_spheres.h"
-#include "robots/internal/scalar_ops.h"
 #include "simd/width.h"
 
 namespace vamrmp {
@@ -17,91 +15,8 @@ namespace reference {
 namespace {
 constexpr std::size_t kW = kBatchWidth;
 
-struct ArraySink {
-  Vector3* spheres;
-  Vector3* groups;
-  void Sphere(std::size_t i, float x, float y, float z) { spheres[i] = {x, y, z}; }
-  void Group(std::size_t i, float x, float y, float z) { groups[i] = {x, y, z}; }
-};
-
-struct LaneSink {
-  SphereBatchView out;
-  std::size_t lane;
-  void Sphere(std::size_t i, float x, float y, float z) {
-    out.x[i * kW + lane] = x;
-    out.y[i * kW + lane] = y;
-    out.z[i * kW + lane] = z;
-  }
-  void Group(std::size_t i, float x, float y, float z) {
-    out.gx[i * kW + lane] = x;
-    out.gy[i * kW + lane] = y;
-    out.gz[i * kW + lane] = z;
-  }
-};
-}  // namespace
-
-namespace fused_chain {
-using namespace ::vamrmp::scalar_fused;  // NOLINT: the chain's Real, K, MulAdd
-#include "robots/internal/panda_fk_chain.inc"
-}  // namespace fused_chain
-namespace unfused_chain {
-using namespace ::vamrmp::scalar_unfused;  // NOLINT
-#include "robots/internal/panda_fk_chain.inc"
-}  // namespace unfused_chain
-
-namespace {
-template <class Sink>
-void Chain(const float* c, const float* s, bool fused, Sink& sink) {
-  if (fused) {
-    fused_chain::PandaChain(c, s, sink);
-  } else {
-    unfused_chain::PandaChain(c, s, sink);
-  }
-}
-
 float Fma(bool fused, float a, float b, float c) { return fused ? std::fma(a, b, c) : a * b + c; }
 }  // namespace
-
-void PandaSpheresFromSinCos(const float* c, const float* s, bool fused, Vector3* spheres_B,
-                            Vector3* groups_B) {
-  ArraySink sink{spheres_B, groups_B};
-  Chain(c, s, fused, sink);
-}
-
-void PandaSpheresBatchFromSinCos(const float* c_soa, const float* s_soa, bool fused,
-                                 SphereBatch* out) {
-  for (std::size_t lane = 0; lane < kW; ++lane) {
-    float c[panda_internal::kDof], s[panda_internal::kDof];
-    for (int j = 0; j < panda_internal::kDof; ++j) {
-      c[j] = c_soa[j * kW + lane];
-      s[j] = s_soa[j * kW + lane];
-    }
-    LaneSink sink{out->view(), lane};
-    Chain(c, s, fused, sink);
-  }
-}
-
-void PandaSpheresBatch(const float* q_soa, bool fused, SphereBatch* out) {
-  for (std::size_t lane = 0; lane < kW; ++lane) {
-    float c[panda_internal::kDof], s[panda_internal::kDof];
-    for (int j = 0; j < panda_internal::kDof; ++j) {
-      c[j] = std::cos(q_soa[j * kW + lane]);
-      s[j] = std::sin(q_soa[j * kW + lane]);
-    }
-    LaneSink sink{out->view(), lane};
-    Chain(c, s, fused, sink);
-  }
-}
-
-void PointSpheresBatch(const RobotModel& model, const float* q_soa, SphereBatch* out) {
-  const SphereBatchView v = out->view();
-  const bool flying = model.kind() == RobotKind::kFlyingSphere;
-  for (std::size_t lane = 0; lane < kW; ++lane) {
-    v.x[lane] = v.gx[lane] = q_soa[lane];
-    v.y[lane] = v.gy[lane] = q_soa[kW + lane];
-    v.z[lane] = v.gz[lane] = flying ? q_soa[2 * kW + lane] : 0.0f;
-  }
-}
 
 void SpheresToWorld(const RobotModel& model, const Mount& mount, const SphereBatch& in, bool fused,
                     SphereBatch* out) {

@@ -2,8 +2,8 @@
 // tests compare the kernels against bit for bit, and the scalar baselines of
 // robots_benchmark (this library is built with the auto-vectoriser off).
 //
-//   vamrmp::reference::PandaSpheresBatch(q_soa, /*fused=*/false, &spheres);
-//   uint32_t hits = vamrmp::reference::SelfCollision(panda, spheres);
+//   vamrmp::reference::SpheresToWorld(panda, mount, spheres_B, /*fused=*/false, &spheres_W);
+//   uint32_t hits = vamrmp::reference::SelfCollision(panda, spheres_B);
 //
 // `fused` selects whether MulAdd rounds once (std::fma; what AVX2 and
 // AVX-512 do) or twice (a multiply, then an add; SSE4 and the portable
@@ -22,20 +22,7 @@
 namespace vamrmp {
 namespace reference {
 
-// Panda FK of one configuration from given cosines and sines of its joints
-// (e.g. the values a SIMD target's Sin/Cos produced), base frame.
-void PandaSpheresFromSinCos(const float* c, const float* s, bool fused, Vector3* spheres_B,
-                            Vector3* groups_B);
-
-// Panda FK of kBatchWidth configurations q_soa[j * kBatchWidth + lane] with
-// std::sin / std::cos, lane by lane.
-void PandaSpheresBatch(const float* q_soa, bool fused, SphereBatch* out);
-// The same from cos/sin in structure-of-arrays form (c_soa[j * W + lane]).
-void PandaSpheresBatchFromSinCos(const float* c_soa, const float* s_soa, bool fused,
-                                 SphereBatch* out);
-
-// Single-sphere robots (mobile: z = 0).
-void PointSpheresBatch(const RobotModel& model, const float* q_soa, SphereBatch* out);
+// FK itself has its scalar twin in robots/scalar_kinematics.h.
 
 // SpheresToWorld, lane by lane, including the whole-robot bounding sphere.
 void SpheresToWorld(const RobotModel& model, const Mount& mount, const SphereBatch& in, bool fused,

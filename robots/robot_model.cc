@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "robots/internal/chain_program.h"
 #include "simd/width.h"
 
 namespace vamrmp {
@@ -13,16 +14,63 @@ constexpr std::size_t kMaxDof = 64;
 }  // namespace
 
 namespace robot_model_internal {
-RobotModel Factory::Make(RobotDescription desc) { return RobotModel(std::move(desc)); }
+absl::StatusOr<RobotModel> Factory::Make(RobotDescription desc) {
+  if (absl::Status s = RobotModel::Validate(desc); !s.ok()) return s;
+  std::shared_ptr<const robots_internal::ChainProgram> chain;
+  if (desc.kind == RobotKind::kArm) {
+    absl::StatusOr<robots_internal::ChainProgram> p = robots_internal::CompileChain(desc);
+    if (!p.ok()) return p.status();
+    chain = std::make_shared<const robots_internal::ChainProgram>(*std::move(p));
+  }
+  RobotModel m(std::move(desc));
+  m.chain_ = std::move(chain);
+  m.BuildLayout();
+  return m;
+}
 }  // namespace robot_model_internal
+
+LinkPose LinkPose::operator*(const LinkPose& b) const {
+  LinkPose c;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      c.R[i][j] = R[i][0] * b.R[0][j] + R[i][1] * b.R[1][j] + R[i][2] * b.R[2][j];
+    }
+    c.p[i] = R[i][0] * b.p[0] + R[i][1] * b.p[1] + R[i][2] * b.p[2] + p[i];
+  }
+  return c;
+}
+
+std::array<double, 3> LinkPose::operator*(const std::array<double, 3>& v) const {
+  std::array<double, 3> r;
+  for (int i = 0; i < 3; ++i) r[i] = R[i][0] * v[0] + R[i][1] * v[1] + R[i][2] * v[2] + p[i];
+  return r;
+}
+
+Pose LinkPose::ToFloat() const {
+  Rotation3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r.r[i][j] = static_cast<float>(R[i][j]);
+  }
+  return Pose(r, {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+}
+
+int RobotDescription::FindLink(const std::string& link) const {
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (links[i].name == link) return static_cast<int>(i);
+  }
+  return -1;
+}
 
 RobotModel::RobotModel(RobotDescription desc) : desc_(std::move(desc)) { BuildLayout(); }
 
 // The layout points into this object's own vectors, so copies rebuild it.
-RobotModel::RobotModel(const RobotModel& other) : desc_(other.desc_) { BuildLayout(); }
+RobotModel::RobotModel(const RobotModel& other) : desc_(other.desc_), chain_(other.chain_) {
+  BuildLayout();
+}
 RobotModel& RobotModel::operator=(const RobotModel& other) {
   if (this != &other) {
     desc_ = other.desc_;
+    chain_ = other.chain_;
     BuildLayout();
   }
   return *this;
@@ -43,6 +91,9 @@ void RobotModel::BuildLayout() {
     self_pairs_.push_back(a);
     self_pairs_.push_back(b);
   }
+  layout_.kind = desc_.kind;
+  layout_.dof = desc_.dof();
+  layout_.chain = chain_.get();
   layout_.num_spheres = sphere_radius_.size();
   layout_.num_groups = group_radius_.size();
   layout_.num_self_pairs = desc_.self_collision_pairs.size();
@@ -95,7 +146,90 @@ absl::Status RobotModel::Validate(const RobotDescription& d) {
           absl::StrCat(d.name, ": bad self-collision pair (", a, ", ", b, ")"));
     }
   }
+  if (d.kind != RobotKind::kArm) return absl::OkStatus();
+  if (d.links.empty()) return absl::InvalidArgumentError(absl::StrCat(d.name, ": no links"));
+  for (std::size_t i = 0; i < d.links.size(); ++i) {
+    const LinkInfo& l = d.links[i];
+    if (i > 0 && (l.parent < 0 || static_cast<std::size_t>(l.parent) >= i)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(d.name, ": link ", l.name, " has parent index ", l.parent));
+    }
+    if (l.dof >= static_cast<int>(d.dof())) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(d.name, ": joint ", l.joint, " drives joint ", l.dof));
+    }
+  }
+  for (const LinkSphere& sp : d.spheres) {
+    if (sp.frame < 0 || static_cast<std::size_t>(sp.frame) >= d.links.size()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(d.name, ": a sphere on link index ", sp.frame));
+    }
+  }
+  for (const SphereGroup& g : d.groups) {
+    if (g.frame < 0 || static_cast<std::size_t>(g.frame) >= d.links.size()) {
+      return absl::InvalidArgumentError(absl::StrCat(d.name, ": group ", g.name, " on link index ",
+                                                     g.frame));
+    }
+  }
   return absl::OkStatus();
+}
+
+namespace {
+// The motion of a joint at value v: a rotation about the unit axis
+// (Rodrigues) or a translation along it.
+LinkPose JointMotion(const LinkInfo& l, double v) {
+  LinkPose M;
+  const auto& a = l.axis;
+  if (l.joint_type == JointType::kPrismatic) {
+    for (int k = 0; k < 3; ++k) M.p[k] = v * a[k];
+  } else if (l.joint_type != JointType::kFixed) {
+    const double c = std::cos(v), s = std::sin(v), t = 1 - c;
+    M.R[0][0] = c + t * a[0] * a[0];
+    M.R[0][1] = t * a[0] * a[1] - s * a[2];
+    M.R[0][2] = t * a[0] * a[2] + s * a[1];
+    M.R[1][0] = t * a[1] * a[0] + s * a[2];
+    M.R[1][1] = c + t * a[1] * a[1];
+    M.R[1][2] = t * a[1] * a[2] - s * a[0];
+    M.R[2][0] = t * a[2] * a[0] - s * a[1];
+    M.R[2][1] = t * a[2] * a[1] + s * a[0];
+    M.R[2][2] = c + t * a[2] * a[2];
+  }
+  return M;
+}
+}  // namespace
+
+std::vector<LinkPose> RobotModel::LinkPoses(absl::Span<const float> q) const {
+  if (desc_.kind != RobotKind::kArm) {
+    LinkPose body;
+    body.p[0] = q[0];
+    body.p[1] = q[1];
+    body.p[2] = desc_.kind == RobotKind::kFlyingSphere ? q[2] : 0.0;
+    return {body};
+  }
+  std::vector<LinkPose> X_BL(desc_.links.size());
+  for (std::size_t i = 1; i < desc_.links.size(); ++i) {
+    const LinkInfo& l = desc_.links[i];
+    const double v = l.dof >= 0 ? q[l.dof] * l.multiplier + l.offset : l.fixed_value;
+    X_BL[i] = X_BL[l.parent] * l.X_PJ * JointMotion(l, v);
+  }
+  return X_BL;
+}
+
+absl::StatusOr<std::vector<LinkPose>> RobotModel::LinkPosesChecked(
+    absl::Span<const float> q) const {
+  if (absl::Status s = CheckConfiguration(q); !s.ok()) return s;
+  return LinkPoses(q);
+}
+
+absl::StatusOr<LinkPose> RobotModel::LinkPoseChecked(absl::Span<const float> q,
+                                                     const std::string& link) const {
+  const int i = desc_.kind == RobotKind::kArm ? desc_.FindLink(link) : (link == "body" ? 0 : -1);
+  if (i < 0) {
+    return absl::NotFoundError(absl::StrCat(desc_.name, " has no link named '", link, "'"));
+  }
+  absl::StatusOr<std::vector<LinkPose>> all = LinkPosesChecked(q);
+  if (!all.ok()) return all.status();
+  return (*all)[i];
 }
 
 absl::Status RobotModel::CheckConfiguration(absl::Span<const float> q) const {

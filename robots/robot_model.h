@@ -1,19 +1,21 @@
 // What every robot model provides: dimension, joint bounds, collision spheres
-// grouped with one bounding sphere per group, self-collision group pairs, and
-// the input checks at the API boundary.
+// grouped with one bounding sphere per group, self-collision group pairs, the
+// kinematic tree it came from, and the input checks at the API boundary.
 //
-//   const vamrmp::RobotModel panda = vamrmp::PandaModel();       // robots/panda.h
-//   absl::Status ok = panda.CheckConfiguration(q);               // dimension, NaN, bounds
-//   vamrmp::RobotLayout layout = panda.layout();                 // plain view for kernels
+//   absl::StatusOr<vamrmp::RobotModel> panda = vamrmp::LoadPanda();  // robots/panda.h
+//   absl::Status ok = panda->CheckConfiguration(q);                  // dimension, NaN, bounds
+//   vamrmp::RobotLayout layout = panda->layout();                    // plain view for kernels
 //
-// A RobotModel is made only by the model factories (PandaModel(),
-// MobileSphereModel(), FlyingSphereModel()), because its kind selects the
-// compiled FK kernel that must match the sphere table.
+// A RobotModel is made only by the model factories (LoadRobotModel() of
+// robots/robot_loader.h, MobileSphereModel(), FlyingSphereModel()), because
+// the FK program it carries must match its sphere table.
 #ifndef VAMRMP_ROBOTS_ROBOT_MODEL_H_
 #define VAMRMP_ROBOTS_ROBOT_MODEL_H_
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,26 +29,78 @@ namespace vamrmp {
 
 class RobotModel;
 struct RobotDescription;
+namespace robots_internal {
+struct ChainProgram;  // robots/internal/chain_program.h
+}  // namespace robots_internal
 namespace robot_model_internal {
-// Used by PandaModel(), MobileSphereModel(), FlyingSphereModel() only.
+// Used by the model factories only (robot_loader.cc, point_robots.cc).
 struct Factory {
-  static RobotModel Make(RobotDescription desc);
+  static absl::StatusOr<RobotModel> Make(RobotDescription desc);
 };
 }  // namespace robot_model_internal
 
-enum class RobotKind { kPanda, kMobileSphere, kFlyingSphere };
+// kArm: a kinematic tree loaded from a URDF (any number of joints);
+// kMobileSphere: one sphere at (x, y, 0); kFlyingSphere: one sphere at
+// (x, y, z). Only robots/ looks at the kind: everything else calls
+// ComputeSpheres / RobotSpheresScalar, which work for every kind.
+enum class RobotKind {
+  kArm,
+  kMobileSphere,
+  kFlyingSphere,
+  kPanda = kArm,  // the name this enumerator had before arms came from URDFs
+};
 
-// A collision sphere fixed in link frame F (`frame` is the model's own frame
-// index; for the Panda, DH link frames 0..7 and 8 = hand orientation at o7).
+// A rigid transform in double precision: p_P = R p_C + p (frame C in P).
+struct LinkPose {
+  double R[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  double p[3] = {0, 0, 0};
+
+  LinkPose operator*(const LinkPose& b) const;
+  std::array<double, 3> operator*(const std::array<double, 3>& v) const;
+  Pose ToFloat() const;
+};
+
+enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
+
+// A collision mesh of a link, as the URDF names it: the file (resolved to a
+// path: relative names and `package://X` are taken relative to the URDF's
+// directory), its scale and its pose in the link frame.
+struct CollisionMesh {
+  std::string path;
+  std::array<double, 3> scale = {1, 1, 1};
+  LinkPose X_LM;
+};
+
+// One link of the model's kinematic tree and the joint that attaches it to
+// its parent. Link 0 is the model's base link (frame B); every other link's
+// parent comes before it. The joint's value is
+//   q[dof] * multiplier + offset        if dof >= 0 (a planning joint, or a
+//                                       mimic of one: multiplier != 1 or offset != 0)
+//   fixed_value                          otherwise (held still)
+struct LinkInfo {
+  std::string name;
+  int parent = -1;
+  std::string joint;
+  JointType joint_type = JointType::kFixed;
+  LinkPose X_PJ;                          // the joint's <origin> in the parent link frame
+  std::array<double, 3> axis = {0, 0, 1};  // unit, in the joint frame
+  int dof = -1;
+  double multiplier = 1, offset = 0;
+  double fixed_value = 0;
+  std::vector<CollisionMesh> meshes;
+};
+
+// A collision sphere fixed in link `frame` (an index into
+// RobotDescription::links; 0 for the point robots' single body).
 struct LinkSphere {
   int frame = 0;
   Vector3 p_F;
   float radius = 0;
 };
 
-// Spheres [begin, end) of the description, all in one frame, and a sphere
-// in that frame that contains all of them (with a margin, see
-// panda_spheres.h), used to cull before testing the members.
+// Spheres [begin, end) of the description, all on one link, and a sphere in
+// that link's frame that contains all of them with a margin (kGroupBoundPad
+// of robots/robot_loader.h), used to cull before testing the members.
 struct SphereGroup {
   std::string name;
   int frame = 0;
@@ -58,14 +112,21 @@ struct SphereGroup {
 // The runtime description of a model: for tests, planners, mesh builders.
 struct RobotDescription {
   std::string name;
-  RobotKind kind = RobotKind::kPanda;
+  RobotKind kind = RobotKind::kArm;
+  std::string source;  // the files it was loaded from, for messages
   std::vector<std::string> joint_names;
   std::vector<float> lower, upper;  // joint (C-space) bounds, per joint
   std::vector<LinkSphere> spheres;
   std::vector<SphereGroup> groups;
-  // Group index pairs (a < b) tested for self-collision. Groups on the same
-  // rigid body or on adjacent bodies are never listed.
+  // Group index pairs (a < b) tested for self-collision: every pair of
+  // links that are not adjacent, not disabled by the SRDF and not on one
+  // rigid body (robots/robot_loader.h).
   std::vector<std::pair<uint32_t, uint32_t>> self_collision_pairs;
+  // The kinematic tree (arms only; empty for the point robots).
+  std::vector<LinkInfo> links;
+
+  // Index of the link named `name`, or -1.
+  int FindLink(const std::string& name) const;
 
   std::size_t dof() const { return lower.size(); }
 };
@@ -73,6 +134,9 @@ struct RobotDescription {
 // What the SIMD kernels read about a model: plain pointers into the
 // RobotModel (valid while it lives).
 struct RobotLayout {
+  RobotKind kind = RobotKind::kArm;
+  std::size_t dof = 0;
+  const robots_internal::ChainProgram* chain = nullptr;  // arms: the FK program
   std::size_t num_spheres = 0;
   std::size_t num_groups = 0;
   std::size_t num_self_pairs = 0;
@@ -105,18 +169,30 @@ class RobotModel {
   absl::Status CheckBatch(absl::Span<const float> q_soa) const;
 
   // Checks that a description is consistent (bounds ordered, groups
-  // contiguous and covering, radii positive, pairs valid).
+  // contiguous and covering, radii positive, pairs valid, a tree whose
+  // parents come first).
   static absl::Status Validate(const RobotDescription& desc);
 
+  // Pose in the base frame of every link (double precision, std::sin and
+  // std::cos): for the FCL baseline, tool frames and tests. `q` must be a
+  // valid configuration (unchecked; see LinkPosesChecked). Point robots
+  // have one link, the body, at the sphere centre.
+  std::vector<LinkPose> LinkPoses(absl::Span<const float> q) const;
+  absl::StatusOr<std::vector<LinkPose>> LinkPosesChecked(absl::Span<const float> q) const;
+  // The pose of one link, by name (checked).
+  absl::StatusOr<LinkPose> LinkPoseChecked(absl::Span<const float> q,
+                                           const std::string& link) const;
+
  private:
-  // Only the model factories make models: the kind selects a compiled FK
-  // kernel that must match the description's sphere table.
+  // Only the model factories make models: the FK program is compiled from
+  // the description and must match its sphere table.
   friend struct robot_model_internal::Factory;
 
   explicit RobotModel(RobotDescription desc);
   void BuildLayout();
 
   RobotDescription desc_;
+  std::shared_ptr<const robots_internal::ChainProgram> chain_;
   std::vector<float> sphere_radius_, group_radius_;
   std::vector<uint32_t> group_begin_, self_pairs_;
   RobotLayout layout_;

@@ -83,7 +83,7 @@ TEST(RobotModelTest, ValidateRejectsInconsistentDescriptions) {
   EXPECT_TRUE(RobotModel::Validate(d).ok());
   RobotDescription gap = d;
   gap.groups[1].begin += 1;
-  EXPECT_TRUE(Contains(RobotModel::Validate(gap), "group link1"));
+  EXPECT_TRUE(Contains(RobotModel::Validate(gap), "group panda_link1")) << RobotModel::Validate(gap);
   RobotDescription pair = d;
   pair.self_collision_pairs.push_back({3, 3});
   EXPECT_TRUE(Contains(RobotModel::Validate(pair), "bad self-collision pair (3, 3)"));
@@ -96,7 +96,8 @@ TEST(RobotModelTest, CopiesKeepTheirOwnLayout) {
   const RobotModel a = PandaModel();
   RobotModel b = a;
   EXPECT_NE(a.layout().sphere_radius, b.layout().sphere_radius);
-  EXPECT_EQ(b.layout().num_self_pairs, 24u);
+  EXPECT_EQ(b.layout().num_self_pairs, a.layout().num_self_pairs);
+  EXPECT_EQ(b.layout().chain, a.layout().chain);  // the FK program is shared, immutable
   EXPECT_EQ(b.layout().sphere_radius[0], a.layout().sphere_radius[0]);
 }
 

@@ -1,4 +1,4 @@
-// Panda FK and collision checks, SIMD against the one-lane scalar reference.
+// Arm FK and collision checks, SIMD against the one-lane scalar twin.
 //
 //   bazel run //robots:robots_benchmark -- --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
@@ -6,21 +6,25 @@
 // (robot pairs), so items_per_second converts to ns per configuration.
 // Every SIMD benchmark is registered once per target this CPU supports
 // (suffix AVX3 = AVX-512, AVX2, SSE4, SCALAR/EMU128), next to the scalar
-// reference, and checks that both agree before it is timed.
+// twin, and checks that both agree before it is timed. Models: the default
+// Panda (VAMP's 59 spheres), our 50-sphere Panda, the UR5. BM_HandPandaFk
+// is the hand-written Panda kernel on its own 50-sphere table, to compare
+// with the generic kernel on the same model (BM_Fk_Simd<1>).
 #include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "benchmark/benchmark.h"
-#include "simd/benchmark_main.h"
 #include "geometry/environment.h"
 #include "hwy/targets.h"
 #include "robots/collision.h"
+#include "robots/internal/test_models.h"
 #include "robots/internal/test_scenes.h"
 #include "robots/kinematics.h"
-#include "robots/panda.h"
 #include "robots/reference.h"
+#include "robots/scalar_kinematics.h"
+#include "simd/benchmark_main.h"
 #include "simd/width.h"
 
 namespace vamrmp {
@@ -29,10 +33,13 @@ namespace {
 constexpr std::size_t kW = kBatchWidth;
 constexpr std::size_t kPoolBatches = 256;  // 2048 configurations: fits in L2
 
-const RobotModel& Panda() {
-  static const RobotModel* const m = new RobotModel(PandaModel());
-  return *m;
+// 0: the default Panda, 1: our 50-sphere Panda, 2: the UR5.
+const RobotModel& Model(int i) {
+  static const std::vector<RobotModel>* const m = new std::vector<RobotModel>(
+      {PandaModel(), test_models::OrDie(LoadPanda(PandaSpheres::kOwn50)), Ur5Model()});
+  return (*m)[i];
 }
+const RobotModel& Panda() { return Model(0); }
 const Mount& MountA() {
   static const Mount m = test_scenes::CageMount(0, false);
   return m;
@@ -50,64 +57,85 @@ const Environment& CageInBaseFrame() {
 // Batches of collision-free configurations (self and cage, robot at the
 // cage's +x side), q[b][j * kW + lane]: the common case of a validity check,
 // where nothing stops early.
-const std::vector<std::vector<float>>& FreePool() {
-  static const auto* const pool = [] {
-    auto* p = new std::vector<std::vector<float>>();
-    std::mt19937 rng(31);
-    SphereBatch s(Panda());
-    std::vector<float> batch(kPandaDof * kW), free_q;
-    const EnvironmentView env = CageInBaseFrame().view();
-    while (p->size() < kPoolBatches) {
-      for (std::size_t j = 0; j < kPandaDof; ++j) {
-        std::uniform_real_distribution<float> d(kPandaLower[j], kPandaUpper[j]);
-        for (std::size_t lane = 0; lane < kW; ++lane) batch[j * kW + lane] = d(rng);
-      }
-      reference::PandaSpheresBatch(batch.data(), true, &s);
-      const uint32_t hit = reference::SelfCollisionBruteForce(Panda(), s) |
-                           reference::EnvironmentCollisionBruteForce(Panda(), s, env);
-      for (std::size_t lane = 0; lane < kW; ++lane) {
-        if ((hit >> lane) & 1u) continue;
-        for (std::size_t j = 0; j < kPandaDof; ++j) free_q.push_back(batch[j * kW + lane]);
-        if (free_q.size() == kPandaDof * kW) {
-          // Back to structure of arrays.
-          std::vector<float> soa(kPandaDof * kW);
-          for (std::size_t l = 0; l < kW; ++l) {
-            for (std::size_t j = 0; j < kPandaDof; ++j) soa[j * kW + l] = free_q[l * kPandaDof + j];
-          }
-          p->push_back(soa);
-          free_q.clear();
+const std::vector<std::vector<float>>& FreePool(int model) {
+  static std::vector<std::vector<float>>* pools = new std::vector<std::vector<float>>[3];
+  std::vector<std::vector<float>>& p = pools[model];
+  if (!p.empty()) return p;
+  const RobotModel& m = Model(model);
+  const std::size_t dof = m.dof();
+  std::mt19937 rng(31);
+  SphereBatch s(m);
+  std::vector<float> batch(dof * kW), free_q;
+  const EnvironmentView env = CageInBaseFrame().view();
+  while (p.size() < kPoolBatches) {
+    for (std::size_t j = 0; j < dof; ++j) {
+      std::uniform_real_distribution<float> d(m.description().lower[j], m.description().upper[j]);
+      for (std::size_t lane = 0; lane < kW; ++lane) batch[j * kW + lane] = d(rng);
+    }
+    RobotSpheresBatchScalar(m, batch.data(), &s);
+    const uint32_t hit = reference::SelfCollisionBruteForce(m, s) |
+                         reference::EnvironmentCollisionBruteForce(m, s, env);
+    for (std::size_t lane = 0; lane < kW; ++lane) {
+      if ((hit >> lane) & 1u) continue;
+      for (std::size_t j = 0; j < dof; ++j) free_q.push_back(batch[j * kW + lane]);
+      if (free_q.size() == dof * kW) {
+        std::vector<float> soa(dof * kW);  // back to structure of arrays
+        for (std::size_t l = 0; l < kW; ++l) {
+          for (std::size_t j = 0; j < dof; ++j) soa[j * kW + l] = free_q[l * dof + j];
         }
+        p.push_back(soa);
+        free_q.clear();
       }
     }
-    return p;
-  }();
-  return *pool;
+  }
+  return p;
 }
+const std::vector<std::vector<float>>& FreePool() { return FreePool(0); }
 
-void BM_PandaFk_Scalar(benchmark::State& state) {
-  SphereBatch out(Panda());
+template <int kModel>
+void BM_Fk_Scalar(benchmark::State& state) {
+  const RobotModel& m = Model(kModel);
+  SphereBatch out(m);
   std::size_t b = 0;
   for (auto _ : state) {
-    reference::PandaSpheresBatch(FreePool()[b].data(), /*fused=*/false, &out);
+    RobotSpheresBatchScalar(m, FreePool(kModel)[b].data(), &out);
     benchmark::DoNotOptimize(out.x());
     b = (b + 1) % kPoolBatches;
   }
   state.SetItemsProcessed(state.iterations() * kW);
 }
-BENCHMARK(BM_PandaFk_Scalar);
+BENCHMARK_TEMPLATE(BM_Fk_Scalar, 0);
+BENCHMARK_TEMPLATE(BM_Fk_Scalar, 1);
+BENCHMARK_TEMPLATE(BM_Fk_Scalar, 2);
 
-void BM_PandaFk_Simd(benchmark::State& state, int64_t target) {
+template <int kModel>
+void BM_Fk_Simd(benchmark::State& state, int64_t target) {
   hwy::SetSupportedTargetsForTest(target);
-  SphereBatch out(Panda()), ref(Panda());
-  // Agreement check: FK within 1e-5 m of the libm scalar reference.
-  PandaSpheresBatch(FreePool()[0].data(), &out);
-  reference::PandaSpheresBatch(FreePool()[0].data(), true, &ref);
-  for (std::size_t i = 0; i < kPandaNumSpheres * kW; ++i) {
-    if (std::abs(out.x()[i] - ref.x()[i]) > 1e-5f) state.SkipWithError("SIMD FK disagrees");
+  const RobotModel& m = Model(kModel);
+  SphereBatch out(m), ref(m);
+  // Agreement check: the same bits as the scalar twin.
+  ComputeSpheres(m, FreePool(kModel)[0].data(), &out);
+  RobotSpheresBatchScalar(m, FreePool(kModel)[0].data(), &ref);
+  for (std::size_t i = 0; i < m.num_spheres() * kW; ++i) {
+    if (out.x()[i] != ref.x()[i]) state.SkipWithError("SIMD FK disagrees with the scalar twin");
   }
   std::size_t b = 0;
   for (auto _ : state) {
-    PandaSpheresBatch(FreePool()[b].data(), &out);
+    ComputeSpheres(m, FreePool(kModel)[b].data(), &out);
+    benchmark::DoNotOptimize(out.x());
+    b = (b + 1) % kPoolBatches;
+  }
+  state.SetItemsProcessed(state.iterations() * kW);
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+// The hand-written Panda kernel (constexpr 50-sphere table in DH frames).
+void BM_HandPandaFk_Simd(benchmark::State& state, int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  SphereBatch out(50, 11);
+  std::size_t b = 0;
+  for (auto _ : state) {
+    PandaSpheresBatch(FreePool(1)[b].data(), &out);
     benchmark::DoNotOptimize(out.x());
     b = (b + 1) % kPoolBatches;
   }
@@ -121,7 +149,7 @@ void BM_PandaFkSelfCage_Scalar(benchmark::State& state) {
   const EnvironmentView env = CageInBaseFrame().view();
   std::size_t b = 0;
   for (auto _ : state) {
-    reference::PandaSpheresBatch(FreePool()[b].data(), true, &s);
+    RobotSpheresBatchScalar(Panda(), FreePool()[b].data(), &s);
     uint32_t hit = reference::SelfCollision(Panda(), s);
     hit |= reference::EnvironmentCollision(Panda(), s, env);
     benchmark::DoNotOptimize(hit);
@@ -158,7 +186,7 @@ struct PairData {
   PairData() {
     for (std::size_t b = 0; b < kPoolBatches; ++b) {
       base.emplace_back(Panda());
-      PandaSpheresBatch(FreePool()[b].data(), &base.back());
+      ComputeSpheres(Panda(), FreePool()[b].data(), &base.back());
     }
   }
 };
@@ -230,7 +258,10 @@ void BM_PandaCageOnly_Simd(benchmark::State& state, int64_t target) {
 }
 
 void RegisterPerTarget() {
-  RegisterPerSimdTarget("BM_PandaFk_Simd", BM_PandaFk_Simd);
+  RegisterPerSimdTarget("BM_Fk_Simd<0>", BM_Fk_Simd<0>);
+  RegisterPerSimdTarget("BM_Fk_Simd<1>", BM_Fk_Simd<1>);
+  RegisterPerSimdTarget("BM_Fk_Simd<2>", BM_Fk_Simd<2>);
+  RegisterPerSimdTarget("BM_HandPandaFk_Simd", BM_HandPandaFk_Simd);
   RegisterPerSimdTarget("BM_PandaFkSelfCage_Simd", BM_PandaFkSelfCage_Simd);
   RegisterPerSimdTarget("BM_PandaPair_Simd", BM_PandaPair_Simd);
   RegisterPerSimdTarget("BM_PandaSelfOnly_Simd", BM_PandaSelfOnly_Simd);

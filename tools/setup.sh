@@ -16,6 +16,8 @@ PACKAGES=(
   libccd-dev        # libccd: FCL's GJK/EPA
   liboctomap-dev    # octomap: FCL's headers include it
   libompl-dev       # OMPL 1.5: nearest-neighbour structures for planners
+  liburdfdom-dev    # urdfdom: robot descriptions (URDF) loaded at run time
+  libtinyxml2-dev   # TinyXML-2: SRDF files (disabled collision pairs, groups)
 )
 
 if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then

@@ -17,17 +17,6 @@
 namespace vamrmp {
 namespace {
 
-// The Panda's modified-DH chain (panda.md), in double, giving the pose in
-// the base frame of each frame the sphere table uses: DH link frames 0..7 and
-// frame 8, the hand's orientation (frame 7 turned -pi/4 about z7) at o7.
-constexpr int kPandaFrames = 9;
-struct Dh {
-  double a, d, alpha;
-};
-constexpr Dh kPandaDh[7] = {{0, 0.333, 0},          {0, 0, -M_PI / 2}, {0, 0.316, M_PI / 2},
-                            {0.0825, 0, M_PI / 2}, {-0.0825, 0.384, -M_PI / 2},
-                            {0, 0, M_PI / 2},      {0.088, 0, M_PI / 2}};
-
 struct Frame {
   double R[3][3];
   double p[3];
@@ -44,31 +33,13 @@ Frame Compose(const Frame& A, const Frame& B) {
   return C;
 }
 
-// Rot_x(alpha) * Trans_x(a) * Rot_z(q) * Trans_z(d).
-Frame DhTransform(const Dh& dh, double q) {
-  const double ca = std::cos(dh.alpha), sa = std::sin(dh.alpha);
-  const double cq = std::cos(q), sq = std::sin(q);
-  Frame T;
-  const double R[3][3] = {{cq, -sq, 0}, {ca * sq, ca * cq, -sa}, {sa * sq, sa * cq, ca}};
+Frame ToFrame(const LinkPose& X) {
+  Frame F;
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) T.R[i][j] = R[i][j];
+    for (int j = 0; j < 3; ++j) F.R[i][j] = X.R[i][j];
+    F.p[i] = X.p[i];
   }
-  T.p[0] = dh.a;
-  T.p[1] = -sa * dh.d;
-  T.p[2] = ca * dh.d;
-  return T;
-}
-
-void PandaFrames(const float* q, std::array<Frame, kPandaFrames>* X_BF) {
-  Frame X = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {0, 0, 0}};
-  (*X_BF)[0] = X;
-  for (int i = 0; i < 7; ++i) {
-    X = Compose(X, DhTransform(kPandaDh[i], q[i]));
-    (*X_BF)[i + 1] = X;
-  }
-  const double c = std::cos(-M_PI / 4), s = std::sin(-M_PI / 4);
-  const Frame hand = {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}, {0, 0, 0}};
-  (*X_BF)[8] = Compose(X, hand);
+  return F;
 }
 
 Frame ToFrame(const Pose& X) {
@@ -116,21 +87,28 @@ class FclBackend final : public SequentialScanBackend {
       auto& geoms = meshes[d.name];
       if (geoms.empty()) {
         for (const SphereGroup& g : d.groups) {
-          if (m.kind() == RobotKind::kPanda) {
-            // Samples ON the spheres (SphereHullMesh puts them at
-            // (r + margin) / cos(theta_max); shrink r to match), so the mesh
-            // is the convex hull of points of the sphere model: it fills the
-            // waists between a link's spheres, as a real link's mesh does, but
-            // never pokes out of the spheres' hull. Sphere-valid states then
-            // rarely collide as meshes merely by inflation.
+          if (m.kind() == RobotKind::kArm) {
+            // One closed polyhedron per sphere, with its samples ON the
+            // sphere (SphereHullMesh puts them at (r + margin) /
+            // cos(theta_max); shrink r to match), all of a link in one mesh:
+            // the sphere model itself as triangles, so sphere-valid states
+            // rarely collide as meshes. (The hull of a whole link's spheres
+            // fills the gaps of sphere models that spread a link's spheres,
+            // as VAMP's does: 10% of random states then change label.)
             const double shrink = SphereHullCosThetaMax(resolution);
-            std::vector<Sphere> spheres;
+            absl::StatusOr<TriangleMesh> mesh = TriangleMesh();
             for (uint32_t k = g.begin; k < g.end; ++k) {
               const float r = static_cast<float>(d.spheres[k].radius * shrink) - 1e-6f;
-              spheres.push_back({d.spheres[k].p_F, r});
+              const Sphere one[1] = {{d.spheres[k].p_F, r}};
+              absl::StatusOr<TriangleMesh> part = SphereHullMesh(one, resolution);
+              if (!part.ok()) Die(std::string(part.status().message()));
+              const int base = static_cast<int>(mesh->vertices.size());
+              mesh->vertices.insert(mesh->vertices.end(), part->vertices.begin(),
+                                    part->vertices.end());
+              for (const auto& t : part->triangles) {
+                mesh->triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+              }
             }
-            absl::StatusOr<TriangleMesh> mesh = SphereHullMesh(spheres, resolution);
-            if (!mesh.ok()) Die(std::string(mesh.status().message()));
             absl::StatusOr<std::shared_ptr<FclMesh>> bvh = MakeFclMesh(*mesh);
             if (!bvh.ok()) Die(std::string(bvh.status().message()));
             geoms.push_back(*bvh);
@@ -181,11 +159,11 @@ class FclBackend final : public SequentialScanBackend {
   void PlaceRobot(std::size_t i, const float* q) {
     Robot& r = robots_[i];
     r.placed = true;
-    if (r.kind == RobotKind::kPanda) {
-      std::array<Frame, kPandaFrames> X_BF;
-      PandaFrames(q, &X_BF);
+    if (r.kind == RobotKind::kArm) {
+      const std::vector<LinkPose> X_BL =
+          team().model(i).LinkPoses(absl::MakeConstSpan(q, team().model(i).dof()));
       for (std::size_t g = 0; g < r.links.size(); ++g) {
-        r.links[g]->setTransform(ToTransform(Compose(r.X_WB, X_BF[r.link_frame[g]])));
+        r.links[g]->setTransform(ToTransform(Compose(r.X_WB, ToFrame(X_BL[r.link_frame[g]]))));
         r.links[g]->computeAABB();
       }
     } else {

@@ -3,19 +3,18 @@
 //
 //   std::unique_ptr<ValidationBackend> fcl = MakeFclBackend(team);
 //
-// Geometry: every Panda sphere group (link) becomes one mesh, the convex hull
-// of its spheres sampled on geodesic spheres (sphere_hull_mesh.h, resolution
-// 1: at most ~4 mm outside the spheres, 100-200 triangles a link), as an
-// OBBRSS BVH placed by the link's pose from a double-precision transform
-// chain of the DH table; obstacles are FCL cylinders, spheres, capsules and
+// Geometry: every arm link with spheres becomes one mesh, a geodesic
+// polyhedron per sphere (sphere_hull_mesh.h, resolution 1: 80 triangles a
+// sphere, at most ~4 mm outside it), as an OBBRSS BVH placed by the link's
+// pose from the model's double-precision link frames (RobotModel::LinkPoses); obstacles are FCL cylinders, spheres, capsules and
 // boxes in a DynamicAABBTree broad phase; mobile and flying robots are FCL
 // spheres. Robot pairs are culled by the robots' AABBs, then link pairs by
 // the links' AABBs, before FCL's narrow phase: a fair broad phase, so the
 // baseline is not slowed by checks FCL users would not make.
 //
-// The mesh labels differ from the sphere model's (the hull fills the
-// concavities between spheres, and FCL meshes are surfaces: a shape wholly
-// inside one is not reported); the validation experiment counts how often.
+// The mesh labels differ from the sphere model's (polyhedra are not spheres,
+// and FCL meshes are surfaces: a shape wholly inside one is not reported);
+// the validation experiment counts how often.
 // MvOptions::order and ::packing do not apply.
 #ifndef VAMRMP_PRIMITIVES_BASELINES_FCL_BACKEND_H_
 #define VAMRMP_PRIMITIVES_BASELINES_FCL_BACKEND_H_

@@ -31,8 +31,12 @@ TEST(FclBackendTest, ClearCasesAgreeWithTheSphereModel) {
   // Far apart: free. Bases 5 cm apart: the columns overlap.
   EXPECT_TRUE(*MakeFclBackend(TwoPandas(2.0f))->MotionValidation(States({Ready(), Ready()})));
   EXPECT_FALSE(*MakeFclBackend(TwoPandas(0.05f))->MotionValidation(States({Ready(), Ready()})));
-  // A ball on the tool centre point collides; moved 0.5 m up it does not.
-  const Vector3 tcp = PandaTcpPoseScalar(Ready().data()).translation();
+  // A ball in the hand (3 cm past the hand frame) collides; moved 0.5 m up
+  // it does not.
+  const LinkPose X_BH = *PandaModel().LinkPoseChecked(Ready(), "panda_hand");
+  const Vector3 tcp{static_cast<float>(X_BH.p[0] + 0.03 * X_BH.R[0][2]),
+                    static_cast<float>(X_BH.p[1] + 0.03 * X_BH.R[1][2]),
+                    static_cast<float>(X_BH.p[2] + 0.03 * X_BH.R[2][2])};
   for (const float lift : {0.0f, 0.5f}) {
     Environment env;
     ASSERT_TRUE(env.AddSphere({{tcp.x, tcp.y, tcp.z + lift}, 0.03f}).ok());
@@ -60,7 +64,8 @@ TEST(FclBackendTest, LabelsMostlyAgreeOnRandomStates) {
     std::vector<std::vector<float>> q(2, std::vector<float>(7));
     for (auto& qi : q) {
       for (int j = 0; j < 7; ++j) {
-        qi[j] = std::uniform_real_distribution<float>(kPandaLower[j], kPandaUpper[j])(rng);
+        const RobotDescription& d = team->model(0).description();
+        qi[j] = std::uniform_real_distribution<float>(d.lower[j], d.upper[j])(rng);
       }
     }
     const bool a = *ss->MotionValidation(States(q)), b = *fcl->MotionValidation(States(q));

@@ -6,7 +6,7 @@
 #include "geometry/collision_scalar.h"
 #include "geometry/overlap.h"
 #include "primitives/baselines/sequential_scan.h"
-#include "robots/panda.h"
+#include "robots/scalar_kinematics.h"
 
 namespace vamrmp {
 namespace {
@@ -70,17 +70,7 @@ class SequentialSphereBackend final : public SequentialScanBackend {
   void Fk(std::size_t i, const float* q) {
     const RobotModel& m = team().model(i);
     Scratch& s = scratch_[i];
-    switch (m.kind()) {
-      case RobotKind::kPanda:
-        PandaSpheresScalar(q, s.spheres_B.data(), s.groups_B.data());
-        break;
-      case RobotKind::kMobileSphere:
-        s.spheres_B[0] = s.groups_B[0] = {q[0], q[1], 0.0f};
-        break;
-      case RobotKind::kFlyingSphere:
-        s.spheres_B[0] = s.groups_B[0] = {q[0], q[1], q[2]};
-        break;
-    }
+    RobotSpheresScalar(m, q, s.spheres_B.data(), s.groups_B.data());
     const Mount& mount = team().mount(i);
     mount.ToWorld(s.spheres_B.data(), s.spheres_B.size(), s.spheres_W.data());
     mount.ToWorld(s.groups_B.data(), s.groups_B.size(), s.groups_W.data());

@@ -2,7 +2,7 @@
 
 #include "geometry/collision_scalar.h"
 #include "geometry/overlap.h"
-#include "robots/panda.h"
+#include "robots/scalar_kinematics.h"
 
 namespace vamrmp {
 namespace testing_internal {
@@ -11,11 +11,7 @@ RobotSpheres SpheresAt(const Team& team, std::size_t i, const float* q) {
   const RobotModel& m = team.model(i);
   const RobotLayout& L = m.layout();
   std::vector<Vector3> centres(m.num_spheres()), groups(m.num_groups());
-  if (m.kind() == RobotKind::kPanda) {
-    PandaSpheresScalar(q, centres.data(), groups.data());
-  } else {
-    centres[0] = {q[0], q[1], m.kind() == RobotKind::kFlyingSphere ? q[2] : 0.0f};
-  }
+  RobotSpheresScalar(m, q, centres.data(), groups.data());
   RobotSpheres s;
   for (std::size_t k = 0; k < centres.size(); ++k) {
     s.base.push_back({centres[k], L.sphere_radius[k]});

@@ -1,0 +1,251 @@
+#include "robots/internal/chain_program.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+
+#include "absl/strings/str_cat.h"
+#include "simd/width.h"
+
+namespace vamrmp {
+namespace robots_internal {
+namespace {
+
+using Vec = std::array<double, 3>;
+
+// cos(pi/2) written as 1.57079632679 in a URDF is 5e-12, not 0: entries this
+// close to 0 or +-1 are taken as exact, so such frames keep their zero
+// terms. 1e-9 is below half an ulp of float at 0.1 m, so the float
+// constants hardly ever change.
+constexpr double kSnap = 1e-9;
+double Snap(double v) {
+  if (std::abs(v) < kSnap) return 0.0;
+  if (std::abs(v - 1.0) < kSnap) return 1.0;
+  if (std::abs(v + 1.0) < kSnap) return -1.0;
+  return v;
+}
+
+// A rotation C with C e_z = axis: a signed permutation for the coordinate
+// axes (so the step's A stays sparse), else the smallest rotation.
+LinkPose AxisToZ(const Vec& a) {
+  LinkPose C;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(std::abs(a[k]) - 1.0) < kSnap) {
+      const double s = a[k] > 0 ? 1.0 : -1.0;
+      // Columns: (e_{k+1}, e_{k+2}, s e_k) keep det = +1 for s = 1; for s =
+      // -1 flip the first column too.
+      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      for (int i = 0; i < 3; ++i) {
+        C.R[i][0] = (i == k1 ? s : 0.0);
+        C.R[i][1] = (i == k2 ? 1.0 : 0.0);
+        C.R[i][2] = (i == k ? s : 0.0);
+      }
+      return C;
+    }
+  }
+  // Rotation taking e_z to a about e_z x a (a is not +-e_z here).
+  const double c = a[2];
+  const Vec k{-a[1], a[0], 0.0};  // e_z x a, |k| = sin
+  const double s = std::sqrt(k[0] * k[0] + k[1] * k[1]);
+  const Vec u{k[0] / s, k[1] / s, 0.0};
+  const double K[3][3] = {{0, -u[2], u[1]}, {u[2], 0, -u[0]}, {-u[1], u[0], 0}};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      double kk = 0;
+      for (int m = 0; m < 3; ++m) kk += K[i][m] * K[m][j];
+      C.R[i][j] = (i == j ? 1.0 : 0.0) + s * K[i][j] + (1 - c) * kk;
+    }
+  }
+  return C;
+}
+
+LinkPose Transpose(const LinkPose& X) {
+  LinkPose T;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) T.R[i][j] = X.R[j][i];
+  }
+  return T;  // rotations only (p = 0)
+}
+
+int PointClass(const ChainPoint& p) {
+  return (p.x != 0.0f ? 1 : 0) | (p.y != 0.0f ? 2 : 0) | (p.z != 0.0f ? 4 : 0);
+}
+int Nonzeros(const ChainPoint& p) { return __builtin_popcount(PointClass(p)); }
+
+// SphereBatch's storage: x, y, z of the spheres, then of the groups.
+ChainPoint MakePoint(const LinkPose& X_FL, const Vector3& p_L, uint32_t dest, uint32_t ns,
+                     uint32_t ng) {
+  const Vec v = X_FL * Vec{p_L.x, p_L.y, p_L.z};
+  ChainPoint p{static_cast<float>(Snap(v[0])), static_cast<float>(Snap(v[1])),
+               static_cast<float>(Snap(v[2])), dest, {0, 0, 0}};
+  const uint32_t w = static_cast<uint32_t>(kBatchWidth);
+  for (uint32_t k = 0; k < 3; ++k) {
+    p.offset[k] = dest < ns ? (k * ns + dest) * w : (3 * ns + k * ng + (dest - ns)) * w;
+  }
+  return p;
+}
+
+// Operations (multiplies and adds) to emit these points in a moving frame.
+int PointsCost(const std::vector<ChainPoint>& pts) {
+  int ops = 0;
+  for (const ChainPoint& p : pts) ops += 6 * Nonzeros(p);
+  return ops;
+}
+
+// Operations of a step's constant part: axes sum_k A[k][j] P_k (a lone +-1
+// term is a copy or a negation) and the origin's offset.
+int StepCost(const ChainStep& s) {
+  int ops = 0;
+  for (int j = 0; j < 3; ++j) {
+    int terms = 0;
+    bool unit = false;
+    for (int k = 0; k < 3; ++k) {
+      if (s.A[k][j] != 0.0f) {
+        ++terms;
+        unit = s.A[k][j] == 1.0f || s.A[k][j] == -1.0f;
+      }
+    }
+    ops += (terms == 1 && unit) ? 0 : 3 * (2 * terms - 1);
+  }
+  for (int k = 0; k < 3; ++k) ops += s.t[k] != 0.0f ? 6 : 0;
+  return ops;
+}
+
+void SetConstants(const LinkPose& X, ChainStep* s) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) s->A[i][j] = static_cast<float>(Snap(X.R[i][j]));
+    s->t[i] = static_cast<float>(Snap(X.p[i]));
+  }
+}
+
+// The motion of a joint held at value v (for links that do not move).
+LinkPose HeldMotion(const LinkInfo& l, double v) {
+  LinkPose M;
+  if (v == 0.0) return M;
+  if (l.joint_type == JointType::kPrismatic) {
+    for (int k = 0; k < 3; ++k) M.p[k] = v * l.axis[k];
+    return M;
+  }
+  if (l.joint_type == JointType::kFixed) return M;
+  const LinkPose C = AxisToZ(l.axis);
+  LinkPose Rz;
+  Rz.R[0][0] = std::cos(v);
+  Rz.R[0][1] = -std::sin(v);
+  Rz.R[1][0] = std::sin(v);
+  Rz.R[1][1] = std::cos(v);
+  return C * Rz * Transpose(C);
+}
+
+}  // namespace
+
+absl::StatusOr<ChainProgram> CompileChain(const RobotDescription& d) {
+  ChainProgram prog;
+  prog.num_spheres = static_cast<uint32_t>(d.spheres.size());
+  prog.num_groups = static_cast<uint32_t>(d.groups.size());
+  const std::size_t n = d.links.size();
+  if (n == 0) return absl::InvalidArgumentError(absl::StrCat(d.name, ": no links"));
+
+  // Points per link: its spheres and its group centres.
+  std::vector<std::vector<std::pair<Vector3, uint32_t>>> link_points(n);
+  for (std::size_t i = 0; i < d.spheres.size(); ++i) {
+    link_points[d.spheres[i].frame].push_back({d.spheres[i].p_F, static_cast<uint32_t>(i)});
+  }
+  for (std::size_t g = 0; g < d.groups.size(); ++g) {
+    link_points[d.groups[g].frame].push_back(
+        {d.groups[g].center_F, prog.num_spheres + static_cast<uint32_t>(g)});
+  }
+  auto points_in = [&](std::size_t link, const LinkPose& X_FL) {
+    std::vector<ChainPoint> pts;
+    for (const auto& [p, dest] : link_points[link]) {
+      pts.push_back(MakePoint(X_FL, p, dest, prog.num_spheres, prog.num_groups));
+    }
+    return pts;
+  };
+
+  // Each link lives in frame frame_of[i] (a step, or -1 = the base) at X_FL[i].
+  std::vector<int> frame_of(n, -1);
+  std::vector<LinkPose> X_FL(n);
+  std::vector<std::vector<ChainPoint>> step_points;
+  for (std::size_t i = 1; i < n; ++i) {
+    const LinkInfo& l = d.links[i];
+    if (l.parent < 0 || static_cast<std::size_t>(l.parent) >= i) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(d.name, ": link ", l.name, " has parent ", l.parent));
+    }
+    const int pf = frame_of[l.parent];
+    const LinkPose X_FJ = X_FL[l.parent] * l.X_PJ;
+    const bool moves = l.joint_type != JointType::kFixed && l.dof >= 0;
+    if (!moves) {
+      const LinkPose X = X_FJ * HeldMotion(l, l.fixed_value);
+      frame_of[i] = pf;
+      X_FL[i] = X;
+      if (pf < 0 || link_points[i].empty()) continue;
+      // Folded into the parent's frame, or a frame of its own?
+      ChainStep own;
+      own.kind = StepKind::kFixed;
+      own.parent = pf;
+      SetConstants(X, &own);
+      const int fold = PointsCost(points_in(i, X));
+      const int split = StepCost(own) + PointsCost(points_in(i, LinkPose()));
+      if (split < fold) {
+        frame_of[i] = static_cast<int>(prog.steps.size());
+        X_FL[i] = LinkPose();
+        prog.steps.push_back(own);
+        step_points.emplace_back();
+      }
+      continue;
+    }
+    ChainValue v;
+    v.dof = l.dof;
+    v.multiplier = static_cast<float>(l.multiplier);
+    v.offset = static_cast<float>(l.offset);
+    v.identity = l.multiplier == 1.0 && l.offset == 0.0;
+    ChainStep s;
+    s.kind = l.joint_type == JointType::kPrismatic ? StepKind::kPrismatic : StepKind::kRevolute;
+    s.parent = pf;
+    s.value = static_cast<int>(prog.values.size());
+    prog.values.push_back(v);
+    const LinkPose C = AxisToZ(l.axis);
+    SetConstants(X_FJ * C, &s);  // the axis turned onto z, the origin kept
+    frame_of[i] = static_cast<int>(prog.steps.size());
+    X_FL[i] = Transpose(C);
+    prog.steps.push_back(s);
+    step_points.emplace_back();
+  }
+
+  if (prog.steps.size() > kMaxChainSteps) {
+    return absl::InvalidArgumentError(absl::StrCat(d.name, ": ", prog.steps.size(),
+                                                   " moving frames; at most ", kMaxChainSteps));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<ChainPoint> pts = points_in(i, X_FL[i]);
+    if (frame_of[i] < 0) {
+      prog.constant_points.insert(prog.constant_points.end(), pts.begin(), pts.end());
+    } else {
+      auto& dst = step_points[frame_of[i]];
+      dst.insert(dst.end(), pts.begin(), pts.end());
+    }
+  }
+  for (std::size_t s = 0; s < prog.steps.size(); ++s) {
+    std::vector<ChainPoint>& pts = step_points[s];
+    std::stable_sort(pts.begin(), pts.end(), [](const ChainPoint& a, const ChainPoint& b) {
+      return PointClass(a) < PointClass(b);
+    });
+    ChainStep& st = prog.steps[s];
+    uint32_t at = static_cast<uint32_t>(prog.points.size());
+    std::size_t k = 0;
+    for (int c = 0; c < kNumPointClasses; ++c) {
+      st.point_begin[c] = at;
+      while (k < pts.size() && PointClass(pts[k]) == c) {
+        prog.points.push_back(pts[k++]);
+        ++at;
+      }
+    }
+    st.point_begin[kNumPointClasses] = at;
+  }
+  return prog;
+}
+
+}  // namespace robots_internal
+}  // namespace vamrmp

@@ -1,0 +1,87 @@
+// The FK program of an arm: its kinematic tree compiled at load time into
+// the few operations a batched FK must do, with every constant folded in.
+// The SIMD kernel (robots/kinematics-inl.h) and its scalar twin
+// (robots/scalar_kinematics.cc) both run it through chain_fk.inc.
+//
+//   absl::StatusOr<ChainProgram> p = CompileChain(description);
+//   // p->steps: one moving frame per joint (and per fixed frame worth it)
+//
+// What is folded (the reason for this form):
+//  * a fixed joint's link is expressed in its parent's frame unless giving
+//    it a frame of its own costs fewer operations than the extra non-zero
+//    coordinates of its points (CompileChain counts both);
+//  * links that never move relative to the base are constants;
+//  * every joint axis becomes z of its step's frame (a constant rotation
+//    folded into the step's `A` and into the coordinates of its points);
+//  * entries of A, t and point coordinates that are 0 (or A's that are
+//    +-1) cost no multiply.
+#ifndef VAMRMP_ROBOTS_INTERNAL_CHAIN_PROGRAM_H_
+#define VAMRMP_ROBOTS_INTERNAL_CHAIN_PROGRAM_H_
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "robots/robot_model.h"
+
+namespace vamrmp {
+namespace robots_internal {
+
+// Joint value v = q[dof] * multiplier + offset (identity: v = q[dof]).
+struct ChainValue {
+  int dof = 0;
+  float multiplier = 1, offset = 0;
+  bool identity = true;
+};
+
+enum class StepKind : uint8_t { kRevolute, kPrismatic, kFixed };
+
+// Point classes: bit 0, 1, 2 set iff the x, y, z coordinate is non-zero.
+inline constexpr int kNumPointClasses = 8;
+
+// One frame F of the program, from its parent frame P (-1: the base frame,
+// the identity): axes F_j = sum_k A[k][j] P_k (then, for a revolute step,
+// turned by the joint angle about F_2), origin o_F = o_P + sum_k t[k] P_k
+// (plus value * F_2 for a prismatic step).
+struct ChainStep {
+  StepKind kind = StepKind::kFixed;
+  int parent = -1;
+  int value = -1;  // index into ChainProgram::values (revolute, prismatic)
+  float A[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  float t[3] = {0, 0, 0};
+  // The step's points, in frame F: class c is [point_begin[c], point_begin[c + 1]).
+  uint32_t point_begin[kNumPointClasses + 1] = {};
+};
+
+// A point to emit: coordinates in its step's frame and where it goes:
+// dest < num_spheres: sphere dest; otherwise group dest - num_spheres.
+// `offset` is where its x, y, z go in a SphereBatch's storage (in floats
+// from SphereBatchView::x; the SIMD kernel stores there without branching).
+struct ChainPoint {
+  float x, y, z;
+  uint32_t dest;
+  uint32_t offset[3];
+};
+
+// Steps a program may have (the kernels keep their frames on the stack).
+inline constexpr std::size_t kMaxChainSteps = 64;
+
+struct ChainProgram {
+  uint32_t num_spheres = 0, num_groups = 0;
+  std::vector<ChainValue> values;
+  std::vector<ChainStep> steps;
+  std::vector<ChainPoint> points;  // by step, then by class
+  // Points that never move (on the base link or fixed to it): base-frame
+  // coordinates, stored as constants.
+  std::vector<ChainPoint> constant_points;
+};
+
+// Compiles the tree, spheres and groups of an arm description. Fails only
+// on an inconsistent description (RobotModel::Validate catches those first).
+absl::StatusOr<ChainProgram> CompileChain(const RobotDescription& desc);
+
+}  // namespace robots_internal
+}  // namespace vamrmp
+
+#endif  // VAMRMP_ROBOTS_INTERNAL_CHAIN_PROGRAM_H_

@@ -1,0 +1,58 @@
+#include "robots/robot_data.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <memory>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "tools/cpp/runfiles/runfiles.h"
+
+namespace vamrmp {
+namespace {
+
+using bazel::tools::cpp::runfiles::Runfiles;
+
+bool Exists(const std::string& path) { return !path.empty() && access(path.c_str(), R_OK) == 0; }
+
+// The runfiles of this process, found from its executable (no argv[0]
+// needed) or from the environment Bazel sets for tests and `bazel run`.
+const Runfiles* ProcessRunfiles() {
+  static const Runfiles* const r = [] {
+    std::string exe;
+    char buf[4096];
+    const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+    if (n > 0) exe.assign(buf, static_cast<std::size_t>(n));
+    std::string error;
+    return static_cast<const Runfiles*>(Runfiles::Create(exe, &error));
+  }();
+  return r;
+}
+
+}  // namespace
+
+absl::StatusOr<std::string> RobotDataPath(const std::string& relative) {
+  std::vector<std::string> tried;
+  if (const char* dir = std::getenv("VAMRMP_ROBOTS_DIR"); dir != nullptr && *dir != '\0') {
+    const std::string p = absl::StrCat(dir, "/", relative);
+    if (Exists(p)) return p;
+    tried.push_back(p);
+  }
+  if (const Runfiles* r = ProcessRunfiles(); r != nullptr) {
+    // Our workspace is named vamrmp, so this is the runfiles path both in
+    // this workspace and in one that depends on @vamrmp.
+    const std::string p = r->Rlocation(absl::StrCat("vamrmp/third_party/robots/", relative));
+    if (Exists(p)) return p;
+    tried.push_back(p.empty() ? "(runfiles: no entry)" : p);
+  } else {
+    tried.push_back("(no Bazel runfiles for this binary)");
+  }
+  return absl::NotFoundError(absl::StrCat(
+      "robot data file third_party/robots/", relative, " not found; looked in: ",
+      absl::StrJoin(tried, ", "),
+      ". Depend on //third_party/robots:panda or :ur5 as data, or set VAMRMP_ROBOTS_DIR"));
+}
+
+}  // namespace vamrmp

@@ -1,0 +1,26 @@
+// Where the robot descriptions shipped with VA-MRMP (third_party/robots/)
+// are at run time: in the Bazel runfiles of the running binary (also when
+// it is a test, a `bazel run` target, or a target of another workspace
+// depending on @vamrmp), or under $VAMRMP_ROBOTS_DIR when that is set (for
+// a binary copied out of Bazel's tree).
+//
+//   absl::StatusOr<std::string> urdf = vamrmp::RobotDataPath("panda/panda.urdf");
+//
+// A target that loads these files depends on "//third_party/robots:panda"
+// (or ":ur5") as `data`; //robots:panda and //robots:ur5 do.
+#ifndef VAMRMP_ROBOTS_ROBOT_DATA_H_
+#define VAMRMP_ROBOTS_ROBOT_DATA_H_
+
+#include <string>
+
+#include "absl/status/statusor.h"
+
+namespace vamrmp {
+
+// The path of third_party/robots/<relative>; NotFound (naming every place
+// looked in) when the file is not there.
+absl::StatusOr<std::string> RobotDataPath(const std::string& relative);
+
+}  // namespace vamrmp
+
+#endif  // VAMRMP_ROBOTS_ROBOT_DATA_H_
