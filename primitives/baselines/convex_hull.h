@@ -26,7 +26,7 @@
 
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
-#include "primitives/baselines/triangle_mesh.h"
+#include "geometry/triangle_mesh.h"
 
 namespace vamrmp {
 

@@ -10,7 +10,7 @@
 
 #include "fcl/geometry/shape/sphere.h"
 #include "fcl/math/bv/AABB.h"
-#include "primitives/baselines/fcl_geometry.h"
+#include "geometry/fcl_geometry.h"
 #include "primitives/baselines/sequential_scan.h"
 #include "primitives/baselines/sphere_hull_mesh.h"
 

@@ -52,7 +52,7 @@
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
 #include "geometry/shapes.h"
-#include "primitives/baselines/triangle_mesh.h"
+#include "geometry/triangle_mesh.h"
 
 namespace vamrmp {
 

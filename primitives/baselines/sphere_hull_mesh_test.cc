@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "gtest/gtest.h"
-#include "primitives/baselines/mesh_checks.h"
+#include "geometry/mesh_checks.h"
 
 namespace vamrmp {
 namespace {

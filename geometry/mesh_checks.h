@@ -1,15 +1,16 @@
-// Independent checks of a TriangleMesh for the tests: written from the
-// definitions (edges, planes, volumes), sharing no code with the hull.
+// Independent checks of a TriangleMesh for the tests, written from the
+// definitions (edges, planes), and a box mesh to test with.
 //
+//   const TriangleMesh box = BoxMesh({0.05, 0.08, 0.12});
 //   EXPECT_TRUE(CheckClosedOriented(mesh).ok());
 //   EXPECT_TRUE(CheckConvex(mesh, 1e-9).ok());
-#ifndef VAMRMP_PRIMITIVES_BASELINES_MESH_CHECKS_H_
-#define VAMRMP_PRIMITIVES_BASELINES_MESH_CHECKS_H_
+#ifndef VAMRMP_GEOMETRY_MESH_CHECKS_H_
+#define VAMRMP_GEOMETRY_MESH_CHECKS_H_
 
 #include <vector>
 
 #include "absl/status/status.h"
-#include "primitives/baselines/triangle_mesh.h"
+#include "geometry/triangle_mesh.h"
 
 namespace vamrmp {
 
@@ -34,9 +35,9 @@ absl::Status CheckClosedOriented(const TriangleMesh& mesh);
 // and every triangle's normal points away from the vertex centroid.
 absl::Status CheckConvex(const TriangleMesh& mesh, double tolerance);
 
-// The signed volume (positive for an outward mesh).
-double SignedVolume(const TriangleMesh& mesh);
+// The box [-h, h] (per axis) as 12 outward triangles on its 8 corners.
+TriangleMesh BoxMesh(const Point3d& half_extents);
 
 }  // namespace vamrmp
 
-#endif  // VAMRMP_PRIMITIVES_BASELINES_MESH_CHECKS_H_
+#endif  // VAMRMP_GEOMETRY_MESH_CHECKS_H_

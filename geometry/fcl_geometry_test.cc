@@ -1,4 +1,4 @@
-#include "primitives/baselines/fcl_geometry.h"
+#include "geometry/fcl_geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "gtest/gtest.h"
-#include "primitives/baselines/sphere_hull_mesh.h"
+#include "geometry/mesh_checks.h"
 
 namespace vamrmp {
 namespace {
@@ -32,11 +32,6 @@ double PointCylinderDistance(const Vector3& q, const Cylinder& c) {
   const double axial = t < 0 ? -t : (t > length ? t - length : 0);
   const double radial = std::max(0.0, rho - c.radius);
   return std::hypot(axial, radial);
-}
-
-double PointSphereDistance(const Vector3& q, const Sphere& s) {
-  const Vector3 d = q - s.center;
-  return std::sqrt(Dot(d, d)) - s.radius;
 }
 
 Vector3 RandomVector(std::mt19937& rng, float lo, float hi) {
@@ -124,115 +119,106 @@ TEST(FclGeometryTest, SphereCylinderMatchesAnalyticDistance) {
   EXPECT_GT(misses, 100);
 }
 
-// A hull mesh contains its spheres (so touching a sphere is a hit) and lies
-// behind each of its face planes (so a shape beyond one is a miss).
+// A link-like mesh: a box, whose distance to a point is known exactly, so
+// every FCL answer below has an analytic reference.
+constexpr double kHalf[3] = {0.05, 0.08, 0.12};
+
 struct LinkMesh {
-  std::vector<Sphere> spheres;
   TriangleMesh mesh;
   std::unique_ptr<fcl::CollisionObjectd> object;
 };
 
 LinkMesh MakeLink(const Pose& X_WL) {
   LinkMesh link;
-  link.spheres = {{{0, 0, 0}, 0.07f},
-                  {{0.02f, 0.01f, 0.07f}, 0.06f},
-                  {{0.05f, 0.0f, 0.14f}, 0.06f},
-                  {{0.09f, -0.02f, 0.18f}, 0.05f}};
-  link.mesh = SphereHullMesh(link.spheres, 1).value();
+  link.mesh = BoxMesh({kHalf[0], kHalf[1], kHalf[2]});
   link.object = MakeFclObject(MakeFclMesh(link.mesh).value(), X_WL);
   return link;
 }
 
-// Largest value of (n . x - d) over the face planes of the mesh at X_WL: a
-// point with this > margin is outside the mesh by more than margin.
-double MaxFaceExcess(const TriangleMesh& mesh, const Pose& X_WL, const Vector3& p_W,
-                     double support = 0) {
-  const Pose X_LW = X_WL.Inverse();
-  const Vector3 p = X_LW * p_W;
-  double best = -INFINITY;
-  for (const auto& [a, b, c] : mesh.triangles) {
-    const Point3d &pa = mesh.vertices[a], &pb = mesh.vertices[b], &pc = mesh.vertices[c];
-    const double ux = pb.x - pa.x, uy = pb.y - pa.y, uz = pb.z - pa.z;
-    const double vx = pc.x - pa.x, vy = pc.y - pa.y, vz = pc.z - pa.z;
-    double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
-    nx /= len, ny /= len, nz /= len;
-    best = std::max(best, nx * (p.x - pa.x) + ny * (p.y - pa.y) + nz * (p.z - pa.z));
-  }
-  return best - support;
+// Distance from p (box frame) to the solid box (0 inside), and how deep p is
+// inside (distance to the surface; negative outside).
+double BoxDistance(const Vector3& p) {
+  const double d[3] = {std::max(0.0, std::abs(p.x) - kHalf[0]),
+                       std::max(0.0, std::abs(p.y) - kHalf[1]),
+                       std::max(0.0, std::abs(p.z) - kHalf[2])};
+  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+}
+double BoxDepth(const Vector3& p) {
+  return std::min({kHalf[0] - std::abs(p.x), kHalf[1] - std::abs(p.y),
+                   kHalf[2] - std::abs(p.z)});
 }
 
-TEST(FclGeometryTest, HullMeshVersusSphere) {
+TEST(FclGeometryTest, MeshVersusSphere) {
   const Pose X_WL = Pose::FromRpy(0.3f, -0.2f, 1.0f, {0.4f, -0.1f, 0.8f});
   const LinkMesh link = MakeLink(X_WL);
   std::mt19937 rng(4);
   std::uniform_real_distribution<float> radius(0.005f, 0.05f);
   int hits = 0, misses = 0, inside = 0;
-  for (int trial = 0; trial < 2000; ++trial) {
-    const Sphere query{X_WL * RandomVector(rng, -0.2f, 0.35f), radius(rng)};
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Sphere query{X_WL * RandomVector(rng, -0.2f, 0.2f), radius(rng)};
     const Vector3 p_L = X_WL.Inverse() * query.center;
-    double nearest = INFINITY;
-    for (const Sphere& s : link.spheres) nearest = std::min(nearest, PointSphereDistance(p_L, s));
-    // FCL meshes are surfaces: a query wholly inside is no hit (see the
-    // header). A clear hit overlaps a generating sphere and pokes out of
-    // the hull.
-    const double excess = MaxFaceExcess(link.mesh, X_WL, query.center);
-    const bool clear_hit =
-        nearest - query.radius < -kClearance && excess > -query.radius + kClearance;
-    const bool clear_miss = excess > query.radius + kClearance;
-    if (nearest - query.radius < -kClearance && excess < -query.radius - kClearance) {
-      EXPECT_FALSE(FclCollide(*link.object, *MakeFclObject(query).value()));
-      ++inside;
-      continue;
-    }
-    if (!clear_hit && !clear_miss) continue;
-    EXPECT_EQ(FclCollide(*link.object, *MakeFclObject(query).value()), clear_hit)
-        << "trial " << trial;
-    (clear_hit ? hits : misses) += 1;
+    const double distance = BoxDistance(p_L), depth = BoxDepth(p_L);
+    if (std::abs(distance - query.radius) < kClearance) continue;
+    if (depth > 0 && std::abs(depth - query.radius) < kClearance) continue;
+    // FCL meshes are surfaces: a ball wholly inside touches no triangle.
+    const bool wholly_inside = depth > query.radius;
+    const bool hit = distance < query.radius && !wholly_inside;
+    EXPECT_EQ(FclCollide(*link.object, *MakeFclObject(query).value()), hit)
+        << "trial " << trial << " distance " << distance << " depth " << depth;
+    inside += wholly_inside;
+    (hit ? hits : misses) += 1;
   }
-  EXPECT_GT(hits, 50);
-  EXPECT_GT(misses, 100);
-  EXPECT_GT(inside, 10);
+  EXPECT_GT(hits, 200);
+  EXPECT_GT(misses - inside, 200);
+  EXPECT_GT(inside, 20);
 }
 
-TEST(FclGeometryTest, HullMeshVersusCylinder) {
+TEST(FclGeometryTest, MeshVersusCylinder) {
   const Pose X_WL = Pose::FromRpy(-0.4f, 0.5f, 0.2f, {-0.3f, 0.2f, 1.1f});
   const LinkMesh link = MakeLink(X_WL);
+  const double half_diagonal = std::sqrt(kHalf[0] * kHalf[0] + kHalf[1] * kHalf[1] +
+                                         kHalf[2] * kHalf[2]);
+  // Balls inside the box (centre, depth): a cylinder reaching deeper than
+  // one's radius into it overlaps the solid.
+  std::vector<std::pair<Vector3, double>> balls;
+  for (int i = -2; i <= 2; ++i) {
+    for (int j = -2; j <= 2; ++j) {
+      for (int k = -2; k <= 2; ++k) {
+        const Vector3 c{static_cast<float>(0.4 * kHalf[0] * i / 2),
+                        static_cast<float>(0.6 * kHalf[1] * j / 2),
+                        static_cast<float>(0.7 * kHalf[2] * k / 2)};
+        balls.push_back({c, BoxDepth(c)});
+      }
+    }
+  }
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> radius(0.01f, 0.04f);
   int hits = 0, misses = 0;
-  for (int trial = 0; trial < 1500; ++trial) {
-    // Posts and rails near the link, in the link frame.
-    const Vector3 mid = RandomVector(rng, -0.15f, 0.3f);
-    const Vector3 dir = RandomVector(rng, -0.3f, 0.3f);
+  for (int trial = 0; trial < 2000; ++trial) {
+    // Posts and rails near the link, in the link frame, longer than the box
+    // is wide, so one that overlaps the solid crosses its surface.
+    const Vector3 mid = RandomVector(rng, -0.2f, 0.2f);
+    const Vector3 dir = RandomVector(rng, -0.4f, 0.4f);
+    if (std::sqrt(Dot(dir, dir)) < half_diagonal + 0.01) continue;
     const Cylinder c_L{mid - dir, mid + dir, radius(rng)};
-    if (Dot(dir, dir) < 1e-4) continue;
     const Cylinder c_W{X_WL * c_L.p0, X_WL * c_L.p1, c_L.radius};
-    // Hit: a generating sphere's centre is deeper than its radius in the
-    // cylinder's reach.
     bool clear_hit = false;
-    for (const Sphere& s : link.spheres) {
-      clear_hit |= PointCylinderDistance(s.center, c_L) < s.radius - kClearance;
+    for (const auto& [centre, depth] : balls) {
+      clear_hit |= PointCylinderDistance(centre, c_L) < depth - kClearance;
     }
     // Miss: the whole cylinder beyond one face plane (its support towards
     // the plane: the nearer cap centre, less the cap's radial reach).
     bool clear_miss = false;
     const Vector3 axis = c_L.p1 - c_L.p0;
     const double length = std::sqrt(Dot(axis, axis));
-    for (const auto& [a, b, c] : link.mesh.triangles) {
-      const Point3d &pa = link.mesh.vertices[a], &pb = link.mesh.vertices[b],
-                    &pc = link.mesh.vertices[c];
-      const double ux = pb.x - pa.x, uy = pb.y - pa.y, uz = pb.z - pa.z;
-      const double vx = pc.x - pa.x, vy = pc.y - pa.y, vz = pc.z - pa.z;
-      double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-      const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
-      nx /= len, ny /= len, nz /= len;
-      const double d = nx * pa.x + ny * pa.y + nz * pa.z;
-      const double cos_axis = (nx * axis.x + ny * axis.y + nz * axis.z) / length;
-      const double low = std::min(nx * c_L.p0.x + ny * c_L.p0.y + nz * c_L.p0.z,
-                                  nx * c_L.p1.x + ny * c_L.p1.y + nz * c_L.p1.z) -
-                         c_L.radius * std::sqrt(std::max(0.0, 1 - cos_axis * cos_axis));
-      clear_miss |= low > d + kClearance;
+    for (const FacePlane& plane : FacePlanes(link.mesh)) {
+      const double cos_axis =
+          (plane.n.x * axis.x + plane.n.y * axis.y + plane.n.z * axis.z) / length;
+      const double low =
+          std::min(SignedDistance(plane, {c_L.p0.x, c_L.p0.y, c_L.p0.z}),
+                   SignedDistance(plane, {c_L.p1.x, c_L.p1.y, c_L.p1.z})) -
+          c_L.radius * std::sqrt(std::max(0.0, 1 - cos_axis * cos_axis));
+      clear_miss |= low > kClearance;
     }
     if (clear_hit == clear_miss) continue;  // neither (or a bug in the test)
     EXPECT_EQ(FclCollide(*link.object, *MakeFclObject(c_W).value()), clear_hit)

@@ -1,7 +1,7 @@
 // Our shapes, poses and meshes as FCL 0.7 objects, for the FCL baseline.
 //
 //   auto post = MakeFclObject(Cylinder{{0.45f, 0.45f, 0}, {0.45f, 0.45f, 1.8f}, 0.025f}).value();
-//   auto link = MakeFclObject(MakeFclMesh(SphereHullMesh(link3_spheres, 1).value()).value(), X_WL);
+//   auto link = MakeFclObject(MakeFclMesh(LoadMesh("link3.stl").value()).value(), X_WL);
 //   if (FclCollide(*link, *post)) { ... }
 //
 // Many obstacles: put them in an FclObstacleSet (a DynamicAABBTree broad
@@ -24,8 +24,8 @@
 // Frames: an FCL cylinder or capsule is centred at its frame origin, along
 // the frame's z axis; our Cylinder/Capsule hold the axis end points instead.
 // SegmentFrame gives the frame; MakeFclObject applies it.
-#ifndef VAMRMP_PRIMITIVES_BASELINES_FCL_GEOMETRY_H_
-#define VAMRMP_PRIMITIVES_BASELINES_FCL_GEOMETRY_H_
+#ifndef VAMRMP_GEOMETRY_FCL_GEOMETRY_H_
+#define VAMRMP_GEOMETRY_FCL_GEOMETRY_H_
 
 #if defined(__AVX__)
 #error "fcl_geometry.h: FCL-facing code must be built without ISA flags (Eigen alignment trap)"
@@ -42,7 +42,7 @@
 #include "fcl/narrowphase/collision_object.h"
 #include "geometry/pose.h"
 #include "geometry/shapes.h"
-#include "primitives/baselines/triangle_mesh.h"
+#include "geometry/triangle_mesh.h"
 
 namespace vamrmp {
 
@@ -135,4 +135,4 @@ class FclObstacleSet {
 
 }  // namespace vamrmp
 
-#endif  // VAMRMP_PRIMITIVES_BASELINES_FCL_GEOMETRY_H_
+#endif  // VAMRMP_GEOMETRY_FCL_GEOMETRY_H_

@@ -1,4 +1,4 @@
-#include "primitives/baselines/fcl_geometry.h"
+#include "geometry/fcl_geometry.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "primitives/baselines/mesh_checks.h"
+#include "geometry/mesh_checks.h"
 
 #include <cmath>
 #include <map>
@@ -27,18 +27,6 @@ std::vector<FacePlane> FacePlanes(const TriangleMesh& mesh) {
 
 double SignedDistance(const FacePlane& plane, const Point3d& p) {
   return plane.n.x * p.x + plane.n.y * p.y + plane.n.z * p.z - plane.d;
-}
-
-double SignedVolume(const TriangleMesh& mesh) {
-  double six_volume = 0;
-  for (const auto& [a, b, c] : mesh.triangles) {
-    const Point3d& p = mesh.vertices[a];
-    const Point3d& q = mesh.vertices[b];
-    const Point3d& s = mesh.vertices[c];
-    six_volume += p.x * (q.y * s.z - q.z * s.y) - p.y * (q.x * s.z - q.z * s.x) +
-                  p.z * (q.x * s.y - q.y * s.x);
-  }
-  return six_volume / 6;
 }
 
 absl::Status CheckClosedOriented(const TriangleMesh& mesh) {
@@ -103,6 +91,22 @@ absl::Status CheckConvex(const TriangleMesh& mesh, double tolerance) {
     }
   }
   return absl::OkStatus();
+}
+
+TriangleMesh BoxMesh(const Point3d& h) {
+  TriangleMesh m;
+  // Corner k has sign bit 2, 1, 0 of k on x, y, z.
+  for (int k = 0; k < 8; ++k) {
+    m.vertices.push_back({(k & 4) ? h.x : -h.x, (k & 2) ? h.y : -h.y, (k & 1) ? h.z : -h.z});
+  }
+  // Each face as a counter-clockwise quad seen from outside.
+  const int quads[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
+                           {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+  for (const auto& q : quads) {
+    m.triangles.push_back({q[0], q[1], q[2]});
+    m.triangles.push_back({q[0], q[2], q[3]});
+  }
+  return m;
 }
 
 }  // namespace vamrmp
