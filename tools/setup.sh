@@ -13,10 +13,10 @@ PACKAGES=(
   libgtest-dev      # GoogleTest (and googlemock)
   libbenchmark-dev  # Google Benchmark
   libfcl-dev        # FCL 0.7: the mesh collision baseline
+  libassimp-dev     # Assimp: reads the STL/OBJ/DAE collision meshes of URDFs
   libccd-dev        # libccd: FCL's GJK/EPA
   liboctomap-dev    # octomap: FCL's headers include it
   libompl-dev       # OMPL 1.5: nearest-neighbour structures for planners
-  libassimp-dev     # Assimp: reads the STL/OBJ/DAE collision meshes of URDFs
 )
 
 if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
