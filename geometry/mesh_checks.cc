@@ -10,15 +10,11 @@ namespace vamrmp {
 
 std::vector<FacePlane> FacePlanes(const TriangleMesh& mesh) {
   std::vector<FacePlane> planes;
-  for (const auto& [a, b, c] : mesh.triangles) {
-    const Point3d& p = mesh.vertices[a];
-    const Point3d& q = mesh.vertices[b];
-    const Point3d& s = mesh.vertices[c];
-    const double ux = q.x - p.x, uy = q.y - p.y, uz = q.z - p.z;
-    const double vx = s.x - p.x, vy = s.y - p.y, vz = s.z - p.z;
-    const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
-    FacePlane plane{{nx / len, ny / len, nz / len}, 0};
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Point3d n = TriangleNormal(mesh, t);
+    const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+    FacePlane plane{{n.x / len, n.y / len, n.z / len}, 0};
+    const Point3d& p = mesh.vertices[mesh.triangles[t][0]];
     plane.d = plane.n.x * p.x + plane.n.y * p.y + plane.n.z * p.z;
     planes.push_back(plane);
   }

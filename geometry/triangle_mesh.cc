@@ -5,16 +5,21 @@
 
 namespace vamrmp {
 
+Point3d TriangleNormal(const TriangleMesh& mesh, std::size_t t) {
+  const auto& [a, b, c] = mesh.triangles[t];
+  const Point3d& p = mesh.vertices[a];
+  const Point3d& q = mesh.vertices[b];
+  const Point3d& s = mesh.vertices[c];
+  const double ux = q.x - p.x, uy = q.y - p.y, uz = q.z - p.z;
+  const double vx = s.x - p.x, vy = s.y - p.y, vz = s.z - p.z;
+  return {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
+}
+
 double SurfaceArea(const TriangleMesh& mesh) {
   double area = 0;
-  for (const auto& [a, b, c] : mesh.triangles) {
-    const Point3d& p = mesh.vertices[a];
-    const Point3d& q = mesh.vertices[b];
-    const Point3d& s = mesh.vertices[c];
-    const double ux = q.x - p.x, uy = q.y - p.y, uz = q.z - p.z;
-    const double vx = s.x - p.x, vy = s.y - p.y, vz = s.z - p.z;
-    const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    area += 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Point3d n = TriangleNormal(mesh, t);
+    area += 0.5 * std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
   }
   return area;
 }

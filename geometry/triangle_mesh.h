@@ -13,6 +13,7 @@
 #define VAMRMP_GEOMETRY_TRIANGLE_MESH_H_
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 namespace vamrmp {
@@ -29,6 +30,10 @@ struct TriangleMesh {
   std::vector<Point3d> vertices;
   std::vector<std::array<int, 3>> triangles;
 };
+
+// (b - a) x (c - a) of triangle t = (a, b, c): its outward normal (for a
+// closed, outward mesh), twice its area long.
+Point3d TriangleNormal(const TriangleMesh& mesh, std::size_t t);
 
 // The sum of the triangles' areas.
 double SurfaceArea(const TriangleMesh& mesh);
