@@ -1,12 +1,14 @@
-// How often FCL on our link meshes and the sphere model disagree about a
-// state (the paper saw 3% of validity labels differ between its meshes and
-// spheres).
+// How often FCL on the robots' collision meshes (Franka's, for the Panda) and
+// the sphere model disagree about a state (the paper saw 3% of validity
+// labels differ between its meshes and spheres).
 //
 //   bazel run //experiments:fcl_label_agreement -- --states=5000
 //
 // For each cage team size: uniformly random joint configurations of every
 // Panda (no rejection sampling), labelled by "ss" (spheres) and "fcl"
-// (meshes); also single Pandas against the cage and themselves.
+// (meshes); also single Pandas against the cage and themselves. The two
+// kinds of disagreement are counted apart: "only spheres collide" (the
+// spheres reach past the meshes) and "only meshes collide".
 #include <iostream>
 #include <random>
 
@@ -39,14 +41,15 @@ int Main() {
     return 2;
   }
   std::mt19937_64 rng(absl::GetFlag(FLAGS_seed));
-  MarkdownTable t({"states", "robots", "sphere-valid", "mesh-valid", "labels differ", "rate"});
+  MarkdownTable t({"states", "robots", "sphere-valid", "mesh-valid", "labels differ", "rate",
+                   "only spheres collide", "only meshes collide"});
   for (const int n : {4, 8, 16}) {
     const Scenario s = *MakeScenario({"cage", n, true});
     auto ss = *MakeValidationBackend("ss", s.team);
     auto fcl = *MakeValidationBackend("fcl", s.team);
     for (const bool single : {true, false}) {
       if (single && n != 4) continue;  // a single Panda is the same in every team
-      int a_valid = 0, b_valid = 0, differ = 0;
+      int a_valid = 0, b_valid = 0, differ = 0, only_spheres = 0;
       for (int k = 0; k < states; ++k) {
         bool a, b;
         if (single) {
@@ -64,10 +67,12 @@ int Main() {
         a_valid += a;
         b_valid += b;
         differ += a != b;
+        only_spheres += !a && b;
       }
       t.AddRow({single ? "one Panda in the cage" : absl::StrFormat("cage-%d team", n),
                 single ? "1" : std::to_string(n), std::to_string(a_valid), std::to_string(b_valid),
-                std::to_string(differ), absl::StrFormat("%.2f%%", 100.0 * differ / states)});
+                std::to_string(differ), absl::StrFormat("%.2f%%", 100.0 * differ / states),
+                std::to_string(only_spheres), std::to_string(differ - only_spheres)});
       std::cerr << "[fcl_label_agreement] " << t.cells().back()[0] << " done\n";
     }
   }
