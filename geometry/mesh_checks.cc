@@ -66,29 +66,6 @@ absl::Status CheckClosedOriented(const TriangleMesh& mesh) {
   return absl::OkStatus();
 }
 
-absl::Status CheckConvex(const TriangleMesh& mesh, double tolerance) {
-  Point3d centroid;
-  for (const Point3d& p : mesh.vertices) {
-    centroid.x += p.x / mesh.vertices.size();
-    centroid.y += p.y / mesh.vertices.size();
-    centroid.z += p.z / mesh.vertices.size();
-  }
-  const std::vector<FacePlane> planes = FacePlanes(mesh);
-  for (std::size_t t = 0; t < planes.size(); ++t) {
-    if (!(SignedDistance(planes[t], centroid) < 0)) {
-      return absl::InternalError(absl::StrFormat("triangle %d faces the centroid", t));
-    }
-    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-      const double dist = SignedDistance(planes[t], mesh.vertices[i]);
-      if (!(dist <= tolerance)) {
-        return absl::InternalError(absl::StrFormat(
-            "vertex %d is %g above triangle %d (tolerance %g)", i, dist, t, tolerance));
-      }
-    }
-  }
-  return absl::OkStatus();
-}
-
 TriangleMesh BoxMesh(const Point3d& h) {
   TriangleMesh m;
   // Corner k has sign bit 2, 1, 0 of k on x, y, z.

@@ -3,7 +3,6 @@
 //
 //   const TriangleMesh box = BoxMesh({0.05, 0.08, 0.12});
 //   EXPECT_TRUE(CheckClosedOriented(mesh).ok());
-//   EXPECT_TRUE(CheckConvex(mesh, 1e-9).ok());
 #ifndef VAMRMP_GEOMETRY_MESH_CHECKS_H_
 #define VAMRMP_GEOMETRY_MESH_CHECKS_H_
 
@@ -30,10 +29,6 @@ double SignedDistance(const FacePlane& plane, const Point3d& p);
 // once (closed, consistently oriented 2-manifold), V - E + F = 2, and the
 // enclosed signed volume is positive (outward orientation).
 absl::Status CheckClosedOriented(const TriangleMesh& mesh);
-
-// OK iff every vertex is at most `tolerance` above every triangle's plane,
-// and every triangle's normal points away from the vertex centroid.
-absl::Status CheckConvex(const TriangleMesh& mesh, double tolerance);
 
 // The box [-h, h] (per axis) as 12 outward triangles on its 8 corners.
 TriangleMesh BoxMesh(const Point3d& half_extents);
