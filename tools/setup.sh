@@ -13,6 +13,7 @@ PACKAGES=(
   libgtest-dev      # GoogleTest (and googlemock)
   libbenchmark-dev  # Google Benchmark
   libfcl-dev        # FCL 0.7: the mesh collision baseline
+  libassimp-dev     # Assimp: reads the STL/OBJ/DAE collision meshes of URDFs
   libccd-dev        # libccd: FCL's GJK/EPA
   liboctomap-dev    # octomap: FCL's headers include it
   libompl-dev       # OMPL 1.5: nearest-neighbour structures for planners

@@ -1,4 +1,4 @@
-#include "primitives/baselines/mesh_checks.h"
+#include "geometry/mesh_checks.h"
 
 #include <cmath>
 #include <map>
@@ -10,15 +10,11 @@ namespace vamrmp {
 
 std::vector<FacePlane> FacePlanes(const TriangleMesh& mesh) {
   std::vector<FacePlane> planes;
-  for (const auto& [a, b, c] : mesh.triangles) {
-    const Point3d& p = mesh.vertices[a];
-    const Point3d& q = mesh.vertices[b];
-    const Point3d& s = mesh.vertices[c];
-    const double ux = q.x - p.x, uy = q.y - p.y, uz = q.z - p.z;
-    const double vx = s.x - p.x, vy = s.y - p.y, vz = s.z - p.z;
-    const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
-    FacePlane plane{{nx / len, ny / len, nz / len}, 0};
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Point3d n = TriangleNormal(mesh, t);
+    const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+    FacePlane plane{{n.x / len, n.y / len, n.z / len}, 0};
+    const Point3d& p = mesh.vertices[mesh.triangles[t][0]];
     plane.d = plane.n.x * p.x + plane.n.y * p.y + plane.n.z * p.z;
     planes.push_back(plane);
   }
@@ -27,18 +23,6 @@ std::vector<FacePlane> FacePlanes(const TriangleMesh& mesh) {
 
 double SignedDistance(const FacePlane& plane, const Point3d& p) {
   return plane.n.x * p.x + plane.n.y * p.y + plane.n.z * p.z - plane.d;
-}
-
-double SignedVolume(const TriangleMesh& mesh) {
-  double six_volume = 0;
-  for (const auto& [a, b, c] : mesh.triangles) {
-    const Point3d& p = mesh.vertices[a];
-    const Point3d& q = mesh.vertices[b];
-    const Point3d& s = mesh.vertices[c];
-    six_volume += p.x * (q.y * s.z - q.z * s.y) - p.y * (q.x * s.z - q.z * s.x) +
-                  p.z * (q.x * s.y - q.y * s.x);
-  }
-  return six_volume / 6;
 }
 
 absl::Status CheckClosedOriented(const TriangleMesh& mesh) {
@@ -82,27 +66,20 @@ absl::Status CheckClosedOriented(const TriangleMesh& mesh) {
   return absl::OkStatus();
 }
 
-absl::Status CheckConvex(const TriangleMesh& mesh, double tolerance) {
-  Point3d centroid;
-  for (const Point3d& p : mesh.vertices) {
-    centroid.x += p.x / mesh.vertices.size();
-    centroid.y += p.y / mesh.vertices.size();
-    centroid.z += p.z / mesh.vertices.size();
+TriangleMesh BoxMesh(const Point3d& h) {
+  TriangleMesh m;
+  // Corner k has sign bit 2, 1, 0 of k on x, y, z.
+  for (int k = 0; k < 8; ++k) {
+    m.vertices.push_back({(k & 4) ? h.x : -h.x, (k & 2) ? h.y : -h.y, (k & 1) ? h.z : -h.z});
   }
-  const std::vector<FacePlane> planes = FacePlanes(mesh);
-  for (std::size_t t = 0; t < planes.size(); ++t) {
-    if (!(SignedDistance(planes[t], centroid) < 0)) {
-      return absl::InternalError(absl::StrFormat("triangle %d faces the centroid", t));
-    }
-    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-      const double dist = SignedDistance(planes[t], mesh.vertices[i]);
-      if (!(dist <= tolerance)) {
-        return absl::InternalError(absl::StrFormat(
-            "vertex %d is %g above triangle %d (tolerance %g)", i, dist, t, tolerance));
-      }
-    }
+  // Each face as a counter-clockwise quad seen from outside.
+  const int quads[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
+                           {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+  for (const auto& q : quads) {
+    m.triangles.push_back({q[0], q[1], q[2]});
+    m.triangles.push_back({q[0], q[2], q[3]});
   }
-  return absl::OkStatus();
+  return m;
 }
 
 }  // namespace vamrmp
