@@ -26,18 +26,20 @@ std::shared_ptr<const Team> TwoPandasAndAPost() {
 }
 
 std::vector<float> RandomPanda(std::mt19937& rng) {
-  std::vector<float> q(kPandaDof);
+  static const RobotModel panda = PandaModel();
+  const RobotDescription& d = panda.description();
+  std::vector<float> q(d.dof());
   for (std::size_t j = 0; j < q.size(); ++j) {
-    q[j] = std::uniform_real_distribution<float>(kPandaLower[j], kPandaUpper[j])(rng);
+    q[j] = std::uniform_real_distribution<float>(d.lower[j], d.upper[j])(rng);
   }
   return q;
 }
 
 TEST(SequentialScanTest, EndpointFormsMatchPathForms) {
   const std::shared_ptr<const Team> team = TwoPandasAndAPost();
-  for (const std::string& name : {"ss", "fcl"}) {
+  for (const std::string name : {"ss", "fcl"}) {
     std::unique_ptr<ValidationBackend> mv =
-        name == "ss" ? MakeSequentialSphereBackend(team) : MakeFclBackend(team);
+        name == "ss" ? MakeSequentialSphereBackend(team) : *MakeFclBackend(team);
     std::mt19937 rng(11);
     int valid = 0, robot_valid = 0;
     constexpr int kCases = 60;
