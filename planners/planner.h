@@ -20,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -76,6 +77,9 @@ struct PlannerStats {
   uint64_t nodes = 0;       // tree nodes created, roots included
   double wall_seconds = 0;  // the whole Plan() call
   PrimitiveStats primitives;
+  // Wall time of a planner's named phases, in the order they ran (e.g.
+  // MR-dRRT's "roadmap" and "search"); empty for single-phase planners.
+  std::vector<std::pair<std::string, double>> phase_seconds;
 };
 
 struct PlanResult {

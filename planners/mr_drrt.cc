@@ -1,0 +1,477 @@
+#include "planners/mr_drrt.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <unordered_set>
+#include <utility>
+
+#include "absl/strings/str_format.h"
+#include "planners/internal/discretise.h"
+#include "planners/internal/rrt_connect_core.h"
+
+namespace vamrmp {
+namespace {
+
+using planners_internal::MotionPath;
+
+// Rejection sampling gives up on a roadmap after this many draws per
+// missing vertex: a robot whose free space is that small is better served
+// by the vertices it has (start, goal and the samples found so far).
+constexpr int kSampleAttemptsPerVertex = 1000;
+
+double SquaredDistance(const float* a, const float* b, int dim) {
+  double d2 = 0;
+  for (int j = 0; j < dim; ++j) {
+    const double e = static_cast<double>(a[j]) - static_cast<double>(b[j]);
+    d2 += e * e;
+  }
+  return d2;
+}
+
+class UnionFind {
+ public:
+  void Add() { parent_.push_back(static_cast<int>(parent_.size())); }
+  int Find(int v) {
+    while (parent_[v] != v) v = parent_[v] = parent_[parent_[v]];
+    return v;
+  }
+  void Union(int a, int b) {
+    a = Find(a);
+    b = Find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+ private:
+  std::vector<int> parent_;
+};
+
+// Grows one robot's roadmap: rejection-sampled vertices, each connected to
+// its k nearest vertices by edges checked once each.
+class RoadmapBuilder {
+ public:
+  RoadmapBuilder(MeteredBackend& backend, int robot, const MrDrrtParams& params,
+                 const Deadline& deadline, Rng& rng, RobotRoadmap* roadmap)
+      : backend_(backend),
+        robot_(robot),
+        params_(params),
+        deadline_(deadline),
+        rng_(rng),
+        roadmap_(*roadmap) {
+    const RobotDescription& d = backend.backend().team().model(robot).description();
+    space_ = {static_cast<int>(d.dof()), d.lower, d.upper};
+  }
+
+  absl::Status Build(absl::Span<const float> start, absl::Span<const float> goal) {
+    RobotRoadmap& rm = roadmap_;
+    rm = RobotRoadmap();
+    rm.dimension = space_.dimension;
+    AddVertex(start.data());
+    AddVertex(goal.data());
+    const int target = std::max(2, params_.roadmap_size);
+    const int cap = std::max(target, static_cast<int>(std::ceil(params_.max_growth * target)));
+    const int growth = std::max(1, target / 4);
+    int connected_up_to = 0;
+    for (int goal_size = target;; goal_size = std::min(cap, rm.size() + growth)) {
+      if (absl::Status s = Sample(goal_size); !s.ok()) return s;
+      for (int v = connected_up_to; v < rm.size(); ++v) {
+        if (absl::Status s = Connect(v); !s.ok()) return s;
+      }
+      const bool grew = rm.size() > connected_up_to;
+      connected_up_to = rm.size();
+      // Stop when connected, at the cap, or when sampling found nothing new.
+      if (components_.Find(0) == components_.Find(1) || rm.size() >= cap || !grew) break;
+    }
+    for (std::vector<int>& n : rm.neighbours) std::sort(n.begin(), n.end());
+    return absl::OkStatus();
+  }
+
+ private:
+  void AddVertex(const float* q) {
+    roadmap_.vertices.insert(roadmap_.vertices.end(), q, q + space_.dimension);
+    roadmap_.neighbours.emplace_back();
+    components_.Add();
+  }
+
+  absl::Status Expired() const {
+    return absl::DeadlineExceededError(absl::StrFormat(
+        "time limit reached while building the roadmap of robot %d (%d vertices)", robot_,
+        roadmap_.size()));
+  }
+
+  // Adds valid samples until the roadmap has `size` vertices (or the
+  // attempts run out).
+  absl::Status Sample(int size) {
+    std::vector<float> q(space_.dimension);
+    const int64_t max_attempts = int64_t{kSampleAttemptsPerVertex} * (size - roadmap_.size());
+    for (int64_t attempt = 0; roadmap_.size() < size && attempt < max_attempts; ++attempt) {
+      if (deadline_.Expired()) return Expired();
+      space_.Sample(rng_, q.data());
+      if (backend_.StateValid(robot_, q)) AddVertex(q.data());
+      if (!backend_.ok()) return absl::InternalError(backend_.error().message());
+    }
+    return absl::OkStatus();
+  }
+
+  // Edges from v to its k nearest vertices (ties to the lower id), each
+  // pair checked once over the whole build.
+  absl::Status Connect(int v) {
+    RobotRoadmap& rm = roadmap_;
+    const int dim = space_.dimension;
+    candidates_.clear();
+    for (int u = 0; u < rm.size(); ++u) {
+      if (u != v) candidates_.push_back({SquaredDistance(rm.vertex(u), rm.vertex(v), dim), u});
+    }
+    const std::size_t k = std::min<std::size_t>(params_.k, candidates_.size());
+    std::partial_sort(candidates_.begin(), candidates_.begin() + k, candidates_.end());
+    for (std::size_t c = 0; c < k; ++c) {
+      const int u = candidates_[c].second;
+      const uint64_t key = (uint64_t(std::min(u, v)) << 32) | uint64_t(std::max(u, v));
+      if (!tested_.insert(key).second) continue;
+      if (deadline_.Expired()) return Expired();
+      const float* a = rm.vertex(std::min(u, v));
+      const float* b = rm.vertex(std::max(u, v));
+      const RobotPath edge =
+          MotionPath(a, b, dim, MotionTimesteps({a, std::size_t(dim)}, {b, std::size_t(dim)}),
+                     &buffer_);
+      ++rm.edges_checked;
+      if (backend_.RobotMotionValid(robot_, edge)) {
+        rm.neighbours[u].push_back(v);
+        rm.neighbours[v].push_back(u);
+        components_.Union(u, v);
+      } else {
+        ++rm.edges_rejected;
+      }
+      if (!backend_.ok()) return absl::InternalError(backend_.error().message());
+    }
+    return absl::OkStatus();
+  }
+
+  MeteredBackend& backend_;
+  const int robot_;
+  const MrDrrtParams& params_;
+  const Deadline& deadline_;
+  Rng& rng_;
+  RobotRoadmap& roadmap_;
+  planners_internal::BoxSpace space_;
+  UnionFind components_;
+  std::unordered_set<uint64_t> tested_;
+  std::vector<std::pair<double, int>> candidates_;
+  std::vector<float> buffer_;
+};
+
+// The direction oracle: from vertex v, the neighbour whose direction makes
+// the smallest angle with the direction to `target`, or v itself (stay put)
+// when v has no neighbour or the best-aligned one is farther from `target`
+// than v is. Ties go to the lowest neighbour id.
+int DirectionOracle(const RobotRoadmap& rm, int v, const float* target) {
+  const int dim = rm.dimension;
+  const float* q = rm.vertex(v);
+  const double to_target = SquaredDistance(target, q, dim);
+  if (to_target == 0 || rm.neighbours[v].empty()) return v;
+  int best = -1;
+  double best_cos = -std::numeric_limits<double>::infinity();
+  for (const int u : rm.neighbours[v]) {
+    const float* p = rm.vertex(u);
+    double dot = 0, length2 = 0;
+    for (int j = 0; j < dim; ++j) {
+      const double e = static_cast<double>(p[j]) - static_cast<double>(q[j]);
+      dot += e * (static_cast<double>(target[j]) - static_cast<double>(q[j]));
+      length2 += e * e;
+    }
+    const double cos = dot / std::sqrt(length2 * to_target);
+    if (cos > best_cos) {
+      best_cos = cos;
+      best = u;
+    }
+  }
+  return SquaredDistance(target, rm.vertex(best), dim) < to_target ? best : v;
+}
+
+// The tree vertices' tuples (one roadmap vertex per robot), hashed so that
+// "already in the tree" is one lookup. Index kProbe stands for the tuple
+// being looked up.
+class TupleSet {
+ public:
+  explicit TupleSet(int robots)
+      : robots_(robots), set_(64, Hash{this}, Equal{this}), probe_(robots) {}
+
+  const int* tuple(int node) const {
+    return node == kProbe ? probe_.data() : tuples_.data() + std::size_t(node) * robots_;
+  }
+  std::vector<int>& probe() { return probe_; }
+  bool ProbeKnown() const { return set_.count(kProbe) != 0; }
+  // Adds the probe as the next node.
+  void AddProbe() {
+    tuples_.insert(tuples_.end(), probe_.begin(), probe_.end());
+    set_.insert(static_cast<int>(tuples_.size() / robots_) - 1);
+  }
+
+ private:
+  static constexpr int kProbe = -1;
+  struct Hash {
+    const TupleSet* s;
+    std::size_t operator()(int node) const {
+      const int* t = s->tuple(node);
+      uint64_t h = 1469598103934665603ull;  // FNV-1a over the vertex ids
+      for (int i = 0; i < s->robots_; ++i) h = (h ^ uint32_t(t[i])) * 1099511628211ull;
+      return static_cast<std::size_t>(h);
+    }
+  };
+  struct Equal {
+    const TupleSet* s;
+    bool operator()(int a, int b) const {
+      return std::equal(s->tuple(a), s->tuple(a) + s->robots_, s->tuple(b));
+    }
+  };
+
+  int robots_;
+  std::vector<int> tuples_;
+  std::unordered_set<int, Hash, Equal> set_;
+  std::vector<int> probe_;
+};
+
+}  // namespace
+
+bool RobotRoadmap::Connected() const {
+  std::vector<bool> seen(neighbours.size(), false);
+  std::vector<int> stack = {0};
+  seen[0] = true;
+  while (!stack.empty()) {
+    const int v = stack.back();
+    stack.pop_back();
+    if (v == 1) return true;
+    for (const int u : neighbours[v]) {
+      if (!seen[u]) {
+        seen[u] = true;
+        stack.push_back(u);
+      }
+    }
+  }
+  return false;
+}
+
+absl::Status ValidateMrDrrtParams(const MrDrrtParams& p) {
+  if (p.roadmap_size < 2) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "roadmap_size must be at least 2 (start and goal), got %d", p.roadmap_size));
+  }
+  if (p.k < 1) return absl::InvalidArgumentError(absl::StrFormat("k must be positive, got %d", p.k));
+  if (p.n_it < 1) {
+    return absl::InvalidArgumentError(absl::StrFormat("n_it must be positive, got %d", p.n_it));
+  }
+  if (!(p.goal_bias >= 0 && p.goal_bias <= 1)) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("goal_bias must be in [0, 1], got %f", p.goal_bias));
+  }
+  if (!(p.max_growth >= 1) || p.max_growth > 1000) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("max_growth must be in [1, 1000], got %f", p.max_growth));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status BuildRoadmap(MeteredBackend& backend, int robot, absl::Span<const float> start,
+                          absl::Span<const float> goal, const MrDrrtParams& params,
+                          const Deadline& deadline, Rng& rng, RobotRoadmap* roadmap) {
+  return RoadmapBuilder(backend, robot, params, deadline, rng, roadmap).Build(start, goal);
+}
+
+MvOptions CompositeEdgeMvOptions() {
+  MvOptions o;
+  o.check_environment = false;
+  return o;
+}
+
+void CompositeEdgePaths(absl::Span<const RobotRoadmap> roadmaps, absl::Span<const int> from,
+                        absl::Span<const int> to, PathSet* paths) {
+  std::vector<float> buffer;
+  paths->clear();
+  for (std::size_t i = 0; i < roadmaps.size(); ++i) {
+    const RobotRoadmap& rm = roadmaps[i];
+    const int dim = rm.dimension;
+    const float* a = rm.vertex(from[i]);
+    const float* b = rm.vertex(to[i]);
+    const int timesteps =
+        from[i] == to[i] ? 0 : MotionTimesteps({a, std::size_t(dim)}, {b, std::size_t(dim)});
+    if (timesteps == 0) {
+      RobotPath stay(dim);
+      stay.Append(a);
+      paths->push_back(std::move(stay));
+    } else {
+      paths->push_back(MotionPath(a, b, dim, timesteps, &buffer));
+    }
+  }
+}
+
+PlanResult MrDrrtPlanner::Plan(const PlanningProblem& problem, const PlannerOptions& options,
+                               ValidationBackend& backend) {
+  const Deadline deadline(options.time_limit_seconds);
+  PlanResult result;
+  result.status = ValidateMrDrrtParams(params_);
+  if (result.status.ok()) result.status = ValidateOptions(options);
+  if (result.status.ok()) result.status = ValidateProblem(problem, backend);
+  if (!result.status.ok()) {
+    result.stats.wall_seconds = deadline.Elapsed();
+    return result;
+  }
+  const Team& team = *problem.team;
+  const int robots = static_cast<int>(team.size());
+  MeteredBackend metered(backend, &result.stats.primitives);
+  Rng rng(options.seed);
+  auto finish = [&](absl::Status s) {
+    if (!metered.ok()) s = absl::InternalError(metered.error().message());
+    result.status = std::move(s);
+    result.stats.wall_seconds = deadline.Elapsed();
+    if (result.stats.phase_seconds.size() == 1) {
+      result.stats.phase_seconds.push_back(
+          {"search", result.stats.wall_seconds - result.stats.phase_seconds[0].second});
+    }
+    return result;
+  };
+
+  // Phase 1: the roadmaps, robot by robot.
+  std::vector<RobotRoadmap> roadmaps(robots);
+  for (int i = 0; i < robots; ++i) {
+    absl::Status s = BuildRoadmap(metered, i, problem.start[i], problem.goal[i], params_, deadline,
+                                  rng, &roadmaps[i]);
+    if (!s.ok()) return finish(s);
+  }
+  const double roadmap_seconds = deadline.Elapsed();
+  result.stats.phase_seconds.push_back({"roadmap", roadmap_seconds});
+
+  // Phase 2: the discrete RRT over the tensor-product graph.
+  std::vector<int> offsets(robots);
+  std::vector<planners_internal::BoxSpace> spaces(robots);
+  int composite_dim = 0;
+  for (int i = 0; i < robots; ++i) {
+    offsets[i] = composite_dim;
+    const RobotDescription& d = team.model(i).description();
+    spaces[i] = {static_cast<int>(d.dof()), d.lower, d.upper};
+    composite_dim += spaces[i].dimension;
+  }
+  std::vector<float> goal(composite_dim), q_rand(composite_dim), q_node(composite_dim);
+  for (int i = 0; i < robots; ++i) {
+    std::copy(problem.goal[i].begin(), problem.goal[i].end(), goal.begin() + offsets[i]);
+  }
+  auto composite = [&](const int* tuple, float* q) {
+    for (int i = 0; i < robots; ++i) {
+      const float* v = roadmaps[i].vertex(tuple[i]);
+      std::copy(v, v + spaces[i].dimension, q + offsets[i]);
+    }
+  };
+  planners_internal::NodeTree tree;
+  tree.Init(composite_dim, std::min<std::size_t>(options.max_nodes, 1 << 14));
+  TupleSet tuples(robots);
+  std::fill(tuples.probe().begin(), tuples.probe().end(), 0);  // the start: vertex 0 everywhere
+  tuples.AddProbe();
+  composite(tuples.tuple(0), q_node.data());
+  tree.Add(q_node.data(), -1);
+
+  PathSet edge;
+  int reached = -1;           // a tree node at the goal tuple
+  int connected_from = -1;    // a tree node with a valid straight motion to the goal
+  PathSet connect_paths;
+  int last_connect_try = -1;
+  auto at_goal = [&](const int* t) {
+    return std::all_of(t, t + robots, [](int v) { return v == 1; });
+  };
+  std::vector<float> buffer;
+
+  while (reached < 0 && connected_from < 0) {
+    for (int it = 0; it < params_.n_it && reached < 0; ++it) {
+      if (deadline.Expired()) {
+        return finish(absl::DeadlineExceededError(absl::StrFormat(
+            "time limit reached after %d expansions (%d tree vertices)", result.stats.iterations,
+            tree.size())));
+      }
+      if (options.max_iterations != 0 && result.stats.iterations >= options.max_iterations) {
+        return finish(absl::ResourceExhaustedError(
+            absl::StrFormat("iteration cap %d reached", options.max_iterations)));
+      }
+      if (tree.size() >= options.max_nodes) {
+        return finish(absl::ResourceExhaustedError(
+            absl::StrFormat("node cap %d reached", options.max_nodes)));
+      }
+      ++result.stats.iterations;
+      if (rng.Uniform01() < params_.goal_bias) {
+        q_rand = goal;
+      } else {
+        for (int i = 0; i < robots; ++i) spaces[i].Sample(rng, q_rand.data() + offsets[i]);
+      }
+      const int near = tree.Nearest(q_rand.data());
+      const int* from = tuples.tuple(near);
+      std::vector<int>& to = tuples.probe();
+      bool moves = false;
+      for (int i = 0; i < robots; ++i) {
+        to[i] = DirectionOracle(roadmaps[i], from[i], q_rand.data() + offsets[i]);
+        moves |= to[i] != from[i];
+      }
+      if (!moves || tuples.ProbeKnown()) continue;
+      CompositeEdgePaths(roadmaps, absl::MakeConstSpan(from, robots), to, &edge);
+      if (!metered.MotionValidation(edge, CompositeEdgeMvOptions())) {
+        if (!metered.ok()) return finish(absl::OkStatus());
+        continue;
+      }
+      tuples.AddProbe();
+      composite(to.data(), q_node.data());
+      const int added = tree.Add(q_node.data(), near);
+      if (at_goal(to.data())) reached = added;
+    }
+    if (reached >= 0) break;
+    // Connect: the straight composite motion from the vertex nearest to the goal.
+    const int near = tree.Nearest(goal.data());
+    if (near == last_connect_try) continue;
+    last_connect_try = near;
+    tree.Get(near, q_node.data());
+    int timesteps = 1;
+    for (int i = 0; i < robots; ++i) {
+      const std::size_t d = spaces[i].dimension;
+      timesteps = std::max(
+          timesteps, MotionTimesteps({q_node.data() + offsets[i], d}, {goal.data() + offsets[i], d}));
+    }
+    connect_paths.clear();
+    for (int i = 0; i < robots; ++i) {
+      connect_paths.push_back(MotionPath(q_node.data() + offsets[i], goal.data() + offsets[i],
+                                         spaces[i].dimension, timesteps, &buffer));
+    }
+    if (metered.MotionValidation(connect_paths)) connected_from = near;
+    if (!metered.ok()) return finish(absl::OkStatus());
+  }
+  result.stats.nodes = tree.size();
+
+  // Extract: root .. last tree node, then the connect motion if any; every
+  // segment is rebuilt by the function that built it for validation.
+  const int last = reached >= 0 ? reached : connected_from;
+  std::vector<int> chain;
+  for (int n = last; n >= 0; n = tree.parent(n)) chain.push_back(n);
+  std::reverse(chain.begin(), chain.end());
+  std::vector<std::vector<float>> states(robots);
+  for (int i = 0; i < robots; ++i) {
+    const float* q = roadmaps[i].vertex(0);
+    states[i].assign(q, q + spaces[i].dimension);
+  }
+  auto append = [&](const PathSet& segment) {
+    const std::size_t end = MaxTimesteps(segment);
+    for (int i = 0; i < robots; ++i) {
+      for (std::size_t t = 1; t < end; ++t) {
+        const float* q = segment[i].StateAt(t);
+        states[i].insert(states[i].end(), q, q + spaces[i].dimension);
+      }
+    }
+  };
+  for (std::size_t k = 1; k < chain.size(); ++k) {
+    CompositeEdgePaths(roadmaps, absl::MakeConstSpan(tuples.tuple(chain[k - 1]), robots),
+                       absl::MakeConstSpan(tuples.tuple(chain[k]), robots), &edge);
+    append(edge);
+  }
+  if (reached < 0) append(connect_paths);
+  for (int i = 0; i < robots; ++i) {
+    result.paths.push_back(*RobotPath::FromStates(spaces[i].dimension, std::move(states[i])));
+  }
+  return finish(absl::OkStatus());
+}
+
+}  // namespace vamrmp

@@ -1,0 +1,257 @@
+#include "planners/mr_drrt.h"
+
+#include <memory>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "planners/internal/planner_test_util.h"
+#include "planners/solution_checker.h"
+#include "primitives/baselines/sequential_sphere.h"
+
+namespace vamrmp {
+namespace {
+
+using planners_testing::DiscSwap;
+using planners_testing::PandaRing;
+using planners_testing::RandomProblem;
+using planners_testing::SamePaths;
+
+PlannerOptions Options(uint64_t seed) {
+  PlannerOptions o;
+  o.seed = seed;
+  // Large enough never to bind in a test: the iteration cap decides, so the
+  // outcome does not depend on the machine's speed or on the backend.
+  o.time_limit_seconds = 60;
+  o.max_iterations = 200000;
+  return o;
+}
+
+MrDrrtParams Params(int roadmap_size, int k) {
+  MrDrrtParams p;
+  p.roadmap_size = roadmap_size;
+  p.k = k;
+  return p;
+}
+
+// Brute force: every state of the edge's 1/128 grid, one at a time, with the
+// scalar backend's state check.
+bool EdgeStatesFree(ValidationBackend& ss, int robot, const float* a, const float* b, int dim) {
+  const PathSet motion =
+      *DiscretiseCompositeMotion({std::vector<float>(a, a + dim)}, {std::vector<float>(b, b + dim)});
+  const RobotPath& edge = motion[0];
+  for (std::size_t t = 0; t < edge.size(); ++t) {
+    if (!*ss.StateValid(robot, {edge.StateAt(t), std::size_t(dim)})) return false;
+  }
+  return true;
+}
+
+// Every accepted roadmap edge passes the brute force; some edges were
+// rejected (so the check had something to reject).
+void ExpectRoadmapSound(const PlanningProblem& p, int robot, const MrDrrtParams& params,
+                        const RobotRoadmap& rm) {
+  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(p.team);
+  int edges = 0;
+  for (int v = 0; v < rm.size(); ++v) {
+    EXPECT_TRUE(*ss->StateValid(robot, {rm.vertex(v), std::size_t(rm.dimension)})) << v;
+    for (const int u : rm.neighbours[v]) {
+      if (u < v) continue;
+      ++edges;
+      EXPECT_TRUE(EdgeStatesFree(*ss, robot, rm.vertex(v), rm.vertex(u), rm.dimension))
+          << "edge " << v << " - " << u;
+    }
+  }
+  EXPECT_GT(edges, params.roadmap_size / 2);
+  EXPECT_GT(rm.edges_rejected, 0u);
+  EXPECT_EQ(rm.edges_checked - rm.edges_rejected, uint64_t(edges));
+}
+
+TEST(MrDrrtRoadmapTest, NeverAcceptsAnEdgeThroughTheWall) {
+  // Start and goal on either side of a wall across the workspace: every
+  // edge from one side to the other crosses it.
+  const PlanningProblem p = planners_testing::WalledDiscSwap(2);
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  PrimitiveStats stats;
+  MeteredBackend metered(*mv, &stats);
+  const MrDrrtParams params = Params(150, 10);
+  Rng rng(3);
+  RobotRoadmap rm;
+  ASSERT_TRUE(BuildRoadmap(metered, 0, p.start[0], p.goal[0], params, Deadline(60), rng, &rm).ok());
+  // Not connected, so it grew to its cap.
+  EXPECT_FALSE(rm.Connected());
+  EXPECT_EQ(rm.size(), static_cast<int>(params.max_growth * params.roadmap_size));
+  for (int v = 0; v < rm.size(); ++v) {
+    for (const int u : rm.neighbours[v]) {
+      EXPECT_EQ(rm.vertex(v)[1] > 0, rm.vertex(u)[1] > 0) << "edge " << v << " - " << u;
+    }
+  }
+  ExpectRoadmapSound(p, 0, params, rm);
+}
+
+TEST(MrDrrtRoadmapTest, PandaEdgesPassTheBruteForce) {
+  const PlanningProblem p = RandomProblem(PandaRing(2), 5);
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  PrimitiveStats stats;
+  MeteredBackend metered(*mv, &stats);
+  const MrDrrtParams params = Params(120, 8);
+  Rng rng(1);
+  RobotRoadmap rm;
+  ASSERT_TRUE(BuildRoadmap(metered, 1, p.start[1], p.goal[1], params, Deadline(60), rng, &rm).ok());
+  EXPECT_GE(rm.size(), params.roadmap_size);
+  EXPECT_EQ(std::vector<float>(rm.vertex(0), rm.vertex(0) + 7), p.start[1]);
+  EXPECT_EQ(std::vector<float>(rm.vertex(1), rm.vertex(1) + 7), p.goal[1]);
+  EXPECT_EQ(stats.mv_calls, 0u);  // single-robot primitives only
+  EXPECT_EQ(stats.robot_motion_calls, rm.edges_checked);
+  ExpectRoadmapSound(p, 1, params, rm);
+}
+
+// Two discs on hand-made roadmaps of two vertices each (start 0, goal 1).
+std::vector<RobotRoadmap> TwoEdgeRoadmaps(std::vector<float> a0, std::vector<float> a1,
+                                          std::vector<float> b0, std::vector<float> b1) {
+  std::vector<RobotRoadmap> rms(2);
+  rms[0] = {2, {a0[0], a0[1], a1[0], a1[1]}, {{1}, {0}}};
+  rms[1] = {2, {b0[0], b0[1], b1[0], b1[1]}, {{1}, {0}}};
+  return rms;
+}
+
+TEST(MrDrrtCompositeEdgeTest, RejectsTwoRobotsCrossing) {
+  const PlanningProblem p = DiscSwap(2);
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(p.team);
+  const std::vector<int> from = {0, 0}, to = {1, 1};
+  PathSet paths;
+  // Head-on along y = 0: they meet at the origin.
+  CompositeEdgePaths(TwoEdgeRoadmaps({-1, 0}, {1, 0}, {1, 0}, {-1, 0}), from, to, &paths);
+  EXPECT_FALSE(*mv->MotionValidation(paths, CompositeEdgeMvOptions()));
+  EXPECT_FALSE(*ss->MotionValidation(paths, CompositeEdgeMvOptions()));
+  // Crossing paths at right angles, at the same time.
+  CompositeEdgePaths(TwoEdgeRoadmaps({-1, 0}, {1, 0}, {0, -1}, {0, 1}), from, to, &paths);
+  EXPECT_FALSE(*mv->MotionValidation(paths, CompositeEdgeMvOptions()));
+  // The same lines, one robot staying put far enough away: valid.
+  CompositeEdgePaths(TwoEdgeRoadmaps({-1, 0}, {1, 0}, {0, -1}, {0, 1}), from, {1, 0}, &paths);
+  EXPECT_EQ(paths[1].size(), 1u);
+  EXPECT_TRUE(*mv->MotionValidation(paths, CompositeEdgeMvOptions()));
+  // Parallel lanes 1 apart (discs of radius 0.25): valid.
+  CompositeEdgePaths(TwoEdgeRoadmaps({-1, 0}, {1, 0}, {1, 1}, {-1, 1}), from, to, &paths);
+  EXPECT_TRUE(*mv->MotionValidation(paths, CompositeEdgeMvOptions()));
+  EXPECT_TRUE(*ss->MotionValidation(paths, CompositeEdgeMvOptions()));
+}
+
+TEST(MrDrrtCompositeEdgeTest, MovesEachRobotOnItsOwnGridAndWaits) {
+  // Robot 0 moves 2 units (256 steps), robot 1 half a unit (64 steps).
+  const std::vector<RobotRoadmap> rms = TwoEdgeRoadmaps({-1, 0}, {1, 0}, {0, 2}, {0, 2.5f});
+  PathSet paths;
+  CompositeEdgePaths(rms, {0, 0}, {1, 1}, &paths);
+  ASSERT_EQ(paths.size(), 2u);
+  EXPECT_EQ(paths[0].size(), 257u);
+  EXPECT_EQ(paths[1].size(), 65u);
+  // Robot 1's states are exactly its roadmap edge's (what RobotMotionValid saw).
+  const RobotPath own = (*DiscretiseCompositeMotion({{0, 2}}, {{0, 2.5f}}))[0];
+  EXPECT_TRUE(SamePaths({paths[1]}, {own}));
+  // Padded past its arrival: it waits at its vertex.
+  EXPECT_EQ(paths[1].StateAt(200)[1], 2.5f);
+}
+
+void ExpectSolvedIdentically(const PlanningProblem& p, const MrDrrtParams& params,
+                             uint64_t seed) {
+  MrDrrtPlanner planner(params);
+  const PlanResult a = planners_testing::ExpectSolvedIdentically(planner, p, Options(seed));
+  EXPECT_GT(a.stats.primitives.mv_calls, 0u);
+  EXPECT_GT(a.stats.primitives.robot_motion_calls, 0u);
+  ASSERT_EQ(a.stats.phase_seconds.size(), 2u);
+  EXPECT_EQ(a.stats.phase_seconds[0].first, "roadmap");
+  EXPECT_EQ(a.stats.phase_seconds[1].first, "search");
+  EXPECT_NEAR(a.stats.phase_seconds[0].second + a.stats.phase_seconds[1].second,
+              a.stats.wall_seconds, 1e-3);
+}
+
+TEST(MrDrrtTest, SolvesADiscSwap) {
+  const PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
+  for (uint64_t seed = 1; seed <= (planners_testing::kSanitizer ? 1u : 4u); ++seed) {
+    ExpectSolvedIdentically(p, Params(100, 8), seed);
+  }
+}
+
+TEST(MrDrrtTest, SolvesTwoPandas) {
+  const std::shared_ptr<const Team> team = PandaRing(2);
+  for (uint64_t seed = 1; seed <= (planners_testing::kSanitizer ? 1u : 3u); ++seed) {
+    ExpectSolvedIdentically(RandomProblem(team, seed), Params(150, 8), seed);
+  }
+}
+
+TEST(MrDrrtTest, TheSeedMatters) {
+  const PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  MrDrrtPlanner planner(Params(100, 8));
+  const PlanResult a = planner.Plan(p, Options(1), *mv);
+  const PlanResult b = planner.Plan(p, Options(2), *mv);
+  ASSERT_TRUE(a.solved() && b.solved()) << a.status << b.status;
+  EXPECT_FALSE(SamePaths(a.paths, b.paths));
+}
+
+TEST(MrDrrtTest, HonoursTheTimeLimitInTheSearch) {
+  const PlanningProblem p = planners_testing::WalledDiscSwap(4);
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  PlannerOptions o;
+  o.time_limit_seconds = 0.3;
+  const PlanResult r = MrDrrtPlanner(Params(50, 5)).Plan(p, o, *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << r.status;
+  EXPECT_LT(r.stats.wall_seconds, 0.3 + 0.05);
+  EXPECT_GT(r.stats.iterations, 10u);
+}
+
+TEST(MrDrrtTest, HonoursTheTimeLimitWhileBuildingRoadmaps) {
+  const PlanningProblem p = DiscSwap(4);
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  PlannerOptions o;
+  o.time_limit_seconds = 0.1;
+  const PlanResult r = MrDrrtPlanner(Params(1000000, 10)).Plan(p, o, *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << r.status;
+  EXPECT_NE(r.status.message().find("roadmap"), absl::string_view::npos) << r.status;
+  EXPECT_LT(r.stats.wall_seconds, 0.1 + 0.05);
+  EXPECT_EQ(r.stats.iterations, 0u);
+}
+
+TEST(MrDrrtTest, RejectsInvalidInputBeforeAnySearch) {
+  PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  MrDrrtPlanner planner;
+  PlanningProblem bad = p;
+  bad.goal[0] = {0.2f, 0.1f};  // in the obstacle
+  PlanResult r = planner.Plan(bad, Options(1), *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(r.status.message().find("goal: robot 0"), absl::string_view::npos) << r.status;
+  EXPECT_EQ(r.stats.primitives.total_calls(), 0u);
+  bad = p;
+  bad.start[3] = {6, 0};  // out of bounds
+  r = planner.Plan(bad, Options(1), *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(r.stats.primitives.total_calls(), 0u);
+  bad = p;
+  bad.start[3] = {1};  // wrong dimension
+  r = planner.Plan(bad, Options(1), *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
+  bad = p;
+  bad.start[1] = bad.start[0];  // two robots in one place
+  r = planner.Plan(bad, Options(1), *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
+  for (const MrDrrtParams& params :
+       {Params(1, 10), Params(100, 0), [] { MrDrrtParams q; q.goal_bias = 1.5; return q; }(),
+        [] { MrDrrtParams q; q.n_it = 0; return q; }()}) {
+    r = MrDrrtPlanner(params).Plan(p, Options(1), *mv);
+    EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_EQ(r.stats.primitives.total_calls(), 0u);
+  }
+}
+
+TEST(MrDrrtTest, ReportsTheIterationCap) {
+  const PlanningProblem p = planners_testing::WalledDiscSwap(2);
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  PlannerOptions o = Options(1);
+  o.max_iterations = 50;
+  const PlanResult r = MrDrrtPlanner(Params(50, 5)).Plan(p, o, *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kResourceExhausted) << r.status;
+  EXPECT_EQ(r.stats.iterations, 50u);
+}
+
+}  // namespace
+}  // namespace vamrmp
