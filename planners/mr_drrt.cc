@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <limits>
 #include <numeric>
+#include <queue>
 #include <unordered_set>
 #include <utility>
 
@@ -202,7 +203,11 @@ class TupleSet {
     return node == kProbe ? probe_.data() : tuples_.data() + std::size_t(node) * robots_;
   }
   std::vector<int>& probe() { return probe_; }
-  bool ProbeKnown() const { return set_.count(kProbe) != 0; }
+  // The node holding the probe's tuple, or -1.
+  int ProbeKnown() const {
+    const auto it = set_.find(kProbe);
+    return it == set_.end() ? -1 : *it;
+  }
   // Adds the probe as the next node.
   void AddProbe() {
     tuples_.insert(tuples_.end(), probe_.begin(), probe_.end());
@@ -306,6 +311,280 @@ void CompositeEdgePaths(absl::Span<const RobotRoadmap> roadmaps, absl::Span<cons
   }
 }
 
+namespace {
+
+// Shortest-path distances to the goal (vertex 1) over one roadmap, and the
+// neighbour on such a path ("next hop"): the informed expansion of dRRT*.
+// Unreachable vertices have distance infinity and stay put.
+struct GoalHeuristic {
+  std::vector<double> to_goal;
+  std::vector<int> next_hop;
+
+  explicit GoalHeuristic(const RobotRoadmap& rm) {
+    const int n = rm.size();
+    to_goal.assign(n, std::numeric_limits<double>::infinity());
+    next_hop.resize(n);
+    std::iota(next_hop.begin(), next_hop.end(), 0);
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    to_goal[1] = 0;
+    open.push({0.0, 1});
+    while (!open.empty()) {
+      const auto [d, v] = open.top();
+      open.pop();
+      if (d > to_goal[v]) continue;
+      for (const int u : rm.neighbours[v]) {
+        const double du = d + std::sqrt(SquaredDistance(rm.vertex(u), rm.vertex(v), rm.dimension));
+        if (du < to_goal[u]) {
+          to_goal[u] = du;
+          next_hop[u] = v;
+          open.push({du, u});
+        }
+      }
+    }
+  }
+};
+
+// The discrete RRT over the tensor product of the roadmaps.
+class DrrtSearch {
+ public:
+  DrrtSearch(const PlanningProblem& problem, const std::vector<RobotRoadmap>& roadmaps,
+             const MrDrrtParams& params, const PlannerOptions& options, const Deadline& deadline,
+             Rng& rng, MeteredBackend& backend, PlannerStats* stats)
+      : roadmaps_(roadmaps),
+        params_(params),
+        options_(options),
+        deadline_(deadline),
+        rng_(rng),
+        backend_(backend),
+        stats_(*stats),
+        robots_(static_cast<int>(roadmaps.size())),
+        tuples_(robots_) {
+    for (int i = 0; i < robots_; ++i) {
+      offsets_.push_back(composite_dim_);
+      const RobotDescription& d = problem.team->model(i).description();
+      spaces_.push_back({static_cast<int>(d.dof()), d.lower, d.upper});
+      composite_dim_ += spaces_[i].dimension;
+      heuristics_.emplace_back(roadmaps[i]);
+    }
+    goal_.resize(composite_dim_);
+    for (int i = 0; i < robots_; ++i) {
+      std::copy(problem.goal[i].begin(), problem.goal[i].end(), goal_.begin() + offsets_[i]);
+    }
+    q_.resize(composite_dim_);
+    tree_.Init(composite_dim_, std::min<std::size_t>(options.max_nodes, 1 << 14));
+    std::fill(tuples_.probe().begin(), tuples_.probe().end(), 0);  // the start everywhere
+    AddProbe(-1);
+  }
+
+  // Searches until the goal is reached or a limit is hit; on success,
+  // `paths` holds the solution.
+  absl::Status Run(PathSet* paths) {
+    int reached = -1, connected_from = -1, last_connect_try = -1;
+    int greedy_from = -1;  // dRRT*: keep descending while the heuristic improves
+    int best = 0;          // the tree vertex with the smallest heuristic
+    while (reached < 0 && connected_from < 0) {
+      for (int it = 0; it < params_.n_it && reached < 0; ++it) {
+        if (absl::Status s = CheckLimits(); !s.ok()) {
+          if (getenv("DRRT_DEBUG")) {
+            fprintf(stderr, "best %d cost %.3f root %.3f tree %zu:", best, cost_[best], cost_[0], tree_.size());
+            for (int i = 0; i < robots_; ++i) fprintf(stderr, " [v%d h%.2f hop%d]", tuples_.tuple(best)[i], heuristics_[i].to_goal[tuples_.tuple(best)[i]], heuristics_[i].next_hop[tuples_.tuple(best)[i]]);
+            fprintf(stderr, "\n");
+          }
+          return s;
+        }
+        ++stats_.iterations;
+        int parent = -1, node = -1;
+        if (greedy_from < 0 && rng_.Uniform01() < params_.goal_bias) greedy_from = best;
+        if (greedy_from >= 0) {
+          parent = greedy_from;
+          node = Greedy(parent);
+        } else {
+          node = RandomExpansion(&parent);
+        }
+        if (!backend_.ok()) return absl::InternalError(backend_.error().message());
+        greedy_from = node >= 0 && cost_[node] < cost_[parent] ? node : -1;
+        if (node < 0) continue;
+        if (cost_[node] < cost_[best]) best = node;
+        const int* t = tuples_.tuple(node);
+        if (std::all_of(t, t + robots_, [](int v) { return v == 1; })) reached = node;
+      }
+      if (reached >= 0) break;
+      // Connect: the straight composite motion from the vertex nearest to the goal.
+      const int near = tree_.Nearest(goal_.data());
+      if (near == last_connect_try) continue;
+      last_connect_try = near;
+      tree_.Get(near, q_.data());
+      StraightToGoal(q_.data(), &connect_);
+      if (backend_.MotionValidation(connect_)) connected_from = near;
+      if (!backend_.ok()) return absl::InternalError(backend_.error().message());
+    }
+    stats_.nodes += tree_.size();
+    Extract(reached >= 0 ? reached : connected_from, reached < 0, paths);
+    return absl::OkStatus();
+  }
+
+ private:
+  absl::Status CheckLimits() const {
+    if (deadline_.Expired()) {
+      return absl::DeadlineExceededError(
+          absl::StrFormat("time limit reached after %d expansions (%d tree vertices)",
+                          stats_.iterations, tree_.size()));
+    }
+    if (options_.max_iterations != 0 && stats_.iterations >= options_.max_iterations) {
+      return absl::ResourceExhaustedError(
+          absl::StrFormat("iteration cap %d reached", options_.max_iterations));
+    }
+    if (tree_.size() >= options_.max_nodes) {
+      return absl::ResourceExhaustedError(
+          absl::StrFormat("node cap %d reached", options_.max_nodes));
+    }
+    return absl::OkStatus();
+  }
+
+  int AddProbe(int parent) {
+    tuples_.AddProbe();
+    const int* t = tuples_.probe().data();
+    double cost = 0;
+    for (int i = 0; i < robots_; ++i) {
+      const float* v = roadmaps_[i].vertex(t[i]);
+      std::copy(v, v + spaces_[i].dimension, q_.data() + offsets_[i]);
+      cost += heuristics_[i].to_goal[t[i]];
+    }
+    cost_.push_back(cost);
+    return tree_.Add(q_.data(), parent);
+  }
+
+  // Validates the composite edge from `from` to the probe and adds it:
+  // the new node, or -1 when the edge collides.
+  int TryProbe(int from) {
+    CompositeEdgePaths(roadmaps_, absl::MakeConstSpan(tuples_.tuple(from), robots_),
+                       tuples_.probe(), &edge_);
+    if (!backend_.MotionValidation(edge_, CompositeEdgeMvOptions())) return -1;
+    return AddProbe(from);
+  }
+
+  // dRRT's expansion: nearest tree vertex to a uniform sample, then each
+  // robot's direction oracle. -1 when nothing new was added.
+  int RandomExpansion(int* parent) {
+    for (int i = 0; i < robots_; ++i) spaces_[i].Sample(rng_, q_.data() + offsets_[i]);
+    *parent = tree_.Nearest(q_.data());
+    const int* from = tuples_.tuple(*parent);
+    std::vector<int>& to = tuples_.probe();
+    int movers = 0;
+    for (int i = 0; i < robots_; ++i) {
+      to[i] = DirectionOracle(roadmaps_[i], from[i], q_.data() + offsets_[i]);
+      movers += to[i] != from[i];
+    }
+    // Only a new vertex counts: an existing one is no expansion.
+    const std::size_t before = tree_.size();
+    const int node = TryMoves(*parent, movers);
+    return tree_.size() > before ? node : -1;
+  }
+
+  // dRRT*'s informed expansion: every robot takes the next hop of its
+  // shortest roadmap path to its goal. Returns the new node, an existing
+  // node with that tuple, or -1.
+  int Greedy(int from_node) {
+    const int* from = tuples_.tuple(from_node);
+    std::vector<int>& to = tuples_.probe();
+    int movers = 0;
+    for (int i = 0; i < robots_; ++i) {
+      to[i] = heuristics_[i].next_hop[from[i]];
+      movers += to[i] != from[i];
+    }
+    return TryMoves(from_node, movers);
+  }
+
+  // The composite edge from `from_node` to the probe (in which `movers`
+  // robots move); when it collides, once more with a random half of the
+  // moving robots staying put (at least one still moves): robots that get
+  // in each other's way can then pass one after the other. Returns the new
+  // node, an existing node with the probe's tuple, or -1.
+  int TryMoves(int from_node, int movers) {
+    if (movers == 0) return -1;
+    if (const int known = tuples_.ProbeKnown(); known >= 0) return known;
+    if (const int added = TryProbe(from_node); added >= 0 || movers == 1) return added;
+    const int* from = tuples_.tuple(from_node);
+    std::vector<int>& to = tuples_.probe();
+    const int keep = static_cast<int>(rng_.UniformInt(0, movers - 1));
+    for (int i = 0, m = 0; i < robots_; ++i) {
+      if (to[i] == from[i]) continue;
+      if (m++ != keep && rng_.Uniform01() < 0.5f) to[i] = from[i];
+    }
+    if (const int known = tuples_.ProbeKnown(); known >= 0) return known;
+    return TryProbe(from_node);
+  }
+
+  // The straight composite motion from q to the goal, every robot
+  // interpolated over the slowest robot's duration (validated in full).
+  void StraightToGoal(const float* q, PathSet* paths) {
+    int timesteps = 1;
+    for (int i = 0; i < robots_; ++i) {
+      const std::size_t d = spaces_[i].dimension;
+      timesteps =
+          std::max(timesteps, MotionTimesteps({q + offsets_[i], d}, {goal_.data() + offsets_[i], d}));
+    }
+    paths->clear();
+    for (int i = 0; i < robots_; ++i) {
+      paths->push_back(MotionPath(q + offsets_[i], goal_.data() + offsets_[i],
+                                  spaces_[i].dimension, timesteps, &buffer_));
+    }
+  }
+
+  // Root .. `last`, then the connect motion when `connect`; every segment is
+  // rebuilt by the function that built it for validation.
+  void Extract(int last, bool connect, PathSet* paths) {
+    std::vector<int> chain;
+    for (int n = last; n >= 0; n = tree_.parent(n)) chain.push_back(n);
+    std::reverse(chain.begin(), chain.end());
+    std::vector<std::vector<float>> states(robots_);
+    for (int i = 0; i < robots_; ++i) {
+      const float* q = roadmaps_[i].vertex(0);
+      states[i].assign(q, q + spaces_[i].dimension);
+    }
+    auto append = [&](const PathSet& segment) {
+      const std::size_t end = MaxTimesteps(segment);
+      for (int i = 0; i < robots_; ++i) {
+        for (std::size_t t = 1; t < end; ++t) {
+          const float* q = segment[i].StateAt(t);
+          states[i].insert(states[i].end(), q, q + spaces_[i].dimension);
+        }
+      }
+    };
+    for (std::size_t k = 1; k < chain.size(); ++k) {
+      CompositeEdgePaths(roadmaps_, absl::MakeConstSpan(tuples_.tuple(chain[k - 1]), robots_),
+                         absl::MakeConstSpan(tuples_.tuple(chain[k]), robots_), &edge_);
+      append(edge_);
+    }
+    if (connect) append(connect_);
+    paths->clear();
+    for (int i = 0; i < robots_; ++i) {
+      paths->push_back(*RobotPath::FromStates(spaces_[i].dimension, std::move(states[i])));
+    }
+  }
+
+  const std::vector<RobotRoadmap>& roadmaps_;
+  const MrDrrtParams& params_;
+  const PlannerOptions& options_;
+  const Deadline& deadline_;
+  Rng& rng_;
+  MeteredBackend& backend_;
+  PlannerStats& stats_;
+  const int robots_;
+  int composite_dim_ = 0;
+  std::vector<int> offsets_;
+  std::vector<planners_internal::BoxSpace> spaces_;
+  std::vector<GoalHeuristic> heuristics_;
+  std::vector<float> goal_, q_, buffer_;
+  planners_internal::NodeTree tree_;
+  TupleSet tuples_;
+  std::vector<double> cost_;  // per tree node: the summed heuristic
+  PathSet edge_, connect_;
+};
+
+}  // namespace
+
 PlanResult MrDrrtPlanner::Plan(const PlanningProblem& problem, const PlannerOptions& options,
                                ValidationBackend& backend) {
   const Deadline deadline(options.time_limit_seconds);
@@ -317,8 +596,7 @@ PlanResult MrDrrtPlanner::Plan(const PlanningProblem& problem, const PlannerOpti
     result.stats.wall_seconds = deadline.Elapsed();
     return result;
   }
-  const Team& team = *problem.team;
-  const int robots = static_cast<int>(team.size());
+  const int robots = static_cast<int>(problem.team->size());
   MeteredBackend metered(backend, &result.stats.primitives);
   Rng rng(options.seed);
   auto finish = [&](absl::Status s) {
@@ -329,149 +607,20 @@ PlanResult MrDrrtPlanner::Plan(const PlanningProblem& problem, const PlannerOpti
       result.stats.phase_seconds.push_back(
           {"search", result.stats.wall_seconds - result.stats.phase_seconds[0].second});
     }
+    if (!result.status.ok()) result.paths.clear();
     return result;
   };
 
-  // Phase 1: the roadmaps, robot by robot.
   std::vector<RobotRoadmap> roadmaps(robots);
   for (int i = 0; i < robots; ++i) {
     absl::Status s = BuildRoadmap(metered, i, problem.start[i], problem.goal[i], params_, deadline,
                                   rng, &roadmaps[i]);
     if (!s.ok()) return finish(s);
+    result.stats.nodes += roadmaps[i].size();
   }
-  const double roadmap_seconds = deadline.Elapsed();
-  result.stats.phase_seconds.push_back({"roadmap", roadmap_seconds});
-
-  // Phase 2: the discrete RRT over the tensor-product graph.
-  std::vector<int> offsets(robots);
-  std::vector<planners_internal::BoxSpace> spaces(robots);
-  int composite_dim = 0;
-  for (int i = 0; i < robots; ++i) {
-    offsets[i] = composite_dim;
-    const RobotDescription& d = team.model(i).description();
-    spaces[i] = {static_cast<int>(d.dof()), d.lower, d.upper};
-    composite_dim += spaces[i].dimension;
-  }
-  std::vector<float> goal(composite_dim), q_rand(composite_dim), q_node(composite_dim);
-  for (int i = 0; i < robots; ++i) {
-    std::copy(problem.goal[i].begin(), problem.goal[i].end(), goal.begin() + offsets[i]);
-  }
-  auto composite = [&](const int* tuple, float* q) {
-    for (int i = 0; i < robots; ++i) {
-      const float* v = roadmaps[i].vertex(tuple[i]);
-      std::copy(v, v + spaces[i].dimension, q + offsets[i]);
-    }
-  };
-  planners_internal::NodeTree tree;
-  tree.Init(composite_dim, std::min<std::size_t>(options.max_nodes, 1 << 14));
-  TupleSet tuples(robots);
-  std::fill(tuples.probe().begin(), tuples.probe().end(), 0);  // the start: vertex 0 everywhere
-  tuples.AddProbe();
-  composite(tuples.tuple(0), q_node.data());
-  tree.Add(q_node.data(), -1);
-
-  PathSet edge;
-  int reached = -1;           // a tree node at the goal tuple
-  int connected_from = -1;    // a tree node with a valid straight motion to the goal
-  PathSet connect_paths;
-  int last_connect_try = -1;
-  auto at_goal = [&](const int* t) {
-    return std::all_of(t, t + robots, [](int v) { return v == 1; });
-  };
-  std::vector<float> buffer;
-
-  while (reached < 0 && connected_from < 0) {
-    for (int it = 0; it < params_.n_it && reached < 0; ++it) {
-      if (deadline.Expired()) {
-        return finish(absl::DeadlineExceededError(absl::StrFormat(
-            "time limit reached after %d expansions (%d tree vertices)", result.stats.iterations,
-            tree.size())));
-      }
-      if (options.max_iterations != 0 && result.stats.iterations >= options.max_iterations) {
-        return finish(absl::ResourceExhaustedError(
-            absl::StrFormat("iteration cap %d reached", options.max_iterations)));
-      }
-      if (tree.size() >= options.max_nodes) {
-        return finish(absl::ResourceExhaustedError(
-            absl::StrFormat("node cap %d reached", options.max_nodes)));
-      }
-      ++result.stats.iterations;
-      if (rng.Uniform01() < params_.goal_bias) {
-        q_rand = goal;
-      } else {
-        for (int i = 0; i < robots; ++i) spaces[i].Sample(rng, q_rand.data() + offsets[i]);
-      }
-      const int near = tree.Nearest(q_rand.data());
-      const int* from = tuples.tuple(near);
-      std::vector<int>& to = tuples.probe();
-      bool moves = false;
-      for (int i = 0; i < robots; ++i) {
-        to[i] = DirectionOracle(roadmaps[i], from[i], q_rand.data() + offsets[i]);
-        moves |= to[i] != from[i];
-      }
-      if (!moves || tuples.ProbeKnown()) continue;
-      CompositeEdgePaths(roadmaps, absl::MakeConstSpan(from, robots), to, &edge);
-      if (!metered.MotionValidation(edge, CompositeEdgeMvOptions())) {
-        if (!metered.ok()) return finish(absl::OkStatus());
-        continue;
-      }
-      tuples.AddProbe();
-      composite(to.data(), q_node.data());
-      const int added = tree.Add(q_node.data(), near);
-      if (at_goal(to.data())) reached = added;
-    }
-    if (reached >= 0) break;
-    // Connect: the straight composite motion from the vertex nearest to the goal.
-    const int near = tree.Nearest(goal.data());
-    if (near == last_connect_try) continue;
-    last_connect_try = near;
-    tree.Get(near, q_node.data());
-    int timesteps = 1;
-    for (int i = 0; i < robots; ++i) {
-      const std::size_t d = spaces[i].dimension;
-      timesteps = std::max(
-          timesteps, MotionTimesteps({q_node.data() + offsets[i], d}, {goal.data() + offsets[i], d}));
-    }
-    connect_paths.clear();
-    for (int i = 0; i < robots; ++i) {
-      connect_paths.push_back(MotionPath(q_node.data() + offsets[i], goal.data() + offsets[i],
-                                         spaces[i].dimension, timesteps, &buffer));
-    }
-    if (metered.MotionValidation(connect_paths)) connected_from = near;
-    if (!metered.ok()) return finish(absl::OkStatus());
-  }
-  result.stats.nodes = tree.size();
-
-  // Extract: root .. last tree node, then the connect motion if any; every
-  // segment is rebuilt by the function that built it for validation.
-  const int last = reached >= 0 ? reached : connected_from;
-  std::vector<int> chain;
-  for (int n = last; n >= 0; n = tree.parent(n)) chain.push_back(n);
-  std::reverse(chain.begin(), chain.end());
-  std::vector<std::vector<float>> states(robots);
-  for (int i = 0; i < robots; ++i) {
-    const float* q = roadmaps[i].vertex(0);
-    states[i].assign(q, q + spaces[i].dimension);
-  }
-  auto append = [&](const PathSet& segment) {
-    const std::size_t end = MaxTimesteps(segment);
-    for (int i = 0; i < robots; ++i) {
-      for (std::size_t t = 1; t < end; ++t) {
-        const float* q = segment[i].StateAt(t);
-        states[i].insert(states[i].end(), q, q + spaces[i].dimension);
-      }
-    }
-  };
-  for (std::size_t k = 1; k < chain.size(); ++k) {
-    CompositeEdgePaths(roadmaps, absl::MakeConstSpan(tuples.tuple(chain[k - 1]), robots),
-                       absl::MakeConstSpan(tuples.tuple(chain[k]), robots), &edge);
-    append(edge);
-  }
-  if (reached < 0) append(connect_paths);
-  for (int i = 0; i < robots; ++i) {
-    result.paths.push_back(*RobotPath::FromStates(spaces[i].dimension, std::move(states[i])));
-  }
-  return finish(absl::OkStatus());
+  result.stats.phase_seconds.push_back({"roadmap", deadline.Elapsed()});
+  DrrtSearch search(problem, roadmaps, params_, options, deadline, rng, metered, &result.stats);
+  return finish(search.Run(&result.paths));
 }
 
 }  // namespace vamrmp

@@ -10,6 +10,7 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
 #include "planners/composite_rrt_connect.h"
+#include "planners/mr_drrt.h"
 #include "planners/pp_st_rrt.h"
 #include "planners/rrt_connect.h"
 
@@ -101,6 +102,14 @@ absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const std::string& name,
     bind.Int("goal_roots_per_batch", &p.goal_roots_per_batch);
     bind.Int("sample_attempts", &p.sample_attempts);
     planner = std::make_unique<PpStRrtPlanner>(p);
+  } else if (name == "mr_drrt") {
+    MrDrrtParams p;
+    bind.Int("roadmap_size", &p.roadmap_size);
+    bind.Int("k", &p.k);
+    bind.Int("n_it", &p.n_it);
+    bind.Double("goal_bias", &p.goal_bias);
+    bind.Double("max_growth", &p.max_growth);
+    planner = std::make_unique<MrDrrtPlanner>(p);
   } else {
     return absl::InvalidArgumentError(absl::StrFormat("unknown planner '%s' (known: %s)", name,
                                                       absl::StrJoin(PlannerNames(), ", ")));
