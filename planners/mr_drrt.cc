@@ -129,22 +129,11 @@ class RoadmapBuilder {
     std::partial_sort(candidates_.begin(), candidates_.begin() + k, candidates_.end());
     for (std::size_t c = 0; c < k; ++c) {
       const int u = candidates_[c].second;
-      const uint64_t key = (uint64_t(std::min(u, v)) << 32) | uint64_t(std::max(u, v));
-      if (!tested_.insert(key).second) continue;
+      if (!tested_.insert(RobotRoadmap::EdgeKey(u, v)).second) continue;
       if (deadline_.Expired()) return Expired();
-      const float* a = rm.vertex(std::min(u, v));
-      const float* b = rm.vertex(std::max(u, v));
-      const RobotPath edge =
-          MotionPath(a, b, dim, MotionTimesteps({a, std::size_t(dim)}, {b, std::size_t(dim)}),
-                     &buffer_);
-      ++rm.edges_checked;
-      if (backend_.RobotMotionValid(robot_, edge)) {
-        rm.neighbours[u].push_back(v);
-        rm.neighbours[v].push_back(u);
-        components_.Union(u, v);
-      } else {
-        ++rm.edges_rejected;
-      }
+      rm.neighbours[u].push_back(v);
+      rm.neighbours[v].push_back(u);
+      if (params_.lazy || CheckRoadmapEdge(backend_, robot_, u, v, &rm)) components_.Union(u, v);
       if (!backend_.ok()) return absl::InternalError(backend_.error().message());
     }
     return absl::OkStatus();
@@ -160,7 +149,6 @@ class RoadmapBuilder {
   UnionFind components_;
   std::unordered_set<uint64_t> tested_;
   std::vector<std::pair<double, int>> candidates_;
-  std::vector<float> buffer_;
 };
 
 // The direction oracle: from vertex v, the neighbour whose direction makes
@@ -238,7 +226,46 @@ class TupleSet {
   std::vector<int> probe_;
 };
 
+// The states of the roadmap edge u -> v on the robot's 1/128 grid. They are
+// computed from the lower vertex id to the higher one and reversed when the
+// edge is taken the other way, so a robot crossing an edge in either
+// direction is at exactly the states RobotMotionValid checked (interpolating
+// from the other end would round differently).
+RobotPath RoadmapEdgePath(const RobotRoadmap& rm, int u, int v) {
+  const int dim = rm.dimension;
+  const float* a = rm.vertex(std::min(u, v));
+  const float* b = rm.vertex(std::max(u, v));
+  std::vector<float> states(a, a + dim);
+  planners_internal::AppendMotionStates(
+      a, b, dim, MotionTimesteps({a, std::size_t(dim)}, {b, std::size_t(dim)}), &states);
+  if (u > v) {
+    const std::size_t n = states.size() / dim;
+    for (std::size_t t = 0; t < n / 2; ++t) {
+      std::swap_ranges(states.begin() + t * dim, states.begin() + (t + 1) * dim,
+                       states.begin() + (n - 1 - t) * dim);
+    }
+  }
+  return *RobotPath::FromStates(dim, std::move(states));
+}
+
 }  // namespace
+
+bool CheckRoadmapEdge(MeteredBackend& backend, int robot, int u, int v, RobotRoadmap* rm) {
+  const uint64_t key = RobotRoadmap::EdgeKey(u, v);
+  if (rm->checked.count(key) != 0) return true;
+  const RobotPath edge = RoadmapEdgePath(*rm, u, v);
+  ++rm->edges_checked;
+  if (backend.RobotMotionValid(robot, edge)) {
+    rm->checked.insert(key);
+    return true;
+  }
+  ++rm->edges_rejected;
+  for (auto [x, y] : {std::pair<int, int>{u, v}, {v, u}}) {
+    std::vector<int>& n = rm->neighbours[x];
+    n.erase(std::remove(n.begin(), n.end(), y), n.end());
+  }
+  return false;
+}
 
 bool RobotRoadmap::Connected() const {
   std::vector<bool> seen(neighbours.size(), false);
@@ -292,21 +319,14 @@ MvOptions CompositeEdgeMvOptions() {
 
 void CompositeEdgePaths(absl::Span<const RobotRoadmap> roadmaps, absl::Span<const int> from,
                         absl::Span<const int> to, PathSet* paths) {
-  std::vector<float> buffer;
   paths->clear();
   for (std::size_t i = 0; i < roadmaps.size(); ++i) {
-    const RobotRoadmap& rm = roadmaps[i];
-    const int dim = rm.dimension;
-    const float* a = rm.vertex(from[i]);
-    const float* b = rm.vertex(to[i]);
-    const int timesteps =
-        from[i] == to[i] ? 0 : MotionTimesteps({a, std::size_t(dim)}, {b, std::size_t(dim)});
-    if (timesteps == 0) {
-      RobotPath stay(dim);
-      stay.Append(a);
+    if (from[i] == to[i]) {
+      RobotPath stay(roadmaps[i].dimension);
+      stay.Append(roadmaps[i].vertex(from[i]));
       paths->push_back(std::move(stay));
     } else {
-      paths->push_back(MotionPath(a, b, dim, timesteps, &buffer));
+      paths->push_back(RoadmapEdgePath(roadmaps[i], from[i], to[i]));
     }
   }
 }
@@ -348,7 +368,7 @@ struct GoalHeuristic {
 // The discrete RRT over the tensor product of the roadmaps.
 class DrrtSearch {
  public:
-  DrrtSearch(const PlanningProblem& problem, const std::vector<RobotRoadmap>& roadmaps,
+  DrrtSearch(const PlanningProblem& problem, std::vector<RobotRoadmap>& roadmaps,
              const MrDrrtParams& params, const PlannerOptions& options, const Deadline& deadline,
              Rng& rng, MeteredBackend& backend, PlannerStats* stats)
       : roadmaps_(roadmaps),
@@ -382,20 +402,19 @@ class DrrtSearch {
   absl::Status Run(PathSet* paths) {
     int reached = -1, connected_from = -1, last_connect_try = -1;
     int greedy_from = -1;  // dRRT*: keep descending while the heuristic improves
-    int best = 0;          // the tree vertex with the smallest heuristic
     while (reached < 0 && connected_from < 0) {
       for (int it = 0; it < params_.n_it && reached < 0; ++it) {
         if (absl::Status s = CheckLimits(); !s.ok()) {
           if (getenv("DRRT_DEBUG")) {
-            fprintf(stderr, "best %d cost %.3f root %.3f tree %zu:", best, cost_[best], cost_[0], tree_.size());
-            for (int i = 0; i < robots_; ++i) fprintf(stderr, " [v%d h%.2f hop%d]", tuples_.tuple(best)[i], heuristics_[i].to_goal[tuples_.tuple(best)[i]], heuristics_[i].next_hop[tuples_.tuple(best)[i]]);
+            fprintf(stderr, "best %d cost %.3f root %.3f tree %zu:", best_, cost_[best_], cost_[0], tree_.size());
+            for (int i = 0; i < robots_; ++i) fprintf(stderr, " [v%d h%.2f hop%d]", tuples_.tuple(best_)[i], heuristics_[i].to_goal[tuples_.tuple(best_)[i]], heuristics_[i].next_hop[tuples_.tuple(best_)[i]]);
             fprintf(stderr, "\n");
           }
           return s;
         }
         ++stats_.iterations;
         int parent = -1, node = -1;
-        if (greedy_from < 0 && rng_.Uniform01() < params_.goal_bias) greedy_from = best;
+        if (greedy_from < 0 && rng_.Uniform01() < params_.goal_bias) greedy_from = best_;
         if (greedy_from >= 0) {
           parent = greedy_from;
           node = Greedy(parent);
@@ -405,7 +424,7 @@ class DrrtSearch {
         if (!backend_.ok()) return absl::InternalError(backend_.error().message());
         greedy_from = node >= 0 && cost_[node] < cost_[parent] ? node : -1;
         if (node < 0) continue;
-        if (cost_[node] < cost_[best]) best = node;
+        if (cost_[node] < cost_[best_]) best_ = node;
         const int* t = tuples_.tuple(node);
         if (std::all_of(t, t + robots_, [](int v) { return v == 1; })) reached = node;
       }
@@ -457,11 +476,42 @@ class DrrtSearch {
 
   // Validates the composite edge from `from` to the probe and adds it:
   // the new node, or -1 when the edge collides.
+  // A moving robot whose (lazy) roadmap edge fails its check stays put
+  // instead; then the probe may name an existing node, which is returned.
   int TryProbe(int from) {
-    CompositeEdgePaths(roadmaps_, absl::MakeConstSpan(tuples_.tuple(from), robots_),
-                       tuples_.probe(), &edge_);
+    const int* t = tuples_.tuple(from);
+    std::vector<int>& to = tuples_.probe();
+    bool moves = false, removed = false;
+    for (int i = 0; i < robots_; ++i) {
+      if (to[i] == t[i]) continue;
+      if (CheckRoadmapEdge(backend_, i, t[i], to[i], &roadmaps_[i])) {
+        moves = true;
+        continue;
+      }
+      if (!backend_.ok()) return -1;
+      to[i] = t[i];
+      heuristics_[i] = GoalHeuristic(roadmaps_[i]);
+      removed = true;
+    }
+    if (removed) UpdateCosts();
+    if (!moves) return -1;
+    if (removed) {
+      if (const int known = tuples_.ProbeKnown(); known >= 0) return known;
+    }
+    CompositeEdgePaths(roadmaps_, absl::MakeConstSpan(t, robots_), to, &edge_);
     if (!backend_.MotionValidation(edge_, CompositeEdgeMvOptions())) return -1;
     return AddProbe(from);
+  }
+
+  // After a roadmap edge was removed: every node's heuristic, and the best.
+  void UpdateCosts() {
+    for (std::size_t n = 0; n < cost_.size(); ++n) {
+      const int* t = tuples_.tuple(static_cast<int>(n));
+      double cost = 0;
+      for (int i = 0; i < robots_; ++i) cost += heuristics_[i].to_goal[t[i]];
+      cost_[n] = cost;
+    }
+    best_ = static_cast<int>(std::min_element(cost_.begin(), cost_.end()) - cost_.begin());
   }
 
   // dRRT's expansion: nearest tree vertex to a uniform sample, then each
@@ -564,7 +614,7 @@ class DrrtSearch {
     }
   }
 
-  const std::vector<RobotRoadmap>& roadmaps_;
+  std::vector<RobotRoadmap>& roadmaps_;  // lazy edges are checked (or removed) as used
   const MrDrrtParams& params_;
   const PlannerOptions& options_;
   const Deadline& deadline_;
@@ -580,6 +630,7 @@ class DrrtSearch {
   planners_internal::NodeTree tree_;
   TupleSet tuples_;
   std::vector<double> cost_;  // per tree node: the summed heuristic
+  int best_ = 0;              // the tree node of smallest cost_
   PathSet edge_, connect_;
 };
 

@@ -32,8 +32,10 @@
 #ifndef VAMRMP_PLANNERS_MR_DRRT_H_
 #define VAMRMP_PLANNERS_MR_DRRT_H_
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -58,21 +60,41 @@ struct MrDrrtParams {
   // roadmap grows by roadmap_size / 4 samples at a time up to this multiple
   // of roadmap_size.
   double max_growth = 4.0;
+  // Lazy roadmap (Lazy PRM): edges join the k nearest vertices unchecked
+  // and are validated with RobotMotionValid the first time the search moves
+  // a robot along them; an edge that fails is removed and the robot's goal
+  // distances are recomputed. The search moves robots only along checked
+  // edges either way; lazy = false checks every edge while building.
+  bool lazy = true;
 };
 
 // A PRM roadmap of one robot: vertices (0 = start, 1 = goal) and undirected
-// edges whose motions passed RobotMotionValid on the 1/128 grid.
+// edges, each either checked (its motion passed RobotMotionValid on the
+// 1/128 grid) or, in a lazy roadmap, a candidate not checked yet. Edges
+// that failed their check are not in `neighbours`.
 struct RobotRoadmap {
   int dimension = 0;
   std::vector<float> vertices;               // vertex-major: vertices[v * dimension + j]
   std::vector<std::vector<int>> neighbours;  // ascending vertex ids
+  std::unordered_set<uint64_t> checked;      // EdgeKey of every checked edge
   uint64_t edges_checked = 0, edges_rejected = 0;
 
   int size() const { return static_cast<int>(neighbours.size()); }
   const float* vertex(int v) const { return vertices.data() + std::size_t(v) * dimension; }
-  // True iff start and goal are in one connected component.
+  static uint64_t EdgeKey(int u, int v) {
+    return (uint64_t(std::min(u, v)) << 32) | uint64_t(std::max(u, v));
+  }
+  bool Checked(int u, int v) const { return checked.count(EdgeKey(u, v)) != 0; }
+  // True iff start and goal are in one connected component (checked and
+  // candidate edges).
   bool Connected() const;
 };
+
+// Checks the roadmap edge u - v of `robot` with RobotMotionValid unless it
+// was checked before; a failing edge is removed from the roadmap. Returns
+// whether the edge is valid (false also on a backend error: see
+// backend.ok()).
+bool CheckRoadmapEdge(MeteredBackend& backend, int robot, int u, int v, RobotRoadmap* roadmap);
 
 // Builds robot `robot`'s roadmap from `start` and `goal` (trusted: the
 // Planner boundary checked them). kDeadlineExceeded when the deadline passes,

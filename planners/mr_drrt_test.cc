@@ -26,10 +26,11 @@ PlannerOptions Options(uint64_t seed) {
   return o;
 }
 
-MrDrrtParams Params(int roadmap_size, int k) {
+MrDrrtParams Params(int roadmap_size, int k, bool lazy = true) {
   MrDrrtParams p;
   p.roadmap_size = roadmap_size;
   p.k = k;
+  p.lazy = lazy;
   return p;
 }
 
@@ -63,6 +64,21 @@ void ExpectRoadmapSound(const PlanningProblem& p, int robot, const MrDrrtParams&
   EXPECT_GT(edges, params.roadmap_size / 2);
   EXPECT_GT(rm.edges_rejected, 0u);
   EXPECT_EQ(rm.edges_checked - rm.edges_rejected, uint64_t(edges));
+  EXPECT_EQ(rm.checked.size(), std::size_t(edges));
+}
+
+// A lazy roadmap, then every candidate edge checked as the search would.
+void CheckEveryEdge(MeteredBackend& metered, int robot, RobotRoadmap* rm) {
+  EXPECT_EQ(rm->edges_checked, 0u);
+  for (int v = 0; v < rm->size(); ++v) {
+    const std::vector<int> candidates = rm->neighbours[v];
+    for (const int u : candidates) {
+      const bool before = rm->Checked(u, v);
+      const bool valid = CheckRoadmapEdge(metered, robot, v, u, rm);
+      EXPECT_TRUE(!before || valid);
+      EXPECT_EQ(valid, rm->Checked(u, v));
+    }
+  }
 }
 
 TEST(MrDrrtRoadmapTest, NeverAcceptsAnEdgeThroughTheWall) {
@@ -72,19 +88,30 @@ TEST(MrDrrtRoadmapTest, NeverAcceptsAnEdgeThroughTheWall) {
   std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
   PrimitiveStats stats;
   MeteredBackend metered(*mv, &stats);
-  const MrDrrtParams params = Params(150, 10);
-  Rng rng(3);
-  RobotRoadmap rm;
-  ASSERT_TRUE(BuildRoadmap(metered, 0, p.start[0], p.goal[0], params, Deadline(60), rng, &rm).ok());
-  // Not connected, so it grew to its cap.
-  EXPECT_FALSE(rm.Connected());
-  EXPECT_EQ(rm.size(), static_cast<int>(params.max_growth * params.roadmap_size));
-  for (int v = 0; v < rm.size(); ++v) {
-    for (const int u : rm.neighbours[v]) {
-      EXPECT_EQ(rm.vertex(v)[1] > 0, rm.vertex(u)[1] > 0) << "edge " << v << " - " << u;
+  for (const bool lazy : {false, true}) {
+    const MrDrrtParams params = Params(150, 10, lazy);
+    Rng rng(3);
+    RobotRoadmap rm;
+    ASSERT_TRUE(
+        BuildRoadmap(metered, 0, p.start[0], p.goal[0], params, Deadline(60), rng, &rm).ok());
+    if (lazy) {
+      // Unchecked edges join the two sides, so the roadmap did not grow;
+      // check every edge as the search would.
+      EXPECT_TRUE(rm.Connected());
+      EXPECT_EQ(rm.size(), params.roadmap_size);
+      CheckEveryEdge(metered, 0, &rm);
+    } else {
+      // Not connected, so it grew to its cap.
+      EXPECT_EQ(rm.size(), static_cast<int>(params.max_growth * params.roadmap_size));
     }
+    EXPECT_FALSE(rm.Connected());
+    for (int v = 0; v < rm.size(); ++v) {
+      for (const int u : rm.neighbours[v]) {
+        EXPECT_EQ(rm.vertex(v)[1] > 0, rm.vertex(u)[1] > 0) << "edge " << v << " - " << u;
+      }
+    }
+    ExpectRoadmapSound(p, 0, params, rm);
   }
-  ExpectRoadmapSound(p, 0, params, rm);
 }
 
 TEST(MrDrrtRoadmapTest, PandaEdgesPassTheBruteForce) {
@@ -92,7 +119,7 @@ TEST(MrDrrtRoadmapTest, PandaEdgesPassTheBruteForce) {
   std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
   PrimitiveStats stats;
   MeteredBackend metered(*mv, &stats);
-  const MrDrrtParams params = Params(120, 8);
+  const MrDrrtParams params = Params(120, 8, /*lazy=*/false);
   Rng rng(1);
   RobotRoadmap rm;
   ASSERT_TRUE(BuildRoadmap(metered, 1, p.start[1], p.goal[1], params, Deadline(60), rng, &rm).ok());
@@ -102,6 +129,20 @@ TEST(MrDrrtRoadmapTest, PandaEdgesPassTheBruteForce) {
   EXPECT_EQ(stats.mv_calls, 0u);  // single-robot primitives only
   EXPECT_EQ(stats.robot_motion_calls, rm.edges_checked);
   ExpectRoadmapSound(p, 1, params, rm);
+}
+
+TEST(MrDrrtRoadmapTest, LazyEdgesAreCheckedWhenUsed) {
+  const PlanningProblem p = RandomProblem(PandaRing(2), 5);
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  PrimitiveStats stats;
+  MeteredBackend metered(*mv, &stats);
+  const MrDrrtParams params = Params(120, 8);
+  Rng rng(1);
+  RobotRoadmap rm;
+  ASSERT_TRUE(BuildRoadmap(metered, 0, p.start[0], p.goal[0], params, Deadline(60), rng, &rm).ok());
+  EXPECT_EQ(stats.robot_motion_calls, 0u);
+  CheckEveryEdge(metered, 0, &rm);
+  ExpectRoadmapSound(p, 0, params, rm);
 }
 
 // Two discs on hand-made roadmaps of two vertices each (start 0, goal 1).
