@@ -298,6 +298,9 @@ absl::Status ValidateMrDrrtParams(const MrDrrtParams& p) {
     return absl::InvalidArgumentError(
         absl::StrFormat("goal_bias must be in [0, 1], got %f", p.goal_bias));
   }
+  if (!(p.detour >= 0 && p.detour <= 1)) {
+    return absl::InvalidArgumentError(absl::StrFormat("detour must be in [0, 1], got %f", p.detour));
+  }
   if (!(p.max_growth >= 1) || p.max_growth > 1000) {
     return absl::InvalidArgumentError(
         absl::StrFormat("max_growth must be in [1, 1000], got %f", p.max_growth));
@@ -400,43 +403,50 @@ class DrrtSearch {
   // Searches until the goal is reached or a limit is hit; on success,
   // `paths` holds the solution.
   absl::Status Run(PathSet* paths) {
-    int reached = -1, connected_from = -1, last_connect_try = -1;
+    int reached = -1, connected_from = -1;
     int greedy_from = -1;  // dRRT*: keep descending while the heuristic improves
     while (reached < 0 && connected_from < 0) {
       for (int it = 0; it < params_.n_it && reached < 0; ++it) {
-        if (absl::Status s = CheckLimits(); !s.ok()) {
-          if (getenv("DRRT_DEBUG")) {
-            fprintf(stderr, "best %d cost %.3f root %.3f tree %zu:", best_, cost_[best_], cost_[0], tree_.size());
-            for (int i = 0; i < robots_; ++i) fprintf(stderr, " [v%d h%.2f hop%d]", tuples_.tuple(best_)[i], heuristics_[i].to_goal[tuples_.tuple(best_)[i]], heuristics_[i].next_hop[tuples_.tuple(best_)[i]]);
-            fprintf(stderr, "\n");
-          }
-          return s;
-        }
+        if (absl::Status s = CheckLimits(); !s.ok()) return s;
         ++stats_.iterations;
-        int parent = -1, node = -1;
+        int node = -1;
         if (greedy_from < 0 && rng_.Uniform01() < params_.goal_bias) greedy_from = best_;
         if (greedy_from >= 0) {
-          parent = greedy_from;
-          node = Greedy(parent);
+          const int from = greedy_from;
+          node = Greedy(from);
+          greedy_from = node >= 0 && cost_[node] < cost_[from] ? node : -1;
+          if (greedy_from < 0 && rng_.Uniform01() < params_.detour) {
+            // Stuck: one or two robots step towards a random sample, and the
+            // descent goes on from there (around the robot in the way).
+            int parent = from;
+            node = RandomExpansion(1 + static_cast<int>(rng_.UniformInt(0, 1)), &parent);
+            greedy_from = node;
+          }
         } else {
-          node = RandomExpansion(&parent);
+          int parent = -1;
+          node = RandomExpansion(robots_, &parent);
+          greedy_from = node >= 0 && cost_[node] < cost_[parent] ? node : -1;
         }
         if (!backend_.ok()) return absl::InternalError(backend_.error().message());
-        greedy_from = node >= 0 && cost_[node] < cost_[parent] ? node : -1;
         if (node < 0) continue;
         if (cost_[node] < cost_[best_]) best_ = node;
         const int* t = tuples_.tuple(node);
         if (std::all_of(t, t + robots_, [](int v) { return v == 1; })) reached = node;
       }
       if (reached >= 0) break;
-      // Connect: the straight composite motion from the vertex nearest to the goal.
-      const int near = tree_.Nearest(goal_.data());
-      if (near == last_connect_try) continue;
-      last_connect_try = near;
-      tree_.Get(near, q_.data());
-      StraightToGoal(q_.data(), &connect_);
-      if (backend_.MotionValidation(connect_)) connected_from = near;
-      if (!backend_.ok()) return absl::InternalError(backend_.error().message());
+      // Connect: the straight composite motion to the goal from the vertex
+      // nearest to it and from the one of smallest heuristic, each tried once.
+      for (const int from : {static_cast<int>(tree_.Nearest(goal_.data())), best_}) {
+        if (connect_tried_[from]) continue;
+        connect_tried_[from] = true;
+        tree_.Get(from, q_.data());
+        StraightToGoal(q_.data(), &connect_);
+        if (backend_.MotionValidation(connect_)) {
+          connected_from = from;
+          break;
+        }
+        if (!backend_.ok()) return absl::InternalError(backend_.error().message());
+      }
     }
     stats_.nodes += tree_.size();
     Extract(reached >= 0 ? reached : connected_from, reached < 0, paths);
@@ -471,6 +481,7 @@ class DrrtSearch {
       cost += heuristics_[i].to_goal[t[i]];
     }
     cost_.push_back(cost);
+    connect_tried_.push_back(false);
     return tree_.Add(q_.data(), parent);
   }
 
@@ -514,21 +525,29 @@ class DrrtSearch {
     best_ = static_cast<int>(std::min_element(cost_.begin(), cost_.end()) - cost_.begin());
   }
 
-  // dRRT's expansion: nearest tree vertex to a uniform sample, then each
-  // robot's direction oracle. -1 when nothing new was added.
-  int RandomExpansion(int* parent) {
+  // dRRT's expansion: a uniform sample, the tree vertex nearest to it
+  // (unless *parent >= 0 names the vertex to expand), then each robot's
+  // direction oracle; with movers < robots, only that many robots, chosen at
+  // random, move. Returns a new node or -1.
+  int RandomExpansion(int movers, int* parent) {
     for (int i = 0; i < robots_; ++i) spaces_[i].Sample(rng_, q_.data() + offsets_[i]);
-    *parent = tree_.Nearest(q_.data());
+    if (*parent < 0) *parent = tree_.Nearest(q_.data());
     const int* from = tuples_.tuple(*parent);
     std::vector<int>& to = tuples_.probe();
-    int movers = 0;
-    for (int i = 0; i < robots_; ++i) {
-      to[i] = DirectionOracle(roadmaps_[i], from[i], q_.data() + offsets_[i]);
-      movers += to[i] != from[i];
+    std::copy(from, from + robots_, to.begin());
+    if (movers >= robots_) {
+      for (int i = 0; i < robots_; ++i) to[i] = DirectionOracle(roadmaps_[i], from[i], q_.data() + offsets_[i]);
+    } else {
+      for (int m = 0; m < movers; ++m) {
+        const int i = static_cast<int>(rng_.UniformInt(0, robots_ - 1));
+        to[i] = DirectionOracle(roadmaps_[i], from[i], q_.data() + offsets_[i]);
+      }
     }
+    int moving = 0;
+    for (int i = 0; i < robots_; ++i) moving += to[i] != from[i];
     // Only a new vertex counts: an existing one is no expansion.
     const std::size_t before = tree_.size();
-    const int node = TryMoves(*parent, movers);
+    const int node = TryMoves(*parent, moving);
     return tree_.size() > before ? node : -1;
   }
 
@@ -631,6 +650,7 @@ class DrrtSearch {
   TupleSet tuples_;
   std::vector<double> cost_;  // per tree node: the summed heuristic
   int best_ = 0;              // the tree node of smallest cost_
+  std::vector<bool> connect_tried_;  // per tree node
   PathSet edge_, connect_;
 };
 

@@ -48,7 +48,7 @@ namespace vamrmp {
 
 struct MrDrrtParams {
   // Valid vertices per robot roadmap (start and goal included).
-  int roadmap_size = 400;
+  int roadmap_size = 100;
   // Each vertex is connected to its k nearest vertices (edges validated).
   int k = 10;
   // Expansions per round, between two connect-to-goal attempts.
@@ -56,6 +56,10 @@ struct MrDrrtParams {
   // Probability that an expansion aims at the goal instead of a uniform
   // sample: a robot whose roadmap neighbour leads towards its goal takes it.
   double goal_bias = 0.05;
+  // Probability that a stuck descent (its next composite step collides or
+  // does not improve) continues from a detour: one or two random robots
+  // step towards a uniform sample, then the descent resumes from there.
+  double detour = 1.0;
   // When start and goal of a robot end up in different components, the
   // roadmap grows by roadmap_size / 4 samples at a time up to this multiple
   // of roadmap_size.
