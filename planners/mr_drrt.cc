@@ -60,33 +60,39 @@ class RoadmapBuilder {
         params_(params),
         deadline_(deadline),
         rng_(rng),
-        roadmap_(*roadmap) {
+        roadmap_(*roadmap),
+        cap_(std::max(params.roadmap_size,
+                      static_cast<int>(std::ceil(params.max_growth * params.roadmap_size)))),
+        growth_(std::max(1, params.roadmap_size / 4)) {
     const RobotDescription& d = backend.backend().team().model(robot).description();
     space_ = {static_cast<int>(d.dof()), d.lower, d.upper};
   }
 
   absl::Status Build(absl::Span<const float> start, absl::Span<const float> goal) {
-    RobotRoadmap& rm = roadmap_;
-    rm = RobotRoadmap();
-    rm.dimension = space_.dimension;
+    roadmap_ = RobotRoadmap();
+    roadmap_.dimension = space_.dimension;
     AddVertex(start.data());
     AddVertex(goal.data());
-    const int target = std::max(2, params_.roadmap_size);
-    const int cap = std::max(target, static_cast<int>(std::ceil(params_.max_growth * target)));
-    const int growth = std::max(1, target / 4);
-    int connected_up_to = 0;
-    for (int goal_size = target;; goal_size = std::min(cap, rm.size() + growth)) {
-      if (absl::Status s = Sample(goal_size); !s.ok()) return s;
-      for (int v = connected_up_to; v < rm.size(); ++v) {
-        if (absl::Status s = Connect(v); !s.ok()) return s;
-      }
-      const bool grew = rm.size() > connected_up_to;
-      connected_up_to = rm.size();
-      // Stop when connected, at the cap, or when sampling found nothing new.
-      if (components_.Find(0) == components_.Find(1) || rm.size() >= cap || !grew) break;
+    if (absl::Status s = AddSamples(std::max(2, params_.roadmap_size)); !s.ok()) return s;
+    // An eager roadmap knows its components: grow until start and goal
+    // share one (a lazy one grows during the search, see Repair).
+    while (!params_.lazy && components_.Find(0) != components_.Find(1)) {
+      const int before = roadmap_.size();
+      if (absl::Status s = AddSamples(std::min(cap_, before + growth_)); !s.ok()) return s;
+      if (roadmap_.size() == before) break;  // at the cap, or no free sample found
     }
-    for (std::vector<int>& n : rm.neighbours) std::sort(n.begin(), n.end());
     return absl::OkStatus();
+  }
+
+  // After lazy edges failed and the start no longer reaches the goal: k
+  // more candidate edges from the start and the goal, and growth_ more
+  // vertices while under the cap. The deadline and backend errors surface
+  // in the caller's next limit check.
+  void Repair() {
+    for (const int v : {0, 1}) {
+      if (!Connect(v).ok()) return;
+    }
+    if (roadmap_.size() < cap_) (void)AddSamples(std::min(cap_, roadmap_.size() + growth_));
   }
 
  private:
@@ -94,6 +100,7 @@ class RoadmapBuilder {
     roadmap_.vertices.insert(roadmap_.vertices.end(), q, q + space_.dimension);
     roadmap_.neighbours.emplace_back();
     components_.Add();
+    paired_.push_back(0);
   }
 
   absl::Status Expired() const {
@@ -103,8 +110,9 @@ class RoadmapBuilder {
   }
 
   // Adds valid samples until the roadmap has `size` vertices (or the
-  // attempts run out).
-  absl::Status Sample(int size) {
+  // attempts run out), then connects each new vertex.
+  absl::Status AddSamples(int size) {
+    const int first = roadmap_.size() == 2 ? 0 : roadmap_.size();
     std::vector<float> q(space_.dimension);
     const int64_t max_attempts = int64_t{kSampleAttemptsPerVertex} * (size - roadmap_.size());
     for (int64_t attempt = 0; roadmap_.size() < size && attempt < max_attempts; ++attempt) {
@@ -113,11 +121,14 @@ class RoadmapBuilder {
       if (backend_.StateValid(robot_, q)) AddVertex(q.data());
       if (!backend_.ok()) return absl::InternalError(backend_.error().message());
     }
+    for (int v = first; v < roadmap_.size(); ++v) {
+      if (absl::Status s = Connect(v); !s.ok()) return s;
+    }
     return absl::OkStatus();
   }
 
-  // Edges from v to its k nearest vertices (ties to the lower id), each
-  // pair checked once over the whole build.
+  // Edges from v to its k nearest vertices not paired with it before (ties
+  // to the lower id): each pair is an edge candidate at most once.
   absl::Status Connect(int v) {
     RobotRoadmap& rm = roadmap_;
     const int dim = space_.dimension;
@@ -125,11 +136,15 @@ class RoadmapBuilder {
     for (int u = 0; u < rm.size(); ++u) {
       if (u != v) candidates_.push_back({SquaredDistance(rm.vertex(u), rm.vertex(v), dim), u});
     }
-    const std::size_t k = std::min<std::size_t>(params_.k, candidates_.size());
+    const std::size_t k =
+        std::min<std::size_t>(params_.k + paired_[v], candidates_.size());
     std::partial_sort(candidates_.begin(), candidates_.begin() + k, candidates_.end());
-    for (std::size_t c = 0; c < k; ++c) {
+    for (std::size_t c = 0, added = 0; c < k && added < std::size_t(params_.k); ++c) {
       const int u = candidates_[c].second;
       if (!tested_.insert(RobotRoadmap::EdgeKey(u, v)).second) continue;
+      ++added;
+      ++paired_[u];
+      ++paired_[v];
       if (deadline_.Expired()) return Expired();
       rm.neighbours[u].push_back(v);
       rm.neighbours[v].push_back(u);
@@ -147,7 +162,9 @@ class RoadmapBuilder {
   RobotRoadmap& roadmap_;
   planners_internal::BoxSpace space_;
   UnionFind components_;
+  const int cap_, growth_;   // vertex cap, and vertices added per growth step
   std::unordered_set<uint64_t> tested_;
+  std::vector<int> paired_;  // per vertex: candidate pairs it is in
   std::vector<std::pair<double, int>> candidates_;
 };
 
@@ -372,9 +389,10 @@ struct GoalHeuristic {
 class DrrtSearch {
  public:
   DrrtSearch(const PlanningProblem& problem, std::vector<RobotRoadmap>& roadmaps,
-             const MrDrrtParams& params, const PlannerOptions& options, const Deadline& deadline,
+             std::vector<RoadmapBuilder>& builders, const MrDrrtParams& params, const PlannerOptions& options, const Deadline& deadline,
              Rng& rng, MeteredBackend& backend, PlannerStats* stats)
       : roadmaps_(roadmaps),
+        builders_(builders),
         params_(params),
         options_(options),
         deadline_(deadline),
@@ -388,7 +406,7 @@ class DrrtSearch {
       const RobotDescription& d = problem.team->model(i).description();
       spaces_.push_back({static_cast<int>(d.dof()), d.lower, d.upper});
       composite_dim_ += spaces_[i].dimension;
-      heuristics_.emplace_back(roadmaps[i]);
+      heuristics_.push_back(Heuristic(i));
     }
     goal_.resize(composite_dim_);
     for (int i = 0; i < robots_; ++i) {
@@ -501,7 +519,7 @@ class DrrtSearch {
       }
       if (!backend_.ok()) return -1;
       to[i] = t[i];
-      heuristics_[i] = GoalHeuristic(roadmaps_[i]);
+      heuristics_[i] = Heuristic(i);
       removed = true;
     }
     if (removed) UpdateCosts();
@@ -512,6 +530,17 @@ class DrrtSearch {
     CompositeEdgePaths(roadmaps_, absl::MakeConstSpan(t, robots_), to, &edge_);
     if (!backend_.MotionValidation(edge_, CompositeEdgeMvOptions())) return -1;
     return AddProbe(from);
+  }
+
+  // Robot i's distances to its goal; a roadmap whose start no longer
+  // reaches the goal (its lazy edges failed) is repaired first.
+  GoalHeuristic Heuristic(int i) {
+    GoalHeuristic h(roadmaps_[i]);
+    if (std::isinf(h.to_goal[0])) {
+      builders_[i].Repair();
+      h = GoalHeuristic(roadmaps_[i]);
+    }
+    return h;
   }
 
   // After a roadmap edge was removed: every node's heuristic, and the best.
@@ -634,6 +663,7 @@ class DrrtSearch {
   }
 
   std::vector<RobotRoadmap>& roadmaps_;  // lazy edges are checked (or removed) as used
+  std::vector<RoadmapBuilder>& builders_;
   const MrDrrtParams& params_;
   const PlannerOptions& options_;
   const Deadline& deadline_;
@@ -683,15 +713,20 @@ PlanResult MrDrrtPlanner::Plan(const PlanningProblem& problem, const PlannerOpti
   };
 
   std::vector<RobotRoadmap> roadmaps(robots);
+  std::vector<RoadmapBuilder> builders;
+  builders.reserve(robots);
   for (int i = 0; i < robots; ++i) {
-    absl::Status s = BuildRoadmap(metered, i, problem.start[i], problem.goal[i], params_, deadline,
-                                  rng, &roadmaps[i]);
-    if (!s.ok()) return finish(s);
-    result.stats.nodes += roadmaps[i].size();
+    builders.emplace_back(metered, i, params_, deadline, rng, &roadmaps[i]);
+    if (absl::Status s = builders[i].Build(problem.start[i], problem.goal[i]); !s.ok()) {
+      return finish(s);
+    }
   }
   result.stats.phase_seconds.push_back({"roadmap", deadline.Elapsed()});
-  DrrtSearch search(problem, roadmaps, params_, options, deadline, rng, metered, &result.stats);
-  return finish(search.Run(&result.paths));
+  DrrtSearch search(problem, roadmaps, builders, params_, options, deadline, rng, metered,
+                    &result.stats);
+  absl::Status s = search.Run(&result.paths);
+  for (const RobotRoadmap& rm : roadmaps) result.stats.nodes += rm.size();
+  return finish(s);
 }
 
 }  // namespace vamrmp

@@ -79,7 +79,7 @@ struct MrDrrtParams {
 struct RobotRoadmap {
   int dimension = 0;
   std::vector<float> vertices;               // vertex-major: vertices[v * dimension + j]
-  std::vector<std::vector<int>> neighbours;  // ascending vertex ids
+  std::vector<std::vector<int>> neighbours;  // in the order the edges were made
   std::unordered_set<uint64_t> checked;      // EdgeKey of every checked edge
   uint64_t edges_checked = 0, edges_rejected = 0;
 
