@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <queue>
@@ -10,13 +11,11 @@
 #include <utility>
 
 #include "absl/strings/str_format.h"
-#include "planners/internal/discretise.h"
-#include "planners/internal/rrt_connect_core.h"
+#include "planners/node_store.h"
+#include "planners/sampler.h"
 
 namespace vamrmp {
 namespace {
-
-using planners_internal::MotionPath;
 
 // Rejection sampling gives up on a roadmap after this many draws per
 // missing vertex: a robot whose free space is that small is better served
@@ -30,6 +29,25 @@ double SquaredDistance(const float* a, const float* b, int dim) {
     d2 += e * e;
   }
   return d2;
+}
+
+// The states of the roadmap edge u -> v on the robot's 1/128 grid, into
+// `path`. They are computed from the lower vertex id to the higher one and
+// reversed when the edge is taken the other way, so a robot crossing an
+// edge in either direction is at exactly the states RobotMotionValid
+// checked (interpolating from the other end would round differently).
+void RoadmapEdgePath(const RobotRoadmap& rm, int u, int v, RobotPath* path) {
+  const int dim = rm.dimension;
+  const float* a = rm.vertex(std::min(u, v));
+  const float* b = rm.vertex(std::max(u, v));
+  path->AssignMotion(a, b, MotionTimesteps({a, std::size_t(dim)}, {b, std::size_t(dim)}));
+  if (u > v) {
+    const std::size_t n = path->size();
+    for (std::size_t t = 0; t < n / 2; ++t) {
+      std::swap_ranges(path->MutableStateAt(t), path->MutableStateAt(t) + dim,
+                       path->MutableStateAt(n - 1 - t));
+    }
+  }
 }
 
 class UnionFind {
@@ -49,33 +67,30 @@ class UnionFind {
   std::vector<int> parent_;
 };
 
-// Grows one robot's roadmap: rejection-sampled vertices, each connected to
-// its k nearest vertices by edges checked once each.
+// Grows one robot's roadmap: rejection-sampled vertices, each joined to its
+// k nearest vertices (candidate pairs made once each). Lives as long as the
+// search, which repairs a lazy roadmap through it.
 class RoadmapBuilder {
  public:
-  RoadmapBuilder(MeteredBackend& backend, int robot, const MrDrrtParams& params,
-                 const Deadline& deadline, Rng& rng, RobotRoadmap* roadmap)
-      : backend_(backend),
+  RoadmapBuilder(const SearchContext& ctx, int robot, const MrDrrtParams& params,
+                 RobotRoadmap* roadmap)
+      : ctx_(ctx),
         robot_(robot),
         params_(params),
-        deadline_(deadline),
-        rng_(rng),
         roadmap_(*roadmap),
+        space_(ConfigurationSampler::ForRobot(ctx.team().model(robot))),
         cap_(std::max(params.roadmap_size,
                       static_cast<int>(std::ceil(params.max_growth * params.roadmap_size)))),
-        growth_(std::max(1, params.roadmap_size / 4)) {
-    const RobotDescription& d = backend.backend().team().model(robot).description();
-    space_ = {static_cast<int>(d.dof()), d.lower, d.upper};
-  }
+        growth_(std::max(1, params.roadmap_size / 4)) {}
 
   absl::Status Build(absl::Span<const float> start, absl::Span<const float> goal) {
     roadmap_ = RobotRoadmap();
-    roadmap_.dimension = space_.dimension;
+    roadmap_.dimension = space_.dimension();
     AddVertex(start.data());
     AddVertex(goal.data());
     if (absl::Status s = AddSamples(std::max(2, params_.roadmap_size)); !s.ok()) return s;
     // An eager roadmap knows its components: grow until start and goal
-    // share one (a lazy one grows during the search, see Repair).
+    // share one (a lazy one is repaired during the search, see Repair).
     while (!params_.lazy && components_.Find(0) != components_.Find(1)) {
       const int before = roadmap_.size();
       if (absl::Status s = AddSamples(std::min(cap_, before + growth_)); !s.ok()) return s;
@@ -85,9 +100,9 @@ class RoadmapBuilder {
   }
 
   // After lazy edges failed and the start no longer reaches the goal: k
-  // more candidate edges from the start and the goal, and growth_ more
+  // more candidate edges from the start and from the goal, and growth_ more
   // vertices while under the cap. The deadline and backend errors surface
-  // in the caller's next limit check.
+  // in the search's next CheckLimits.
   void Repair() {
     for (const int v : {0, 1}) {
       if (!Connect(v).ok()) return;
@@ -97,7 +112,7 @@ class RoadmapBuilder {
 
  private:
   void AddVertex(const float* q) {
-    roadmap_.vertices.insert(roadmap_.vertices.end(), q, q + space_.dimension);
+    roadmap_.vertices.insert(roadmap_.vertices.end(), q, q + space_.dimension());
     roadmap_.neighbours.emplace_back();
     components_.Add();
     paired_.push_back(0);
@@ -110,16 +125,18 @@ class RoadmapBuilder {
   }
 
   // Adds valid samples until the roadmap has `size` vertices (or the
-  // attempts run out), then connects each new vertex.
+  // attempts run out), then connects each new vertex (and, on the first
+  // call, start and goal).
   absl::Status AddSamples(int size) {
     const int first = roadmap_.size() == 2 ? 0 : roadmap_.size();
-    std::vector<float> q(space_.dimension);
+    std::vector<float> q(space_.dimension());
+    MeteredBackend& backend = ctx_.backend();
     const int64_t max_attempts = int64_t{kSampleAttemptsPerVertex} * (size - roadmap_.size());
     for (int64_t attempt = 0; roadmap_.size() < size && attempt < max_attempts; ++attempt) {
-      if (deadline_.Expired()) return Expired();
-      space_.Sample(rng_, q.data());
-      if (backend_.StateValid(robot_, q)) AddVertex(q.data());
-      if (!backend_.ok()) return absl::InternalError(backend_.error().message());
+      if (ctx_.deadline().Expired()) return Expired();
+      space_.Sample(ctx_.rng(), q.data());
+      if (backend.StateValid(robot_, q)) AddVertex(q.data());
+      if (!backend.ok()) return ctx_.BackendStatus();
     }
     for (int v = first; v < roadmap_.size(); ++v) {
       if (absl::Status s = Connect(v); !s.ok()) return s;
@@ -131,39 +148,38 @@ class RoadmapBuilder {
   // to the lower id): each pair is an edge candidate at most once.
   absl::Status Connect(int v) {
     RobotRoadmap& rm = roadmap_;
-    const int dim = space_.dimension;
+    const int dim = space_.dimension();
     candidates_.clear();
     for (int u = 0; u < rm.size(); ++u) {
       if (u != v) candidates_.push_back({SquaredDistance(rm.vertex(u), rm.vertex(v), dim), u});
     }
-    const std::size_t k =
-        std::min<std::size_t>(params_.k + paired_[v], candidates_.size());
+    const std::size_t k = std::min<std::size_t>(params_.k + paired_[v], candidates_.size());
     std::partial_sort(candidates_.begin(), candidates_.begin() + k, candidates_.end());
-    for (std::size_t c = 0, added = 0; c < k && added < std::size_t(params_.k); ++c) {
+    for (std::size_t c = 0, made = 0; c < k && made < std::size_t(params_.k); ++c) {
       const int u = candidates_[c].second;
-      if (!tested_.insert(RobotRoadmap::EdgeKey(u, v)).second) continue;
-      ++added;
+      if (!paired_set_.insert(RobotRoadmap::EdgeKey(u, v)).second) continue;
+      ++made;
       ++paired_[u];
       ++paired_[v];
-      if (deadline_.Expired()) return Expired();
+      if (ctx_.deadline().Expired()) return Expired();
       rm.neighbours[u].push_back(v);
       rm.neighbours[v].push_back(u);
-      if (params_.lazy || CheckRoadmapEdge(backend_, robot_, u, v, &rm)) components_.Union(u, v);
-      if (!backend_.ok()) return absl::InternalError(backend_.error().message());
+      if (params_.lazy || CheckRoadmapEdge(ctx_.backend(), robot_, u, v, &rm)) {
+        components_.Union(u, v);
+      }
+      if (!ctx_.backend().ok()) return ctx_.BackendStatus();
     }
     return absl::OkStatus();
   }
 
-  MeteredBackend& backend_;
+  const SearchContext& ctx_;
   const int robot_;
   const MrDrrtParams& params_;
-  const Deadline& deadline_;
-  Rng& rng_;
   RobotRoadmap& roadmap_;
-  planners_internal::BoxSpace space_;
-  UnionFind components_;
-  const int cap_, growth_;   // vertex cap, and vertices added per growth step
-  std::unordered_set<uint64_t> tested_;
+  const ConfigurationSampler space_;
+  const int cap_, growth_;  // vertex cap, and vertices added per growth step
+  UnionFind components_;    // over made edges (checked or candidates)
+  std::unordered_set<uint64_t> paired_set_;
   std::vector<int> paired_;  // per vertex: candidate pairs it is in
   std::vector<std::pair<double, int>> candidates_;
 };
@@ -171,7 +187,7 @@ class RoadmapBuilder {
 // The direction oracle: from vertex v, the neighbour whose direction makes
 // the smallest angle with the direction to `target`, or v itself (stay put)
 // when v has no neighbour or the best-aligned one is farther from `target`
-// than v is. Ties go to the lowest neighbour id.
+// than v is. Ties go to the first neighbour.
 int DirectionOracle(const RobotRoadmap& rm, int v, const float* target) {
   const int dim = rm.dimension;
   const float* q = rm.vertex(v);
@@ -196,13 +212,47 @@ int DirectionOracle(const RobotRoadmap& rm, int v, const float* target) {
   return SquaredDistance(target, rm.vertex(best), dim) < to_target ? best : v;
 }
 
+// Shortest-path distances to the goal (vertex 1) over one roadmap's made
+// edges, and the neighbour on such a path ("next hop"): dRRT*'s heuristic.
+// Unreachable vertices have distance infinity and stay put.
+struct GoalHeuristic {
+  std::vector<double> to_goal;
+  std::vector<int> next_hop;
+
+  explicit GoalHeuristic(const RobotRoadmap& rm) {
+    const int n = rm.size();
+    to_goal.assign(n, std::numeric_limits<double>::infinity());
+    next_hop.resize(n);
+    std::iota(next_hop.begin(), next_hop.end(), 0);
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    to_goal[1] = 0;
+    open.push({0.0, 1});
+    while (!open.empty()) {
+      const auto [d, v] = open.top();
+      open.pop();
+      if (d > to_goal[v]) continue;
+      for (const int u : rm.neighbours[v]) {
+        const double du = d + std::sqrt(SquaredDistance(rm.vertex(u), rm.vertex(v), rm.dimension));
+        if (du < to_goal[u]) {
+          to_goal[u] = du;
+          next_hop[u] = v;
+          open.push({du, u});
+        }
+      }
+    }
+  }
+};
+
 // The tree vertices' tuples (one roadmap vertex per robot), hashed so that
 // "already in the tree" is one lookup. Index kProbe stands for the tuple
-// being looked up.
+// being built.
 class TupleSet {
  public:
   explicit TupleSet(int robots)
       : robots_(robots), set_(64, Hash{this}, Equal{this}), probe_(robots) {}
+  TupleSet(const TupleSet&) = delete;  // the hash functors point at this
+  TupleSet& operator=(const TupleSet&) = delete;
 
   const int* tuple(int node) const {
     return node == kProbe ? probe_.data() : tuples_.data() + std::size_t(node) * robots_;
@@ -243,169 +293,24 @@ class TupleSet {
   std::vector<int> probe_;
 };
 
-// The states of the roadmap edge u -> v on the robot's 1/128 grid. They are
-// computed from the lower vertex id to the higher one and reversed when the
-// edge is taken the other way, so a robot crossing an edge in either
-// direction is at exactly the states RobotMotionValid checked (interpolating
-// from the other end would round differently).
-RobotPath RoadmapEdgePath(const RobotRoadmap& rm, int u, int v) {
-  const int dim = rm.dimension;
-  const float* a = rm.vertex(std::min(u, v));
-  const float* b = rm.vertex(std::max(u, v));
-  std::vector<float> states(a, a + dim);
-  planners_internal::AppendMotionStates(
-      a, b, dim, MotionTimesteps({a, std::size_t(dim)}, {b, std::size_t(dim)}), &states);
-  if (u > v) {
-    const std::size_t n = states.size() / dim;
-    for (std::size_t t = 0; t < n / 2; ++t) {
-      std::swap_ranges(states.begin() + t * dim, states.begin() + (t + 1) * dim,
-                       states.begin() + (n - 1 - t) * dim);
-    }
-  }
-  return *RobotPath::FromStates(dim, std::move(states));
-}
-
-}  // namespace
-
-bool CheckRoadmapEdge(MeteredBackend& backend, int robot, int u, int v, RobotRoadmap* rm) {
-  const uint64_t key = RobotRoadmap::EdgeKey(u, v);
-  if (rm->checked.count(key) != 0) return true;
-  const RobotPath edge = RoadmapEdgePath(*rm, u, v);
-  ++rm->edges_checked;
-  if (backend.RobotMotionValid(robot, edge)) {
-    rm->checked.insert(key);
-    return true;
-  }
-  ++rm->edges_rejected;
-  for (auto [x, y] : {std::pair<int, int>{u, v}, {v, u}}) {
-    std::vector<int>& n = rm->neighbours[x];
-    n.erase(std::remove(n.begin(), n.end(), y), n.end());
-  }
-  return false;
-}
-
-bool RobotRoadmap::Connected() const {
-  std::vector<bool> seen(neighbours.size(), false);
-  std::vector<int> stack = {0};
-  seen[0] = true;
-  while (!stack.empty()) {
-    const int v = stack.back();
-    stack.pop_back();
-    if (v == 1) return true;
-    for (const int u : neighbours[v]) {
-      if (!seen[u]) {
-        seen[u] = true;
-        stack.push_back(u);
-      }
-    }
-  }
-  return false;
-}
-
-absl::Status ValidateMrDrrtParams(const MrDrrtParams& p) {
-  if (p.roadmap_size < 2) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "roadmap_size must be at least 2 (start and goal), got %d", p.roadmap_size));
-  }
-  if (p.k < 1) return absl::InvalidArgumentError(absl::StrFormat("k must be positive, got %d", p.k));
-  if (p.n_it < 1) {
-    return absl::InvalidArgumentError(absl::StrFormat("n_it must be positive, got %d", p.n_it));
-  }
-  if (!(p.goal_bias >= 0 && p.goal_bias <= 1)) {
-    return absl::InvalidArgumentError(
-        absl::StrFormat("goal_bias must be in [0, 1], got %f", p.goal_bias));
-  }
-  if (!(p.detour >= 0 && p.detour <= 1)) {
-    return absl::InvalidArgumentError(absl::StrFormat("detour must be in [0, 1], got %f", p.detour));
-  }
-  if (!(p.max_growth >= 1) || p.max_growth > 1000) {
-    return absl::InvalidArgumentError(
-        absl::StrFormat("max_growth must be in [1, 1000], got %f", p.max_growth));
-  }
-  return absl::OkStatus();
-}
-
-absl::Status BuildRoadmap(MeteredBackend& backend, int robot, absl::Span<const float> start,
-                          absl::Span<const float> goal, const MrDrrtParams& params,
-                          const Deadline& deadline, Rng& rng, RobotRoadmap* roadmap) {
-  return RoadmapBuilder(backend, robot, params, deadline, rng, roadmap).Build(start, goal);
-}
-
-MvOptions CompositeEdgeMvOptions() {
-  MvOptions o;
-  o.check_environment = false;
-  return o;
-}
-
-void CompositeEdgePaths(absl::Span<const RobotRoadmap> roadmaps, absl::Span<const int> from,
-                        absl::Span<const int> to, PathSet* paths) {
-  paths->clear();
-  for (std::size_t i = 0; i < roadmaps.size(); ++i) {
-    if (from[i] == to[i]) {
-      RobotPath stay(roadmaps[i].dimension);
-      stay.Append(roadmaps[i].vertex(from[i]));
-      paths->push_back(std::move(stay));
-    } else {
-      paths->push_back(RoadmapEdgePath(roadmaps[i], from[i], to[i]));
-    }
-  }
-}
-
-namespace {
-
-// Shortest-path distances to the goal (vertex 1) over one roadmap, and the
-// neighbour on such a path ("next hop"): the informed expansion of dRRT*.
-// Unreachable vertices have distance infinity and stay put.
-struct GoalHeuristic {
-  std::vector<double> to_goal;
-  std::vector<int> next_hop;
-
-  explicit GoalHeuristic(const RobotRoadmap& rm) {
-    const int n = rm.size();
-    to_goal.assign(n, std::numeric_limits<double>::infinity());
-    next_hop.resize(n);
-    std::iota(next_hop.begin(), next_hop.end(), 0);
-    using Entry = std::pair<double, int>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    to_goal[1] = 0;
-    open.push({0.0, 1});
-    while (!open.empty()) {
-      const auto [d, v] = open.top();
-      open.pop();
-      if (d > to_goal[v]) continue;
-      for (const int u : rm.neighbours[v]) {
-        const double du = d + std::sqrt(SquaredDistance(rm.vertex(u), rm.vertex(v), rm.dimension));
-        if (du < to_goal[u]) {
-          to_goal[u] = du;
-          next_hop[u] = v;
-          open.push({du, u});
-        }
-      }
-    }
-  }
-};
-
 // The discrete RRT over the tensor product of the roadmaps.
 class DrrtSearch {
  public:
   DrrtSearch(const PlanningProblem& problem, std::vector<RobotRoadmap>& roadmaps,
-             std::vector<RoadmapBuilder>& builders, const MrDrrtParams& params, const PlannerOptions& options, const Deadline& deadline,
-             Rng& rng, MeteredBackend& backend, PlannerStats* stats)
+             std::vector<RoadmapBuilder>& builders, const MrDrrtParams& params,
+             const SearchContext& ctx)
       : roadmaps_(roadmaps),
         builders_(builders),
         params_(params),
-        options_(options),
-        deadline_(deadline),
-        rng_(rng),
-        backend_(backend),
-        stats_(*stats),
+        ctx_(ctx),
+        backend_(ctx.backend()),
+        rng_(ctx.rng()),
         robots_(static_cast<int>(roadmaps.size())),
         tuples_(robots_) {
     for (int i = 0; i < robots_; ++i) {
       offsets_.push_back(composite_dim_);
-      const RobotDescription& d = problem.team->model(i).description();
-      spaces_.push_back({static_cast<int>(d.dof()), d.lower, d.upper});
-      composite_dim_ += spaces_[i].dimension;
+      spaces_.push_back(ConfigurationSampler::ForRobot(ctx.team().model(i)));
+      composite_dim_ += spaces_[i].dimension();
       heuristics_.push_back(Heuristic(i));
     }
     goal_.resize(composite_dim_);
@@ -413,7 +318,11 @@ class DrrtSearch {
       std::copy(problem.goal[i].begin(), problem.goal[i].end(), goal_.begin() + offsets_[i]);
     }
     q_.resize(composite_dim_);
-    tree_.Init(composite_dim_, std::min<std::size_t>(options.max_nodes, 1 << 14));
+    for (int i = 0; i < robots_; ++i) {
+      edge_.emplace_back(spaces_[i].dimension());
+      connect_.emplace_back(spaces_[i].dimension());
+    }
+    tree_.Init(composite_dim_, std::min<std::size_t>(ctx.options().max_nodes, 1 << 14));
     std::fill(tuples_.probe().begin(), tuples_.probe().end(), 0);  // the start everywhere
     AddProbe(-1);
   }
@@ -425,8 +334,8 @@ class DrrtSearch {
     int greedy_from = -1;  // dRRT*: keep descending while the heuristic improves
     while (reached < 0 && connected_from < 0) {
       for (int it = 0; it < params_.n_it && reached < 0; ++it) {
-        if (absl::Status s = CheckLimits(); !s.ok()) return s;
-        ++stats_.iterations;
+        if (absl::Status s = ctx_.CheckLimits(tree_.size()); !s.ok()) return s;
+        ++ctx_.stats().iterations;
         int node = -1;
         if (greedy_from < 0 && rng_.Uniform01() < params_.goal_bias) greedy_from = best_;
         if (greedy_from >= 0) {
@@ -445,7 +354,7 @@ class DrrtSearch {
           node = RandomExpansion(robots_, &parent);
           greedy_from = node >= 0 && cost_[node] < cost_[parent] ? node : -1;
         }
-        if (!backend_.ok()) return absl::InternalError(backend_.error().message());
+        if (!backend_.ok()) return ctx_.BackendStatus();
         if (node < 0) continue;
         if (cost_[node] < cost_[best_]) best_ = node;
         const int* t = tuples_.tuple(node);
@@ -454,48 +363,31 @@ class DrrtSearch {
       if (reached >= 0) break;
       // Connect: the straight composite motion to the goal from the vertex
       // nearest to it and from the one of smallest heuristic, each tried once.
-      for (const int from : {static_cast<int>(tree_.Nearest(goal_.data())), best_}) {
+      for (const int from : {tree_.Nearest(goal_.data()), best_}) {
         if (connect_tried_[from]) continue;
         connect_tried_[from] = true;
         tree_.Get(from, q_.data());
-        StraightToGoal(q_.data(), &connect_);
+        StraightToGoal(q_.data());
         if (backend_.MotionValidation(connect_)) {
           connected_from = from;
           break;
         }
-        if (!backend_.ok()) return absl::InternalError(backend_.error().message());
+        if (!backend_.ok()) return ctx_.BackendStatus();
       }
     }
-    stats_.nodes += tree_.size();
+    ctx_.stats().nodes += tree_.size();
     Extract(reached >= 0 ? reached : connected_from, reached < 0, paths);
     return absl::OkStatus();
   }
 
  private:
-  absl::Status CheckLimits() const {
-    if (deadline_.Expired()) {
-      return absl::DeadlineExceededError(
-          absl::StrFormat("time limit reached after %d expansions (%d tree vertices)",
-                          stats_.iterations, tree_.size()));
-    }
-    if (options_.max_iterations != 0 && stats_.iterations >= options_.max_iterations) {
-      return absl::ResourceExhaustedError(
-          absl::StrFormat("iteration cap %d reached", options_.max_iterations));
-    }
-    if (tree_.size() >= options_.max_nodes) {
-      return absl::ResourceExhaustedError(
-          absl::StrFormat("node cap %d reached", options_.max_nodes));
-    }
-    return absl::OkStatus();
-  }
-
   int AddProbe(int parent) {
     tuples_.AddProbe();
     const int* t = tuples_.probe().data();
     double cost = 0;
     for (int i = 0; i < robots_; ++i) {
       const float* v = roadmaps_[i].vertex(t[i]);
-      std::copy(v, v + spaces_[i].dimension, q_.data() + offsets_[i]);
+      std::copy(v, v + spaces_[i].dimension(), q_.data() + offsets_[i]);
       cost += heuristics_[i].to_goal[t[i]];
     }
     cost_.push_back(cost);
@@ -503,10 +395,10 @@ class DrrtSearch {
     return tree_.Add(q_.data(), parent);
   }
 
-  // Validates the composite edge from `from` to the probe and adds it:
-  // the new node, or -1 when the edge collides.
-  // A moving robot whose (lazy) roadmap edge fails its check stays put
-  // instead; then the probe may name an existing node, which is returned.
+  // Validates the composite edge from `from` to the probe and adds it: the
+  // new node, or -1 when the edge collides. A moving robot whose (lazy)
+  // roadmap edge fails its check stays put instead; then the probe may name
+  // an existing node, which is returned.
   int TryProbe(int from) {
     const int* t = tuples_.tuple(from);
     std::vector<int>& to = tuples_.probe();
@@ -556,7 +448,7 @@ class DrrtSearch {
 
   // dRRT's expansion: a uniform sample, the tree vertex nearest to it
   // (unless *parent >= 0 names the vertex to expand), then each robot's
-  // direction oracle; with movers < robots, only that many robots, chosen at
+  // direction oracle; with movers < robots, only that many robots, drawn at
   // random, move. Returns a new node or -1.
   int RandomExpansion(int movers, int* parent) {
     for (int i = 0; i < robots_; ++i) spaces_[i].Sample(rng_, q_.data() + offsets_[i]);
@@ -565,7 +457,9 @@ class DrrtSearch {
     std::vector<int>& to = tuples_.probe();
     std::copy(from, from + robots_, to.begin());
     if (movers >= robots_) {
-      for (int i = 0; i < robots_; ++i) to[i] = DirectionOracle(roadmaps_[i], from[i], q_.data() + offsets_[i]);
+      for (int i = 0; i < robots_; ++i) {
+        to[i] = DirectionOracle(roadmaps_[i], from[i], q_.data() + offsets_[i]);
+      }
     } else {
       for (int m = 0; m < movers; ++m) {
         const int i = static_cast<int>(rng_.UniformInt(0, robots_ - 1));
@@ -603,9 +497,13 @@ class DrrtSearch {
     if (movers == 0) return -1;
     if (const int known = tuples_.ProbeKnown(); known >= 0) return known;
     if (const int added = TryProbe(from_node); added >= 0 || movers == 1) return added;
+    if (!backend_.ok()) return -1;
     const int* from = tuples_.tuple(from_node);
     std::vector<int>& to = tuples_.probe();
-    const int keep = static_cast<int>(rng_.UniformInt(0, movers - 1));
+    int moving = 0;
+    for (int i = 0; i < robots_; ++i) moving += to[i] != from[i];
+    if (moving == 0) return -1;
+    const int keep = static_cast<int>(rng_.UniformInt(0, moving - 1));
     for (int i = 0, m = 0; i < robots_; ++i) {
       if (to[i] == from[i]) continue;
       if (m++ != keep && rng_.Uniform01() < 0.5f) to[i] = from[i];
@@ -614,119 +512,175 @@ class DrrtSearch {
     return TryProbe(from_node);
   }
 
-  // The straight composite motion from q to the goal, every robot
-  // interpolated over the slowest robot's duration (validated in full).
-  void StraightToGoal(const float* q, PathSet* paths) {
+  // The straight composite motion from q to the goal into connect_, every
+  // robot interpolated over the slowest robot's duration (validated in full).
+  void StraightToGoal(const float* q) {
     int timesteps = 1;
     for (int i = 0; i < robots_; ++i) {
-      const std::size_t d = spaces_[i].dimension;
-      timesteps =
-          std::max(timesteps, MotionTimesteps({q + offsets_[i], d}, {goal_.data() + offsets_[i], d}));
+      const std::size_t d = spaces_[i].dimension();
+      timesteps = std::max(timesteps,
+                           MotionTimesteps({q + offsets_[i], d}, {goal_.data() + offsets_[i], d}));
     }
-    paths->clear();
     for (int i = 0; i < robots_; ++i) {
-      paths->push_back(MotionPath(q + offsets_[i], goal_.data() + offsets_[i],
-                                  spaces_[i].dimension, timesteps, &buffer_));
+      connect_[i].AssignMotion(q + offsets_[i], goal_.data() + offsets_[i], timesteps);
     }
   }
 
   // Root .. `last`, then the connect motion when `connect`; every segment is
-  // rebuilt by the function that built it for validation.
+  // rebuilt by the function that built it for validation, and robots that
+  // arrive early wait, as the backends' padding had them do.
   void Extract(int last, bool connect, PathSet* paths) {
-    std::vector<int> chain;
-    for (int n = last; n >= 0; n = tree_.parent(n)) chain.push_back(n);
-    std::reverse(chain.begin(), chain.end());
-    std::vector<std::vector<float>> states(robots_);
+    paths->clear();
     for (int i = 0; i < robots_; ++i) {
-      const float* q = roadmaps_[i].vertex(0);
-      states[i].assign(q, q + spaces_[i].dimension);
+      paths->emplace_back(spaces_[i].dimension());
+      paths->back().Append(roadmaps_[i].vertex(0));
     }
     auto append = [&](const PathSet& segment) {
       const std::size_t end = MaxTimesteps(segment);
       for (int i = 0; i < robots_; ++i) {
-        for (std::size_t t = 1; t < end; ++t) {
-          const float* q = segment[i].StateAt(t);
-          states[i].insert(states[i].end(), q, q + spaces_[i].dimension);
-        }
+        for (std::size_t t = 1; t < end; ++t) (*paths)[i].Append(segment[i].StateAt(t));
       }
     };
+    const std::vector<int> chain = tree_.RootPath(last);
     for (std::size_t k = 1; k < chain.size(); ++k) {
       CompositeEdgePaths(roadmaps_, absl::MakeConstSpan(tuples_.tuple(chain[k - 1]), robots_),
                          absl::MakeConstSpan(tuples_.tuple(chain[k]), robots_), &edge_);
       append(edge_);
     }
     if (connect) append(connect_);
-    paths->clear();
-    for (int i = 0; i < robots_; ++i) {
-      paths->push_back(*RobotPath::FromStates(spaces_[i].dimension, std::move(states[i])));
-    }
   }
 
   std::vector<RobotRoadmap>& roadmaps_;  // lazy edges are checked (or removed) as used
   std::vector<RoadmapBuilder>& builders_;
   const MrDrrtParams& params_;
-  const PlannerOptions& options_;
-  const Deadline& deadline_;
-  Rng& rng_;
+  const SearchContext& ctx_;
   MeteredBackend& backend_;
-  PlannerStats& stats_;
+  Rng& rng_;
   const int robots_;
   int composite_dim_ = 0;
   std::vector<int> offsets_;
-  std::vector<planners_internal::BoxSpace> spaces_;
+  std::vector<ConfigurationSampler> spaces_;
   std::vector<GoalHeuristic> heuristics_;
-  std::vector<float> goal_, q_, buffer_;
-  planners_internal::NodeTree tree_;
+  std::vector<float> goal_, q_;
+  NodeStore tree_;
   TupleSet tuples_;
-  std::vector<double> cost_;  // per tree node: the summed heuristic
-  int best_ = 0;              // the tree node of smallest cost_
+  std::vector<double> cost_;         // per tree node: the summed heuristic
+  int best_ = 0;                     // the tree node of smallest cost_
   std::vector<bool> connect_tried_;  // per tree node
   PathSet edge_, connect_;
 };
 
 }  // namespace
 
-PlanResult MrDrrtPlanner::Plan(const PlanningProblem& problem, const PlannerOptions& options,
-                               ValidationBackend& backend) {
-  const Deadline deadline(options.time_limit_seconds);
-  PlanResult result;
-  result.status = ValidateMrDrrtParams(params_);
-  if (result.status.ok()) result.status = ValidateOptions(options);
-  if (result.status.ok()) result.status = ValidateProblem(problem, backend);
-  if (!result.status.ok()) {
-    result.stats.wall_seconds = deadline.Elapsed();
-    return result;
+bool CheckRoadmapEdge(MeteredBackend& backend, int robot, int u, int v, RobotRoadmap* rm) {
+  const uint64_t key = RobotRoadmap::EdgeKey(u, v);
+  if (rm->checked.count(key) != 0) return true;
+  RobotPath edge(rm->dimension);
+  RoadmapEdgePath(*rm, u, v, &edge);
+  ++rm->edges_checked;
+  if (backend.RobotMotionValid(robot, edge)) {
+    rm->checked.insert(key);
+    return true;
   }
-  const int robots = static_cast<int>(problem.team->size());
-  MeteredBackend metered(backend, &result.stats.primitives);
-  Rng rng(options.seed);
-  auto finish = [&](absl::Status s) {
-    if (!metered.ok()) s = absl::InternalError(metered.error().message());
-    result.status = std::move(s);
-    result.stats.wall_seconds = deadline.Elapsed();
-    if (result.stats.phase_seconds.size() == 1) {
-      result.stats.phase_seconds.push_back(
-          {"search", result.stats.wall_seconds - result.stats.phase_seconds[0].second});
-    }
-    if (!result.status.ok()) result.paths.clear();
-    return result;
-  };
+  ++rm->edges_rejected;
+  for (auto [x, y] : {std::pair<int, int>{u, v}, {v, u}}) {
+    std::vector<int>& n = rm->neighbours[x];
+    n.erase(std::remove(n.begin(), n.end(), y), n.end());
+  }
+  return false;
+}
 
+bool RobotRoadmap::Connected() const {
+  std::vector<bool> seen(neighbours.size(), false);
+  std::vector<int> stack = {0};
+  seen[0] = true;
+  while (!stack.empty()) {
+    const int v = stack.back();
+    stack.pop_back();
+    if (v == 1) return true;
+    for (const int u : neighbours[v]) {
+      if (!seen[u]) {
+        seen[u] = true;
+        stack.push_back(u);
+      }
+    }
+  }
+  return false;
+}
+
+absl::Status MrDrrtPlanner::DoCheckParams() const {
+  const MrDrrtParams& p = params_;
+  if (p.roadmap_size < 2) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "roadmap_size must be at least 2 (start and goal), got %d", p.roadmap_size));
+  }
+  if (p.k < 1) return absl::InvalidArgumentError(absl::StrFormat("k must be positive, got %d", p.k));
+  if (p.n_it < 1) {
+    return absl::InvalidArgumentError(absl::StrFormat("n_it must be positive, got %d", p.n_it));
+  }
+  if (!(p.goal_bias >= 0 && p.goal_bias <= 1)) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("goal_bias must be in [0, 1], got %f", p.goal_bias));
+  }
+  if (!(p.detour >= 0 && p.detour <= 1)) {
+    return absl::InvalidArgumentError(absl::StrFormat("detour must be in [0, 1], got %f", p.detour));
+  }
+  if (!(p.max_growth >= 1 && p.max_growth <= 1000)) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("max_growth must be in [1, 1000], got %f", p.max_growth));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status BuildRoadmap(const SearchContext& ctx, int robot, absl::Span<const float> start,
+                          absl::Span<const float> goal, const MrDrrtParams& params,
+                          RobotRoadmap* roadmap) {
+  return RoadmapBuilder(ctx, robot, params, roadmap).Build(start, goal);
+}
+
+MvOptions CompositeEdgeMvOptions() {
+  MvOptions o;
+  o.check_environment = false;
+  return o;
+}
+
+void CompositeEdgePaths(absl::Span<const RobotRoadmap> roadmaps, absl::Span<const int> from,
+                        absl::Span<const int> to, PathSet* paths) {
+  paths->resize(roadmaps.size(), RobotPath(1));
+  for (std::size_t i = 0; i < roadmaps.size(); ++i) {
+    RobotPath& p = (*paths)[i];
+    if (p.dimension() != roadmaps[i].dimension) p = RobotPath(roadmaps[i].dimension);
+    if (from[i] == to[i]) {
+      p.Clear();
+      p.Append(roadmaps[i].vertex(from[i]));
+    } else {
+      RoadmapEdgePath(roadmaps[i], from[i], to[i], &p);
+    }
+  }
+}
+
+absl::Status MrDrrtPlanner::DoPlan(const PlanningProblem& problem, SearchContext& ctx,
+                                   PathSet* paths) {
+  const int robots = static_cast<int>(problem.team->size());
+  PlannerStats& stats = ctx.stats();
+  const double t0 = ctx.deadline().Elapsed();
   std::vector<RobotRoadmap> roadmaps(robots);
   std::vector<RoadmapBuilder> builders;
-  builders.reserve(robots);
-  for (int i = 0; i < robots; ++i) {
-    builders.emplace_back(metered, i, params_, deadline, rng, &roadmaps[i]);
-    if (absl::Status s = builders[i].Build(problem.start[i], problem.goal[i]); !s.ok()) {
-      return finish(s);
-    }
+  builders.reserve(robots);  // builders hold references into roadmaps: no reallocation
+  absl::Status status;
+  for (int i = 0; i < robots && status.ok(); ++i) {
+    builders.emplace_back(ctx, i, params_, &roadmaps[i]);
+    status = builders[i].Build(problem.start[i], problem.goal[i]);
   }
-  result.stats.phase_seconds.push_back({"roadmap", deadline.Elapsed()});
-  DrrtSearch search(problem, roadmaps, builders, params_, options, deadline, rng, metered,
-                    &result.stats);
-  absl::Status s = search.Run(&result.paths);
-  for (const RobotRoadmap& rm : roadmaps) result.stats.nodes += rm.size();
-  return finish(s);
+  const double t1 = ctx.deadline().Elapsed();
+  stats.phase_seconds.push_back({"roadmap", t1 - t0});
+  if (status.ok()) {
+    DrrtSearch search(problem, roadmaps, builders, params_, ctx);
+    status = search.Run(paths);
+    stats.phase_seconds.push_back({"search", ctx.deadline().Elapsed() - t1});
+  }
+  for (const RobotRoadmap& rm : roadmaps) stats.nodes += rm.size();
+  return status;
 }
 
 }  // namespace vamrmp

@@ -5,21 +5,36 @@
 // MotionValidation skipping the robot-obstacle checks the roadmaps already
 // did, and a connect-to-goal step validated with the full MotionValidation.
 //
-//   MrDrrtPlanner planner({.roadmap_size = 400, .k = 10});
-//   PlanResult r = planner.Plan({team, start, goal}, {.seed = 3, .time_limit_seconds = 10}, *mv);
-//   // r.stats: the roadmap and search phases' wall times are in phase_seconds
+//   std::unique_ptr<Planner> planner = *MakePlanner("mr_drrt", *DefaultPlannerParams("mr_drrt", "cage"));
+//   PlanResult r = planner->Plan({team, start, goal}, options, *backend);
+//   // r.stats.phase_seconds: {"roadmap", s}, {"search", s}
 //
-// Search (one round = n_it expansions, then one connection attempt):
+// Roadmaps (one per robot, PRM): start and goal are vertices 0 and 1, then
+// roadmap_size - 2 uniform samples that pass StateValid; each vertex is
+// joined to its k nearest vertices. An edge's motion is checked with
+// RobotMotionValid (rake) when it is made (lazy = false) or the first time
+// the search moves the robot along it (lazy = true, Lazy PRM: the search
+// touches a small fraction of the edges); an edge that fails is removed.
+//
+// Search over the tensor-product graph (one round = n_it expansions, then
+// the connection attempts):
 //  - a tree vertex is one roadmap vertex per robot; the root is the start;
-//  - expand: sample a composite configuration (the goal with probability
-//    goal_bias), take the tree vertex nearest to it (Euclidean distance in
-//    the composite C-space), and let every robot's direction oracle pick the
-//    roadmap neighbour whose direction makes the smallest angle with the
-//    direction to that robot's sample, or stay put when that move would
-//    take it farther from the sample; a new vertex is validated (MV,
-//    check_environment = false) and added with its edge;
-//  - connect: the tree vertex nearest to the composite goal tries the
-//    straight composite motion to it (MV, check_environment = true).
+//  - dRRT's expansion: a uniform composite sample, the tree vertex nearest
+//    to it (Euclidean distance in the composite C-space), and every robot's
+//    direction oracle: the roadmap neighbour whose direction makes the
+//    smallest angle with the direction to that robot's sample, or staying
+//    put when that move would take it farther from the sample;
+//  - dRRT*'s informed expansion (with probability goal_bias, and for as
+//    long as it improves): from the tree vertex of smallest summed roadmap
+//    distance to the goal, every robot takes the next hop of its shortest
+//    roadmap path; when that step is blocked, a detour (one or two random
+//    robots take a dRRT step) and the descent goes on from there;
+//  - a blocked composite step is retried once with a random half of the
+//    moving robots waiting (robots in each other's way pass one by one);
+//  - every new tree edge is validated with MV, check_environment = false;
+//  - connect: from the tree vertex nearest to the goal and from the one of
+//    smallest roadmap distance, the straight composite motion to the goal,
+//    validated with MV, check_environment = true.
 //
 // A composite edge moves every robot along its own roadmap edge at full
 // speed, exactly the states the roadmap validated (its own 1/128 grid), and
@@ -41,7 +56,7 @@
 #include "absl/status/status.h"
 #include "absl/types/span.h"
 #include "planners/planner.h"
-#include "planners/random.h"
+#include "planners/search_context.h"
 #include "primitives/path.h"
 
 namespace vamrmp {
@@ -101,16 +116,16 @@ struct RobotRoadmap {
 bool CheckRoadmapEdge(MeteredBackend& backend, int robot, int u, int v, RobotRoadmap* roadmap);
 
 // Builds robot `robot`'s roadmap from `start` and `goal` (trusted: the
-// Planner boundary checked them). kDeadlineExceeded when the deadline passes,
-// kInternal on a backend error.
-absl::Status BuildRoadmap(MeteredBackend& backend, int robot, absl::Span<const float> start,
+// Planner boundary checked them) with ctx's backend, generator and deadline.
+// kDeadlineExceeded when the deadline passes, kInternal on a backend error.
+absl::Status BuildRoadmap(const SearchContext& ctx, int robot, absl::Span<const float> start,
                           absl::Span<const float> goal, const MrDrrtParams& params,
-                          const Deadline& deadline, Rng& rng, RobotRoadmap* roadmap);
+                          RobotRoadmap* roadmap);
 
 // The composite edge from the tuple `from` to `to` (one roadmap vertex per
 // robot; to[i] == from[i] or a roadmap neighbour of it): robot i's path is
 // its roadmap edge on its own grid (one state when it stays), padded by the
-// backends with its last state. `paths` is resized to the team.
+// backends with its last state. `paths` is refilled (one path per robot).
 void CompositeEdgePaths(absl::Span<const RobotRoadmap> roadmaps, absl::Span<const int> from,
                         absl::Span<const int> to, PathSet* paths);
 
@@ -122,15 +137,14 @@ class MrDrrtPlanner : public Planner {
  public:
   explicit MrDrrtPlanner(const MrDrrtParams& params = {}) : params_(params) {}
   std::string name() const override { return "mr_drrt"; }
-  PlanResult Plan(const PlanningProblem& problem, const PlannerOptions& options,
-                  ValidationBackend& backend) override;
 
  private:
+  // kInvalidArgument naming the first parameter out of range.
+  absl::Status DoCheckParams() const override;
+  absl::Status DoPlan(const PlanningProblem& problem, SearchContext& ctx, PathSet* paths) override;
+
   MrDrrtParams params_;
 };
-
-// kInvalidArgument naming the first parameter out of range.
-absl::Status ValidateMrDrrtParams(const MrDrrtParams& params);
 
 }  // namespace vamrmp
 

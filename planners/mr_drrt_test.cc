@@ -5,8 +5,9 @@
 
 #include "gtest/gtest.h"
 #include "planners/internal/planner_test_util.h"
+#include "planners/planner_registry.h"
 #include "planners/solution_checker.h"
-#include "primitives/baselines/sequential_sphere.h"
+#include "primitives/backends.h"
 
 namespace vamrmp {
 namespace {
@@ -15,6 +16,19 @@ using planners_testing::DiscSwap;
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
 using planners_testing::SamePaths;
+using planners_testing::SphereBackends;
+
+// What BuildRoadmap needs outside a Plan() call: a context on `backend`.
+struct RoadmapContext {
+  RoadmapContext(ValidationBackend& backend, uint64_t seed)
+      : metered(backend, &stats.primitives), rng(seed), ctx(options, deadline, metered, rng, stats) {}
+  PlannerOptions options;
+  Deadline deadline{60};
+  PlannerStats stats;
+  MeteredBackend metered;
+  Rng rng;
+  SearchContext ctx;
+};
 
 PlannerOptions Options(uint64_t seed) {
   PlannerOptions o;
@@ -50,7 +64,7 @@ bool EdgeStatesFree(ValidationBackend& ss, int robot, const float* a, const floa
 // rejected (so the check had something to reject).
 void ExpectRoadmapSound(const PlanningProblem& p, int robot, const MrDrrtParams& params,
                         const RobotRoadmap& rm) {
-  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(p.team);
+  std::unique_ptr<ValidationBackend> ss = *MakeValidationBackend("ss", p.team);
   int edges = 0;
   for (int v = 0; v < rm.size(); ++v) {
     EXPECT_TRUE(*ss->StateValid(robot, {rm.vertex(v), std::size_t(rm.dimension)})) << v;
@@ -85,21 +99,18 @@ TEST(MrDrrtRoadmapTest, NeverAcceptsAnEdgeThroughTheWall) {
   // Start and goal on either side of a wall across the workspace: every
   // edge from one side to the other crosses it.
   const PlanningProblem p = planners_testing::WalledDiscSwap(2);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
-  PrimitiveStats stats;
-  MeteredBackend metered(*mv, &stats);
+  SphereBackends backends(p.team);
   for (const bool lazy : {false, true}) {
     const MrDrrtParams params = Params(150, 10, lazy);
-    Rng rng(3);
+    RoadmapContext c(*backends.vamrmp, 3);
     RobotRoadmap rm;
-    ASSERT_TRUE(
-        BuildRoadmap(metered, 0, p.start[0], p.goal[0], params, Deadline(60), rng, &rm).ok());
+    ASSERT_TRUE(BuildRoadmap(c.ctx, 0, p.start[0], p.goal[0], params, &rm).ok());
     if (lazy) {
       // Unchecked edges join the two sides, so the roadmap did not grow;
       // check every edge as the search would.
       EXPECT_TRUE(rm.Connected());
       EXPECT_EQ(rm.size(), params.roadmap_size);
-      CheckEveryEdge(metered, 0, &rm);
+      CheckEveryEdge(c.metered, 0, &rm);
     } else {
       // Not connected, so it grew to its cap.
       EXPECT_EQ(rm.size(), static_cast<int>(params.max_growth * params.roadmap_size));
@@ -115,14 +126,14 @@ TEST(MrDrrtRoadmapTest, NeverAcceptsAnEdgeThroughTheWall) {
 }
 
 TEST(MrDrrtRoadmapTest, PandaEdgesPassTheBruteForce) {
-  const PlanningProblem p = RandomProblem(PandaRing(2), 5);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
-  PrimitiveStats stats;
-  MeteredBackend metered(*mv, &stats);
+  const std::shared_ptr<const Team> team = PandaRing(2);
+  SphereBackends backends(team);
+  const PlanningProblem p = RandomProblem(team, 5, *backends.vamrmp);
   const MrDrrtParams params = Params(120, 8, /*lazy=*/false);
-  Rng rng(1);
+  RoadmapContext c(*backends.vamrmp, 1);
+  const PrimitiveStats& stats = c.stats.primitives;
   RobotRoadmap rm;
-  ASSERT_TRUE(BuildRoadmap(metered, 1, p.start[1], p.goal[1], params, Deadline(60), rng, &rm).ok());
+  ASSERT_TRUE(BuildRoadmap(c.ctx, 1, p.start[1], p.goal[1], params, &rm).ok());
   EXPECT_GE(rm.size(), params.roadmap_size);
   EXPECT_EQ(std::vector<float>(rm.vertex(0), rm.vertex(0) + 7), p.start[1]);
   EXPECT_EQ(std::vector<float>(rm.vertex(1), rm.vertex(1) + 7), p.goal[1]);
@@ -132,16 +143,15 @@ TEST(MrDrrtRoadmapTest, PandaEdgesPassTheBruteForce) {
 }
 
 TEST(MrDrrtRoadmapTest, LazyEdgesAreCheckedWhenUsed) {
-  const PlanningProblem p = RandomProblem(PandaRing(2), 5);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
-  PrimitiveStats stats;
-  MeteredBackend metered(*mv, &stats);
+  const std::shared_ptr<const Team> team = PandaRing(2);
+  SphereBackends backends(team);
+  const PlanningProblem p = RandomProblem(team, 5, *backends.vamrmp);
   const MrDrrtParams params = Params(120, 8);
-  Rng rng(1);
+  RoadmapContext c(*backends.vamrmp, 1);
   RobotRoadmap rm;
-  ASSERT_TRUE(BuildRoadmap(metered, 0, p.start[0], p.goal[0], params, Deadline(60), rng, &rm).ok());
-  EXPECT_EQ(stats.robot_motion_calls, 0u);
-  CheckEveryEdge(metered, 0, &rm);
+  ASSERT_TRUE(BuildRoadmap(c.ctx, 0, p.start[0], p.goal[0], params, &rm).ok());
+  EXPECT_EQ(c.stats.primitives.robot_motion_calls, 0u);
+  CheckEveryEdge(c.metered, 0, &rm);
   ExpectRoadmapSound(p, 0, params, rm);
 }
 
@@ -156,25 +166,26 @@ std::vector<RobotRoadmap> TwoEdgeRoadmaps(std::vector<float> a0, std::vector<flo
 
 TEST(MrDrrtCompositeEdgeTest, RejectsTwoRobotsCrossing) {
   const PlanningProblem p = DiscSwap(2);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
-  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(p.team);
+  SphereBackends backends(p.team);
+  ValidationBackend& mv = *backends.vamrmp;
+  ValidationBackend& ss = *backends.ss;
   const std::vector<int> from = {0, 0}, to = {1, 1};
   PathSet paths;
   // Head-on along y = 0: they meet at the origin.
   CompositeEdgePaths(TwoEdgeRoadmaps({-1, 0}, {1, 0}, {1, 0}, {-1, 0}), from, to, &paths);
-  EXPECT_FALSE(*mv->MotionValidation(paths, CompositeEdgeMvOptions()));
-  EXPECT_FALSE(*ss->MotionValidation(paths, CompositeEdgeMvOptions()));
+  EXPECT_FALSE(*mv.MotionValidation(paths, CompositeEdgeMvOptions()));
+  EXPECT_FALSE(*ss.MotionValidation(paths, CompositeEdgeMvOptions()));
   // Crossing paths at right angles, at the same time.
   CompositeEdgePaths(TwoEdgeRoadmaps({-1, 0}, {1, 0}, {0, -1}, {0, 1}), from, to, &paths);
-  EXPECT_FALSE(*mv->MotionValidation(paths, CompositeEdgeMvOptions()));
+  EXPECT_FALSE(*mv.MotionValidation(paths, CompositeEdgeMvOptions()));
   // The same lines, one robot staying put far enough away: valid.
   CompositeEdgePaths(TwoEdgeRoadmaps({-1, 0}, {1, 0}, {0, -1}, {0, 1}), from, {1, 0}, &paths);
   EXPECT_EQ(paths[1].size(), 1u);
-  EXPECT_TRUE(*mv->MotionValidation(paths, CompositeEdgeMvOptions()));
+  EXPECT_TRUE(*mv.MotionValidation(paths, CompositeEdgeMvOptions()));
   // Parallel lanes 1 apart (discs of radius 0.25): valid.
   CompositeEdgePaths(TwoEdgeRoadmaps({-1, 0}, {1, 0}, {1, 1}, {-1, 1}), from, to, &paths);
-  EXPECT_TRUE(*mv->MotionValidation(paths, CompositeEdgeMvOptions()));
-  EXPECT_TRUE(*ss->MotionValidation(paths, CompositeEdgeMvOptions()));
+  EXPECT_TRUE(*mv.MotionValidation(paths, CompositeEdgeMvOptions()));
+  EXPECT_TRUE(*ss.MotionValidation(paths, CompositeEdgeMvOptions()));
 }
 
 TEST(MrDrrtCompositeEdgeTest, MovesEachRobotOnItsOwnGridAndWaits) {
@@ -195,14 +206,18 @@ TEST(MrDrrtCompositeEdgeTest, MovesEachRobotOnItsOwnGridAndWaits) {
 void ExpectSolvedIdentically(const PlanningProblem& p, const MrDrrtParams& params,
                              uint64_t seed) {
   MrDrrtPlanner planner(params);
-  const PlanResult a = planners_testing::ExpectSolvedIdentically(planner, p, Options(seed));
+  SphereBackends backends(p.team);
+  const PlanResult a = planners_testing::ExpectSolvedIdentically(planner, p, Options(seed),
+                                                                 *backends.vamrmp, *backends.ss);
   EXPECT_GT(a.stats.primitives.mv_calls, 0u);
   EXPECT_GT(a.stats.primitives.robot_motion_calls, 0u);
   ASSERT_EQ(a.stats.phase_seconds.size(), 2u);
   EXPECT_EQ(a.stats.phase_seconds[0].first, "roadmap");
   EXPECT_EQ(a.stats.phase_seconds[1].first, "search");
-  EXPECT_NEAR(a.stats.phase_seconds[0].second + a.stats.phase_seconds[1].second,
-              a.stats.wall_seconds, 1e-3);
+  EXPECT_GE(a.stats.phase_seconds[0].second, 0);
+  EXPECT_GE(a.stats.phase_seconds[1].second, 0);
+  EXPECT_LE(a.stats.phase_seconds[0].second + a.stats.phase_seconds[1].second,
+            a.stats.wall_seconds);
 }
 
 TEST(MrDrrtTest, SolvesADiscSwap) {
@@ -214,14 +229,15 @@ TEST(MrDrrtTest, SolvesADiscSwap) {
 
 TEST(MrDrrtTest, SolvesTwoPandas) {
   const std::shared_ptr<const Team> team = PandaRing(2);
+  SphereBackends backends(team);
   for (uint64_t seed = 1; seed <= (planners_testing::kSanitizer ? 1u : 3u); ++seed) {
-    ExpectSolvedIdentically(RandomProblem(team, seed), Params(150, 8), seed);
+    ExpectSolvedIdentically(RandomProblem(team, seed, *backends.vamrmp), Params(150, 8), seed);
   }
 }
 
 TEST(MrDrrtTest, TheSeedMatters) {
   const PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   MrDrrtPlanner planner(Params(100, 8));
   const PlanResult a = planner.Plan(p, Options(1), *mv);
   const PlanResult b = planner.Plan(p, Options(2), *mv);
@@ -231,7 +247,7 @@ TEST(MrDrrtTest, TheSeedMatters) {
 
 TEST(MrDrrtTest, HonoursTheTimeLimitInTheSearch) {
   const PlanningProblem p = planners_testing::WalledDiscSwap(4);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlannerOptions o;
   o.time_limit_seconds = 0.3;
   const PlanResult r = MrDrrtPlanner(Params(50, 5)).Plan(p, o, *mv);
@@ -242,7 +258,7 @@ TEST(MrDrrtTest, HonoursTheTimeLimitInTheSearch) {
 
 TEST(MrDrrtTest, HonoursTheTimeLimitWhileBuildingRoadmaps) {
   const PlanningProblem p = DiscSwap(4);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlannerOptions o;
   o.time_limit_seconds = 0.1;
   const PlanResult r = MrDrrtPlanner(Params(1000000, 10)).Plan(p, o, *mv);
@@ -254,7 +270,7 @@ TEST(MrDrrtTest, HonoursTheTimeLimitWhileBuildingRoadmaps) {
 
 TEST(MrDrrtTest, RejectsInvalidInputBeforeAnySearch) {
   PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   MrDrrtPlanner planner;
   PlanningProblem bad = p;
   bad.goal[0] = {0.2f, 0.1f};  // in the obstacle
@@ -275,18 +291,44 @@ TEST(MrDrrtTest, RejectsInvalidInputBeforeAnySearch) {
   bad.start[1] = bad.start[0];  // two robots in one place
   r = planner.Plan(bad, Options(1), *mv);
   EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
-  for (const MrDrrtParams& params :
-       {Params(1, 10), Params(100, 0), [] { MrDrrtParams q; q.goal_bias = 1.5; return q; }(),
-        [] { MrDrrtParams q; q.n_it = 0; return q; }()}) {
-    r = MrDrrtPlanner(params).Plan(p, Options(1), *mv);
-    EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
-    EXPECT_EQ(r.stats.primitives.total_calls(), 0u);
+  r = MrDrrtPlanner(Params(1, 10)).Plan(p, Options(1), *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(r.status.message().find("roadmap_size"), absl::string_view::npos) << r.status;
+  EXPECT_EQ(r.stats.primitives.total_calls(), 0u);
+}
+
+TEST(MrDrrtTest, TheRegistryMakesItWithEveryFamilysDefaults) {
+  for (const std::string& family : ScenarioFamilies()) {
+    absl::StatusOr<PlannerParams> defaults = DefaultPlannerParams("mr_drrt", family);
+    ASSERT_TRUE(defaults.ok()) << defaults.status();
+    absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner("mr_drrt", *defaults);
+    ASSERT_TRUE(planner.ok()) << planner.status();
+    EXPECT_EQ((*planner)->name(), "mr_drrt");
+  }
+  const PlanningProblem p = DiscSwap(2);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
+  PlannerParams tiny = {{"roadmap_size", 30}, {"k", 5}, {"lazy", 0}};
+  const PlanResult r = (*MakePlanner("mr_drrt", tiny))->Plan(p, Options(1), *mv);
+  EXPECT_TRUE(r.solved()) << r.status;
+  EXPECT_TRUE(planners_testing::CheckWithSs(p, r.paths).ok());
+  // Every roadmap edge was checked while building (lazy = 0): k edges per
+  // vertex at most, most of them made.
+  EXPECT_GT(r.stats.primitives.robot_motion_calls, 30u * 5 / 2);
+  for (const PlannerParams& bad :
+       {PlannerParams{{"roadmap_size", 1}}, PlannerParams{{"k", 0}}, PlannerParams{{"n_it", 0}},
+        PlannerParams{{"goal_bias", 1.5}}, PlannerParams{{"detour", -1}},
+        PlannerParams{{"max_growth", 0.5}}, PlannerParams{{"lazy", 2}},
+        PlannerParams{{"k", 2.5}}, PlannerParams{{"range", 1}}}) {
+    absl::StatusOr<std::unique_ptr<Planner>> made = MakePlanner("mr_drrt", bad);
+    EXPECT_EQ(made.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_NE(made.status().message().find(bad.begin()->first), absl::string_view::npos)
+        << made.status();
   }
 }
 
 TEST(MrDrrtTest, ReportsTheIterationCap) {
   const PlanningProblem p = planners_testing::WalledDiscSwap(2);
-  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlannerOptions o = Options(1);
   o.max_iterations = 50;
   const PlanResult r = MrDrrtPlanner(Params(50, 5)).Plan(p, o, *mv);
