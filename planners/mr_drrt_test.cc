@@ -269,29 +269,11 @@ TEST(MrDrrtTest, HonoursTheTimeLimitWhileBuildingRoadmaps) {
 }
 
 TEST(MrDrrtTest, RejectsInvalidInputBeforeAnySearch) {
-  PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
-  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   MrDrrtPlanner planner;
-  PlanningProblem bad = p;
-  bad.goal[0] = {0.2f, 0.1f};  // in the obstacle
-  PlanResult r = planner.Plan(bad, Options(1), *mv);
-  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_NE(r.status.message().find("goal: robot 0"), absl::string_view::npos) << r.status;
-  EXPECT_EQ(r.stats.primitives.total_calls(), 0u);
-  bad = p;
-  bad.start[3] = {6, 0};  // out of bounds
-  r = planner.Plan(bad, Options(1), *mv);
-  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_EQ(r.stats.primitives.total_calls(), 0u);
-  bad = p;
-  bad.start[3] = {1};  // wrong dimension
-  r = planner.Plan(bad, Options(1), *mv);
-  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
-  bad = p;
-  bad.start[1] = bad.start[0];  // two robots in one place
-  r = planner.Plan(bad, Options(1), *mv);
-  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
-  r = MrDrrtPlanner(Params(1, 10)).Plan(p, Options(1), *mv);
+  planners_testing::ExpectRejectsBadStartAndGoal(planner, Options(1));
+  const PlanningProblem p = DiscSwap(4);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
+  const PlanResult r = MrDrrtPlanner(Params(1, 10)).Plan(p, Options(1), *mv);
   EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(r.status.message().find("roadmap_size"), absl::string_view::npos) << r.status;
   EXPECT_EQ(r.stats.primitives.total_calls(), 0u);

@@ -161,6 +161,32 @@ inline PlanResult ExpectSolvedIdentically(Planner& planner, const PlanningProble
   return a;
 }
 
+// The boundary checks every planner must make before any search, on
+// DiscSwap(4, /*obstacle=*/true): a goal in the obstacle, a start out of
+// bounds, a configuration of the wrong dimension, two robots in one place.
+// Each is kInvalidArgument naming what is wrong, with no iteration and no
+// metered backend call.
+inline void ExpectRejectsBadStartAndGoal(Planner& planner, const PlannerOptions& options) {
+  const PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
+  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
+  std::vector<std::pair<PlanningProblem, std::string>> bad(4, {p, ""});
+  bad[0].first.goal[0] = {0.2f, 0.1f};  // in the obstacle
+  bad[0].second = "goal: robot 0";
+  bad[1].first.start[3] = {6, 0};  // out of bounds
+  bad[1].second = "start";
+  bad[2].first.start[3] = {1};  // wrong dimension
+  bad[2].second = "start";
+  bad[3].first.start[1] = p.start[0];  // two robots in one place
+  bad[3].second = "start: robots 0 and 1";
+  for (const auto& [problem, message] : bad) {
+    const PlanResult r = planner.Plan(problem, options, *mv);
+    EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument) << r.status;
+    EXPECT_NE(r.status.message().find(message), absl::string_view::npos) << r.status;
+    EXPECT_EQ(r.stats.iterations, 0u);
+    EXPECT_EQ(r.stats.primitives.total_calls(), 0u);
+  }
+}
+
 #if defined(__SANITIZE_ADDRESS__)
 inline constexpr bool kSanitizer = true;
 #else
