@@ -7,6 +7,7 @@
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 
@@ -322,6 +323,7 @@ class DrrtSearch {
       edge_.emplace_back(spaces_[i].dimension());
       connect_.emplace_back(spaces_[i].dimension());
     }
+    edge_cache_.resize(robots_);
     tree_.Init(composite_dim_, std::min<std::size_t>(ctx.options().max_nodes, 1 << 14));
     std::fill(tuples_.probe().begin(), tuples_.probe().end(), 0);  // the start everywhere
     AddProbe(-1);
@@ -419,9 +421,31 @@ class DrrtSearch {
     if (removed) {
       if (const int known = tuples_.ProbeKnown(); known >= 0) return known;
     }
-    CompositeEdgePaths(roadmaps_, absl::MakeConstSpan(t, robots_), to, &edge_);
+    FillCompositeEdge(t, to.data());
     if (!backend_.MotionValidation(edge_, CompositeEdgeMvOptions())) return -1;
     return AddProbe(from);
+  }
+
+  // CompositeEdgePaths into edge_, with every robot's edge states computed
+  // once per search (the same edges are tried from many tree vertices, and
+  // discretising them was the search's largest cost): the same states, by
+  // the same function.
+  void FillCompositeEdge(const int* from, const int* to) {
+    for (int i = 0; i < robots_; ++i) {
+      if (from[i] == to[i]) {
+        edge_[i].Clear();
+        edge_[i].Append(roadmaps_[i].vertex(from[i]));
+        continue;
+      }
+      const uint64_t key = (uint64_t(uint32_t(from[i])) << 32) | uint32_t(to[i]);
+      auto it = edge_cache_[i].find(key);
+      if (it == edge_cache_[i].end()) {
+        RobotPath path(spaces_[i].dimension());
+        RoadmapEdgePath(roadmaps_[i], from[i], to[i], &path);
+        it = edge_cache_[i].emplace(key, std::move(path)).first;
+      }
+      edge_[i] = it->second;
+    }
   }
 
   // Robot i's distances to its goal; a roadmap whose start no longer
@@ -543,8 +567,7 @@ class DrrtSearch {
     };
     const std::vector<int> chain = tree_.RootPath(last);
     for (std::size_t k = 1; k < chain.size(); ++k) {
-      CompositeEdgePaths(roadmaps_, absl::MakeConstSpan(tuples_.tuple(chain[k - 1]), robots_),
-                         absl::MakeConstSpan(tuples_.tuple(chain[k]), robots_), &edge_);
+      FillCompositeEdge(tuples_.tuple(chain[k - 1]), tuples_.tuple(chain[k]));
       append(edge_);
     }
     if (connect) append(connect_);
@@ -568,6 +591,8 @@ class DrrtSearch {
   int best_ = 0;                     // the tree node of smallest cost_
   std::vector<bool> connect_tried_;  // per tree node
   PathSet edge_, connect_;
+  // Per robot: directed roadmap edge (from << 32 | to) -> its states.
+  std::vector<std::unordered_map<uint64_t, RobotPath>> edge_cache_;
 };
 
 }  // namespace
