@@ -439,12 +439,15 @@ class DrrtSearch {
       }
       const uint64_t key = (uint64_t(uint32_t(from[i])) << 32) | uint32_t(to[i]);
       auto it = edge_cache_[i].find(key);
-      if (it == edge_cache_[i].end()) {
-        RobotPath path(spaces_[i].dimension());
-        RoadmapEdgePath(roadmaps_[i], from[i], to[i], &path);
-        it = edge_cache_[i].emplace(key, std::move(path)).first;
+      if (it != edge_cache_[i].end()) {
+        edge_[i] = it->second;
+        continue;
       }
-      edge_[i] = it->second;
+      RoadmapEdgePath(roadmaps_[i], from[i], to[i], &edge_[i]);
+      if (cached_floats_ < kEdgeCacheFloats) {
+        cached_floats_ += edge_[i].states().size();
+        edge_cache_[i].emplace(key, edge_[i]);
+      }
     }
   }
 
@@ -591,8 +594,12 @@ class DrrtSearch {
   int best_ = 0;                     // the tree node of smallest cost_
   std::vector<bool> connect_tried_;  // per tree node
   PathSet edge_, connect_;
-  // Per robot: directed roadmap edge (from << 32 | to) -> its states.
+  // Per robot: directed roadmap edge (from << 32 | to) -> its states, up to
+  // kEdgeCacheFloats floats in all (64 MB; a long search on a large team
+  // computes the rest each time).
+  static constexpr std::size_t kEdgeCacheFloats = std::size_t{16} << 20;
   std::vector<std::unordered_map<uint64_t, RobotPath>> edge_cache_;
+  std::size_t cached_floats_ = 0;
 };
 
 }  // namespace

@@ -5,8 +5,8 @@
 // MotionValidation skipping the robot-obstacle checks the roadmaps already
 // did, and a connect-to-goal step validated with the full MotionValidation.
 //
-//   std::unique_ptr<Planner> planner = *MakePlanner("mr_drrt", *DefaultPlannerParams("mr_drrt", "cage"));
-//   PlanResult r = planner->Plan({team, start, goal}, options, *backend);
+//   PlannerParams params = *DefaultPlannerParams("mr_drrt", "cage");   // planner_registry.h
+//   PlanResult r = (*MakePlanner("mr_drrt", params))->Plan({team, start, goal}, options, *mv);
 //   // r.stats.phase_seconds: {"roadmap", s}, {"search", s}
 //
 // Roadmaps (one per robot, PRM): start and goal are vertices 0 and 1, then
@@ -64,20 +64,21 @@ namespace vamrmp {
 struct MrDrrtParams {
   // Valid vertices per robot roadmap (start and goal included).
   int roadmap_size = 100;
-  // Each vertex is connected to its k nearest vertices (edges validated).
+  // Each vertex is joined to its k nearest vertices.
   int k = 10;
-  // Expansions per round, between two connect-to-goal attempts.
+  // Expansions per round, between two rounds of connect-to-goal attempts.
   int n_it = 8;
-  // Probability that an expansion aims at the goal instead of a uniform
-  // sample: a robot whose roadmap neighbour leads towards its goal takes it.
+  // Probability that an expansion not already descending starts a dRRT*
+  // descent from the tree vertex of smallest roadmap distance to the goal
+  // (instead of a dRRT expansion towards a uniform sample).
   double goal_bias = 0.05;
   // Probability that a stuck descent (its next composite step collides or
   // does not improve) continues from a detour: one or two random robots
   // step towards a uniform sample, then the descent resumes from there.
   double detour = 1.0;
-  // When start and goal of a robot end up in different components, the
-  // roadmap grows by roadmap_size / 4 samples at a time up to this multiple
-  // of roadmap_size.
+  // When a robot's start and goal are in different components (eager: after
+  // building; lazy: after failed edges were removed), its roadmap grows by
+  // roadmap_size / 4 samples at a time up to this multiple of roadmap_size.
   double max_growth = 4.0;
   // Lazy roadmap (Lazy PRM): edges join the k nearest vertices unchecked
   // and are validated with RobotMotionValid the first time the search moves

@@ -51,7 +51,7 @@ std::vector<PlannerEntry> Rows() {
       },
       // Measured in planner_benchmark (see the MR-dRRT section of README.md).
       {{"cage", {{"roadmap_size", 100}, {"k", 10}}},
-       {"cross", {{"roadmap_size", 100}, {"k", 10}}},
+       {"cross", {{"roadmap_size", 100}, {"k", 5}}},
        {"hetero", {{"roadmap_size", 100}, {"k", 10}}}}));
   rows.push_back(PlannerRow<RrtConnectParams, RrtConnectPlanner>(
       "rrt_connect", "single-robot RRT-Connect (teams of one robot)",
