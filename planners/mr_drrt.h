@@ -71,7 +71,7 @@ struct MrDrrtParams {
   // Probability that an expansion not already descending starts a dRRT*
   // descent from the tree vertex of smallest roadmap distance to the goal
   // (instead of a dRRT expansion towards a uniform sample).
-  double goal_bias = 0.05;
+  double goal_bias = 0.3;
   // Probability that a stuck descent (its next composite step collides or
   // does not improve) continues from a detour: one or two random robots
   // step towards a uniform sample, then the descent resumes from there.
