@@ -30,15 +30,7 @@ struct RoadmapContext {
   SearchContext ctx;
 };
 
-PlannerOptions Options(uint64_t seed) {
-  PlannerOptions o;
-  o.seed = seed;
-  // Large enough never to bind in a test: the iteration cap decides, so the
-  // outcome does not depend on the machine's speed or on the backend.
-  o.time_limit_seconds = 60;
-  o.max_iterations = 200000;
-  return o;
-}
+PlannerOptions Options(uint64_t seed) { return planners_testing::CappedOptions(seed, 200000); }
 
 MrDrrtParams Params(int roadmap_size, int k, bool lazy = true) {
   MrDrrtParams p;

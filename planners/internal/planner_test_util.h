@@ -161,6 +161,17 @@ inline PlanResult ExpectSolvedIdentically(Planner& planner, const PlanningProble
   return a;
 }
 
+// Options for tests of seeded searches: a time limit large enough never to
+// bind, so the iteration cap decides and the outcome depends neither on the
+// machine's speed nor on the backend.
+inline PlannerOptions CappedOptions(uint64_t seed, uint64_t max_iterations) {
+  PlannerOptions o;
+  o.seed = seed;
+  o.time_limit_seconds = 60;
+  o.max_iterations = max_iterations;
+  return o;
+}
+
 // The boundary checks every planner must make before any search, on
 // DiscSwap(4, /*obstacle=*/true): a goal in the obstacle, a start out of
 // bounds, a configuration of the wrong dimension, two robots in one place.
