@@ -155,7 +155,9 @@ class RoadmapBuilder {
       if (u != v) candidates_.push_back({SquaredDistance(rm.vertex(u), rm.vertex(v), dim), u});
     }
     const std::size_t k = std::min<std::size_t>(params_.k + paired_[v], candidates_.size());
-    std::partial_sort(candidates_.begin(), candidates_.begin() + k, candidates_.end());
+    // The k smallest (distance, id) pairs, in order (a total order: ids differ).
+    std::nth_element(candidates_.begin(), candidates_.begin() + k, candidates_.end());
+    std::sort(candidates_.begin(), candidates_.begin() + k);
     for (std::size_t c = 0, made = 0; c < k && made < std::size_t(params_.k); ++c) {
       const int u = candidates_[c].second;
       if (!paired_set_.insert(RobotRoadmap::EdgeKey(u, v)).second) continue;
@@ -404,7 +406,7 @@ class DrrtSearch {
   int TryProbe(int from) {
     const int* t = tuples_.tuple(from);
     std::vector<int>& to = tuples_.probe();
-    bool moves = false, removed = false;
+    bool moves = false, stays = false, distances_changed = false;
     for (int i = 0; i < robots_; ++i) {
       if (to[i] == t[i]) continue;
       if (CheckRoadmapEdge(backend_, i, t[i], to[i], &roadmaps_[i])) {
@@ -412,13 +414,17 @@ class DrrtSearch {
         continue;
       }
       if (!backend_.ok()) return -1;
+      // Distances change only when the edge was on the shortest-path tree.
+      if (heuristics_[i].next_hop[t[i]] == to[i] || heuristics_[i].next_hop[to[i]] == t[i]) {
+        heuristics_[i] = Heuristic(i);
+        distances_changed = true;
+      }
       to[i] = t[i];
-      heuristics_[i] = Heuristic(i);
-      removed = true;
+      stays = true;
     }
-    if (removed) UpdateCosts();
+    if (distances_changed) UpdateCosts();
     if (!moves) return -1;
-    if (removed) {
+    if (stays) {
       if (const int known = tuples_.ProbeKnown(); known >= 0) return known;
     }
     FillCompositeEdge(t, to.data());
