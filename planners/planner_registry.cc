@@ -49,7 +49,10 @@ std::vector<PlannerEntry> Rows() {
         b.Double("max_growth", &p.max_growth);
         b.Bool("lazy", &p.lazy);
       },
-      // Measured in planner_benchmark (see the MR-dRRT section of README.md).
+      // Chosen by sweeping roadmap_size {50..400} x k {5, 10, 15} in
+      // planner_benchmark: 100 vertices solve every cage and hetero trial
+      // (more only cost neighbour searches); on the obstacle-free cross,
+      // k = 5 keeps edges short, so 16 discs coordinate in finer steps.
       {{"cage", {{"roadmap_size", 100}, {"k", 10}}},
        {"cross", {{"roadmap_size", 100}, {"k", 5}}},
        {"hetero", {{"roadmap_size", 100}, {"k", 10}}}}));
