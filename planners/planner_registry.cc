@@ -10,6 +10,7 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
 #include "planners/composite_rrt_connect.h"
+#include "planners/mr_drrt.h"
 #include "planners/pp_st_rrt.h"
 #include "planners/rrt_connect.h"
 #include "planners/st_cbs.h"
@@ -38,6 +39,24 @@ std::vector<PlannerEntry> Rows() {
         b.Int("sample_attempts", &p.sample_attempts);
       },
       {{"cage", {{"range", 2.0}}}, {"cross", {{"range", 3.0}}}, {"hetero", {{"range", 2.0}}}}));
+  rows.push_back(PlannerRow<MrDrrtParams, MrDrrtPlanner>(
+      "mr_drrt", "discrete RRT over per-robot PRM roadmaps, composite edges by MV",
+      [](ParamBinder& b, MrDrrtParams& p) {
+        b.Int("roadmap_size", &p.roadmap_size);
+        b.Int("k", &p.k);
+        b.Int("n_it", &p.n_it);
+        b.Double("goal_bias", &p.goal_bias);
+        b.Double("detour", &p.detour);
+        b.Double("max_growth", &p.max_growth);
+        b.Bool("lazy", &p.lazy);
+      },
+      // Chosen by sweeping roadmap_size {50..400} x k {5, 10, 15} in
+      // planner_benchmark: 100 vertices solve every cage and hetero trial
+      // (more only cost neighbour searches); on the obstacle-free cross,
+      // k = 5 keeps edges short, so 16 discs coordinate in finer steps.
+      {{"cage", {{"roadmap_size", 100}, {"k", 10}}},
+       {"cross", {{"roadmap_size", 100}, {"k", 5}}},
+       {"hetero", {{"roadmap_size", 100}, {"k", 10}}}}));
   rows.push_back(PlannerRow<RrtConnectParams, RrtConnectPlanner>(
       "rrt_connect", "single-robot RRT-Connect (teams of one robot)",
       [](ParamBinder& b, RrtConnectParams& p) { b.Double("range", &p.range); },

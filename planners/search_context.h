@@ -22,6 +22,8 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "absl/status/status.h"
 #include "absl/types/span.h"
@@ -76,6 +78,9 @@ struct PlannerStats {
   // Figures particular to one planner, by name (e.g. ARC's "subproblems"),
   // for reports; the planner's header lists its names.
   std::map<std::string, double> counters;
+  // Wall time of a planner's named phases, in the order they ran (e.g.
+  // MR-dRRT's "roadmap" and "search"); empty for single-phase planners.
+  std::vector<std::pair<std::string, double>> phase_seconds;
 };
 
 // Wraps the backend: times and counts every call into PrimitiveStats and
