@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -76,6 +77,9 @@ struct PlannerStats {
   uint64_t nodes = 0;       // tree nodes created, roots included
   double wall_seconds = 0;  // the whole Plan() call
   PrimitiveStats primitives;
+  // Figures particular to one planner, by name (e.g. ARC's "subproblems"),
+  // for reports; the planner's header lists its names.
+  std::map<std::string, double> counters;
 };
 
 struct PlanResult {

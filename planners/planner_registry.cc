@@ -9,6 +9,7 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
+#include "planners/arc.h"
 #include "planners/composite_rrt_connect.h"
 #include "planners/pp_st_rrt.h"
 #include "planners/rrt_connect.h"
@@ -36,6 +37,16 @@ class ParamBinder {
       *field = static_cast<int>(it->second);
     }
   }
+  void Bool(const std::string& name, bool* field) {
+    known_.push_back(name);
+    if (auto it = params_.find(name); it != params_.end()) {
+      if (it->second != 0 && it->second != 1) {
+        bad_ = absl::InvalidArgumentError(absl::StrFormat(
+            "%s: parameter %s must be 0 or 1, got %g", planner_, name, it->second));
+      }
+      *field = it->second != 0;
+    }
+  }
   absl::Status Finish() const {
     if (!bad_.ok()) return bad_;
     for (const auto& [name, value] : params_) {
@@ -58,7 +69,7 @@ class ParamBinder {
 
 const std::vector<std::string>& PlannerNames() {
   static const std::vector<std::string> names = {"composite_rrt_connect", "pp_st_rrt",
-                                                 "rrt_connect"};
+                                                 "rrt_connect", "arc"};
   return names;
 }
 
@@ -101,6 +112,16 @@ absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const std::string& name,
     bind.Int("goal_roots_per_batch", &p.goal_roots_per_batch);
     bind.Int("sample_attempts", &p.sample_attempts);
     planner = std::make_unique<PpStRrtPlanner>(p);
+  } else if (name == "arc") {
+    ArcParams p;
+    bind.Double("range", &p.range);
+    bind.Double("composite_range", &p.composite_range);
+    bind.Int("initial_window", &p.initial_window);
+    bind.Int("window_growth", &p.window_growth);
+    bind.Int("subproblem_iterations", &p.subproblem_iterations);
+    bind.Bool("wait_repair", &p.wait_repair);
+    bind.Bool("check_others", &p.check_others);
+    planner = std::make_unique<ArcPlanner>(p);
   } else {
     return absl::InvalidArgumentError(absl::StrFormat("unknown planner '%s' (known: %s)", name,
                                                       absl::StrJoin(PlannerNames(), ", ")));

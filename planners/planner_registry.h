@@ -22,6 +22,8 @@ namespace vamrmp {
 //   rrt_connect, composite_rrt_connect: range
 //   pp_st_rrt: range, batch_iterations, initial_bound_factor, bound_growth,
 //              max_bound_factor, goal_roots_per_batch, sample_attempts
+//   arc: range, composite_range, initial_window, window_growth,
+//        subproblem_iterations, wait_repair (0/1), check_others (0/1)
 using PlannerParams = std::map<std::string, double>;
 
 // "name=value,name=value" (empty: no parameters); kInvalidArgument naming

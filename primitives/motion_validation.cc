@@ -301,6 +301,9 @@ class VamrmpBackend final : public ValidationBackend {
                                                  others_paths.data(), others.size(),
                                                  check_environment, effort);
   }
+  std::unique_ptr<ValidationBackend> DoForTeam(std::shared_ptr<const Team> team) const override {
+    return std::make_unique<VamrmpBackend>(std::move(team));
+  }
 
  private:
   primitives_internal::MvContext ctx_;

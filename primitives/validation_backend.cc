@@ -88,4 +88,20 @@ absl::StatusOr<bool> ValidationBackend::PrioritizedMotionValid(
                                   effort);
 }
 
+absl::StatusOr<std::unique_ptr<ValidationBackend>> ValidationBackend::ForTeam(
+    std::shared_ptr<const Team> team) const {
+  if (team == nullptr) return absl::InvalidArgumentError("no team given");
+  std::unique_ptr<ValidationBackend> made = DoForTeam(std::move(team));
+  if (made == nullptr) {
+    return absl::UnimplementedError(
+        absl::StrFormat("the '%s' backend cannot make a backend for another team", name()));
+  }
+  return made;
+}
+
+std::unique_ptr<ValidationBackend> ValidationBackend::DoForTeam(
+    std::shared_ptr<const Team> /*team*/) const {
+  return nullptr;
+}
+
 }  // namespace vamrmp

@@ -121,6 +121,13 @@ class ValidationBackend {
                                               bool check_environment = true,
                                               Effort* effort = nullptr);
 
+  // A backend of the same kind and settings for another team, e.g. a
+  // sub-team of this one's robots (ARC plans its local subproblems on
+  // sub-teams). kInvalidArgument for no team; kUnimplemented for a backend
+  // that cannot make one.
+  absl::StatusOr<std::unique_ptr<ValidationBackend>> ForTeam(
+      std::shared_ptr<const Team> team) const;
+
  protected:
   explicit ValidationBackend(std::shared_ptr<const Team> team) : team_(std::move(team)) {}
 
@@ -133,6 +140,8 @@ class ValidationBackend {
                                         absl::Span<const int> others,
                                         absl::Span<const RobotPath* const> others_paths,
                                         bool check_environment, Effort* effort) = 0;
+  // nullptr: not supported (the default).
+  virtual std::unique_ptr<ValidationBackend> DoForTeam(std::shared_ptr<const Team> team) const;
 
  private:
   absl::Status CheckRobot(int robot) const;

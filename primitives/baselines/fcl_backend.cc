@@ -99,7 +99,7 @@ fcl::Transform3d ToTransform(const Frame& F) {
 class FclBackend final : public SequentialScanBackend {
  public:
   FclBackend(std::shared_ptr<const Team> team, int resolution)
-      : SequentialScanBackend(std::move(team)) {
+      : SequentialScanBackend(std::move(team)), resolution_(resolution) {
     const Team& t = this->team();
     for (const Sphere& s : t.world().spheres()) Check(obstacles_.Add(s));
     for (const Capsule& c : t.world().capsules()) Check(obstacles_.Add(c));
@@ -151,6 +151,10 @@ class FclBackend final : public SequentialScanBackend {
   std::string name() const override { return "fcl"; }
 
  private:
+  std::unique_ptr<ValidationBackend> DoForTeam(std::shared_ptr<const Team> team) const override {
+    return std::make_unique<FclBackend>(std::move(team), resolution_);
+  }
+
   struct Robot {
     RobotKind kind;
     Frame X_WB;
@@ -230,6 +234,7 @@ class FclBackend final : public SequentialScanBackend {
     return false;
   }
 
+  int resolution_;
   FclObstacleSet obstacles_;
   std::vector<Robot> robots_;
 };

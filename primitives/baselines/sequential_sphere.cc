@@ -30,6 +30,10 @@ class SequentialSphereBackend final : public SequentialScanBackend {
   std::string name() const override { return "ss"; }
 
  private:
+  std::unique_ptr<ValidationBackend> DoForTeam(std::shared_ptr<const Team> team) const override {
+    return std::make_unique<SequentialSphereBackend>(std::move(team));
+  }
+
   struct Scratch {
     std::vector<Vector3> spheres_B, groups_B, spheres_W, groups_W;
     Sphere bound_W;  // contains every group bound

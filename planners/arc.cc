@@ -1,0 +1,406 @@
+#include "planners/arc.h"
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "planners/composite_rrt_connect.h"
+#include "planners/random.h"
+#include "planners/rrt_connect.h"
+
+namespace vamrmp {
+namespace {
+
+std::vector<float> StateVector(const RobotPath& p, std::size_t t) {
+  const float* q = p.StateAt(t);
+  return std::vector<float>(q, q + p.dimension());
+}
+
+bool SameState(const float* a, const float* b, int dim) {
+  return std::memcmp(a, b, sizeof(float) * dim) == 0;
+}
+
+// States first..last (padded) of p as a path of their own.
+RobotPath Slice(const RobotPath& p, std::size_t first, std::size_t last) {
+  const int dim = p.dimension();
+  std::vector<float> s;
+  s.reserve((last - first + 1) * dim);
+  for (std::size_t t = first; t <= last; ++t) s.insert(s.end(), p.StateAt(t), p.StateAt(t) + dim);
+  return *RobotPath::FromStates(dim, std::move(s));
+}
+
+// Drops trailing repeats of every path's last state, then pads all paths to
+// the longest: a robot that arrived waits at its goal.
+void TrimAndPad(PathSet* paths) {
+  for (RobotPath& p : *paths) {
+    std::size_t n = p.size();
+    const int dim = p.dimension();
+    while (n > 1 && SameState(p.StateAt(n - 1), p.StateAt(n - 2), dim)) --n;
+    if (n < p.size()) p = Slice(p, 0, n - 1);
+  }
+  PadToCommonLength(paths);
+}
+
+// Sub-teams of the problem's team and a backend of the caller's kind for
+// each, made once per robot set within one Plan call.
+class SubteamBackends {
+ public:
+  explicit SubteamBackends(const ValidationBackend& backend) : backend_(backend) {}
+
+  // `robots` sorted ascending, without repeats.
+  absl::StatusOr<ValidationBackend*> Get(const std::vector<int>& robots) {
+    auto it = made_.find(robots);
+    if (it != made_.end()) return it->second.get();
+    const Team& team = backend_.team();
+    std::vector<TeamMember> members;
+    for (const int r : robots) members.push_back({team.model(r), team.mount(r)});
+    absl::StatusOr<std::shared_ptr<const Team>> sub = Team::Create(std::move(members), team.world());
+    if (!sub.ok()) return sub.status();
+    absl::StatusOr<std::unique_ptr<ValidationBackend>> made = backend_.ForTeam(*std::move(sub));
+    if (!made.ok()) return made.status();
+    ValidationBackend* raw = made->get();
+    made_.emplace(robots, *std::move(made));
+    return raw;
+  }
+
+ private:
+  const ValidationBackend& backend_;
+  std::map<std::vector<int>, std::unique_ptr<ValidationBackend>> made_;
+};
+
+// An earlier repair: its robots, its last half-width and where its local
+// solution lies in the paths it was spliced into.
+struct Repair {
+  std::vector<int> robots;
+  std::size_t half_width = 0;
+  TimeWindow window;
+};
+
+bool Contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+bool Overlap(TimeWindow a, TimeWindow b) { return a.lo <= b.hi && b.lo <= a.hi; }
+
+class ArcSearch {
+ public:
+  ArcSearch(const ArcParams& params, const PlanningProblem& problem, const PlannerOptions& options,
+            const Deadline& deadline, ValidationBackend& backend, PlanResult* result)
+      : params_(params),
+        problem_(problem),
+        options_(options),
+        deadline_(deadline),
+        metered_(backend, &result->stats.primitives),
+        subteams_(backend),
+        rng_(options.seed),
+        result_(result),
+        n_(static_cast<int>(problem.team->size())) {}
+
+  absl::Status Run() {
+    PathSet& paths = result_->paths;
+    // 1. Every robot alone.
+    RrtConnectParams single;
+    single.range = params_.range;
+    for (int i = 0; i < n_; ++i) {
+      paths.emplace_back(problem_.team->dimensions()[i]);
+      absl::Status s = PlanRobotRrtConnect(metered_, i, problem_.start[i], problem_.goal[i], single,
+                                           options_, deadline_, rng_, &paths.back(),
+                                           &result_->stats);
+      if (!s.ok()) return absl::Status(s.code(), absl::StrCat("robot ", i, " alone: ", s.message()));
+    }
+    TrimAndPad(&paths);
+    // 2. Repair the first conflict until there is none.
+    for (;;) {
+      if (absl::Status s = CheckLimits(); !s.ok()) return s;
+      const std::optional<Conflict> conflict = metered_.FindFirstConflict(paths);
+      if (!metered_.ok()) return absl::InternalError(metered_.error().message());
+      if (!conflict.has_value()) return absl::OkStatus();
+      if (absl::Status s = Resolve(*conflict); !s.ok()) return s;
+    }
+  }
+
+  void ReportCounters() {
+    std::map<std::string, double>& c = result_->stats.counters;
+    c["subproblems"] = static_cast<double>(solved_);
+    c["subproblem_attempts"] = static_cast<double>(attempts_);
+    c["wait_repairs"] = static_cast<double>(wait_repairs_);
+    c["subproblem_robots_max"] = static_cast<double>(robots_max_);
+    c["subproblem_robots_mean"] = solved_ == 0 ? 0.0 : double(robots_sum_) / double(solved_);
+    c["window_timesteps_max"] = static_cast<double>(window_max_);
+    c["window_timesteps_mean"] = solved_ == 0 ? 0.0 : double(window_sum_) / double(solved_);
+  }
+
+ private:
+  absl::Status CheckLimits() const {
+    if (!metered_.ok()) return absl::InternalError(metered_.error().message());
+    if (deadline_.Expired()) {
+      return absl::DeadlineExceededError(absl::StrFormat(
+          "time limit reached after %d iterations and %d subproblems",
+          result_->stats.iterations, solved_));
+    }
+    if (options_.max_iterations != 0 && result_->stats.iterations >= options_.max_iterations) {
+      return absl::ResourceExhaustedError(
+          absl::StrFormat("iteration cap %d reached", options_.max_iterations));
+    }
+    return absl::OkStatus();
+  }
+
+  std::size_t Last() const { return result_->paths[0].size() - 1; }
+
+  // True iff the robots' states at timestep t are mutually collision-free.
+  bool StatesFree(ValidationBackend& sub, const std::vector<int>& robots, std::size_t t) {
+    PathSet states;
+    for (const int r : robots) states.push_back(Slice(result_->paths[r], t, t));
+    MeteredBackend metered(sub, &result_->stats.primitives);
+    MvOptions o;
+    o.check_environment = false;  // every state lies on an environment-valid path
+    const bool free = metered.MotionValidation(states, o);
+    if (!metered.ok()) sub_error_ = metered.error();
+    return free;
+  }
+
+  // The robot outside `robots` of lowest index whose path collides with one
+  // of theirs inside `window`; else the lowest index outside `robots`.
+  int RobotToAdd(const std::vector<int>& robots, TimeWindow window) {
+    std::vector<const RobotPath*> others;
+    for (const int r : robots) others.push_back(&result_->paths[r]);
+    int fallback = -1;
+    for (int k = 0; k < n_; ++k) {
+      if (Contains(robots, k)) continue;
+      if (fallback < 0) fallback = k;
+      const RobotPath segment = Slice(result_->paths[k], window.lo, window.hi);
+      if (!metered_.PrioritizedMotionValid(k, segment, window.lo, robots, others)) return k;
+    }
+    return fallback;
+  }
+
+  // The cheapest repair of the original ARC's escalation: one robot of the
+  // pair waits at its state at lo. Accepted only if the pair is then free
+  // for the rest of the paths.
+  absl::StatusOr<bool> TryWait(const std::vector<int>& robots, TimeWindow window,
+                               std::size_t half_width) {
+    absl::StatusOr<ValidationBackend*> sub = subteams_.Get(robots);
+    if (!sub.ok()) return sub.status();
+    MeteredBackend metered(**sub, &result_->stats.primitives);
+    PathSet& paths = result_->paths;
+    for (int k = static_cast<int>(robots.size()) - 1; k >= 0; --k) {
+      const int waiter = robots[k];
+      for (std::size_t wait = std::max<std::size_t>(half_width, 1); wait <= 4 * half_width;
+           wait *= 2) {
+        const RobotPath& p = paths[waiter];
+        std::vector<float> s(p.states().begin(), p.states().begin() + (window.lo + 1) * p.dimension());
+        for (std::size_t d = 0; d < wait; ++d) s.insert(s.end(), p.StateAt(window.lo), p.StateAt(window.lo) + p.dimension());
+        s.insert(s.end(), p.states().begin() + (window.lo + 1) * p.dimension(), p.states().end());
+        RobotPath waited = *RobotPath::FromStates(p.dimension(), std::move(s));
+        PathSet pair;
+        for (const int r : robots) {
+          const RobotPath& q = r == waiter ? waited : paths[r];
+          pair.push_back(Slice(q, window.lo, std::max(waited.size(), p.size()) - 1));
+        }
+        MvOptions o;
+        o.check_environment = false;  // waiting on a valid path stays valid
+        if (metered.MotionValidation(pair, o)) {
+          paths[waiter] = std::move(waited);
+          TrimAndPad(&paths);
+          ++wait_repairs_;
+          return true;
+        }
+        if (!metered.ok()) return absl::InternalError(metered.error().message());
+      }
+    }
+    return false;
+  }
+
+  // The local solution of robots against every other robot's path inside
+  // the window (prioritized MV), for check_others.
+  bool OthersClear(const std::vector<int>& robots, TimeWindow window, const PathSet& local) {
+    std::vector<int> others;
+    std::vector<const RobotPath*> others_paths;
+    for (int k = 0; k < n_; ++k) {
+      if (Contains(robots, k)) continue;
+      others.push_back(k);
+      others_paths.push_back(&result_->paths[k]);
+    }
+    if (others.empty()) return true;
+    for (std::size_t k = 0; k < robots.size(); ++k) {
+      if (!metered_.PrioritizedMotionValid(robots[k], local[k], window.lo, others, others_paths)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  absl::Status Resolve(const Conflict& c) {
+    const std::size_t w0 = static_cast<std::size_t>(params_.initial_window);
+    const std::size_t growth = static_cast<std::size_t>(params_.window_growth);
+    std::vector<int> robots = {c.robot_i, c.robot_j};
+    std::size_t w = w0;
+    // A conflict again inside an earlier repair of one of these robots keeps
+    // that repair's grown window and its robots.
+    const TimeWindow around = ConflictWindow(c.t, w0, Last());
+    for (auto it = repairs_.begin(); it != repairs_.end();) {
+      if ((Contains(it->robots, c.robot_i) || Contains(it->robots, c.robot_j)) &&
+          Overlap(it->window, around)) {
+        for (const int r : it->robots) {
+          if (!Contains(robots, r)) robots.push_back(r);
+        }
+        w = std::max(w, it->half_width);
+        it = repairs_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    std::sort(robots.begin(), robots.end());
+    if (params_.wait_repair && robots.size() == 2) {
+      absl::StatusOr<bool> waited = TryWait(robots, ConflictWindow(c.t, w, Last()), w);
+      if (!waited.ok()) return waited.status();
+      if (*waited) return absl::OkStatus();
+    }
+
+    CompositeRrtConnectParams composite;
+    composite.range = params_.composite_range;
+    for (;;) {
+      if (absl::Status s = CheckLimits(); !s.ok()) return s;
+      const std::size_t last = Last();
+      TimeWindow window = ConflictWindow(c.t, w, last);
+      absl::StatusOr<ValidationBackend*> sub = subteams_.Get(robots);
+      if (!sub.ok()) return sub.status();
+      while (window.hi < last && !StatesFree(**sub, robots, window.hi)) {
+        window.hi = std::min(last, window.hi + std::max<std::size_t>(growth, 1));
+      }
+      if (!sub_error_.ok()) return absl::InternalError(sub_error_.message());
+      const bool whole_paths = window.lo == 0 && window.hi == last;
+      const bool whole_team = whole_paths && static_cast<int>(robots.size()) == n_;
+
+      PlanningProblem local_problem;
+      local_problem.team = (*sub)->shared_team();
+      for (const int r : robots) {
+        local_problem.start.push_back(StateVector(result_->paths[r], window.lo));
+        local_problem.goal.push_back(StateVector(result_->paths[r], window.hi));
+      }
+      PlannerOptions local_options;
+      local_options.seed = rng_.engine()();
+      local_options.time_limit_seconds = options_.time_limit_seconds - deadline_.Elapsed();
+      if (!(local_options.time_limit_seconds > 0)) continue;  // CheckLimits reports it
+      local_options.max_nodes = options_.max_nodes;
+      // The whole team as one composite problem gets everything that is left.
+      uint64_t budget = whole_team ? 0
+                                   : static_cast<uint64_t>(params_.subproblem_iterations) *
+                                         robots.size();
+      if (options_.max_iterations != 0) {
+        const uint64_t left = options_.max_iterations - result_->stats.iterations;
+        budget = budget == 0 ? left : std::min(budget, left);
+      }
+      local_options.max_iterations = budget;
+
+      ++attempts_;
+      const PlanResult local =
+          CompositeRrtConnectPlanner(composite).Plan(local_problem, local_options, **sub);
+      result_->stats.iterations += local.stats.iterations;
+      result_->stats.nodes += local.stats.nodes;
+      result_->stats.primitives.Add(local.stats.primitives);
+      if (local.solved()) {
+        if (!params_.check_others || OthersClear(robots, window, local.paths)) {
+          SpliceLocalSolution(robots, window, local.paths, &result_->paths);
+          ++solved_;
+          robots_sum_ += robots.size();
+          robots_max_ = std::max(robots_max_, robots.size());
+          window_sum_ += window.length();
+          window_max_ = std::max(window_max_, window.length());
+          repairs_.push_back({robots, w, {window.lo, window.lo + local.paths[0].size() - 1}});
+          return absl::OkStatus();
+        }
+        if (!metered_.ok()) return absl::InternalError(metered_.error().message());
+      } else if (local.status.code() == absl::StatusCode::kDeadlineExceeded) {
+        continue;  // CheckLimits reports the overall deadline
+      } else if (local.status.code() != absl::StatusCode::kResourceExhausted) {
+        return absl::InternalError(
+            absl::StrCat("subproblem of robots ", robots.size(), ": ", local.status.ToString()));
+      }
+      // Failed: grow the window, then the robot set.
+      if (!whole_paths) {
+        w += growth;
+      } else if (!whole_team) {
+        robots.push_back(RobotToAdd(robots, window));
+        std::sort(robots.begin(), robots.end());
+      }
+    }
+  }
+
+  const ArcParams& params_;
+  const PlanningProblem& problem_;
+  const PlannerOptions& options_;
+  const Deadline& deadline_;
+  MeteredBackend metered_;
+  SubteamBackends subteams_;
+  Rng rng_;
+  PlanResult* result_;
+  const int n_;
+  std::vector<Repair> repairs_;
+  absl::Status sub_error_;
+  std::size_t solved_ = 0, attempts_ = 0, wait_repairs_ = 0;
+  std::size_t robots_sum_ = 0, robots_max_ = 0, window_sum_ = 0, window_max_ = 0;
+};
+
+}  // namespace
+
+TimeWindow ConflictWindow(std::size_t t, std::size_t half_width, std::size_t last) {
+  TimeWindow w;
+  w.lo = t > half_width ? t - half_width : 0;
+  w.hi = std::min(last, t + half_width);
+  if (w.lo > w.hi) w.lo = w.hi;  // t past the end: the window is the last state
+  return w;
+}
+
+void SpliceLocalSolution(absl::Span<const int> robots, TimeWindow window, const PathSet& local,
+                         PathSet* paths) {
+  for (std::size_t k = 0; k < robots.size(); ++k) {
+    RobotPath& p = (*paths)[robots[k]];
+    const int dim = p.dimension();
+    std::vector<float> s;
+    const std::size_t tail = p.size() > window.hi + 1 ? p.size() - window.hi - 1 : 0;
+    s.reserve((window.lo + local[k].size() + tail) * dim);
+    for (std::size_t t = 0; t < window.lo; ++t) s.insert(s.end(), p.StateAt(t), p.StateAt(t) + dim);
+    s.insert(s.end(), local[k].states().begin(), local[k].states().end());
+    for (std::size_t t = window.hi + 1; t < p.size(); ++t) {
+      s.insert(s.end(), p.StateAt(t), p.StateAt(t) + dim);
+    }
+    p = *RobotPath::FromStates(dim, std::move(s));
+  }
+  TrimAndPad(paths);
+}
+
+PlanResult ArcPlanner::Plan(const PlanningProblem& problem, const PlannerOptions& options,
+                            ValidationBackend& backend) {
+  const Deadline deadline(options.time_limit_seconds);
+  PlanResult result;
+  if (!(params_.range > 0) || !(params_.composite_range > 0)) {
+    result.status = absl::InvalidArgumentError(absl::StrFormat(
+        "range and composite_range must be positive, got %f and %f", params_.range,
+        params_.composite_range));
+  } else if (params_.initial_window < 1 || params_.window_growth < 1 ||
+             params_.subproblem_iterations < 1) {
+    result.status = absl::InvalidArgumentError(absl::StrFormat(
+        "initial_window, window_growth and subproblem_iterations must be at least 1, got %d, %d "
+        "and %d",
+        params_.initial_window, params_.window_growth, params_.subproblem_iterations));
+  } else if (absl::Status s = ValidateOptions(options); !s.ok()) {
+    result.status = s;
+  } else {
+    result.status = ValidateProblem(problem, backend);
+  }
+  if (result.status.ok()) {
+    ArcSearch search(params_, problem, options, deadline, backend, &result);
+    result.status = search.Run();
+    search.ReportCounters();
+    if (!result.status.ok()) result.paths.clear();
+  }
+  result.stats.wall_seconds = deadline.Elapsed();
+  return result;
+}
+
+}  // namespace vamrmp

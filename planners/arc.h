@@ -1,0 +1,118 @@
+// ARC, adaptive robot coordination (paper Sec. III-C; Solis et al. 2024):
+// every robot planned alone with single-robot RRT-Connect, then a loop of
+// FindFirstConflict (Alg. 2) on all paths and local repairs: a conflict
+// (t, i, j) becomes a subproblem of the conflicting robots over a time window
+// around t, solved with Composite RRT-C whose edges MotionValidation (Alg. 1,
+// check_environment = true) validates on the sub-team of those robots, and
+// the local solution is spliced into the paths.
+//
+//   ArcPlanner planner;                                   // defaults: ArcParams
+//   PlanResult r = planner.Plan({team, start, goal}, {.seed = 1, .time_limit_seconds = 10}, *mv);
+//   r.stats.counters.at("subproblems");                   // see "Statistics" below
+//
+// A subproblem (robots R, window [lo, hi]):
+//  - the window is [t - w, t + w] clipped to [0, last timestep of the padded
+//    paths]; the local starts are the robots' states at lo (collision-free:
+//    lo < t, the first conflict), the local goals their states at hi; hi is
+//    pushed later (by window_growth, at most to the end) until the local
+//    goals are mutually collision-free;
+//  - Composite RRT-C on the sub-team R (a backend of the same kind for R,
+//    ValidationBackend::ForTeam, made once per robot set and call): the
+//    other robots are not seen, a new conflict with them is left to the next
+//    FindFirstConflict (see "Choices");
+//  - splice: each robot of R keeps its path up to lo, follows the local
+//    solution (waiting at its local goal while slower robots of R finish),
+//    then its old suffix from hi, shifted in time; the other robots keep
+//    their timing; a robot whose path ends earlier waits at its goal. The
+//    seams are exact (the local path starts and ends on the old states), so
+//    the 1/128 speed rule holds across them;
+//  - a failed attempt (its iteration budget spent) grows the window by
+//    window_growth on both sides; a window spanning the whole paths grows the
+//    robot set (the robot of the earliest conflict with R in the current
+//    paths, else the lowest-numbered one outside R), up to the whole team,
+//    whose composite problem then runs with the rest of the budget;
+//  - a conflict again between robots of an earlier subproblem whose window
+//    overlaps this one reuses that subproblem's grown window and robot set.
+//
+// Determinism: attempts are bounded by iterations, never by the clock, so
+// "vamrmp" and "ss" make the same decisions and return the same paths for a
+// seed; only the overall time limit is wall-clock (and is honoured inside a
+// subproblem, which gets the remaining time).
+//
+// Statistics (PlannerStats::counters): "subproblems" (solved repairs),
+// "subproblem_attempts", "subproblem_robots_max", "subproblem_robots_mean",
+// "window_timesteps_max", "window_timesteps_mean" (hi - lo of the solved
+// repairs), "wait_repairs"; MV and FFC time are in stats.primitives as for
+// every planner (the subproblems' MV included).
+//
+// Choices (measured; see the planner benchmark figures in the README):
+//  - others ignored vs prioritized: ...
+#ifndef VAMRMP_PLANNERS_ARC_H_
+#define VAMRMP_PLANNERS_ARC_H_
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "absl/types/span.h"
+#include "planners/planner.h"
+#include "primitives/path.h"
+
+namespace vamrmp {
+
+struct ArcParams {
+  // Longest edge of the single-robot RRT-Connect paths (robot C-space units).
+  double range = 2.0;
+  // Longest edge of the subproblems' Composite RRT-C (sub-team C-space).
+  double composite_range = 3.0;
+  // First half-width w of a subproblem's window, in timesteps.
+  int initial_window = 32;
+  // Added to w after each failed attempt (and the step by which hi is pushed
+  // later until the local goals are mutually free).
+  int window_growth = 32;
+  // Iterations of one attempt, per robot of the subproblem.
+  int subproblem_iterations = 256;
+  // Before a Composite RRT-C attempt, try the cheapest repair of the
+  // original ARC's escalation: one robot of a two-robot conflict waits at
+  // its state at lo (for w, 2w, 4w timesteps) until the pair is free for
+  // the rest of the paths.
+  bool wait_repair = false;
+  // Also check the local solution against the other robots' paths inside
+  // the window (prioritized MV) and count a new conflict there as a failed
+  // attempt, instead of leaving it to the next FindFirstConflict.
+  bool check_others = false;
+};
+
+// A subproblem's time window: timesteps lo..hi, both included.
+struct TimeWindow {
+  std::size_t lo = 0, hi = 0;
+  std::size_t length() const { return hi - lo; }
+};
+
+// [t - half_width, t + half_width] clipped to [0, last].
+TimeWindow ConflictWindow(std::size_t t, std::size_t half_width, std::size_t last);
+
+// Replaces the states lo..hi of robots[k]'s path with local[k], whose first
+// state must equal the path's state at lo and last state its state at hi
+// (paths padded as usual: a path shorter than hi + 1 contributes its last
+// state); the states after hi follow, shifted by local[k].size() - 1 -
+// window.length(). Other robots are unchanged. Finally trailing repeats of
+// every path's last state are dropped and all paths padded to a common
+// length again.
+void SpliceLocalSolution(absl::Span<const int> robots, TimeWindow window, const PathSet& local,
+                         PathSet* paths);
+
+class ArcPlanner : public Planner {
+ public:
+  explicit ArcPlanner(const ArcParams& params = {}) : params_(params) {}
+  std::string name() const override { return "arc"; }
+  PlanResult Plan(const PlanningProblem& problem, const PlannerOptions& options,
+                  ValidationBackend& backend) override;
+
+ private:
+  ArcParams params_;
+};
+
+}  // namespace vamrmp
+
+#endif  // VAMRMP_PLANNERS_ARC_H_
