@@ -1,6 +1,7 @@
 #include "planners/arc.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -45,6 +46,31 @@ void TrimAndPad(PathSet* paths) {
     if (n < p.size()) p = Slice(p, 0, n - 1);
   }
   PadToCommonLength(paths);
+}
+
+// Random shortcuts of timestep-synchronised paths: `attempts` times, two
+// timesteps a < b are drawn and, if the straight composite motion between
+// the states there is faster than the path and `valid` accepts it, it
+// replaces the states between them. Endpoints never change.
+template <class Valid>
+void Shortcut(int attempts, Rng& rng, Valid&& valid, PathSet* paths) {
+  std::vector<int> all(paths->size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  std::vector<std::vector<float>> qa(paths->size()), qb(paths->size());
+  for (int k = 0; k < attempts; ++k) {
+    const std::size_t n = (*paths)[0].size();
+    if (n < 3) return;
+    const std::size_t a = static_cast<std::size_t>(rng.UniformInt(0, int64_t(n) - 3));
+    const std::size_t b = static_cast<std::size_t>(rng.UniformInt(int64_t(a) + 2, int64_t(n) - 1));
+    for (std::size_t i = 0; i < paths->size(); ++i) {
+      qa[i] = StateVector((*paths)[i], a);
+      qb[i] = StateVector((*paths)[i], b);
+    }
+    absl::StatusOr<PathSet> motion = DiscretiseCompositeMotion(qa, qb);
+    if (!motion.ok() || (*motion)[0].size() - 1 >= b - a) continue;
+    if (!valid(*motion)) continue;
+    SpliceLocalSolution(all, {a, b}, *motion, paths);
+  }
 }
 
 // Sub-teams of the problem's team and a backend of the caller's kind for
@@ -111,6 +137,12 @@ class ArcSearch {
                                            options_, deadline_, rng_, &paths.back(),
                                            &result_->stats);
       if (!s.ok()) return absl::Status(s.code(), absl::StrCat("robot ", i, " alone: ", s.message()));
+    }
+    for (int i = 0; i < n_; ++i) {
+      PathSet alone(1, paths[i]);
+      Shortcut(params_.shortcut_attempts, rng_,
+               [&](const PathSet& m) { return metered_.RobotMotionValid(i, m[0]); }, &alone);
+      paths[i] = std::move(alone[0]);
     }
     TrimAndPad(&paths);
     // 2. Repair the first conflict until there is none.
@@ -243,7 +275,8 @@ class ArcSearch {
     // that repair's grown window and its robots.
     const TimeWindow around = ConflictWindow(c.t, w0, Last());
     for (auto it = repairs_.begin(); it != repairs_.end();) {
-      if ((Contains(it->robots, c.robot_i) || Contains(it->robots, c.robot_j)) &&
+      const bool i_in = Contains(it->robots, c.robot_i), j_in = Contains(it->robots, c.robot_j);
+      if ((params_.merge_repairs ? (i_in || j_in) : (i_in && j_in)) &&
           Overlap(it->window, around)) {
         for (const int r : it->robots) {
           if (!Contains(robots, r)) robots.push_back(r);
@@ -300,18 +333,32 @@ class ArcSearch {
       ++attempts_;
       const PlanResult local =
           CompositeRrtConnectPlanner(composite).Plan(local_problem, local_options, **sub);
+#ifdef ARC_TRACE
+      fprintf(stderr, "[arc] t=%zu (%d,%d) R=%zu w=%zu [%zu,%zu] last=%zu budget=%llu -> %s it=%llu %.1fms len=%zu\n",
+              c.t, c.robot_i, c.robot_j, robots.size(), w, window.lo, window.hi, last,
+              (unsigned long long)budget, local.solved() ? "ok" : "FAIL",
+              (unsigned long long)local.stats.iterations, local.stats.wall_seconds * 1e3,
+              local.solved() ? local.paths[0].size() : 0);
+#endif
       result_->stats.iterations += local.stats.iterations;
       result_->stats.nodes += local.stats.nodes;
       result_->stats.primitives.Add(local.stats.primitives);
       if (local.solved()) {
-        if (!params_.check_others || OthersClear(robots, window, local.paths)) {
-          SpliceLocalSolution(robots, window, local.paths, &result_->paths);
+        PathSet local_paths = local.paths;
+        {
+          MeteredBackend sub_metered(**sub, &result_->stats.primitives);
+          Shortcut(params_.shortcut_attempts, rng_,
+                   [&](const PathSet& m) { return sub_metered.MotionValidation(m); }, &local_paths);
+          if (!sub_metered.ok()) return absl::InternalError(sub_metered.error().message());
+        }
+        if (!params_.check_others || OthersClear(robots, window, local_paths)) {
+          SpliceLocalSolution(robots, window, local_paths, &result_->paths);
           ++solved_;
           robots_sum_ += robots.size();
           robots_max_ = std::max(robots_max_, robots.size());
           window_sum_ += window.length();
           window_max_ = std::max(window_max_, window.length());
-          repairs_.push_back({robots, w, {window.lo, window.lo + local.paths[0].size() - 1}});
+          repairs_.push_back({robots, w, {window.lo, window.lo + local_paths[0].size() - 1}});
           return absl::OkStatus();
         }
         if (!metered_.ok()) return absl::InternalError(metered_.error().message());
@@ -382,6 +429,9 @@ PlanResult ArcPlanner::Plan(const PlanningProblem& problem, const PlannerOptions
     result.status = absl::InvalidArgumentError(absl::StrFormat(
         "range and composite_range must be positive, got %f and %f", params_.range,
         params_.composite_range));
+  } else if (params_.shortcut_attempts < 0) {
+    result.status = absl::InvalidArgumentError(absl::StrFormat(
+        "shortcut_attempts must not be negative, got %d", params_.shortcut_attempts));
   } else if (params_.initial_window < 1 || params_.window_growth < 1 ||
              params_.subproblem_iterations < 1) {
     result.status = absl::InvalidArgumentError(absl::StrFormat(

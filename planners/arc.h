@@ -65,6 +65,9 @@ struct ArcParams {
   double range = 2.0;
   // Longest edge of the subproblems' Composite RRT-C (sub-team C-space).
   double composite_range = 3.0;
+  // Random shortcuts tried on each single-robot path and on each local
+  // solution (validated like the path itself).
+  int shortcut_attempts = 64;
   // First half-width w of a subproblem's window, in timesteps.
   int initial_window = 32;
   // Added to w after each failed attempt (and the step by which hi is pushed
@@ -81,6 +84,9 @@ struct ArcParams {
   // the window (prioritized MV) and count a new conflict there as a failed
   // attempt, instead of leaving it to the next FindFirstConflict.
   bool check_others = false;
+  // A conflict inside an earlier repair's window that involves one of its
+  // robots (not only both) joins that repair's robots.
+  bool merge_repairs = false;
 };
 
 // A subproblem's time window: timesteps lo..hi, both included.

@@ -116,11 +116,13 @@ absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const std::string& name,
     ArcParams p;
     bind.Double("range", &p.range);
     bind.Double("composite_range", &p.composite_range);
+    bind.Int("shortcut_attempts", &p.shortcut_attempts);
     bind.Int("initial_window", &p.initial_window);
     bind.Int("window_growth", &p.window_growth);
     bind.Int("subproblem_iterations", &p.subproblem_iterations);
     bind.Bool("wait_repair", &p.wait_repair);
     bind.Bool("check_others", &p.check_others);
+    bind.Bool("merge_repairs", &p.merge_repairs);
     planner = std::make_unique<ArcPlanner>(p);
   } else {
     return absl::InvalidArgumentError(absl::StrFormat("unknown planner '%s' (known: %s)", name,
