@@ -106,6 +106,7 @@ struct Repair {
   std::vector<int> robots;
   std::size_t half_width = 0;
   TimeWindow window;
+  int hits = 0;  // later conflicts of its robots with outsiders inside it
 };
 
 bool Contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
@@ -247,9 +248,10 @@ class ArcSearch {
     return false;
   }
 
-  // The local solution of robots against every other robot's path inside
-  // the window (prioritized MV), for check_others.
-  bool OthersClear(const std::vector<int>& robots, TimeWindow window, const PathSet& local) {
+  // The local solution of `robots` against every other robot's path inside
+  // the window (prioritized MV), for check_others: -1 if it clears them all,
+  // else the lowest-numbered robot it collides with.
+  int FirstOtherHit(const std::vector<int>& robots, TimeWindow window, const PathSet& local) {
     std::vector<int> others;
     std::vector<const RobotPath*> others_paths;
     for (int k = 0; k < n_; ++k) {
@@ -257,27 +259,42 @@ class ArcSearch {
       others.push_back(k);
       others_paths.push_back(&result_->paths[k]);
     }
-    if (others.empty()) return true;
     for (std::size_t k = 0; k < robots.size(); ++k) {
-      if (!metered_.PrioritizedMotionValid(robots[k], local[k], window.lo, others, others_paths)) {
-        return false;
+      if (others.empty() ||
+          metered_.PrioritizedMotionValid(robots[k], local[k], window.lo, others, others_paths)) {
+        continue;
+      }
+      for (std::size_t o = 0; o < others.size(); ++o) {
+        if (!metered_.PrioritizedMotionValid(robots[k], local[k], window.lo, {others[o]},
+                                             {others_paths[o]})) {
+          return others[o];
+        }
       }
     }
-    return true;
+    return -1;
   }
 
   absl::Status Resolve(const Conflict& c) {
     const std::size_t w0 = static_cast<std::size_t>(params_.initial_window);
-    const std::size_t growth = static_cast<std::size_t>(params_.window_growth);
     std::vector<int> robots = {c.robot_i, c.robot_j};
     std::size_t w = w0;
-    // A conflict again inside an earlier repair of one of these robots keeps
-    // that repair's grown window and its robots.
+    // A conflict inside the window of an earlier repair: if that repair had
+    // both robots, it failed to keep them apart, so its grown window and
+    // its robots are taken over; if it had one of them, that is one more
+    // conflict of its robots with outsiders there, and after couple_after
+    // of them they are planned together.
     const TimeWindow around = ConflictWindow(c.t, w0, Last());
     for (auto it = repairs_.begin(); it != repairs_.end();) {
       const bool i_in = Contains(it->robots, c.robot_i), j_in = Contains(it->robots, c.robot_j);
-      if ((params_.merge_repairs ? (i_in || j_in) : (i_in && j_in)) &&
-          Overlap(it->window, around)) {
+      bool take = false;
+      if (Overlap(it->window, around)) {
+        if (i_in && j_in) {
+          take = true;
+        } else if (i_in || j_in) {
+          take = params_.couple_after > 0 && ++it->hits >= params_.couple_after;
+        }
+      }
+      if (take) {
         for (const int r : it->robots) {
           if (!Contains(robots, r)) robots.push_back(r);
         }
@@ -296,6 +313,7 @@ class ArcSearch {
 
     CompositeRrtConnectParams composite;
     composite.range = params_.composite_range;
+    int hits = 0;
     for (;;) {
       if (absl::Status s = CheckLimits(); !s.ok()) return s;
       const std::size_t last = Last();
@@ -303,7 +321,7 @@ class ArcSearch {
       absl::StatusOr<ValidationBackend*> sub = subteams_.Get(robots);
       if (!sub.ok()) return sub.status();
       while (window.hi < last && !StatesFree(**sub, robots, window.hi)) {
-        window.hi = std::min(last, window.hi + std::max<std::size_t>(growth, 1));
+        window.hi = std::min(last, window.hi + w0);
       }
       if (!sub_error_.ok()) return absl::InternalError(sub_error_.message());
       const bool whole_paths = window.lo == 0 && window.hi == last;
@@ -351,17 +369,26 @@ class ArcSearch {
                    [&](const PathSet& m) { return sub_metered.MotionValidation(m); }, &local_paths);
           if (!sub_metered.ok()) return absl::InternalError(sub_metered.error().message());
         }
-        if (!params_.check_others || OthersClear(robots, window, local_paths)) {
-          SpliceLocalSolution(robots, window, local_paths, &result_->paths);
-          ++solved_;
-          robots_sum_ += robots.size();
-          robots_max_ = std::max(robots_max_, robots.size());
-          window_sum_ += window.length();
-          window_max_ = std::max(window_max_, window.length());
-          repairs_.push_back({robots, w, {window.lo, window.lo + local_paths[0].size() - 1}});
-          return absl::OkStatus();
-        }
+        const int hit = params_.check_others ? FirstOtherHit(robots, window, local_paths) : -1;
         if (!metered_.ok()) return absl::InternalError(metered_.error().message());
+        if (hit >= 0) {
+          // The repair would collide with that robot inside the window: try
+          // other seeds, then plan it with the others.
+          if (++hits >= params_.others_retries) {
+            hits = 0;
+            robots.push_back(hit);
+            std::sort(robots.begin(), robots.end());
+          }
+          continue;
+        }
+        SpliceLocalSolution(robots, window, local_paths, &result_->paths);
+        ++solved_;
+        robots_sum_ += robots.size();
+        robots_max_ = std::max(robots_max_, robots.size());
+        window_sum_ += window.length();
+        window_max_ = std::max(window_max_, window.length());
+        repairs_.push_back({robots, w, {window.lo, window.lo + local_paths[0].size() - 1}});
+        return absl::OkStatus();
       } else if (local.status.code() == absl::StatusCode::kDeadlineExceeded) {
         continue;  // CheckLimits reports the overall deadline
       } else if (local.status.code() != absl::StatusCode::kResourceExhausted) {
@@ -370,7 +397,8 @@ class ArcSearch {
       }
       // Failed: grow the window, then the robot set.
       if (!whole_paths) {
-        w += growth;
+        w = static_cast<std::size_t>(double(w) * params_.window_factor) +
+            static_cast<std::size_t>(params_.window_growth);
       } else if (!whole_team) {
         robots.push_back(RobotToAdd(robots, window));
         std::sort(robots.begin(), robots.end());
@@ -432,12 +460,16 @@ PlanResult ArcPlanner::Plan(const PlanningProblem& problem, const PlannerOptions
   } else if (params_.shortcut_attempts < 0) {
     result.status = absl::InvalidArgumentError(absl::StrFormat(
         "shortcut_attempts must not be negative, got %d", params_.shortcut_attempts));
-  } else if (params_.initial_window < 1 || params_.window_growth < 1 ||
-             params_.subproblem_iterations < 1) {
+  } else if (params_.initial_window < 1 || params_.subproblem_iterations < 1) {
     result.status = absl::InvalidArgumentError(absl::StrFormat(
-        "initial_window, window_growth and subproblem_iterations must be at least 1, got %d, %d "
-        "and %d",
-        params_.initial_window, params_.window_growth, params_.subproblem_iterations));
+        "initial_window and subproblem_iterations must be at least 1, got %d and %d",
+        params_.initial_window, params_.subproblem_iterations));
+  } else if (params_.window_growth < 0 || !(params_.window_factor >= 1) ||
+             (params_.window_factor == 1 && params_.window_growth == 0)) {
+    result.status = absl::InvalidArgumentError(absl::StrFormat(
+        "the window must grow: window_factor >= 1 and window_growth >= 0, not both neutral; got "
+        "%g and %d",
+        params_.window_factor, params_.window_growth));
   } else if (absl::Status s = ValidateOptions(options); !s.ok()) {
     result.status = s;
   } else {

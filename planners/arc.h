@@ -70,9 +70,9 @@ struct ArcParams {
   int shortcut_attempts = 64;
   // First half-width w of a subproblem's window, in timesteps.
   int initial_window = 32;
-  // Added to w after each failed attempt (and the step by which hi is pushed
-  // later until the local goals are mutually free).
-  int window_growth = 32;
+  // After a failed attempt w becomes w * window_factor + window_growth.
+  double window_factor = 2.0;
+  int window_growth = 0;
   // Iterations of one attempt, per robot of the subproblem.
   int subproblem_iterations = 256;
   // Before a Composite RRT-C attempt, try the cheapest repair of the
@@ -84,9 +84,12 @@ struct ArcParams {
   // the window (prioritized MV) and count a new conflict there as a failed
   // attempt, instead of leaving it to the next FindFirstConflict.
   bool check_others = false;
-  // A conflict inside an earlier repair's window that involves one of its
-  // robots (not only both) joins that repair's robots.
-  bool merge_repairs = false;
+  // With check_others: local solutions that hit another robot before that
+  // robot joins the subproblem.
+  int others_retries = 4;
+  // Conflicts of an earlier repair's robots with outsiders inside its
+  // window before those outsiders join its robots (0: never).
+  int couple_after = 2;
 };
 
 // A subproblem's time window: timesteps lo..hi, both included.

@@ -118,11 +118,13 @@ absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const std::string& name,
     bind.Double("composite_range", &p.composite_range);
     bind.Int("shortcut_attempts", &p.shortcut_attempts);
     bind.Int("initial_window", &p.initial_window);
+    bind.Double("window_factor", &p.window_factor);
     bind.Int("window_growth", &p.window_growth);
     bind.Int("subproblem_iterations", &p.subproblem_iterations);
     bind.Bool("wait_repair", &p.wait_repair);
     bind.Bool("check_others", &p.check_others);
-    bind.Bool("merge_repairs", &p.merge_repairs);
+    bind.Int("others_retries", &p.others_retries);
+    bind.Int("couple_after", &p.couple_after);
     planner = std::make_unique<ArcPlanner>(p);
   } else {
     return absl::InvalidArgumentError(absl::StrFormat("unknown planner '%s' (known: %s)", name,
