@@ -14,6 +14,7 @@
 #include "planners/composite_rrt_connect.h"
 #include "planners/random.h"
 #include "planners/rrt_connect.h"
+#include "planners/search_context.h"
 
 namespace vamrmp {
 namespace {
@@ -115,49 +116,42 @@ bool Overlap(TimeWindow a, TimeWindow b) { return a.lo <= b.hi && b.lo <= a.hi; 
 
 class ArcSearch {
  public:
-  ArcSearch(const ArcParams& params, const PlanningProblem& problem, const PlannerOptions& options,
-            const Deadline& deadline, ValidationBackend& backend, PlanResult* result)
+  ArcSearch(const ArcParams& params, const PlanningProblem& problem, SearchContext& ctx,
+            PathSet* paths)
       : params_(params),
         problem_(problem),
-        options_(options),
-        deadline_(deadline),
-        metered_(backend, &result->stats.primitives),
-        subteams_(backend),
-        rng_(options.seed),
-        result_(result),
+        ctx_(ctx),
+        subteams_(ctx.backend().backend()),
+        paths_(*paths),
         n_(static_cast<int>(problem.team->size())) {}
 
   absl::Status Run() {
-    PathSet& paths = result_->paths;
-    // 1. Every robot alone.
+    // 1. Every robot alone, shortcut.
     RrtConnectParams single;
     single.range = params_.range;
     for (int i = 0; i < n_; ++i) {
-      paths.emplace_back(problem_.team->dimensions()[i]);
-      absl::Status s = PlanRobotRrtConnect(metered_, i, problem_.start[i], problem_.goal[i], single,
-                                           options_, deadline_, rng_, &paths.back(),
-                                           &result_->stats);
+      paths_.emplace_back(problem_.team->dimensions()[i]);
+      absl::Status s = PlanRobotRrtConnect(ctx_, i, problem_.start[i], problem_.goal[i], single,
+                                           &paths_.back());
       if (!s.ok()) return absl::Status(s.code(), absl::StrCat("robot ", i, " alone: ", s.message()));
+      PathSet alone(1, paths_.back());
+      Shortcut(params_.shortcut_attempts, ctx_.rng(),
+               [&](const PathSet& m) { return ctx_.backend().RobotMotionValid(i, m[0]); }, &alone);
+      paths_.back() = std::move(alone[0]);
     }
-    for (int i = 0; i < n_; ++i) {
-      PathSet alone(1, paths[i]);
-      Shortcut(params_.shortcut_attempts, rng_,
-               [&](const PathSet& m) { return metered_.RobotMotionValid(i, m[0]); }, &alone);
-      paths[i] = std::move(alone[0]);
-    }
-    TrimAndPad(&paths);
+    TrimAndPad(&paths_);
     // 2. Repair the first conflict until there is none.
     for (;;) {
-      if (absl::Status s = CheckLimits(); !s.ok()) return s;
-      const std::optional<Conflict> conflict = metered_.FindFirstConflict(paths);
-      if (!metered_.ok()) return absl::InternalError(metered_.error().message());
+      if (absl::Status s = ctx_.CheckLimits(0); !s.ok()) return s;
+      const std::optional<Conflict> conflict = ctx_.backend().FindFirstConflict(paths_);
+      if (absl::Status s = ctx_.BackendStatus(); !s.ok()) return s;
       if (!conflict.has_value()) return absl::OkStatus();
       if (absl::Status s = Resolve(*conflict); !s.ok()) return s;
     }
   }
 
   void ReportCounters() {
-    std::map<std::string, double>& c = result_->stats.counters;
+    std::map<std::string, double>& c = ctx_.stats().counters;
     c["subproblems"] = static_cast<double>(solved_);
     c["subproblem_attempts"] = static_cast<double>(attempts_);
     c["wait_repairs"] = static_cast<double>(wait_repairs_);
@@ -168,27 +162,13 @@ class ArcSearch {
   }
 
  private:
-  absl::Status CheckLimits() const {
-    if (!metered_.ok()) return absl::InternalError(metered_.error().message());
-    if (deadline_.Expired()) {
-      return absl::DeadlineExceededError(absl::StrFormat(
-          "time limit reached after %d iterations and %d subproblems",
-          result_->stats.iterations, solved_));
-    }
-    if (options_.max_iterations != 0 && result_->stats.iterations >= options_.max_iterations) {
-      return absl::ResourceExhaustedError(
-          absl::StrFormat("iteration cap %d reached", options_.max_iterations));
-    }
-    return absl::OkStatus();
-  }
-
-  std::size_t Last() const { return result_->paths[0].size() - 1; }
+  std::size_t Last() const { return paths_[0].size() - 1; }
 
   // True iff the robots' states at timestep t are mutually collision-free.
   bool StatesFree(ValidationBackend& sub, const std::vector<int>& robots, std::size_t t) {
     PathSet states;
-    for (const int r : robots) states.push_back(Slice(result_->paths[r], t, t));
-    MeteredBackend metered(sub, &result_->stats.primitives);
+    for (const int r : robots) states.push_back(Slice(paths_[r], t, t));
+    MeteredBackend metered(sub, &ctx_.stats().primitives);
     MvOptions o;
     o.check_environment = false;  // every state lies on an environment-valid path
     const bool free = metered.MotionValidation(states, o);
@@ -200,13 +180,13 @@ class ArcSearch {
   // of theirs inside `window`; else the lowest index outside `robots`.
   int RobotToAdd(const std::vector<int>& robots, TimeWindow window) {
     std::vector<const RobotPath*> others;
-    for (const int r : robots) others.push_back(&result_->paths[r]);
+    for (const int r : robots) others.push_back(&paths_[r]);
     int fallback = -1;
     for (int k = 0; k < n_; ++k) {
       if (Contains(robots, k)) continue;
       if (fallback < 0) fallback = k;
-      const RobotPath segment = Slice(result_->paths[k], window.lo, window.hi);
-      if (!metered_.PrioritizedMotionValid(k, segment, window.lo, robots, others)) return k;
+      const RobotPath segment = Slice(paths_[k], window.lo, window.hi);
+      if (!ctx_.backend().PrioritizedMotionValid(k, segment, window.lo, robots, others)) return k;
     }
     return fallback;
   }
@@ -218,8 +198,8 @@ class ArcSearch {
                                std::size_t half_width) {
     absl::StatusOr<ValidationBackend*> sub = subteams_.Get(robots);
     if (!sub.ok()) return sub.status();
-    MeteredBackend metered(**sub, &result_->stats.primitives);
-    PathSet& paths = result_->paths;
+    MeteredBackend metered(**sub, &ctx_.stats().primitives);
+    PathSet& paths = paths_;
     for (int k = static_cast<int>(robots.size()) - 1; k >= 0; --k) {
       const int waiter = robots[k];
       for (std::size_t wait = std::max<std::size_t>(half_width, 1); wait <= 4 * half_width;
@@ -257,15 +237,15 @@ class ArcSearch {
     for (int k = 0; k < n_; ++k) {
       if (Contains(robots, k)) continue;
       others.push_back(k);
-      others_paths.push_back(&result_->paths[k]);
+      others_paths.push_back(&paths_[k]);
     }
     for (std::size_t k = 0; k < robots.size(); ++k) {
       if (others.empty() ||
-          metered_.PrioritizedMotionValid(robots[k], local[k], window.lo, others, others_paths)) {
+          ctx_.backend().PrioritizedMotionValid(robots[k], local[k], window.lo, others, others_paths)) {
         continue;
       }
       for (std::size_t o = 0; o < others.size(); ++o) {
-        if (!metered_.PrioritizedMotionValid(robots[k], local[k], window.lo, {others[o]},
+        if (!ctx_.backend().PrioritizedMotionValid(robots[k], local[k], window.lo, {others[o]},
                                              {others_paths[o]})) {
           return others[o];
         }
@@ -315,7 +295,7 @@ class ArcSearch {
     composite.range = params_.composite_range;
     int hits = 0;
     for (;;) {
-      if (absl::Status s = CheckLimits(); !s.ok()) return s;
+      if (absl::Status s = ctx_.CheckLimits(0); !s.ok()) return s;
       const std::size_t last = Last();
       TimeWindow window = ConflictWindow(c.t, w, last);
       absl::StatusOr<ValidationBackend*> sub = subteams_.Get(robots);
@@ -327,50 +307,35 @@ class ArcSearch {
       const bool whole_paths = window.lo == 0 && window.hi == last;
       const bool whole_team = whole_paths && static_cast<int>(robots.size()) == n_;
 
-      PlanningProblem local_problem;
-      local_problem.team = (*sub)->shared_team();
+      CompositeConfig local_start, local_goal;
       for (const int r : robots) {
-        local_problem.start.push_back(StateVector(result_->paths[r], window.lo));
-        local_problem.goal.push_back(StateVector(result_->paths[r], window.hi));
+        local_start.push_back(StateVector(paths_[r], window.lo));
+        local_goal.push_back(StateVector(paths_[r], window.hi));
       }
-      PlannerOptions local_options;
-      local_options.seed = rng_.engine()();
-      local_options.time_limit_seconds = options_.time_limit_seconds - deadline_.Elapsed();
-      if (!(local_options.time_limit_seconds > 0)) continue;  // CheckLimits reports it
-      local_options.max_nodes = options_.max_nodes;
-      // The whole team as one composite problem gets everything that is left.
-      uint64_t budget = whole_team ? 0
-                                   : static_cast<uint64_t>(params_.subproblem_iterations) *
-                                         robots.size();
-      if (options_.max_iterations != 0) {
-        const uint64_t left = options_.max_iterations - result_->stats.iterations;
-        budget = budget == 0 ? left : std::min(budget, left);
+      // The sub-team's MV, metered into the same statistics; the whole team
+      // as one composite problem gets everything that is left.
+      MeteredBackend sub_metered(**sub, &ctx_.stats().primitives);
+      SearchContext local_ctx = ctx_.WithBackend(sub_metered);
+      if (!whole_team) {
+        local_ctx = local_ctx.WithIterationBudget(
+            static_cast<uint64_t>(params_.subproblem_iterations) * robots.size());
       }
-      local_options.max_iterations = budget;
-
       ++attempts_;
-      const PlanResult local =
-          CompositeRrtConnectPlanner(composite).Plan(local_problem, local_options, **sub);
+      PathSet local_paths;
+      const absl::Status local =
+          PlanCompositeRrtConnect(local_ctx, local_start, local_goal, composite, &local_paths);
 #ifdef ARC_TRACE
-      fprintf(stderr, "[arc] t=%zu (%d,%d) R=%zu w=%zu [%zu,%zu] last=%zu budget=%llu -> %s it=%llu %.1fms len=%zu\n",
-              c.t, c.robot_i, c.robot_j, robots.size(), w, window.lo, window.hi, last,
-              (unsigned long long)budget, local.solved() ? "ok" : "FAIL",
-              (unsigned long long)local.stats.iterations, local.stats.wall_seconds * 1e3,
-              local.solved() ? local.paths[0].size() : 0);
+      fprintf(stderr, "[arc] t=%zu (%d,%d) R=%zu w=%zu [%zu,%zu] last=%zu -> %s len=%zu\n", c.t,
+              c.robot_i, c.robot_j, robots.size(), w, window.lo, window.hi, last,
+              local.ok() ? "ok" : "FAIL", local.ok() ? local_paths[0].size() : 0);
 #endif
-      result_->stats.iterations += local.stats.iterations;
-      result_->stats.nodes += local.stats.nodes;
-      result_->stats.primitives.Add(local.stats.primitives);
-      if (local.solved()) {
-        PathSet local_paths = local.paths;
-        {
-          MeteredBackend sub_metered(**sub, &result_->stats.primitives);
-          Shortcut(params_.shortcut_attempts, rng_,
-                   [&](const PathSet& m) { return sub_metered.MotionValidation(m); }, &local_paths);
-          if (!sub_metered.ok()) return absl::InternalError(sub_metered.error().message());
-        }
+      if (absl::Status s = ctx_.CheckLimits(0); !s.ok()) return s;  // deadline, caps, errors
+      if (local.ok()) {
+        Shortcut(params_.shortcut_attempts, ctx_.rng(),
+                 [&](const PathSet& m) { return sub_metered.MotionValidation(m); }, &local_paths);
+        if (absl::Status s = local_ctx.BackendStatus(); !s.ok()) return s;
         const int hit = params_.check_others ? FirstOtherHit(robots, window, local_paths) : -1;
-        if (!metered_.ok()) return absl::InternalError(metered_.error().message());
+        if (absl::Status s = ctx_.BackendStatus(); !s.ok()) return s;
         if (hit >= 0) {
           // The repair would collide with that robot inside the window: try
           // other seeds, then plan it with the others.
@@ -381,7 +346,7 @@ class ArcSearch {
           }
           continue;
         }
-        SpliceLocalSolution(robots, window, local_paths, &result_->paths);
+        SpliceLocalSolution(robots, window, local_paths, &paths_);
         ++solved_;
         robots_sum_ += robots.size();
         robots_max_ = std::max(robots_max_, robots.size());
@@ -389,11 +354,9 @@ class ArcSearch {
         window_max_ = std::max(window_max_, window.length());
         repairs_.push_back({robots, w, {window.lo, window.lo + local_paths[0].size() - 1}});
         return absl::OkStatus();
-      } else if (local.status.code() == absl::StatusCode::kDeadlineExceeded) {
-        continue;  // CheckLimits reports the overall deadline
-      } else if (local.status.code() != absl::StatusCode::kResourceExhausted) {
+      } else if (local.code() != absl::StatusCode::kResourceExhausted) {
         return absl::InternalError(
-            absl::StrCat("subproblem of robots ", robots.size(), ": ", local.status.ToString()));
+            absl::StrCat("subproblem of ", robots.size(), " robots: ", local.ToString()));
       }
       // Failed: grow the window, then the robot set.
       if (!whole_paths) {
@@ -408,12 +371,9 @@ class ArcSearch {
 
   const ArcParams& params_;
   const PlanningProblem& problem_;
-  const PlannerOptions& options_;
-  const Deadline& deadline_;
-  MeteredBackend metered_;
+  SearchContext& ctx_;
   SubteamBackends subteams_;
-  Rng rng_;
-  PlanResult* result_;
+  PathSet& paths_;
   const int n_;
   std::vector<Repair> repairs_;
   absl::Status sub_error_;
@@ -449,40 +409,39 @@ void SpliceLocalSolution(absl::Span<const int> robots, TimeWindow window, const 
   TrimAndPad(paths);
 }
 
-PlanResult ArcPlanner::Plan(const PlanningProblem& problem, const PlannerOptions& options,
-                            ValidationBackend& backend) {
-  const Deadline deadline(options.time_limit_seconds);
-  PlanResult result;
+absl::Status ArcPlanner::DoCheckParams() const {
   if (!(params_.range > 0) || !(params_.composite_range > 0)) {
-    result.status = absl::InvalidArgumentError(absl::StrFormat(
+    return absl::InvalidArgumentError(absl::StrFormat(
         "range and composite_range must be positive, got %f and %f", params_.range,
         params_.composite_range));
-  } else if (params_.shortcut_attempts < 0) {
-    result.status = absl::InvalidArgumentError(absl::StrFormat(
-        "shortcut_attempts must not be negative, got %d", params_.shortcut_attempts));
-  } else if (params_.initial_window < 1 || params_.subproblem_iterations < 1) {
-    result.status = absl::InvalidArgumentError(absl::StrFormat(
+  }
+  if (params_.shortcut_attempts < 0 || params_.couple_after < 0 || params_.others_retries < 1) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "shortcut_attempts and couple_after must not be negative, others_retries must be at "
+        "least 1; got %d, %d and %d",
+        params_.shortcut_attempts, params_.couple_after, params_.others_retries));
+  }
+  if (params_.initial_window < 1 || params_.subproblem_iterations < 1) {
+    return absl::InvalidArgumentError(absl::StrFormat(
         "initial_window and subproblem_iterations must be at least 1, got %d and %d",
         params_.initial_window, params_.subproblem_iterations));
-  } else if (params_.window_growth < 0 || !(params_.window_factor >= 1) ||
-             (params_.window_factor == 1 && params_.window_growth == 0)) {
-    result.status = absl::InvalidArgumentError(absl::StrFormat(
+  }
+  if (params_.window_growth < 0 || !(params_.window_factor >= 1) ||
+      (params_.window_factor == 1 && params_.window_growth == 0)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
         "the window must grow: window_factor >= 1 and window_growth >= 0, not both neutral; got "
         "%g and %d",
         params_.window_factor, params_.window_growth));
-  } else if (absl::Status s = ValidateOptions(options); !s.ok()) {
-    result.status = s;
-  } else {
-    result.status = ValidateProblem(problem, backend);
   }
-  if (result.status.ok()) {
-    ArcSearch search(params_, problem, options, deadline, backend, &result);
-    result.status = search.Run();
-    search.ReportCounters();
-    if (!result.status.ok()) result.paths.clear();
-  }
-  result.stats.wall_seconds = deadline.Elapsed();
-  return result;
+  return absl::OkStatus();
+}
+
+absl::Status ArcPlanner::DoPlan(const PlanningProblem& problem, SearchContext& ctx,
+                                PathSet* paths) {
+  ArcSearch search(params_, problem, ctx, paths);
+  const absl::Status s = search.Run();
+  search.ReportCounters();
+  return s;
 }
 
 }  // namespace vamrmp

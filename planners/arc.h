@@ -56,6 +56,7 @@
 
 #include "absl/types/span.h"
 #include "planners/planner.h"
+#include "planners/search_context.h"
 #include "primitives/path.h"
 
 namespace vamrmp {
@@ -115,10 +116,12 @@ class ArcPlanner : public Planner {
  public:
   explicit ArcPlanner(const ArcParams& params = {}) : params_(params) {}
   std::string name() const override { return "arc"; }
-  PlanResult Plan(const PlanningProblem& problem, const PlannerOptions& options,
-                  ValidationBackend& backend) override;
 
  private:
+  absl::Status DoCheckParams() const override;
+  absl::Status DoPlan(const PlanningProblem& problem, SearchContext& ctx,
+                      PathSet* paths) override;
+
   ArcParams params_;
 };
 

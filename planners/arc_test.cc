@@ -11,9 +11,18 @@
 namespace vamrmp {
 namespace {
 
+using planners_testing::CheckWithSs;
 using planners_testing::DiscSwap;
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
+using planners_testing::SphereBackends;
+
+// Solved, checked, reproducible and identical on "vamrmp" and "ss".
+PlanResult SolvedIdentically(Planner& planner, const PlanningProblem& p,
+                             const PlannerOptions& options) {
+  SphereBackends be(p.team);
+  return planners_testing::ExpectSolvedIdentically(planner, p, options, *be.vamrmp, *be.ss);
+}
 
 PlannerOptions Options(uint64_t seed) {
   PlannerOptions o;
@@ -24,7 +33,9 @@ PlannerOptions Options(uint64_t seed) {
   return o;
 }
 
-std::unique_ptr<ValidationBackend> Vamrmp(const PlanningProblem& p) { return MakeVamrmpBackend(p.team); }
+std::unique_ptr<ValidationBackend> Vamrmp(const PlanningProblem& p) {
+  return *MakeValidationBackend("vamrmp", p.team);
+}
 
 // The 1/128 rule checked here, in double, on every step of every path:
 // independent of the planner and of the solution checker.
@@ -59,7 +70,7 @@ TEST(ArcTest, RepairsAHeadOnSwapWithOneSubproblem) {
   ASSERT_TRUE(HasConflictAlone(p));  // the straight lines meet head-on
   ArcPlanner planner;
   for (uint64_t seed = 1; seed <= 3; ++seed) {
-    const PlanResult r = planners_testing::ExpectSolvedIdentically(planner, p, Options(seed));
+    const PlanResult r = SolvedIdentically(planner, p, Options(seed));
     ASSERT_TRUE(r.solved()) << r.status;
     EXPECT_EQ(r.stats.counters.at("subproblems"), 1) << "seed " << seed;
     EXPECT_EQ(r.stats.counters.at("subproblem_robots_max"), 2);
@@ -76,7 +87,7 @@ TEST(ArcTest, SolvesPandaTeamsIdenticallyOnBothSphereBackends) {
     for (uint64_t seed = 1; seed <= (planners_testing::kSanitizer ? 1u : 4u); ++seed) {
       ArcPlanner planner;
       const PlanResult r =
-          planners_testing::ExpectSolvedIdentically(planner, RandomProblem(team, 10 * n + seed),
+          SolvedIdentically(planner, RandomProblem(team, 10 * n + seed, *Vamrmp({team, {}, {}})),
                                                     Options(seed));
       if (r.solved() && r.stats.counters.at("subproblems") > 0) ++repaired;
     }
@@ -94,7 +105,7 @@ TEST(ArcTest, SolvesTheDiscCrossWithEveryVariant) {
       params.wait_repair = wait;
       params.check_others = others;
       ArcPlanner planner(params);
-      const PlanResult r = planners_testing::ExpectSolvedIdentically(planner, p, Options(3));
+      const PlanResult r = SolvedIdentically(planner, p, Options(3));
       EXPECT_GE(r.stats.counters.at("subproblems") + r.stats.counters.at("wait_repairs"), 4)
           << "four head-on pairs";
     }
@@ -129,7 +140,7 @@ TEST(ArcTest, AConflictTwoRobotsCannotRepairGrowsTheRobotSet) {
   ArcParams params;
   params.subproblem_iterations = 1;
   ArcPlanner planner(params);
-  const PlanResult r = planners_testing::ExpectSolvedIdentically(planner, p, Options(2));
+  const PlanResult r = SolvedIdentically(planner, p, Options(2));
   ASSERT_TRUE(r.solved());
   EXPECT_EQ(r.stats.counters.at("subproblem_robots_max"), 3);
   EXPECT_GT(r.stats.counters.at("subproblem_attempts"), r.stats.counters.at("subproblems"));
@@ -138,7 +149,7 @@ TEST(ArcTest, AConflictTwoRobotsCannotRepairGrowsTheRobotSet) {
   params.subproblem_iterations = 5000;
   const PlanResult ample = ArcPlanner(params).Plan(p, Options(2), *Vamrmp(p));
   ASSERT_TRUE(ample.solved()) << ample.status;
-  EXPECT_TRUE(CheckSolution(p, ample.paths).ok());
+  EXPECT_TRUE(CheckWithSs(p, ample.paths).ok());
   EXPECT_EQ(ample.stats.counters.at("subproblem_robots_max"), 2);
 }
 
@@ -172,14 +183,14 @@ TEST(ArcTest, RepairsConflictsAtTheStartAndTheEndOfThePaths) {
   p.start = {{-0.26f, 0}, {0.26f, 0}};
   p.goal = {{2, 0}, {-2, 0}};
   ArcPlanner planner;
-  const PlanResult early = planners_testing::ExpectSolvedIdentically(planner, p, Options(1));
+  const PlanResult early = SolvedIdentically(planner, p, Options(1));
   ASSERT_TRUE(early.solved());
   EXPECT_GE(early.stats.counters.at("subproblems"), 1);
   ExpectSpeedRule(early.paths);
   // Late: robot 1 ends where robot 0's path passes at its end.
   p.start = {{-2, 0}, {0, 2}};
   p.goal = {{0, 0.35f}, {0, -0.2f}};
-  const PlanResult late = planners_testing::ExpectSolvedIdentically(planner, p, Options(1));
+  const PlanResult late = SolvedIdentically(planner, p, Options(1));
   ASSERT_TRUE(late.solved());
   EXPECT_GE(late.stats.counters.at("subproblems"), 1);
   ExpectSpeedRule(late.paths);
