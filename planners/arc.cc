@@ -14,6 +14,7 @@
 #include "planners/composite_rrt_connect.h"
 #include "planners/random.h"
 #include "planners/rrt_connect.h"
+#include "planners/sampler.h"
 #include "planners/search_context.h"
 
 namespace vamrmp {
@@ -162,6 +163,36 @@ class ArcSearch {
   }
 
  private:
+  // The bounding box of the robots' states over the window, padded by
+  // local_margin * scale and clipped to their joint bounds.
+  ConfigurationSampler LocalBox(const std::vector<int>& robots, TimeWindow window, double scale) {
+    const ConfigurationSampler bounds = ConfigurationSampler::ForRobots(ctx_.team(), robots);
+    std::vector<float> lower, upper;
+    for (const int r : robots) {
+      const RobotPath& p = paths_[r];
+      const std::size_t at = lower.size();
+      lower.insert(lower.end(), p.StateAt(window.lo), p.StateAt(window.lo) + p.dimension());
+      upper.insert(upper.end(), p.StateAt(window.lo), p.StateAt(window.lo) + p.dimension());
+      for (std::size_t t = window.lo + 1; t <= window.hi; ++t) {
+        for (int j = 0; j < p.dimension(); ++j) {
+          lower[at + j] = std::min(lower[at + j], p.StateAt(t)[j]);
+          upper[at + j] = std::max(upper[at + j], p.StateAt(t)[j]);
+        }
+      }
+    }
+    const float margin = static_cast<float>(params_.local_margin * scale);
+    for (std::size_t j = 0; j < lower.size(); ++j) {
+      lower[j] = std::max(bounds.lower()[j], lower[j] - margin);
+      upper[j] = std::min(bounds.upper()[j], upper[j] + margin);
+    }
+    return ConfigurationSampler(std::move(lower), std::move(upper));
+  }
+
+  std::size_t Grown(std::size_t w) const {
+    return static_cast<std::size_t>(double(w) * params_.window_factor) +
+           static_cast<std::size_t>(params_.window_growth);
+  }
+
   std::size_t Last() const { return paths_[0].size() - 1; }
 
   // True iff the robots' states at timestep t are mutually collision-free.
@@ -312,6 +343,11 @@ class ArcSearch {
         local_start.push_back(StateVector(paths_[r], window.lo));
         local_goal.push_back(StateVector(paths_[r], window.hi));
       }
+      // Samples near the paths being repaired: their box over the window,
+      // padded by a margin that grows with the window.
+      std::optional<ConfigurationSampler> box;
+      if (params_.local_margin > 0) box = LocalBox(robots, window, double(w) / double(w0));
+      composite.space = box.has_value() ? &*box : nullptr;
       // The sub-team's MV, metered into the same statistics; the whole team
       // as one composite problem gets everything that is left.
       MeteredBackend sub_metered(**sub, &ctx_.stats().primitives);
@@ -360,8 +396,7 @@ class ArcSearch {
       }
       // Failed: grow the window, then the robot set.
       if (!whole_paths) {
-        w = static_cast<std::size_t>(double(w) * params_.window_factor) +
-            static_cast<std::size_t>(params_.window_growth);
+        w = Grown(w);
       } else if (!whole_team) {
         robots.push_back(RobotToAdd(robots, window));
         std::sort(robots.begin(), robots.end());

@@ -74,6 +74,10 @@ struct ArcParams {
   // After a failed attempt w becomes w * window_factor + window_growth.
   double window_factor = 2.0;
   int window_growth = 0;
+  // A subproblem samples in the box of its robots' states over the window,
+  // padded by this margin (C-space units) times w / initial_window; 0: the
+  // whole joint bounds.
+  double local_margin = 0.5;
   // Iterations of one attempt, per robot of the subproblem.
   int subproblem_iterations = 256;
   // Before a Composite RRT-C attempt, try the cheapest repair of the

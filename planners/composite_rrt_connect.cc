@@ -45,7 +45,8 @@ absl::Status PlanCompositeRrtConnect(const SearchContext& ctx, const CompositeCo
     q_start.insert(q_start.end(), start[i].begin(), start[i].end());
     q_goal.insert(q_goal.end(), goal[i].begin(), goal[i].end());
   }
-  const ConfigurationSampler space = ConfigurationSampler::ForTeam(team);
+  const ConfigurationSampler team_space = ConfigurationSampler::ForTeam(team);
+  const ConfigurationSampler& space = params.space != nullptr ? *params.space : team_space;
 
   // The composite edge, refilled in place per edge (no allocation once the
   // paths are large enough).

@@ -25,6 +25,7 @@
 
 #include "absl/status/status.h"
 #include "planners/planner.h"
+#include "planners/sampler.h"
 #include "planners/search_context.h"
 #include "primitives/validation_backend.h"
 
@@ -35,6 +36,10 @@ struct CompositeRrtConnectParams {
   double range = 3.0;
   // The MV variant; the paper's planners use combined + rake.
   MvOptions mv;
+  // Where samples are drawn (composite dimension, within the joint
+  // bounds); null: the team's joint bounds. ARC keeps a local subproblem's
+  // search near the paths it repairs with a smaller box.
+  const ConfigurationSampler* space = nullptr;
 };
 
 // kInvalidArgument naming a bad parameter (range must be positive).

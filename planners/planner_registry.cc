@@ -47,6 +47,7 @@ std::vector<PlannerEntry> Rows() {
         b.Int("initial_window", &p.initial_window);
         b.Double("window_factor", &p.window_factor);
         b.Int("window_growth", &p.window_growth);
+        b.Double("local_margin", &p.local_margin);
         b.Int("subproblem_iterations", &p.subproblem_iterations);
         b.Int("couple_after", &p.couple_after);
         b.Bool("wait_repair", &p.wait_repair);
