@@ -98,22 +98,26 @@ fcl::Transform3d ToTransform(const Frame& F) {
 
 class FclBackend final : public SequentialScanBackend {
  public:
-  FclBackend(std::shared_ptr<const Team> team, int resolution)
-      : SequentialScanBackend(std::move(team)), resolution_(resolution) {
+  // Link meshes by model name, shared by the backends ForTeam makes (the
+  // hulls and BVHs are the expensive part of construction).
+  using MeshCache = std::map<std::string, std::vector<std::shared_ptr<fcl::CollisionGeometryd>>>;
+
+  FclBackend(std::shared_ptr<const Team> team, int resolution,
+             std::shared_ptr<MeshCache> meshes = std::make_shared<MeshCache>())
+      : SequentialScanBackend(std::move(team)), resolution_(resolution), meshes_(std::move(meshes)) {
     const Team& t = this->team();
     for (const Sphere& s : t.world().spheres()) Check(obstacles_.Add(s));
     for (const Capsule& c : t.world().capsules()) Check(obstacles_.Add(c));
     for (const Cylinder& c : t.world().cylinders()) Check(obstacles_.Add(c));
     for (const Cuboid& c : t.world().cuboids()) Check(obstacles_.Add(c));
     obstacles_.Finalize();
-    std::map<std::string, std::vector<std::shared_ptr<fcl::CollisionGeometryd>>> meshes;
     for (std::size_t i = 0; i < t.size(); ++i) {
       const RobotModel& m = t.model(i);
       const RobotDescription& d = m.description();
       Robot r;
       r.kind = m.kind();
       r.X_WB = ToFrame(t.mount(i).X_WB());
-      auto& geoms = meshes[d.name];
+      auto& geoms = (*meshes_)[d.name];
       if (geoms.empty()) {
         for (const SphereGroup& g : d.groups) {
           if (m.kind() == RobotKind::kPanda) {
@@ -152,7 +156,7 @@ class FclBackend final : public SequentialScanBackend {
 
  private:
   std::unique_ptr<ValidationBackend> DoForTeam(std::shared_ptr<const Team> team) const override {
-    return std::make_unique<FclBackend>(std::move(team), resolution_);
+    return std::make_unique<FclBackend>(std::move(team), resolution_, meshes_);
   }
 
   struct Robot {
@@ -235,6 +239,7 @@ class FclBackend final : public SequentialScanBackend {
   }
 
   int resolution_;
+  std::shared_ptr<MeshCache> meshes_;
   FclObstacleSet obstacles_;
   std::vector<Robot> robots_;
 };
