@@ -6,38 +6,45 @@
 // check_environment = true) validates on the sub-team of those robots, and
 // the local solution is spliced into the paths.
 //
-//   ArcPlanner planner;                                   // defaults: ArcParams
-//   PlanResult r = planner.Plan({team, start, goal}, {.seed = 1, .time_limit_seconds = 10}, *mv);
-//   r.stats.counters.at("subproblems");                   // see "Statistics" below
+//   std::unique_ptr<Planner> arc = *MakePlanner("arc", *DefaultPlannerParams("arc", "cage"));
+//   PlanResult r = arc->Plan({team, start, goal}, options, *backend);
+//   r.stats.counters.at("subproblems");                  // see "Statistics" below
 //
-// A subproblem (robots R, window [lo, hi]):
+// The single-robot paths and every local solution are shortcut
+// (shortcut_attempts random shortcuts, validated like the path itself).
+//
+// A subproblem (robots R, half-width w, window [lo, hi]):
 //  - the window is [t - w, t + w] clipped to [0, last timestep of the padded
 //    paths]; the local starts are the robots' states at lo (collision-free:
 //    lo < t, the first conflict), the local goals their states at hi; hi is
-//    pushed later (by window_growth, at most to the end) until the local
-//    goals are mutually collision-free;
-//  - Composite RRT-C on the sub-team R (a backend of the same kind for R,
-//    ValidationBackend::ForTeam, made once per robot set and call): the
-//    other robots are not seen, a new conflict with them is left to the next
-//    FindFirstConflict (see "Choices");
+//    pushed later (by initial_window steps, at most to the end, where the
+//    goals are) until the local goals are mutually collision-free;
+//  - Composite RRT-C on the sub-team R, through a backend of the same kind
+//    for R (ValidationBackend::ForTeam, made once per robot set and Plan
+//    call), sampling in the box of R's states over the window padded by
+//    local_margin * w / initial_window; the other robots are not seen, a new
+//    conflict with them is left to the next FindFirstConflict (see Choices);
 //  - splice: each robot of R keeps its path up to lo, follows the local
 //    solution (waiting at its local goal while slower robots of R finish),
 //    then its old suffix from hi, shifted in time; the other robots keep
 //    their timing; a robot whose path ends earlier waits at its goal. The
 //    seams are exact (the local path starts and ends on the old states), so
 //    the 1/128 speed rule holds across them;
-//  - a failed attempt (its iteration budget spent) grows the window by
-//    window_growth on both sides; a window spanning the whole paths grows the
-//    robot set (the robot of the earliest conflict with R in the current
-//    paths, else the lowest-numbered one outside R), up to the whole team,
-//    whose composite problem then runs with the rest of the budget;
-//  - a conflict again between robots of an earlier subproblem whose window
-//    overlaps this one reuses that subproblem's grown window and robot set.
+//  - an attempt has subproblem_iterations * |R| iterations; a failed one
+//    grows w to w * window_factor + window_growth; a window spanning the
+//    whole paths grows the robot set instead (the lowest-numbered robot
+//    whose path collides with R's inside the window, else the lowest outside
+//    R), up to the whole team, whose composite problem then has the rest of
+//    the budget;
+//  - a conflict of two robots of an earlier repair inside its window takes
+//    over that repair's robots and grown w; a conflict of one of them with
+//    an outsider there counts against it, and after couple_after such
+//    conflicts the outsider joins its robots.
 //
 // Determinism: attempts are bounded by iterations, never by the clock, so
 // "vamrmp" and "ss" make the same decisions and return the same paths for a
-// seed; only the overall time limit is wall-clock (and is honoured inside a
-// subproblem, which gets the remaining time).
+// seed; only the overall time limit is wall-clock (a subproblem shares the
+// deadline, so it is honoured inside one).
 //
 // Statistics (PlannerStats::counters): "subproblems" (solved repairs),
 // "subproblem_attempts", "subproblem_robots_max", "subproblem_robots_mean",
@@ -45,8 +52,33 @@
 // repairs), "wait_repairs"; MV and FFC time are in stats.primitives as for
 // every planner (the subproblems' MV included).
 //
-// Choices (measured; see the planner benchmark figures in the README):
-//  - others ignored vs prioritized: ...
+// Choices, measured with //experiments:planner_benchmark on this project's
+// 2-core machine under heavy shared load (10 trials each, so differences
+// under ~30% are noise), cage-8, 10 s limit:
+//  - others ignored (open-ppl's way) vs a prioritized check of the local
+//    solution against the other robots inside the window (check_others;
+//    a hit retries with new seeds, then the hit robot joins R): ignored
+//    10/10 solved, median 263 ms; prioritized 9/10, 517 ms, and on the
+//    16-Panda cage it grows R to the whole team at the first conflict.
+//    Default: ignored. Kept as a parameter: with it the first conflict never
+//    moves earlier, which sparse teams may prefer.
+//  - escalation list: one robot waits at lo (wait_repair) before Composite
+//    RRT-C: 251 ms vs 263 ms, within noise. Default off; kept (cheap).
+//  - window: w0 = 32 timesteps, doubling (window_factor 2): adding 32 took
+//    40 failed attempts to reach the whole paths on a 16-Panda conflict.
+//  - coupling: couple_after 2 (263 ms) vs 0 (299 ms); joining at the first
+//    such conflict made a repair of all 8 robots within 9 subproblems of an
+//    8-Panda trial (which then failed); local_margin 0.5 (263 ms) vs 0
+//    (whole bounds, 199 ms) vs 1 (255 ms): noise-level on cage-8; the box
+//    halves the local solutions' length on the 16-Panda cage.
+//  - shortcutting (64 attempts) is what made the 8-Panda cage solvable:
+//    3 of the first 9 trials solved within 30 s without it, 20/20 with it.
+//  - sub-team MV through ForTeam rather than MV of the whole team with the
+//    other robots on their own paths (which would also report the others'
+//    conflicts with each other, so a valid repair could be rejected): a
+//    sub-team backend costs 9 us (vamrmp), 7 us (ss), 29 us (fcl, meshes
+//    shared) to make, and an exhaustive MV of 2 of 4 cage Pandas over 766
+//    timesteps takes about half the time of the 4-Panda MV.
 #ifndef VAMRMP_PLANNERS_ARC_H_
 #define VAMRMP_PLANNERS_ARC_H_
 
