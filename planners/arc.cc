@@ -1,7 +1,6 @@
 #include "planners/arc.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -88,7 +87,8 @@ class SubteamBackends {
     const Team& team = backend_.team();
     std::vector<TeamMember> members;
     for (const int r : robots) members.push_back({team.model(r), team.mount(r)});
-    absl::StatusOr<std::shared_ptr<const Team>> sub = Team::Create(std::move(members), team.world());
+    absl::StatusOr<std::shared_ptr<const Team>> sub =
+        Team::Create(std::move(members), team.world());
     if (!sub.ok()) return sub.status();
     absl::StatusOr<std::unique_ptr<ValidationBackend>> made = backend_.ForTeam(*std::move(sub));
     if (!made.ok()) return made.status();
@@ -111,7 +111,9 @@ struct Repair {
   int hits = 0;  // later conflicts of its robots with outsiders inside it
 };
 
-bool Contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+bool Contains(const std::vector<int>& v, int x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
 
 bool Overlap(TimeWindow a, TimeWindow b) { return a.lo <= b.hi && b.lo <= a.hi; }
 
@@ -132,12 +134,14 @@ class ArcSearch {
     single.range = params_.range;
     for (int i = 0; i < n_; ++i) {
       paths_.emplace_back(problem_.team->dimensions()[i]);
-      absl::Status s = PlanRobotRrtConnect(ctx_, i, problem_.start[i], problem_.goal[i], single,
-                                           &paths_.back());
-      if (!s.ok()) return absl::Status(s.code(), absl::StrCat("robot ", i, " alone: ", s.message()));
+      absl::Status s =
+          PlanRobotRrtConnect(ctx_, i, problem_.start[i], problem_.goal[i], single, &paths_.back());
+      if (!s.ok())
+        return absl::Status(s.code(), absl::StrCat("robot ", i, " alone: ", s.message()));
       PathSet alone(1, paths_.back());
-      Shortcut(params_.shortcut_attempts, ctx_.rng(),
-               [&](const PathSet& m) { return ctx_.backend().RobotMotionValid(i, m[0]); }, &alone);
+      Shortcut(
+          params_.shortcut_attempts, ctx_.rng(),
+          [&](const PathSet& m) { return ctx_.backend().RobotMotionValid(i, m[0]); }, &alone);
       paths_.back() = std::move(alone[0]);
     }
     TrimAndPad(&paths_);
@@ -236,8 +240,10 @@ class ArcSearch {
       for (std::size_t wait = std::max<std::size_t>(half_width, 1); wait <= 4 * half_width;
            wait *= 2) {
         const RobotPath& p = paths[waiter];
-        std::vector<float> s(p.states().begin(), p.states().begin() + (window.lo + 1) * p.dimension());
-        for (std::size_t d = 0; d < wait; ++d) s.insert(s.end(), p.StateAt(window.lo), p.StateAt(window.lo) + p.dimension());
+        std::vector<float> s(p.states().begin(),
+                             p.states().begin() + (window.lo + 1) * p.dimension());
+        for (std::size_t d = 0; d < wait; ++d)
+          s.insert(s.end(), p.StateAt(window.lo), p.StateAt(window.lo) + p.dimension());
         s.insert(s.end(), p.states().begin() + (window.lo + 1) * p.dimension(), p.states().end());
         RobotPath waited = *RobotPath::FromStates(p.dimension(), std::move(s));
         PathSet pair;
@@ -271,13 +277,13 @@ class ArcSearch {
       others_paths.push_back(&paths_[k]);
     }
     for (std::size_t k = 0; k < robots.size(); ++k) {
-      if (others.empty() ||
-          ctx_.backend().PrioritizedMotionValid(robots[k], local[k], window.lo, others, others_paths)) {
+      if (others.empty() || ctx_.backend().PrioritizedMotionValid(robots[k], local[k], window.lo,
+                                                                  others, others_paths)) {
         continue;
       }
       for (std::size_t o = 0; o < others.size(); ++o) {
         if (!ctx_.backend().PrioritizedMotionValid(robots[k], local[k], window.lo, {others[o]},
-                                             {others_paths[o]})) {
+                                                   {others_paths[o]})) {
           return others[o];
         }
       }
@@ -360,15 +366,11 @@ class ArcSearch {
       PathSet local_paths;
       const absl::Status local =
           PlanCompositeRrtConnect(local_ctx, local_start, local_goal, composite, &local_paths);
-#ifdef ARC_TRACE
-      fprintf(stderr, "[arc] t=%zu (%d,%d) R=%zu w=%zu [%zu,%zu] last=%zu -> %s len=%zu\n", c.t,
-              c.robot_i, c.robot_j, robots.size(), w, window.lo, window.hi, last,
-              local.ok() ? "ok" : "FAIL", local.ok() ? local_paths[0].size() : 0);
-#endif
       if (absl::Status s = ctx_.CheckLimits(0); !s.ok()) return s;  // deadline, caps, errors
       if (local.ok()) {
-        Shortcut(params_.shortcut_attempts, ctx_.rng(),
-                 [&](const PathSet& m) { return sub_metered.MotionValidation(m); }, &local_paths);
+        Shortcut(
+            params_.shortcut_attempts, ctx_.rng(),
+            [&](const PathSet& m) { return sub_metered.MotionValidation(m); }, &local_paths);
         if (absl::Status s = local_ctx.BackendStatus(); !s.ok()) return s;
         const int hit = params_.check_others ? FirstOtherHit(robots, window, local_paths) : -1;
         if (absl::Status s = ctx_.BackendStatus(); !s.ok()) return s;
@@ -446,9 +448,9 @@ void SpliceLocalSolution(absl::Span<const int> robots, TimeWindow window, const 
 
 absl::Status ArcPlanner::DoCheckParams() const {
   if (!(params_.range > 0) || !(params_.composite_range > 0)) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "range and composite_range must be positive, got %f and %f", params_.range,
-        params_.composite_range));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("range and composite_range must be positive, got %f and %f", params_.range,
+                        params_.composite_range));
   }
   if (params_.shortcut_attempts < 0 || params_.couple_after < 0 || params_.others_retries < 1) {
     return absl::InvalidArgumentError(absl::StrFormat(

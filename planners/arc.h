@@ -155,8 +155,7 @@ class ArcPlanner : public Planner {
 
  private:
   absl::Status DoCheckParams() const override;
-  absl::Status DoPlan(const PlanningProblem& problem, SearchContext& ctx,
-                      PathSet* paths) override;
+  absl::Status DoPlan(const PlanningProblem& problem, SearchContext& ctx, PathSet* paths) override;
 
   ArcParams params_;
 };

@@ -86,9 +86,8 @@ TEST(ArcTest, SolvesPandaTeamsIdenticallyOnBothSphereBackends) {
     int repaired = 0;
     for (uint64_t seed = 1; seed <= (planners_testing::kSanitizer ? 1u : 4u); ++seed) {
       ArcPlanner planner;
-      const PlanResult r =
-          SolvedIdentically(planner, RandomProblem(team, 10 * n + seed, *Vamrmp({team, {}, {}})),
-                                                    Options(seed));
+      const PlanResult r = SolvedIdentically(
+          planner, RandomProblem(team, 10 * n + seed, *Vamrmp({team, {}, {}})), Options(seed));
       if (r.solved() && r.stats.counters.at("subproblems") > 0) ++repaired;
     }
     if (n == 4) EXPECT_GT(repaired, 0) << "no subproblem arose: the test proves little";
@@ -160,10 +159,11 @@ TEST(ArcTest, HonoursTheTimeLimitInsideALongSubproblem) {
   PlanningProblem p = DiscSwap(2);
   Environment env;
   for (const float side : {-1.0f, 1.0f}) {
-    ASSERT_TRUE(env.AddCuboid({Pose::FromTranslation({side * 3.3f, 0, 0}), {3.0f, 6.0f, 1.0f}}).ok());
+    ASSERT_TRUE(
+        env.AddCuboid({Pose::FromTranslation({side * 3.3f, 0, 0}), {3.0f, 6.0f, 1.0f}}).ok());
   }
-  p.team = *Team::Create({{p.team->model(0), p.team->mount(0)}, {p.team->model(1), p.team->mount(1)}},
-                         std::move(env));
+  p.team = *Team::Create(
+      {{p.team->model(0), p.team->mount(0)}, {p.team->model(1), p.team->mount(1)}}, std::move(env));
   PlannerOptions o;
   o.time_limit_seconds = 0.3;
   const PlanResult r = ArcPlanner().Plan(p, o, *Vamrmp(p));

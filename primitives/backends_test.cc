@@ -18,7 +18,8 @@ std::shared_ptr<const Team> ThreePandas(std::vector<int> which) {
   std::vector<TeamMember> all;
   for (int k = 0; k < 3; ++k) {
     const float a = 2 * kPi * k / 3;
-    all.push_back({PandaModel(), Mount::Floor({0.6f * std::cos(a), 0.6f * std::sin(a), 0}, a + kPi)});
+    all.push_back(
+        {PandaModel(), Mount::Floor({0.6f * std::cos(a), 0.6f * std::sin(a), 0}, a + kPi)});
   }
   Environment env;
   EXPECT_TRUE(env.AddSphere({{0, 0, 1.0f}, 0.1f}).ok());
@@ -45,8 +46,9 @@ TEST(ForTeamTest, MakesABackendOfTheSameKindForASubTeam) {
       for (int r = 0; r < 2; ++r) {
         for (std::size_t j = 0; j < d.dof(); ++j) {
           a[r].push_back(std::uniform_real_distribution<float>(d.lower[j], d.upper[j])(rng));
-          b[r].push_back(std::clamp(a[r][j] + std::uniform_real_distribution<float>(-0.3f, 0.3f)(rng),
-                                    d.lower[j], d.upper[j]));
+          b[r].push_back(
+              std::clamp(a[r][j] + std::uniform_real_distribution<float>(-0.3f, 0.3f)(rng),
+                         d.lower[j], d.upper[j]));
         }
       }
       const PathSet paths = *DiscretiseCompositeMotion(a, b);
