@@ -73,6 +73,13 @@
 //    halves the local solutions' length on the 16-Panda cage.
 //  - shortcutting (64 attempts) is what made the 8-Panda cage solvable:
 //    3 of the first 9 trials solved within 30 s without it, 20/20 with it.
+//  - the 16-Panda cage is not solved: defaults 0/10 within 150 s; also 0/2
+//    within 60 s each with check_others + others_retries 16 + couple_after
+//    0, with shortcut_attempts 256 + wait_repair, and with a repeated pair
+//    conflict growing w (which also fell to 7/10 solved on cage-8). Pair
+//    repairs there succeed in milliseconds but keep creating conflicts with
+//    neighbours (the same pairs conflict over a hundred times), and couplings
+//    escalate to 7+ Pandas whose composite problems do not solve.
 //  - sub-team MV through ForTeam rather than MV of the whole team with the
 //    other robots on their own paths (which would also report the others'
 //    conflicts with each other, so a valid repair could be rejected): a
