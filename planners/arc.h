@@ -57,13 +57,17 @@
 // under ~30% are noise), cage-8, 10 s limit:
 //  - others ignored (open-ppl's way) vs a prioritized check of the local
 //    solution against the other robots inside the window (check_others;
-//    a hit retries with new seeds, then the hit robot joins R): ignored
-//    10/10 solved, median 263 ms; prioritized 9/10, 517 ms, and on the
-//    16-Panda cage it grows R to the whole team at the first conflict.
-//    Default: ignored. Kept as a parameter: with it the first conflict never
-//    moves earlier, which sparse teams may prefer.
+//    a hit retries with new seeds, then the hit robot joins R): cage-8
+//    ignored 10/10 solved, median 263 ms, prioritized 9/10, 517 ms; cross-16
+//    (30 seeds) ignored 29/30, 176 ms, prioritized 25/30, 70 ms; cage-4
+//    (20 trials) 15.1 ms vs 10.4 ms; on the 16-Panda cage it grows R to the
+//    whole team at the first conflict. Default: ignored (it solves more).
+//    Kept as a parameter: with it the first conflict never moves earlier,
+//    and it is faster on small teams.
 //  - escalation list: one robot waits at lo (wait_repair) before Composite
-//    RRT-C: 251 ms vs 263 ms, within noise. Default off; kept (cheap).
+//    RRT-C: cage-8 251 ms vs 263 ms, cage-4 22.9 ms vs 15.1 ms, cross-16
+//    29/30 at 102 ms vs 29/30 at 176 ms. Default: on for the cross family
+//    only (planner_registry.cc), off otherwise.
 //  - window: w0 = 32 timesteps, doubling (window_factor 2): adding 32 took
 //    40 failed attempts to reach the whole paths on a 16-Panda conflict.
 //  - coupling: couple_after 2 (263 ms) vs 0 (299 ms); joining at the first

@@ -55,7 +55,7 @@ std::vector<PlannerEntry> Rows() {
         b.Int("others_retries", &p.others_retries);
       },
       {{"cage", {{"range", 2.0}, {"composite_range", 3.0}}},
-       {"cross", {{"range", 3.0}, {"composite_range", 4.0}}},
+       {"cross", {{"range", 3.0}, {"composite_range", 4.0}, {"wait_repair", 1}}},
        {"hetero", {{"range", 2.0}, {"composite_range", 3.0}}}}));
   rows.push_back(PlannerRow<RrtConnectParams, RrtConnectPlanner>(
       "rrt_connect", "single-robot RRT-Connect (teams of one robot)",
