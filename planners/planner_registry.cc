@@ -9,6 +9,7 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
+#include "planners/arc.h"
 #include "planners/composite_rrt_connect.h"
 #include "planners/mr_drrt.h"
 #include "planners/pp_st_rrt.h"
@@ -57,6 +58,25 @@ std::vector<PlannerEntry> Rows() {
       {{"cage", {{"roadmap_size", 100}, {"k", 10}}},
        {"cross", {{"roadmap_size", 100}, {"k", 5}}},
        {"hetero", {{"roadmap_size", 100}, {"k", 10}}}}));
+  rows.push_back(PlannerRow<ArcParams, ArcPlanner>(
+      "arc", "adaptive robot coordination: single-robot paths, FFC, local Composite RRT-C repairs",
+      [](ParamBinder& b, ArcParams& p) {
+        b.Double("range", &p.range);
+        b.Double("composite_range", &p.composite_range);
+        b.Int("shortcut_attempts", &p.shortcut_attempts);
+        b.Int("initial_window", &p.initial_window);
+        b.Double("window_factor", &p.window_factor);
+        b.Int("window_growth", &p.window_growth);
+        b.Double("local_margin", &p.local_margin);
+        b.Int("subproblem_iterations", &p.subproblem_iterations);
+        b.Int("couple_after", &p.couple_after);
+        b.Bool("wait_repair", &p.wait_repair);
+        b.Bool("check_others", &p.check_others);
+        b.Int("others_retries", &p.others_retries);
+      },
+      {{"cage", {{"range", 2.0}, {"composite_range", 3.0}}},
+       {"cross", {{"range", 3.0}, {"composite_range", 4.0}, {"wait_repair", 1}}},
+       {"hetero", {{"range", 2.0}, {"composite_range", 3.0}}}}));
   rows.push_back(PlannerRow<RrtConnectParams, RrtConnectPlanner>(
       "rrt_connect", "single-robot RRT-Connect (teams of one robot)",
       [](ParamBinder& b, RrtConnectParams& p) { b.Double("range", &p.range); },

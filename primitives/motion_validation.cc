@@ -373,6 +373,10 @@ class VamrmpBackend final : public ValidationBackend {
                                                  others_paths.data(), others.size(),
                                                  check_environment, effort);
   }
+  absl::StatusOr<std::unique_ptr<ValidationBackend>> DoForTeam(
+      std::shared_ptr<const Team> team) const override {
+    return std::unique_ptr<ValidationBackend>(std::make_unique<VamrmpBackend>(std::move(team)));
+  }
 
  private:
   primitives_internal::MvContext ctx_;

@@ -151,4 +151,16 @@ absl::StatusOr<bool> ValidationBackend::PrioritizedMotionValid(
                                   effort);
 }
 
+absl::StatusOr<std::unique_ptr<ValidationBackend>> ValidationBackend::ForTeam(
+    std::shared_ptr<const Team> team) const {
+  if (team == nullptr) return absl::InvalidArgumentError("no team given");
+  return DoForTeam(std::move(team));
+}
+
+absl::StatusOr<std::unique_ptr<ValidationBackend>> ValidationBackend::DoForTeam(
+    std::shared_ptr<const Team> /*team*/) const {
+  return absl::UnimplementedError(
+      absl::StrFormat("the '%s' backend cannot make a backend for another team", name()));
+}
+
 }  // namespace vamrmp

@@ -99,6 +99,17 @@ absl::StatusOr<FclRobot> FclRobot::Create(const RobotModel& model, const Pose& X
   return r;
 }
 
+FclRobot FclRobot::WithMount(const Pose& X_WB) const {
+  FclRobot r(model_, X_WB);
+  r.uses_meshes_ = uses_meshes_;
+  r.parts_ = parts_;
+  r.self_pairs_ = self_pairs_;
+  for (const auto& object : objects_) {
+    r.objects_.push_back(MakeFclObject(object->collisionGeometry(), Pose::Identity()));
+  }
+  return r;
+}
+
 void FclRobot::Place(absl::Span<const float> q) {
   const std::vector<LinkPose> X_BL = model_.LinkPoses(q);
   for (std::size_t k = 0; k < parts_.size(); ++k) {

@@ -54,6 +54,11 @@ class FclRobot {
   // or that FCL rejects.
   static absl::StatusOr<FclRobot> Create(const RobotModel& model, const Pose& X_WB);
 
+  // The same robot (model, parts, self pairs) with its base at X_WB, sharing
+  // this one's loaded geometry: no file is read again. For backends of
+  // sub-teams (ValidationBackend::ForTeam).
+  FclRobot WithMount(const Pose& X_WB) const;
+
   // Moves every part to configuration q (a valid configuration of the
   // model: unchecked) and refreshes the AABBs.
   void Place(absl::Span<const float> q);
