@@ -81,7 +81,8 @@ absl::StatusOr<FclRobot> FclRobot::Create(const RobotModel& model, const Pose& X
       geometries.push_back(std::make_shared<fcl::Sphered>(s.radius));
     }
   }
-  for (auto& g : geometries) r.objects_.push_back(MakeFclObject(std::move(g), Pose::Identity()));
+  r.geometries_ = std::move(geometries);
+  for (const auto& g : r.geometries_) r.objects_.push_back(MakeFclObject(g, Pose::Identity()));
   // The sphere model's self-collision group pairs, as link pairs.
   std::set<std::pair<int, int>> links;
   for (const auto& [a, b] : d.self_collision_pairs) {
@@ -104,9 +105,8 @@ FclRobot FclRobot::WithMount(const Pose& X_WB) const {
   r.uses_meshes_ = uses_meshes_;
   r.parts_ = parts_;
   r.self_pairs_ = self_pairs_;
-  for (const auto& object : objects_) {
-    r.objects_.push_back(MakeFclObject(object->collisionGeometry(), Pose::Identity()));
-  }
+  r.geometries_ = geometries_;
+  for (const auto& g : r.geometries_) r.objects_.push_back(MakeFclObject(g, Pose::Identity()));
   return r;
 }
 

@@ -83,6 +83,9 @@ class FclRobot {
   LinkPose X_WB_;
   bool uses_meshes_ = false;
   std::vector<Part> parts_;
+  // The loaded geometry of each part (shared by WithMount copies) and its
+  // placed object.
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geometries_;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
   std::vector<std::pair<int, int>> self_pairs_;
   fcl::AABBd bound_;  // of all parts at the current configuration
