@@ -1,20 +1,32 @@
 // The planner benchmark (paper Sec. IV-C): planners x scenarios x backends on
 // the same seeded tasks; a Markdown summary on stdout, progress on stderr,
-// every trial in --output (.csv or .json).
+// each trial appended to --output (JSON Lines) as it finishes.
 //
-//   bazel run //experiments:planner_benchmark                    # default: ~15 min on 2 cores
+//   bazel run //experiments:planner_benchmark                    # default: ~20 min on 2 cores
 //   bazel run //experiments:planner_benchmark -- --scenarios=cage-4 --planners=pp_st_rrt
-//   bazel run //experiments:planner_benchmark -- --paper --output=/tmp/planners.json
+//   bazel run //experiments:planner_benchmark -- --paper --output=paper.jsonl --json=paper.json
 //
 // The default run is scaled down to finish in minutes: fewer trials (cage
-// 2 tasks x 3 seeds, cross 5 seeds, hetero 3 seeds) and shorter time limits
-// (cage and hetero 10 s, cross 2 s). --paper restores DESIGN.md section 7
-// (cage 5 x 10, cross 30, hetero 10 trials; 150 s / 10 s / 150 s limits);
-// FCL runs on scenarios of at most --fcl_max_robots robots (default 8); with
-// hours to spare, --fcl_max_robots=-1 runs it everywhere.
+// 2 tasks x 3 seeds, cross 5 seeds, hetero 3 seeds), shorter time limits
+// (cage and hetero 10 s, cross 2 s), and FCL only on scenarios of at most
+// --fcl_max_robots robots (8). --paper gives the paper's trial counts and
+// limits (cage 5 tasks x 10 seeds at 150 s, cross 30 seeds at 10 s, hetero
+// 10 seeds at 150 s) and runs FCL everywhere (unless --fcl_max_robots is
+// given). The summary says which of the two it ran.
+//
+// Sweeps (docs/reproducing-the-paper.md): --shard_index=i --shard_count=n
+// runs every n-th trial of the list from i and writes its own --output;
+//   planner_benchmark --merge shard-*.jsonl --json=all.json --csv=all.csv --ompl_log=all.log
+// builds the table and files of the whole sweep from any set of shard files
+// (it refuses files of different sweeps and duplicated trials). --resume
+// continues an interrupted --output, skipping the trials it holds.
+//
 // Planner names come from the registry (planners/planner_registry.h), so
 // new planners are benchmarked by naming them in --planners.
+#include <algorithm>
 #include <iostream>
+#include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,12 +38,16 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "absl/flags/reflection.h"
+#include "experiments/ompl_benchmark_log.h"
 #include "experiments/planner_benchmark_lib.h"
+#include "experiments/report_writer.h"
+#include "experiments/trial_log.h"
 
 ABSL_FLAG(std::string, planners, "composite_rrt_connect,pp_st_rrt",
           "planners to run (registry names), comma-separated");
 ABSL_FLAG(std::string, scenarios,
-          "cage-4,cage-8,cage-16,cross-4,cross-8,cross-16,cross-32,hetero-4",
+          "cage-4,cage-8,cage-16,cross-4,cross-8,cross-16,cross-32,hetero-4,hetero-8",
           "scenario labels (cage-N, cage-N-empty, cross-N, hetero-N), comma-separated");
 ABSL_FLAG(std::string, backends, "vamrmp,ss,fcl",
           "validation backends: vamrmp, ss, fcl (fcl only up to --fcl_max_robots)");
@@ -43,16 +59,30 @@ ABSL_FLAG(int, cage_seeds, 3, "planner seeds per cage task (the paper: 10)");
 ABSL_FLAG(int, cross_seeds, 5, "planner seeds on the cross (the paper: 30)");
 ABSL_FLAG(int, hetero_seeds, 3, "hetero tasks, one seed each (the paper: 10)");
 ABSL_FLAG(bool, paper, false,
-          "the paper's trial counts and time limits (overrides the five flags above)");
+          "the paper's trial counts and time limits (cannot be combined with the seven flags "
+          "above) and FCL on every scenario");
 ABSL_FLAG(uint64_t, task_seed, 1, "seed of the first sampled task");
 ABSL_FLAG(uint64_t, seed, 1, "seed of the first planner run");
 ABSL_FLAG(std::string, planner_params, "",
           "overrides of the per-scenario defaults: planner.name=value,... "
           "(e.g. pp_st_rrt.range=1.5,composite_rrt_connect.range=2)");
-ABSL_FLAG(int, fcl_max_robots, 8,
-          "run fcl only on scenarios with at most this many robots (-1: all)");
+ABSL_FLAG(std::string, fcl_max_robots, "auto",
+          "run fcl only on scenarios with at most this many robots (-1: all; auto: 8, and all "
+          "with --paper)");
 ABSL_FLAG(bool, check, true, "check every solution with the exhaustive ss checker");
-ABSL_FLAG(std::string, output, "", "write every trial here (.csv or .json)");
+ABSL_FLAG(int, shard_index, 0, "this shard's index in [0, --shard_count)");
+ABSL_FLAG(int, shard_count, 1, "split the trial list into this many shards (round robin)");
+ABSL_FLAG(std::string, output, "",
+          "trial log (.jsonl): every trial appended as it finishes; a shard's result file");
+ABSL_FLAG(bool, resume, false, "continue the run in --output, skipping the trials it holds");
+ABSL_FLAG(bool, merge, false,
+          "merge the trial logs given as arguments (shards of one sweep) instead of running");
+ABSL_FLAG(std::string, csv, "", "write every trial here at the end (.csv)");
+ABSL_FLAG(std::string, json, "",
+          "write every trial here at the end (.json; what `bazel run //experiments:plots` reads)");
+ABSL_FLAG(std::string, ompl_log, "",
+          "OMPL benchmark logs (FILE.log: one FILE.<scenario>.log per scenario, for "
+          "ompl_benchmark_statistics and Planner Arena)");
 
 namespace vamrmp {
 namespace {
@@ -68,7 +98,101 @@ std::vector<std::string> List(const std::string& s) {
   return out;
 }
 
-int Main() {
+// The output files, made absolute (relative to `bazel run`'s directory) and
+// checked before any work starts.
+struct Outputs {
+  std::string log, csv, json, ompl_log;
+};
+
+absl::StatusOr<Outputs> CheckOutputs(bool merging) {
+  Outputs out;
+  out.log = UserPath(absl::GetFlag(FLAGS_output));
+  out.csv = UserPath(absl::GetFlag(FLAGS_csv));
+  out.json = UserPath(absl::GetFlag(FLAGS_json));
+  out.ompl_log = UserPath(absl::GetFlag(FLAGS_ompl_log));
+  if (!out.log.empty()) {
+    if (merging) return absl::InvalidArgumentError("--output is the trial log of a run; --merge reads trial logs and writes --csv, --json, --ompl_log");
+    if (!absl::EndsWith(out.log, ".jsonl")) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "--output: '%s' must end in .jsonl (the trial log); use --csv or --json for a table "
+          "of every trial",
+          absl::GetFlag(FLAGS_output)));
+    }
+    if (absl::Status s = CheckWritable(out.log); !s.ok()) return s;
+  }
+  if (!out.csv.empty()) {
+    if (!absl::EndsWith(out.csv, ".csv")) {
+      return absl::InvalidArgumentError(
+          absl::StrFormat("--csv: '%s' must end in .csv", absl::GetFlag(FLAGS_csv)));
+    }
+    if (absl::Status s = CheckWritable(out.csv); !s.ok()) return s;
+  }
+  if (!out.json.empty()) {
+    if (!absl::EndsWith(out.json, ".json")) {
+      return absl::InvalidArgumentError(
+          absl::StrFormat("--json: '%s' must end in .json", absl::GetFlag(FLAGS_json)));
+    }
+    if (absl::Status s = CheckWritable(out.json); !s.ok()) return s;
+  }
+  if (!out.ompl_log.empty()) {
+    absl::StatusOr<std::string> probe = OmplLogPathFor(out.ompl_log, "probe");
+    if (!probe.ok()) return probe.status();
+    if (absl::Status s = CheckWritable(*probe); !s.ok()) return s;
+  }
+  return out;
+}
+
+absl::Status WriteOutputs(const Outputs& out, const PlannerBenchmarkResult& r) {
+  if (!out.csv.empty()) {
+    if (absl::Status s = WritePlannerTrialsCsv(r, out.csv); !s.ok()) return s;
+    std::cerr << "[planner_benchmark] wrote " << out.csv << "\n";
+  }
+  if (!out.json.empty()) {
+    if (absl::Status s = WritePlannerTrialsJson(r, out.json); !s.ok()) return s;
+    std::cerr << "[planner_benchmark] wrote " << out.json << "\n";
+  }
+  if (!out.ompl_log.empty()) {
+    absl::StatusOr<std::vector<std::string>> files = WriteOmplBenchmarkLogs(r, out.ompl_log);
+    if (!files.ok()) return files.status();
+    std::cerr << "[planner_benchmark] wrote " << absl::StrJoin(*files, ", ") << "\n";
+  }
+  return absl::OkStatus();
+}
+
+void PrintSummary(const PlannerBenchmarkResult& r, const std::string& intro) {
+  std::cout << "# Planner benchmark\n\n"
+            << intro
+            << " Runtime = median wall time of solved trials; MV+FFC % = median share of it "
+               "inside MotionValidation, FindFirstConflict and the prioritized MV; speedups are "
+               "paired geometric means of the reference's time over this backend's, total and "
+               "primitive (all backend calls), on trials both solved (pairs in parentheses).";
+  std::cout << "\n\n" << PlannerSummaryTable(r).ToString();
+  for (const std::string& note : r.notes) std::cout << "\nNote: " << note;
+  std::cout << "\n";
+}
+
+int Merge(const std::vector<std::string>& files) {
+  absl::StatusOr<Outputs> out = CheckOutputs(/*merging=*/true);
+  if (!out.ok()) return Fail(std::string(out.status().message()));
+  if (files.empty()) return Fail("--merge: name the trial logs (.jsonl) to merge as arguments");
+  std::vector<std::string> paths;
+  for (const std::string& f : files) paths.push_back(UserPath(f));
+  absl::StatusOr<PlannerBenchmarkResult> r = MergeTrialLogs(paths);
+  if (!r.ok()) return Fail(std::string(r.status().message()));
+  PrintSummary(*r, absl::StrFormat("Merged %d trial logs of sweep %s (%s): %d of %d trials.",
+                                   paths.size(), r->sweep_id, r->sweep, r->trials.size(),
+                                   r->trials_in_sweep));
+  std::cout << absl::StrFormat("\nPlanner time summed over the trials: %.1f s\n", r->wall_seconds);
+  if (absl::Status s = WriteOutputs(*out, *r); !s.ok()) return Fail(std::string(s.message()));
+  return 0;
+}
+
+int Main(const std::vector<std::string>& args) {
+  if (absl::GetFlag(FLAGS_merge)) return Merge(args);
+  if (!args.empty()) {
+    return Fail(absl::StrFormat("unexpected argument '%s' (trial logs are merged with --merge)",
+                                args[0]));
+  }
   PlannerBenchmarkOptions o;
   o.planners = List(absl::GetFlag(FLAGS_planners));
   o.backends = List(absl::GetFlag(FLAGS_backends));
@@ -77,7 +201,20 @@ int Main() {
     if (!spec.ok()) return Fail("--scenarios: " + std::string(spec.status().message()));
     o.scenarios.push_back(*spec);
   }
-  if (absl::GetFlag(FLAGS_paper)) {
+  const bool paper = absl::GetFlag(FLAGS_paper);
+  if (paper) {
+    for (const absl::CommandLineFlag* f :
+         {&absl::GetFlagReflectionHandle(FLAGS_cage_time_limit),
+          &absl::GetFlagReflectionHandle(FLAGS_cross_time_limit),
+          &absl::GetFlagReflectionHandle(FLAGS_hetero_time_limit),
+          &absl::GetFlagReflectionHandle(FLAGS_cage_tasks),
+          &absl::GetFlagReflectionHandle(FLAGS_cage_seeds),
+          &absl::GetFlagReflectionHandle(FLAGS_cross_seeds),
+          &absl::GetFlagReflectionHandle(FLAGS_hetero_seeds)}) {
+      if (f->CurrentValue() != f->DefaultValue()) {
+        return Fail(absl::StrFormat("--paper fixes --%s: give one or the other", f->Name()));
+      }
+    }
     o.time_limit = {{"cage", 150}, {"cross", 10}, {"hetero", 150}};
     o.cage_tasks = 5;
     o.cage_seeds = 10;
@@ -96,13 +233,15 @@ int Main() {
     if (!(limit > 0))
       return Fail(absl::StrFormat("--%s_time_limit: %g is not positive", name, limit));
   }
-  if (o.cage_tasks <= 0 || o.cage_seeds <= 0 || o.cross_seeds <= 0 || o.hetero_seeds <= 0) {
-    return Fail("--cage_tasks, --cage_seeds, --cross_seeds and --hetero_seeds must be positive");
-  }
   o.task_seed_base = absl::GetFlag(FLAGS_task_seed);
   o.seed_base = absl::GetFlag(FLAGS_seed);
   o.check_solutions = absl::GetFlag(FLAGS_check);
-  o.max_robots_for_backend["fcl"] = absl::GetFlag(FLAGS_fcl_max_robots);
+  const std::string fcl_cap = absl::GetFlag(FLAGS_fcl_max_robots);
+  int cap = paper ? -1 : 8;
+  if (fcl_cap != "auto" && (!absl::SimpleAtoi(fcl_cap, &cap) || cap < -1)) {
+    return Fail(absl::StrFormat("--fcl_max_robots: '%s' is not auto, -1 or a robot count", fcl_cap));
+  }
+  o.max_robots_for_backend["fcl"] = cap;
   for (const std::string& entry : List(absl::GetFlag(FLAGS_planner_params))) {
     const std::vector<std::string> parts = absl::StrSplit(entry, absl::MaxSplits('.', 1));
     if (parts.size() != 2) {
@@ -112,40 +251,80 @@ int Main() {
     if (!p.ok()) return Fail("--planner_params: " + std::string(p.status().message()));
     for (const auto& [k, v] : *p) o.param_overrides[parts[0]][k] = v;
   }
-  const std::string output = absl::GetFlag(FLAGS_output);
-  if (!output.empty() && !absl::EndsWith(output, ".csv") && !absl::EndsWith(output, ".json")) {
-    return Fail(absl::StrFormat("--output: '%s' must end in .csv or .json", output));
+  o.shard_index = absl::GetFlag(FLAGS_shard_index);
+  o.shard_count = absl::GetFlag(FLAGS_shard_count);
+  if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count) {
+    return Fail(absl::StrFormat(
+        "--shard_index=%d --shard_count=%d: need shard_count >= 1 and 0 <= shard_index < "
+        "shard_count",
+        o.shard_index, o.shard_count));
+  }
+  absl::StatusOr<Outputs> out = CheckOutputs(/*merging=*/false);
+  if (!out.ok()) return Fail(std::string(out.status().message()));
+  const bool resume = absl::GetFlag(FLAGS_resume);
+  if (resume && out->log.empty()) return Fail("--resume needs --output (the trial log to continue)");
+  if (o.shard_count > 1 && out->log.empty()) {
+    return Fail("a shard needs --output (its trial log, for --merge)");
   }
 
-  absl::StatusOr<PlannerBenchmarkResult> r = RunPlannerBenchmark(o, &std::cerr);
+  // The trial log, opened (or resumed) before the first trial.
+  absl::StatusOr<TrialLogHeader> header = TrialLogHeaderFor(o);
+  if (!header.ok()) return Fail(std::string(header.status().message()));
+  std::unique_ptr<TrialLogWriter> log;
+  TrialLog previous;
+  std::set<std::string> done;
+  PlannerBenchmarkHooks hooks;
+  if (!out->log.empty()) {
+    absl::StatusOr<std::unique_ptr<TrialLogWriter>> opened =
+        TrialLogWriter::Open(out->log, *header, resume, &previous);
+    if (!opened.ok()) return Fail(std::string(opened.status().message()));
+    log = *std::move(opened);
+    for (const PlannerTrial& t : previous.trials) done.insert(t.Key());
+    if (resume) {
+      std::cerr << absl::StrFormat("[planner_benchmark] resuming %s: %d trials done%s\n", out->log,
+                                   done.size(), previous.truncated ? " (a cut-off last line dropped)" : "");
+    }
+    hooks.skip = &done;
+    hooks.on_trial = [&](const PlannerTrial& t) { return log->Add(t); };
+  }
+
+  absl::StatusOr<PlannerBenchmarkResult> r = RunPlannerBenchmark(o, &std::cerr, hooks);
   if (!r.ok()) return Fail(std::string(r.status().message()));
+  if (log != nullptr) {
+    if (previous.notes.empty()) {
+      for (const std::string& note : r->notes) {
+        if (absl::Status s = log->AddNote(note); !s.ok()) return Fail(std::string(s.message()));
+      }
+    }
+    if (absl::Status s = log->Close(); !s.ok()) return Fail(std::string(s.message()));
+    // The table covers the resumed trials too.
+    r->trials.insert(r->trials.begin(), previous.trials.begin(), previous.trials.end());
+    std::cerr << "[planner_benchmark] wrote " << out->log << "\n";
+  }
 
-  std::cout << "# Planner benchmark\n\n"
-            << absl::StrFormat(
-                   "Time limits: cage %g s, cross %g s, hetero %g s. Trials: cage %d tasks x %d "
-                   "seeds, cross %d seeds, hetero %d seeds%s. Backends: %s. Runtime = median wall "
-                   "time of solved trials; MV+FFC %% = median share of it inside MotionValidation, "
-                   "FindFirstConflict and the prioritized MV; speedups are paired geometric means "
-                   "of the reference's time over this backend's, total and primitive (all backend "
-                   "calls), on trials both solved (pairs in parentheses). Every solution was %s.",
-                   o.time_limit["cage"], o.time_limit["cross"], o.time_limit["hetero"],
-                   o.cage_tasks, o.cage_seeds, o.cross_seeds, o.hetero_seeds,
-                   absl::GetFlag(FLAGS_paper) ? " (the paper's sizes)"
-                                              : " (scaled down from the paper: see --paper)",
-                   absl::StrJoin(o.backends, ", "),
-                   o.check_solutions ? "checked by the exhaustive ss checker" : "not checked");
+  std::string intro = absl::StrFormat(
+      "Time limits: cage %g s, cross %g s, hetero %g s. Trials: cage %d tasks x %d seeds, cross "
+      "%d seeds, hetero %d seeds. Backends: %s. Every solution was %s.",
+      o.time_limit["cage"], o.time_limit["cross"], o.time_limit["hetero"], o.cage_tasks,
+      o.cage_seeds, o.cross_seeds, o.hetero_seeds, absl::StrJoin(o.backends, ", "),
+      o.check_solutions ? "checked by the exhaustive ss checker" : "not checked");
+  if (paper) {
+    intro += " These are the paper's trial counts and time limits (--paper).";
+  } else {
+    intro +=
+        " Scaled down from the paper (which runs cage 5 tasks x 10 seeds at 150 s, cross 30 seeds "
+        "at 10 s, hetero 10 seeds at 150 s, and FCL on every scenario): see --paper.";
+  }
+  if (o.shard_count > 1) {
+    intro += absl::StrFormat(" This is shard %d of %d of sweep %s: merge the shards for the whole table.",
+                             o.shard_index, o.shard_count, r->sweep_id);
+  }
   if (std::find(o.backends.begin(), o.backends.end(), "fcl") == o.backends.end()) {
-    std::cout << " FCL did not run (not in --backends), so the vs-FCL columns are empty.";
+    intro += " FCL did not run (not in --backends), so the vs-FCL columns are empty.";
   }
-  std::cout << "\n\n" << PlannerSummaryTable(*r).ToString();
-  for (const std::string& note : r->notes) std::cout << "\nNote: " << note;
-  std::cout << absl::StrFormat("\n\nWall time: %.1f s\n", r->wall_seconds);
-  if (!output.empty()) {
-    const absl::Status s = absl::EndsWith(output, ".csv") ? WritePlannerTrialsCsv(*r, output)
-                                                          : WritePlannerTrialsJson(*r, output);
-    if (!s.ok()) return Fail(std::string(s.message()));
-    std::cerr << "[planner_benchmark] wrote " << output << "\n";
-  }
+  PrintSummary(*r, intro);
+  std::cout << absl::StrFormat("\nWall time: %.1f s\n", r->wall_seconds);
+  if (absl::Status s = WriteOutputs(*out, *r); !s.ok()) return Fail(std::string(s.message()));
   return 0;
 }
 
@@ -155,6 +334,6 @@ int Main() {
 int main(int argc, char** argv) {
   absl::SetProgramUsageMessage(
       "Planner benchmark: planners x scenarios x backends (see the file comment).");
-  absl::ParseCommandLine(argc, argv);
-  return vamrmp::Main();
+  std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
+  return vamrmp::Main(std::vector<std::string>(positional.begin() + 1, positional.end()));
 }

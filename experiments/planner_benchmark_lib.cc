@@ -8,8 +8,10 @@
 #include <tuple>
 #include <utility>
 
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "experiments/report_writer.h"
 #include "experiments/timing.h"
 #include "planners/solution_checker.h"
 
@@ -73,30 +75,6 @@ std::string SpeedupCell(const Speedup& s) {
   return absl::StrFormat("%.1fx / %.1fx (%d)", s.total, s.primitive, s.pairs);
 }
 
-std::string CsvEscape(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string JsonEscape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += absl::StrFormat("\\u%04x", c);
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 PlannerParams DefaultPlannerParams(const std::string& planner, const std::string& scenario) {
@@ -114,64 +92,196 @@ PlannerParams DefaultPlannerParams(const std::string& planner, const std::string
   return {};
 }
 
-absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmarkOptions& o,
-                                                           std::ostream* progress) {
-  const Clock::time_point start = Clock::now();
-  PlannerBenchmarkResult result;
+std::string TrialSpec::Key() const {
+  return absl::StrFormat("%s/%s/%s/%d/%d", planner, scenario, backend, task, seed);
+}
+
+std::string PlannerTrial::Key() const {
+  return TrialSpec{planner, scenario, backend, task, seed}.Key();
+}
+
+std::string SweepDescription(const PlannerBenchmarkOptions& o) {
+  std::vector<std::string> scenarios, limits, caps, params;
+  for (const ScenarioSpec& s : o.scenarios) {
+    scenarios.push_back(absl::StrFormat("%s-%d%s", s.name, s.size, s.obstacles ? "" : "-empty"));
+  }
+  for (const auto& [name, limit] : o.time_limit) limits.push_back(absl::StrFormat("%s:%g", name, limit));
+  for (const auto& [name, cap] : o.max_robots_for_backend) caps.push_back(absl::StrFormat("%s:%d", name, cap));
+  for (const auto& [planner, p] : o.param_overrides) {
+    for (const auto& [k, v] : p) params.push_back(absl::StrFormat("%s.%s=%.17g", planner, k, v));
+  }
+  return absl::StrFormat(
+      "planner_benchmark v1; planners=%s; scenarios=%s; backends=%s; time_limits=%s; "
+      "trials=cage:%dx%d,cross:%d,hetero:%d; task_seed=%d; seed=%d; max_robots=%s; params=%s; "
+      "check=%d",
+      absl::StrJoin(o.planners, ","), absl::StrJoin(scenarios, ","), absl::StrJoin(o.backends, ","),
+      absl::StrJoin(limits, ","), o.cage_tasks, o.cage_seeds, o.cross_seeds, o.hetero_seeds,
+      o.task_seed_base, o.seed_base, absl::StrJoin(caps, ","), absl::StrJoin(params, ","),
+      o.check_solutions);
+}
+
+std::string SweepId(const PlannerBenchmarkOptions& o) {
+  uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a, 64 bit
+  for (const unsigned char c : SweepDescription(o)) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return absl::StrFormat("%016x", h);
+}
+
+namespace {
+
+// The (task, seed index) pairs of a scenario, in run order.
+std::vector<std::pair<int, uint64_t>> ScenarioRuns(const PlannerBenchmarkOptions& o,
+                                                   const std::string& name) {
+  std::vector<std::pair<int, uint64_t>> runs;
+  if (name == "cage") {
+    for (int t = 0; t < o.cage_tasks; ++t) {
+      for (int s = 0; s < o.cage_seeds; ++s) runs.push_back({t, uint64_t(s)});
+    }
+  } else {
+    const int seeds = name == "cross" ? o.cross_seeds : o.hetero_seeds;
+    for (int s = 0; s < seeds; ++s) runs.push_back({name == "cross" ? 0 : s, uint64_t(s)});
+  }
+  return runs;
+}
+
+double PathLength(const PathSet& paths) {
+  double length = 0;
+  for (const RobotPath& p : paths) {
+    const absl::Span<const float> x = p.states();
+    const std::size_t d = static_cast<std::size_t>(p.dimension());
+    for (std::size_t t = 1; t < p.size(); ++t) {
+      double sq = 0;
+      for (std::size_t j = 0; j < d; ++j) {
+        const double delta = double(x[t * d + j]) - double(x[(t - 1) * d + j]);
+        sq += delta * delta;
+      }
+      length += std::sqrt(sq);
+    }
+  }
+  return length;
+}
+
+}  // namespace
+
+absl::StatusOr<TrialList> ListTrials(const PlannerBenchmarkOptions& o) {
   if (o.planners.empty() || o.scenarios.empty() || o.backends.empty()) {
     return absl::InvalidArgumentError("no planners, scenarios or backends to run");
+  }
+  if (o.cage_tasks <= 0 || o.cage_seeds <= 0 || o.cross_seeds <= 0 || o.hetero_seeds <= 0) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "trial counts must be positive (cage %d tasks x %d seeds, cross %d, hetero %d)",
+        o.cage_tasks, o.cage_seeds, o.cross_seeds, o.hetero_seeds));
   }
   for (const std::string& p : o.planners) {
     if (absl::StatusOr<std::unique_ptr<Planner>> made = MakePlanner(p); !made.ok()) {
       return made.status();
     }
   }
+  const std::vector<std::string>& known = ValidationBackendNames();
+  for (const std::string& b : o.backends) {
+    if (std::find(known.begin(), known.end(), b) == known.end()) {
+      return absl::InvalidArgumentError(
+          absl::StrFormat("unknown backend '%s' (known: %s)", b, absl::StrJoin(known, ", ")));
+    }
+  }
+  TrialList list;
+  std::set<std::string> labels;
   for (const ScenarioSpec& spec : o.scenarios) {
     absl::StatusOr<Scenario> scenario = MakeScenario(spec);
     if (!scenario.ok()) return scenario.status();
+    if (!labels.insert(scenario->label).second) {
+      return absl::InvalidArgumentError(
+          absl::StrFormat("scenario '%s' is listed twice", scenario->label));
+    }
     auto limit = o.time_limit.find(spec.name);
     if (limit == o.time_limit.end() || !(limit->second > 0)) {
       return absl::InvalidArgumentError(
           absl::StrFormat("no positive time limit for scenario '%s'", spec.name));
     }
-    // The backends of this scenario, made once (they keep scratch buffers).
-    std::vector<std::pair<std::string, std::unique_ptr<ValidationBackend>>> backends;
+    std::vector<std::string> backends;
     for (const std::string& b : o.backends) {
       auto cap = o.max_robots_for_backend.find(b);
       if (cap != o.max_robots_for_backend.end() && cap->second >= 0 &&
           static_cast<int>(scenario->team->size()) > cap->second) {
-        result.notes.push_back(absl::StrFormat("%s skipped on %s (more than %d robots)", b,
-                                               scenario->label, cap->second));
+        list.notes.push_back(absl::StrFormat("%s skipped on %s (more than %d robots)", b,
+                                             scenario->label, cap->second));
         continue;
       }
-      absl::StatusOr<std::unique_ptr<ValidationBackend>> made = o.make_backend(b, scenario->team);
-      if (!made.ok()) return made.status();
-      backends.emplace_back(b, *std::move(made));
+      backends.push_back(b);
     }
-    std::vector<std::unique_ptr<Planner>> planners;
-    for (const std::string& p : o.planners) {
-      PlannerParams params = DefaultPlannerParams(p, spec.name);
-      if (auto it = o.param_overrides.find(p); it != o.param_overrides.end()) {
-        for (const auto& [k, v] : it->second) params[k] = v;
+    for (const auto& [t, s] : ScenarioRuns(o, spec.name)) {
+      for (const std::string& p : o.planners) {
+        for (const std::string& b : backends) {
+          list.trials.push_back({p, scenario->label, b, t, o.seed_base + s});
+        }
       }
-      absl::StatusOr<std::unique_ptr<Planner>> made = MakePlanner(p, params);
-      if (!made.ok()) return made.status();
-      planners.push_back(*std::move(made));
     }
-    // (task, seed) pairs of this scenario.
-    std::vector<std::pair<int, uint64_t>> runs;
-    if (spec.name == "cage") {
-      for (int t = 0; t < o.cage_tasks; ++t) {
-        for (int s = 0; s < o.cage_seeds; ++s) runs.push_back({t, uint64_t(s)});
+  }
+  return list;
+}
+
+absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmarkOptions& o,
+                                                           std::ostream* progress,
+                                                           const PlannerBenchmarkHooks& hooks) {
+  const Clock::time_point start = Clock::now();
+  if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "shard %d of %d: the index must be in [0, shard_count) and shard_count >= 1",
+        o.shard_index, o.shard_count));
+  }
+  absl::StatusOr<TrialList> list = ListTrials(o);
+  if (!list.ok()) return list.status();
+  PlannerBenchmarkResult result;
+  result.sweep_id = SweepId(o);
+  result.sweep = SweepDescription(o);
+  result.trials_in_sweep = list->trials.size();
+  result.notes = list->notes;
+  // This shard's trials that are still to run, grouped by scenario label.
+  std::map<std::string, std::vector<const TrialSpec*>> todo;
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < list->trials.size(); ++k) {
+    const TrialSpec& spec = list->trials[k];
+    if (static_cast<int>(k % o.shard_count) != o.shard_index) continue;
+    if (hooks.skip != nullptr && hooks.skip->count(spec.Key())) continue;
+    todo[spec.scenario].push_back(&spec);
+    ++total;
+  }
+  std::size_t done = 0;
+  for (const ScenarioSpec& spec : o.scenarios) {
+    absl::StatusOr<Scenario> scenario = MakeScenario(spec);
+    if (!scenario.ok()) return scenario.status();
+    const double limit = o.time_limit.at(spec.name);
+    result.time_limits[scenario->label] = limit;
+    auto mine = todo.find(scenario->label);
+    if (mine == todo.end()) continue;
+    // The backends and planners of this scenario, made once (they keep
+    // scratch buffers).
+    std::map<std::string, std::unique_ptr<ValidationBackend>> backends;
+    std::map<std::string, std::unique_ptr<Planner>> planners;
+    for (const TrialSpec* t : mine->second) {
+      if (!backends.count(t->backend)) {
+        absl::StatusOr<std::unique_ptr<ValidationBackend>> made =
+            o.make_backend(t->backend, scenario->team);
+        if (!made.ok()) return made.status();
+        backends[t->backend] = *std::move(made);
       }
-    } else {
-      const int seeds = spec.name == "cross" ? o.cross_seeds : o.hetero_seeds;
-      for (int s = 0; s < seeds; ++s) runs.push_back({spec.name == "cross" ? 0 : s, uint64_t(s)});
+      if (!planners.count(t->planner)) {
+        const std::string& p = t->planner;
+        PlannerParams params = DefaultPlannerParams(p, spec.name);
+        if (auto it = o.param_overrides.find(p); it != o.param_overrides.end()) {
+          for (const auto& [k, v] : it->second) params[k] = v;
+        }
+        absl::StatusOr<std::unique_ptr<Planner>> made = MakePlanner(p, params);
+        if (!made.ok()) return made.status();
+        planners[p] = *std::move(made);
+      }
     }
     int last_task = -1;
     Task task;
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      const auto [t, s] = runs[k];
+    for (const TrialSpec* spec_trial : mine->second) {
+      const int t = spec_trial->task;
       if (t != last_task) {
         absl::StatusOr<Task> sampled = SampleTask(*scenario, o.task_seed_base + t);
         if (!sampled.ok()) return sampled.status();
@@ -180,50 +290,52 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
       }
       const PlanningProblem problem{scenario->team, task.start, task.goal};
       PlannerOptions po;
-      po.seed = o.seed_base + s;
-      po.time_limit_seconds = limit->second;
-      for (const std::unique_ptr<Planner>& planner : planners) {
-        for (auto& [backend_name, backend] : backends) {
-          const PlanResult r = planner->Plan(problem, po, *backend);
-          PlannerTrial trial;
-          trial.planner = planner->name();
-          trial.scenario = scenario->label;
-          trial.backend = backend_name;
-          trial.task = t;
-          trial.seed = po.seed;
-          trial.solved = r.solved();
-          trial.status = r.status.ok() ? "OK" : r.status.ToString();
-          trial.wall_seconds = r.stats.wall_seconds;
-          trial.mv_ffc_seconds = r.stats.primitives.mv_ffc_seconds();
-          trial.primitive_seconds = r.stats.primitives.total_seconds();
-          trial.iterations = r.stats.iterations;
-          trial.nodes = r.stats.nodes;
-          trial.primitive_calls = r.stats.primitives.total_calls();
-          if (r.solved()) {
-            trial.path_timesteps = r.paths[0].size();
-            if (o.check_solutions) {
-              const absl::Status check = CheckSolution(problem, r.paths);
-              trial.checked = check.ok();
-              if (!check.ok()) {
-                trial.solved = false;
-                trial.status = "CHECK FAILED: " + check.ToString();
-                result.notes.push_back(absl::StrFormat("%s %s %s task %d seed %d: %s",
-                                                       trial.planner, trial.scenario, trial.backend,
-                                                       t, po.seed, trial.status));
-              }
-            }
+      po.seed = spec_trial->seed;
+      po.time_limit_seconds = limit;
+      Planner& planner = *planners[spec_trial->planner];
+      const PlanResult r = planner.Plan(problem, po, *backends[spec_trial->backend]);
+      PlannerTrial trial;
+      trial.planner = spec_trial->planner;
+      trial.scenario = scenario->label;
+      trial.backend = spec_trial->backend;
+      trial.task = t;
+      trial.seed = po.seed;
+      trial.solved = r.solved();
+      trial.status = r.status.ok() ? "OK" : r.status.ToString();
+      trial.wall_seconds = r.stats.wall_seconds;
+      trial.mv_ffc_seconds = r.stats.primitives.mv_ffc_seconds();
+      trial.primitive_seconds = r.stats.primitives.total_seconds();
+      trial.iterations = r.stats.iterations;
+      trial.nodes = r.stats.nodes;
+      trial.primitive_calls = r.stats.primitives.total_calls();
+      if (r.solved()) {
+        trial.path_timesteps = r.paths[0].size();
+        trial.path_length = PathLength(r.paths);
+        if (o.check_solutions) {
+          const absl::Status check = CheckSolution(problem, r.paths);
+          trial.checked = check.ok();
+          if (!check.ok()) {
+            trial.solved = false;
+            trial.status = "CHECK FAILED: " + check.ToString();
+            result.notes.push_back(absl::StrFormat("%s %s %s task %d seed %d: %s", trial.planner,
+                                                   trial.scenario, trial.backend, t, po.seed,
+                                                   trial.status));
           }
-          if (progress != nullptr) {
-            *progress << absl::StrFormat(
-                "[planner_benchmark] %s %s %s task %d seed %d (%d/%d): %s in %s, MV+FFC %.0f%%\n",
-                trial.planner, trial.scenario, trial.backend, t, po.seed, k + 1, runs.size(),
-                trial.solved ? "solved" : "failed", Seconds(trial.wall_seconds),
-                trial.wall_seconds > 0 ? 100 * trial.mv_ffc_seconds / trial.wall_seconds : 0.0);
-            progress->flush();
-          }
-          result.trials.push_back(std::move(trial));
         }
       }
+      ++done;
+      if (progress != nullptr) {
+        *progress << absl::StrFormat(
+            "[planner_benchmark] %s %s %s task %d seed %d (%d/%d): %s in %s, MV+FFC %.0f%%\n",
+            trial.planner, trial.scenario, trial.backend, t, po.seed, done, total,
+            trial.solved ? "solved" : "failed", Seconds(trial.wall_seconds),
+            trial.wall_seconds > 0 ? 100 * trial.mv_ffc_seconds / trial.wall_seconds : 0.0);
+        progress->flush();
+      }
+      if (hooks.on_trial) {
+        if (absl::Status s = hooks.on_trial(trial); !s.ok()) return s;
+      }
+      result.trials.push_back(std::move(trial));
     }
   }
   result.wall_seconds = SecondsSince(start);
@@ -274,43 +386,56 @@ MarkdownTable PlannerSummaryTable(const PlannerBenchmarkResult& r) {
 }
 
 absl::Status WritePlannerTrialsCsv(const PlannerBenchmarkResult& r, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) return absl::InvalidArgumentError(absl::StrFormat("cannot write '%s'", path));
-  out << "planner,scenario,backend,task,seed,solved,checked,wall_s,mv_ffc_s,primitive_s,"
-         "iterations,nodes,primitive_calls,path_timesteps,status\n";
+  std::string out =
+      "planner,scenario,backend,task,seed,solved,checked,wall_s,mv_ffc_s,primitive_s,"
+      "iterations,nodes,primitive_calls,path_timesteps,path_length,status\n";
   for (const PlannerTrial& t : r.trials) {
-    out << absl::StrFormat("%s,%s,%s,%d,%d,%d,%d,%.9g,%.9g,%.9g,%d,%d,%d,%d,%s\n", t.planner,
-                           t.scenario, t.backend, t.task, t.seed, t.solved, t.checked,
-                           t.wall_seconds, t.mv_ffc_seconds, t.primitive_seconds, t.iterations,
-                           t.nodes, t.primitive_calls, t.path_timesteps, CsvEscape(t.status));
+    out += CsvRow({t.planner, t.scenario, t.backend, absl::StrCat(t.task), absl::StrCat(t.seed),
+                   absl::StrCat(int(t.solved)), absl::StrCat(int(t.checked)),
+                   absl::StrFormat("%.9g", t.wall_seconds), absl::StrFormat("%.9g", t.mv_ffc_seconds),
+                   absl::StrFormat("%.9g", t.primitive_seconds), absl::StrCat(t.iterations),
+                   absl::StrCat(t.nodes), absl::StrCat(t.primitive_calls),
+                   absl::StrCat(t.path_timesteps), absl::StrFormat("%.9g", t.path_length),
+                   t.status});
+    out += '\n';
   }
-  if (!out) return absl::InternalError(absl::StrFormat("writing '%s' failed", path));
-  return absl::OkStatus();
+  return WriteWholeFile(path, out);
+}
+
+std::string PlannerTrialJson(const PlannerTrial& t) {
+  return absl::StrFormat(
+      "{\"planner\": %s, \"scenario\": %s, \"backend\": %s, \"task\": %d, \"seed\": %d, "
+      "\"solved\": %s, \"checked\": %s, \"wall_s\": %s, \"mv_ffc_s\": %s, \"primitive_s\": %s, "
+      "\"iterations\": %d, \"nodes\": %d, \"primitive_calls\": %d, \"path_timesteps\": %d, "
+      "\"path_length\": %s, \"status\": %s}",
+      JsonString(t.planner), JsonString(t.scenario), JsonString(t.backend), t.task, t.seed,
+      t.solved ? "true" : "false", t.checked ? "true" : "false", JsonNumber(t.wall_seconds),
+      JsonNumber(t.mv_ffc_seconds), JsonNumber(t.primitive_seconds), t.iterations, t.nodes,
+      t.primitive_calls, t.path_timesteps, JsonNumber(t.path_length), JsonString(t.status));
 }
 
 absl::Status WritePlannerTrialsJson(const PlannerBenchmarkResult& r, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) return absl::InvalidArgumentError(absl::StrFormat("cannot write '%s'", path));
-  out << "{\n  \"notes\": [";
+  std::string out = "{\n  \"experiment\": \"planner_benchmark\",\n";
+  absl::StrAppend(&out, "  \"sweep_id\": ", JsonString(r.sweep_id), ",\n  \"sweep\": ",
+                  JsonString(r.sweep), ",\n  \"trials_in_sweep\": ", r.trials_in_sweep, ",\n");
+  out += "  \"time_limits\": {";
+  bool first = true;
+  for (const auto& [label, limit] : r.time_limits) {
+    absl::StrAppend(&out, first ? "" : ", ", JsonString(label), ": ", JsonNumber(limit));
+    first = false;
+  }
+  out += "},\n  \"notes\": [";
   for (std::size_t k = 0; k < r.notes.size(); ++k) {
-    out << (k ? ", " : "") << "\"" << JsonEscape(r.notes[k]) << "\"";
+    absl::StrAppend(&out, k ? ", " : "", JsonString(r.notes[k]));
   }
-  out << "],\n  \"wall_seconds\": " << r.wall_seconds << ",\n  \"trials\": [\n";
+  absl::StrAppend(&out, "],\n  \"wall_seconds\": ", JsonNumber(r.wall_seconds),
+                  ",\n  \"trials\": [\n");
   for (std::size_t k = 0; k < r.trials.size(); ++k) {
-    const PlannerTrial& t = r.trials[k];
-    out << absl::StrFormat(
-        "    {\"planner\": \"%s\", \"scenario\": \"%s\", \"backend\": \"%s\", \"task\": %d, "
-        "\"seed\": %d, \"solved\": %s, \"checked\": %s, \"wall_s\": %.9g, \"mv_ffc_s\": %.9g, "
-        "\"primitive_s\": %.9g, \"iterations\": %d, \"nodes\": %d, \"primitive_calls\": %d, "
-        "\"path_timesteps\": %d, \"status\": \"%s\"}%s\n",
-        t.planner, t.scenario, t.backend, t.task, t.seed, t.solved ? "true" : "false",
-        t.checked ? "true" : "false", t.wall_seconds, t.mv_ffc_seconds, t.primitive_seconds,
-        t.iterations, t.nodes, t.primitive_calls, t.path_timesteps, JsonEscape(t.status),
-        k + 1 < r.trials.size() ? "," : "");
+    absl::StrAppend(&out, "    ", PlannerTrialJson(r.trials[k]),
+                    k + 1 < r.trials.size() ? ",\n" : "\n");
   }
-  out << "  ]\n}\n";
-  if (!out) return absl::InternalError(absl::StrFormat("writing '%s' failed", path));
-  return absl::OkStatus();
+  out += "  ]\n}\n";
+  return WriteWholeFile(path, out);
 }
 
 }  // namespace vamrmp

@@ -3,7 +3,9 @@
 // summary (solved k/N, solved under 1 s, median successful runtime, median
 // MV+FFC share, paired geometric-mean speedups over FCL and SS) and every
 // trial in CSV or JSON. Planners come from the registry by name, so new
-// planners need no change here.
+// planners need no change here. The trial list is fixed by the options (a
+// sweep, named by SweepId); a shard runs every shard_count-th trial of it,
+// and hooks let a caller record each trial as it finishes (trial_log.h).
 //
 //   PlannerBenchmarkOptions o;  o.planners = {"composite_rrt_connect"};  o.scenarios = {{"cage",
 //   4}}; absl::StatusOr<PlannerBenchmarkResult> r = RunPlannerBenchmark(o, &std::cerr); std::cout
@@ -16,6 +18,7 @@
 #include <iosfwd>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -52,11 +55,30 @@ struct PlannerBenchmarkOptions {
   std::map<std::string, PlannerParams> param_overrides;
   // Check every returned solution with CheckSolution (outside the timing).
   bool check_solutions = true;
+  // Run only trials k of the sweep's list with k % shard_count ==
+  // shard_index (round robin, so every shard gets a share of every
+  // scenario). Not part of the sweep's identity.
+  int shard_index = 0, shard_count = 1;
 };
+
+// The text that fixes a sweep's trial list and what each trial does (every
+// option but the shard), and its 64-bit FNV-1a hash in hex: shard files of
+// one sweep carry the same id.
+std::string SweepDescription(const PlannerBenchmarkOptions& options);
+std::string SweepId(const PlannerBenchmarkOptions& options);
 
 // The per-scenario tuning (the paper tunes per scenario, constant across
 // backends): the range in each scenario's C-space.
 PlannerParams DefaultPlannerParams(const std::string& planner, const std::string& scenario);
+
+// One entry of a sweep's trial list.
+struct TrialSpec {
+  std::string planner, scenario, backend;  // scenario: the label, e.g. "cage-4"
+  int task = 0;
+  uint64_t seed = 0;  // the planner seed (seed_base + seed index)
+  // "planner/scenario/backend/task/seed": unique within a sweep.
+  std::string Key() const;
+};
 
 struct PlannerTrial {
   std::string planner, scenario, backend;
@@ -67,29 +89,61 @@ struct PlannerTrial {
   double wall_seconds = 0, mv_ffc_seconds = 0, primitive_seconds = 0;
   uint64_t iterations = 0, nodes = 0, primitive_calls = 0;
   std::size_t path_timesteps = 0;
+  // Summed over robots: the Euclidean length of each robot's path in its own
+  // C-space (0 if unsolved).
+  double path_length = 0;
   bool checked = false;  // the solution passed CheckSolution
+  std::string Key() const;  // as TrialSpec::Key
 };
 
 struct PlannerBenchmarkResult {
+  std::string sweep_id, sweep;  // SweepId and SweepDescription of the options
+  std::size_t trials_in_sweep = 0;  // every shard's trials together
   std::vector<PlannerTrial> trials;
   std::vector<std::string> notes;  // e.g. backends skipped, and why
   double wall_seconds = 0;
+  // Per scenario label: the time limit of its trials (for OMPL's logs).
+  std::map<std::string, double> time_limits;
 };
 
-// Runs every configuration; progress (one line per trial) to `progress`.
-// Fails on unknown planners, backends or scenarios, or a task that cannot be
-// sampled; a solution that fails the check is reported as unsolved with a
-// "CHECK FAILED" status (and a note), never silently counted.
+// The whole trial list of a sweep, in run order (scenario, task, seed,
+// planner, backend), and the notes on what it leaves out (a backend capped by
+// max_robots_for_backend). Fails like RunPlannerBenchmark on bad options.
+struct TrialList {
+  std::vector<TrialSpec> trials;
+  std::vector<std::string> notes;
+};
+absl::StatusOr<TrialList> ListTrials(const PlannerBenchmarkOptions& options);
+
+// Optional hooks of a run: trials to skip (by Key, e.g. those a resumed
+// file already holds) and a callback after each trial (a failing status
+// stops the run and is returned).
+struct PlannerBenchmarkHooks {
+  const std::set<std::string>* skip = nullptr;
+  std::function<absl::Status(const PlannerTrial&)> on_trial;
+};
+
+// Runs this shard's trials; progress (one line per trial) to `progress`.
+// Fails on unknown planners, backends or scenarios, a bad shard, or a task
+// that cannot be sampled; a solution that fails the check is reported as
+// unsolved with a "CHECK FAILED" status (and a note), never silently counted.
 absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmarkOptions& options,
-                                                           std::ostream* progress);
+                                                           std::ostream* progress,
+                                                           const PlannerBenchmarkHooks& hooks = {});
 
 // One row per planner x scenario x backend: solved k/N, < 1 s, median
 // runtime, median MV+FFC share, and speedups (total / primitive) over "fcl"
 // and "ss" on trials solved by both.
 MarkdownTable PlannerSummaryTable(const PlannerBenchmarkResult& result);
 
+// Every trial, one row (CSV) or object (JSON) each; the JSON also holds the
+// sweep id, notes and time limits (what experiments/plots.py reads).
 absl::Status WritePlannerTrialsCsv(const PlannerBenchmarkResult& result, const std::string& path);
 absl::Status WritePlannerTrialsJson(const PlannerBenchmarkResult& result, const std::string& path);
+
+// One trial as a flat JSON object (no trailing newline), the unit of the
+// JSON file and of the trial logs.
+std::string PlannerTrialJson(const PlannerTrial& trial);
 
 }  // namespace vamrmp
 
