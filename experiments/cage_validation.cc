@@ -6,7 +6,8 @@
 //   bazel run //experiments:cage_validation -- --sizes=4 --obstacles=on --output=/tmp/r.json
 //
 // The Markdown table goes to stdout, progress to stderr, every raw time to
-// --output (.csv or .json).
+// --output (.csv or .json; the JSON is what `bazel run //experiments:plots`
+// draws the coloured table from). --output is checked before the run.
 #include <iostream>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
+#include "experiments/report_writer.h"
 #include "experiments/validation_experiment.h"
 #include "simd/width.h"
 
@@ -85,9 +87,13 @@ int Main() {
   }
   o.timing.samples = absl::GetFlag(FLAGS_samples);
   if (o.timing.samples <= 0) return Fail("--samples must be positive");
-  const std::string output = absl::GetFlag(FLAGS_output);
+  const std::string output = UserPath(absl::GetFlag(FLAGS_output));
   if (!output.empty() && !absl::EndsWith(output, ".csv") && !absl::EndsWith(output, ".json")) {
     return Fail(absl::StrFormat("--output: '%s' must end in .csv or .json", output));
+  }
+  // Found now, not after the run.
+  if (!output.empty()) {
+    if (absl::Status s = CheckWritable(output); !s.ok()) return Fail(std::string(s.message()));
   }
 
   std::cerr << absl::StrFormat("[cage_validation] SIMD target %s (build config %s), %d motions per setting\n",

@@ -32,6 +32,11 @@ std::vector<float> RandomPanda(const RobotModel& m, std::mt19937_64& rng) {
   return q;
 }
 
+int Fail(const absl::Status& s) {
+  std::cerr << "fcl_label_agreement: " << s.message() << "\n";
+  return 1;
+}
+
 int Main() {
   const int states = absl::GetFlag(FLAGS_states);
   if (states <= 0) {
@@ -41,29 +46,38 @@ int Main() {
   std::mt19937_64 rng(absl::GetFlag(FLAGS_seed));
   MarkdownTable t({"states", "robots", "sphere-valid", "mesh-valid", "labels differ", "rate"});
   for (const int n : {4, 8, 16}) {
-    const Scenario s = *MakeScenario({"cage", n, true});
-    auto ss = *MakeValidationBackend("ss", s.team);
-    auto fcl = *MakeValidationBackend("fcl", s.team);
+    absl::StatusOr<Scenario> scenario = MakeScenario({"cage", n, true});
+    if (!scenario.ok()) return Fail(scenario.status());
+    const Scenario& s = *scenario;
+    absl::StatusOr<std::unique_ptr<ValidationBackend>> ss = MakeValidationBackend("ss", s.team);
+    if (!ss.ok()) return Fail(ss.status());
+    absl::StatusOr<std::unique_ptr<ValidationBackend>> fcl = MakeValidationBackend("fcl", s.team);
+    if (!fcl.ok()) return Fail(fcl.status());
     for (const bool single : {true, false}) {
       if (single && n != 4) continue;  // a single Panda is the same in every team
       int a_valid = 0, b_valid = 0, differ = 0;
       for (int k = 0; k < states; ++k) {
-        bool a, b;
+        absl::StatusOr<bool> a, b;
         if (single) {
           const std::vector<float> q = RandomPanda(s.team->model(0), rng);
-          a = *ss->StateValid(0, q);
-          b = *fcl->StateValid(0, q);
+          a = (*ss)->StateValid(0, q);
+          b = (*fcl)->StateValid(0, q);
         } else {
           PathSet paths;
           for (int i = 0; i < n; ++i) {
-            paths.push_back(*RobotPath::FromStates(7, RandomPanda(s.team->model(i), rng)));
+            absl::StatusOr<RobotPath> p =
+                RobotPath::FromStates(s.team->dimensions()[i], RandomPanda(s.team->model(i), rng));
+            if (!p.ok()) return Fail(p.status());
+            paths.push_back(*std::move(p));
           }
-          a = *ss->MotionValidation(paths);
-          b = *fcl->MotionValidation(paths);
+          a = (*ss)->MotionValidation(paths);
+          b = (*fcl)->MotionValidation(paths);
         }
-        a_valid += a;
-        b_valid += b;
-        differ += a != b;
+        if (!a.ok()) return Fail(a.status());
+        if (!b.ok()) return Fail(b.status());
+        a_valid += *a;
+        b_valid += *b;
+        differ += *a != *b;
       }
       t.AddRow({single ? "one Panda in the cage" : absl::StrFormat("cage-%d team", n),
                 single ? "1" : std::to_string(n), std::to_string(a_valid), std::to_string(b_valid),

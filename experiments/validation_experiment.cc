@@ -1,13 +1,14 @@
 #include "experiments/validation_experiment.h"
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <utility>
 
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
+#include "experiments/report_writer.h"
 #include "experiments/scenarios.h"
 #include "primitives/backends.h"
 #include "simd/peak.h"
@@ -41,12 +42,6 @@ double NominalPairChecks(const Team& team, std::size_t timesteps) {
     }
   }
   return per_t * static_cast<double>(timesteps);
-}
-
-std::string Ratio(double num, double den) {
-  if (num <= 0 || den <= 0) return "-";
-  const double r = num / den;
-  return r >= 100 ? absl::StrFormat("%.0fx", r) : absl::StrFormat("%.1fx", r);
 }
 
 }  // namespace
@@ -125,11 +120,15 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
         rec.motion = k;
         rec.timesteps = MaxTimesteps(*paths);
         rec.nominal_pair_checks = NominalPairChecks(*s->team, rec.timesteps);
-        rec.sphere_valid = *backends["ss"]->MotionValidation(*paths);
+        const absl::StatusOr<bool> sphere_valid = backends.at("ss")->MotionValidation(*paths);
+        if (!sphere_valid.ok()) return sphere_valid.status();
+        rec.sphere_valid = *sphere_valid;
         valid += rec.sphere_valid;
         if (backends.count("fcl")) {
+          const absl::StatusOr<bool> fcl_valid = backends.at("fcl")->MotionValidation(*paths);
+          if (!fcl_valid.ok()) return fcl_valid.status();
           rec.fcl_ran = true;
-          rec.fcl_valid = *backends["fcl"]->MotionValidation(*paths);
+          rec.fcl_valid = *fcl_valid;
         }
         for (const bool early : {true, false}) {
           if (early ? !o.early_termination : !o.exhaustive) continue;
@@ -138,9 +137,11 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
             MethodRun run;
             const bool skip = !early && m.backend == "fcl" && k % o.fcl_exhaustive_every != 0;
             if (!skip) {
-              ValidationBackend& backend = *backends[m.backend];
+              ValidationBackend& backend = *backends.at(m.backend);
               const MvOptions mv{m.order, m.packing, /*check_environment=*/true, early};
-              run.valid = *backend.MotionValidation(*paths, mv, &run.effort);
+              const absl::StatusOr<bool> valid_run = backend.MotionValidation(*paths, mv, &run.effort);
+              if (!valid_run.ok()) return valid_run.status();
+              run.valid = *valid_run;
               // Same spheres, same answer: anything else is a bug, not noise.
               if (m.backend != "fcl" && run.valid != rec.sphere_valid) {
                 return absl::InternalError(absl::StrFormat(
@@ -172,15 +173,14 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
   return result;
 }
 
-MarkdownTable ValidationSummaryTable(const ValidationExperimentResult& r) {
+std::vector<ValidationSummaryRow> ValidationSummaryRows(const ValidationExperimentResult& r) {
   const auto& methods = r.options.methods;
   int fcl_index = -1, ss_index = -1;
   for (std::size_t k = 0; k < methods.size(); ++k) {
     if (methods[k].backend == "fcl") fcl_index = static_cast<int>(k);
     if (methods[k].backend == "ss") ss_index = static_cast<int>(k);
   }
-  MarkdownTable t({"setting", "mode", "method", "valid/total", "FCL disagrees", "time (ms)",
-                   "vs FCL", "vs SS", "effort", "pair checks/s"});
+  std::vector<ValidationSummaryRow> rows;
   for (const std::string& setting : r.settings) {
     std::vector<const MotionRecord*> recs;
     for (const MotionRecord& m : r.motions) {
@@ -194,9 +194,6 @@ MarkdownTable ValidationSummaryTable(const ValidationExperimentResult& r) {
         disagree += m->fcl_valid != m->sphere_valid;
       }
     }
-    const std::string valid_cell = absl::StrFormat("%d/%d", valid, recs.size());
-    const std::string disagree_cell =
-        fcl_labels ? absl::StrFormat("%d/%d", disagree, fcl_labels) : std::string("-");
     for (const bool early : {true, false}) {
       if (early ? !r.options.early_termination : !r.options.exhaustive) continue;
       for (std::size_t k = 0; k < methods.size(); ++k) {
@@ -217,79 +214,121 @@ MarkdownTable ValidationSummaryTable(const ValidationExperimentResult& r) {
           available += runs[k].effort.available;
           nominal += m->nominal_pair_checks;
         }
-        std::string name = methods[k].Name();
-        if (used < static_cast<int>(recs.size())) {
-          name += absl::StrFormat(" (%d of %d motions)", used, recs.size());
-        }
-        t.AddRow({setting, early ? "early" : "exhaustive", name, valid_cell, disagree_cell,
-                  absl::StrFormat("%.3f", 1e3 * time), Ratio(fcl, time), Ratio(ss, time),
-                  available ? absl::StrFormat("%.3f", double(executed) / double(available))
-                            : std::string("-"),
-                  early || time <= 0 ? std::string("-") : absl::StrFormat("%.3g", nominal / time)});
+        ValidationSummaryRow row;
+        row.setting = setting;
+        row.early = early;
+        row.method = methods[k].Name();
+        row.valid = valid;
+        row.motions = static_cast<int>(recs.size());
+        row.fcl_labels = fcl_labels;
+        row.fcl_disagrees = disagree;
+        row.motions_used = used;
+        row.seconds = time;
+        row.vs_fcl = fcl > 0 && time > 0 ? fcl / time : NAN;
+        row.vs_ss = ss > 0 && time > 0 ? ss / time : NAN;
+        row.effort = available ? double(executed) / double(available) : NAN;
+        row.pair_checks_per_second = !early && time > 0 ? nominal / time : NAN;
+        rows.push_back(row);
       }
     }
+  }
+  return rows;
+}
+
+MarkdownTable ValidationSummaryTable(const ValidationExperimentResult& r) {
+  MarkdownTable t({"setting", "mode", "method", "valid/total", "FCL disagrees", "time (ms)",
+                   "vs FCL", "vs SS", "effort", "pair checks/s"});
+  auto ratio = [](double x) {
+    if (!(x > 0)) return std::string("-");
+    return x >= 100 ? absl::StrFormat("%.0fx", x) : absl::StrFormat("%.1fx", x);
+  };
+  for (const ValidationSummaryRow& row : ValidationSummaryRows(r)) {
+    std::string name = row.method;
+    if (row.motions_used < row.motions) {
+      name += absl::StrFormat(" (%d of %d motions)", row.motions_used, row.motions);
+    }
+    t.AddRow({row.setting, row.early ? "early" : "exhaustive", name,
+              absl::StrFormat("%d/%d", row.valid, row.motions),
+              row.fcl_labels ? absl::StrFormat("%d/%d", row.fcl_disagrees, row.fcl_labels)
+                             : std::string("-"),
+              absl::StrFormat("%.3f", 1e3 * row.seconds), ratio(row.vs_fcl), ratio(row.vs_ss),
+              std::isnan(row.effort) ? std::string("-") : absl::StrFormat("%.3f", row.effort),
+              std::isnan(row.pair_checks_per_second)
+                  ? std::string("-")
+                  : absl::StrFormat("%.3g", row.pair_checks_per_second)});
   }
   return t;
 }
 
 absl::Status WriteValidationCsv(const ValidationExperimentResult& r, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) return absl::InvalidArgumentError(absl::StrFormat("cannot write '%s'", path));
-  out << "setting,motion,timesteps,sphere_valid,fcl_valid,method,mode,seconds,valid,executed,"
-         "available,nominal_pair_checks\n";
+  std::string out =
+      "setting,motion,timesteps,sphere_valid,fcl_valid,method,mode,seconds,valid,executed,"
+      "available,nominal_pair_checks\n";
   for (const MotionRecord& m : r.motions) {
     for (const bool early : {true, false}) {
       const auto& runs = early ? m.early : m.exhaustive;
       for (std::size_t k = 0; k < runs.size(); ++k) {
         if (runs[k].seconds < 0) continue;
-        out << absl::StrFormat("%s,%d,%d,%d,%s,%s,%s,%.9g,%d,%d,%d,%.0f\n", m.setting, m.motion,
-                               m.timesteps, m.sphere_valid,
-                               m.fcl_ran ? std::to_string(m.fcl_valid) : std::string(""),
-                               r.options.methods[k].Name(), early ? "early" : "exhaustive",
-                               runs[k].seconds, runs[k].valid, runs[k].effort.executed,
-                               runs[k].effort.available, m.nominal_pair_checks);
+        out += CsvRow({m.setting, absl::StrCat(m.motion), absl::StrCat(m.timesteps),
+                       absl::StrCat(int(m.sphere_valid)),
+                       m.fcl_ran ? absl::StrCat(int(m.fcl_valid)) : std::string(""),
+                       r.options.methods[k].Name(), early ? "early" : "exhaustive",
+                       absl::StrFormat("%.9g", runs[k].seconds), absl::StrCat(int(runs[k].valid)),
+                       absl::StrCat(runs[k].effort.executed), absl::StrCat(runs[k].effort.available),
+                       absl::StrFormat("%.0f", m.nominal_pair_checks)});
+        out += '\n';
       }
     }
   }
-  return out ? absl::OkStatus()
-             : absl::DataLossError(absl::StrFormat("error while writing '%s'", path));
+  return WriteWholeFile(path, out);
 }
 
 absl::Status WriteValidationJson(const ValidationExperimentResult& r, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) return absl::InvalidArgumentError(absl::StrFormat("cannot write '%s'", path));
-  out << "{\n  \"experiment\": \"cage_validation\",\n";
-  out << absl::StrFormat("  \"simd_target\": \"%s\",\n  \"seed\": %d,\n  \"motions_per_setting\": %d,\n",
-                         r.simd_target, r.options.seed, r.options.motions);
-  out << absl::StrFormat("  \"fcl_exhaustive_every\": %d,\n  \"wall_seconds\": %.3f,\n",
-                         r.options.fcl_exhaustive_every, r.wall_seconds);
-  out << absl::StrFormat("  \"peak_flops\": %.4g,\n  \"peak_pair_checks_per_second\": %.4g,\n",
-                         r.peak_flops, r.peak_pair_checks_per_second);
-  out << "  \"runs\": [\n";
+  std::string out = "{\n  \"experiment\": \"cage_validation\",\n";
+  absl::StrAppend(&out, "  \"simd_target\": ", JsonString(r.simd_target), ",\n");
+  absl::StrAppend(&out, "  \"seed\": ", r.options.seed, ",\n  \"motions_per_setting\": ",
+                  r.options.motions, ",\n  \"fcl_exhaustive_every\": ",
+                  r.options.fcl_exhaustive_every, ",\n  \"wall_seconds\": ",
+                  JsonNumber(r.wall_seconds), ",\n  \"peak_flops\": ", JsonNumber(r.peak_flops),
+                  ",\n  \"peak_pair_checks_per_second\": ",
+                  JsonNumber(r.peak_pair_checks_per_second), ",\n");
+  // The table's rows, for experiments/plots.py.
+  out += "  \"summary\": [\n";
+  const std::vector<ValidationSummaryRow> rows = ValidationSummaryRows(r);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const ValidationSummaryRow& row = rows[k];
+    absl::StrAppend(
+        &out, "    {\"setting\": ", JsonString(row.setting), ", \"mode\": \"",
+        row.early ? "early" : "exhaustive", "\", \"method\": ", JsonString(row.method),
+        ", \"valid\": ", row.valid, ", \"motions\": ", row.motions, ", \"motions_used\": ",
+        row.motions_used, ", \"fcl_disagrees\": ", row.fcl_disagrees, ", \"fcl_labels\": ",
+        row.fcl_labels, ", \"seconds\": ", JsonNumber(row.seconds), ", \"vs_fcl\": ",
+        JsonNumber(row.vs_fcl), ", \"vs_ss\": ", JsonNumber(row.vs_ss), ", \"effort\": ",
+        JsonNumber(row.effort), "}", k + 1 < rows.size() ? ",\n" : "\n");
+  }
+  out += "  ],\n  \"runs\": [\n";
   bool first = true;
   for (const MotionRecord& m : r.motions) {
     for (const bool early : {true, false}) {
       const auto& runs = early ? m.early : m.exhaustive;
       for (std::size_t k = 0; k < runs.size(); ++k) {
         if (runs[k].seconds < 0) continue;
-        out << (first ? "" : ",\n")
-            << absl::StrFormat(
-                   "    {\"setting\": \"%s\", \"motion\": %d, \"timesteps\": %d, "
-                   "\"sphere_valid\": %s, \"fcl_valid\": %s, \"method\": \"%s\", \"mode\": "
-                   "\"%s\", \"seconds\": %.9g, \"valid\": %s, \"executed\": %d, \"available\": "
-                   "%d, \"nominal_pair_checks\": %.0f}",
-                   m.setting, m.motion, m.timesteps, m.sphere_valid ? "true" : "false",
-                   m.fcl_ran ? (m.fcl_valid ? "true" : "false") : "null",
-                   r.options.methods[k].Name(), early ? "early" : "exhaustive", runs[k].seconds,
-                   runs[k].valid ? "true" : "false", runs[k].effort.executed,
-                   runs[k].effort.available, m.nominal_pair_checks);
+        absl::StrAppend(
+            &out, first ? "" : ",\n", "    {\"setting\": ", JsonString(m.setting),
+            ", \"motion\": ", m.motion, ", \"timesteps\": ", m.timesteps,
+            ", \"sphere_valid\": ", m.sphere_valid ? "true" : "false", ", \"fcl_valid\": ",
+            m.fcl_ran ? (m.fcl_valid ? "true" : "false") : "null", ", \"method\": ",
+            JsonString(r.options.methods[k].Name()), ", \"mode\": \"",
+            early ? "early" : "exhaustive", "\", \"seconds\": ", JsonNumber(runs[k].seconds),
+            ", \"valid\": ", runs[k].valid ? "true" : "false", ", \"executed\": ",
+            runs[k].effort.executed, ", \"available\": ", runs[k].effort.available,
+            ", \"nominal_pair_checks\": ", absl::StrFormat("%.0f", m.nominal_pair_checks), "}");
         first = false;
       }
     }
   }
-  out << "\n  ]\n}\n";
-  return out ? absl::OkStatus()
-             : absl::DataLossError(absl::StrFormat("error while writing '%s'", path));
+  out += "\n  ]\n}\n";
+  return WriteWholeFile(path, out);
 }
 
 }  // namespace vamrmp

@@ -92,12 +92,29 @@ inline constexpr double kFlopsPerSpherePairTest = 10;
 absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
     const ValidationExperimentOptions& options, std::ostream* progress);
 
+// One row of the paper's validation table, as numbers (NaN where a
+// reference did not run).
+struct ValidationSummaryRow {
+  std::string setting;  // "cage-4", "cage-4-empty", ...
+  bool early = true;    // early termination, else exhaustive
+  std::string method;   // ValidationMethod::Name()
+  int valid = 0, motions = 0;  // the sphere model's valid/total
+  int fcl_disagrees = 0, fcl_labels = 0;
+  int motions_used = 0;  // motions this row's sums cover (FCL may be subsampled)
+  double seconds = 0;    // summed median time over those motions
+  double vs_fcl = 0, vs_ss = 0;  // ratios of summed times
+  double effort = 0;             // executed / available checks
+  double pair_checks_per_second = 0;  // exhaustive rows only
+};
+std::vector<ValidationSummaryRow> ValidationSummaryRows(const ValidationExperimentResult& r);
+
 // The paper's table: one row per (setting, mode, method) with valid/total,
 // FCL label disagreements, speedup over FCL and over SS (ratios of summed
 // times over the same motions), and effort (executed / available checks).
 MarkdownTable ValidationSummaryTable(const ValidationExperimentResult& r);
 
-// Every raw time, one row per (motion, method, mode).
+// Every raw time, one row per (motion, method, mode); the JSON also holds
+// the summary rows (what experiments/plots.py draws).
 absl::Status WriteValidationCsv(const ValidationExperimentResult& r, const std::string& path);
 absl::Status WriteValidationJson(const ValidationExperimentResult& r, const std::string& path);
 
