@@ -16,6 +16,8 @@ PACKAGES=(
   libccd-dev        # libccd: FCL's GJK/EPA
   liboctomap-dev    # octomap: FCL's headers include it
   libompl-dev       # OMPL 1.5: nearest-neighbour structures for planners
+  python3-matplotlib  # experiments/plots.py: the paper's figures
+  ompl-demos        # ompl_benchmark_statistics: OMPL logs -> Planner Arena database
 )
 
 if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
