@@ -50,13 +50,16 @@ absl::Status PlaceRobots(const Scenario& s, ValidationBackend& checker, std::mt1
   const Team& team = *s.team;
   std::vector<int> placed;
   std::vector<RobotPath> paths(team.size(), RobotPath(1));
-  auto place = [&](int i) {
-    paths[i] = *RobotPath::FromStates(team.dimensions()[i], (*q)[i]);
+  auto place = [&](int i) -> absl::Status {
+    absl::StatusOr<RobotPath> p = RobotPath::FromStates(team.dimensions()[i], (*q)[i]);
+    if (!p.ok()) return p.status();
+    paths[i] = *std::move(p);
     placed.push_back(i);
+    return absl::OkStatus();
   };
   for (const int i : order) {
     if (!(*q)[i].empty()) {
-      place(i);
+      if (absl::Status st = place(i); !st.ok()) return st;
       continue;
     }
     std::vector<const RobotPath*> others;
@@ -68,8 +71,9 @@ absl::Status PlaceRobots(const Scenario& s, ValidationBackend& checker, std::mt1
           !TcpInside(team, i, cand, s.ee_region)) {
         continue;
       }
-      const RobotPath state = *RobotPath::FromStates(team.dimensions()[i], cand);
-      const absl::StatusOr<bool> ok = checker.PrioritizedMotionValid(i, state, 0, placed, others);
+      const absl::StatusOr<RobotPath> state = RobotPath::FromStates(team.dimensions()[i], cand);
+      if (!state.ok()) return state.status();
+      const absl::StatusOr<bool> ok = checker.PrioritizedMotionValid(i, *state, 0, placed, others);
       if (!ok.ok()) return ok.status();
       if (*ok) {
         (*q)[i] = std::move(cand);
@@ -80,7 +84,7 @@ absl::Status PlaceRobots(const Scenario& s, ValidationBackend& checker, std::mt1
       return absl::ResourceExhaustedError(absl::StrFormat(
           "%s: no valid configuration for robot %d in %d samples", s.label, i, max_attempts));
     }
-    place(i);
+    if (absl::Status st = place(i); !st.ok()) return st;
   }
   return absl::OkStatus();
 }
@@ -104,9 +108,10 @@ absl::StatusOr<Scenario> MakeScenario(const ScenarioSpec& spec) {
   } else if (spec.name == "cross") {
     absl::StatusOr<std::vector<PlanarStartGoal>> rows = CrossStartsAndGoals(spec.size);
     if (!rows.ok()) return rows.status();
-    const RobotModel disc = *MobileSphereModel(kCrossRobotRadius, {-kCrossBound, -kCrossBound},
-                                               {kCrossBound, kCrossBound});
-    for (std::size_t i = 0; i < rows->size(); ++i) robots.push_back({disc, Mount()});
+    const absl::StatusOr<RobotModel> disc = MobileSphereModel(
+        kCrossRobotRadius, {-kCrossBound, -kCrossBound}, {kCrossBound, kCrossBound});
+    if (!disc.ok()) return disc.status();
+    for (std::size_t i = 0; i < rows->size(); ++i) robots.push_back({*disc, Mount()});
     s.label = absl::StrFormat("cross-%d", spec.size);
   } else if (spec.name == "hetero") {
     if (spec.size != 4 && spec.size != 8) {
@@ -119,9 +124,10 @@ absl::StatusOr<Scenario> MakeScenario(const ScenarioSpec& spec) {
     if (!pandas.ok()) return pandas.status();
     robots = std::move(*pandas);
     const AxisAlignedBox b = HeteroSphereBounds();
-    const RobotModel ball = *FlyingSphereModel(kHeteroSphereRadius, {b.lower.x, b.lower.y, b.lower.z},
-                                               {b.upper.x, b.upper.y, b.upper.z});
-    for (int k = 0; k < 2 * spec.size; ++k) robots.push_back({ball, Mount()});
+    const absl::StatusOr<RobotModel> ball = FlyingSphereModel(
+        kHeteroSphereRadius, {b.lower.x, b.lower.y, b.lower.z}, {b.upper.x, b.upper.y, b.upper.z});
+    if (!ball.ok()) return ball.status();
+    for (int k = 0; k < 2 * spec.size; ++k) robots.push_back({*ball, Mount()});
     s.label = absl::StrFormat("hetero-%d+%d", spec.size, 2 * spec.size);
     s.ee_region = HeteroCorridor();
   } else {
@@ -162,17 +168,21 @@ absl::StatusOr<std::vector<std::vector<float>>> SampleValidComposite(const Scena
   std::vector<std::vector<float>> q(n);
   std::vector<int> order;
   if (s.spec.name == "cross") {
-    const std::vector<PlanarStartGoal> rows = *CrossStartsAndGoals(s.spec.size);
+    const absl::StatusOr<std::vector<PlanarStartGoal>> rows = CrossStartsAndGoals(s.spec.size);
+    if (!rows.ok()) return rows.status();
     for (std::size_t i = 0; i < n; ++i) {
-      q[i] = goal_region ? std::vector<float>{rows[i].goal_x, rows[i].goal_y}
-                         : std::vector<float>{rows[i].start_x, rows[i].start_y};
+      const PlanarStartGoal& r = (*rows)[i];
+      q[i] = goal_region ? std::vector<float>{r.goal_x, r.goal_y}
+                         : std::vector<float>{r.start_x, r.start_y};
       order.push_back(static_cast<int>(i));
     }
   } else if (s.spec.name == "hetero") {
     // The spheres' places are fixed; Pandas are sampled around them.
-    const std::vector<SpatialStartGoal> spheres = *HeteroSphereStartsAndGoals(2 * s.spec.size);
-    for (std::size_t k = 0; k < spheres.size(); ++k) {
-      const Vector3& p = goal_region ? spheres[k].goal : spheres[k].start;
+    const absl::StatusOr<std::vector<SpatialStartGoal>> spheres =
+        HeteroSphereStartsAndGoals(2 * s.spec.size);
+    if (!spheres.ok()) return spheres.status();
+    for (std::size_t k = 0; k < spheres->size(); ++k) {
+      const Vector3& p = goal_region ? (*spheres)[k].goal : (*spheres)[k].start;
       q[s.spec.size + k] = {p.x, p.y, p.z};
       order.push_back(static_cast<int>(s.spec.size + k));
     }

@@ -1,7 +1,7 @@
 // The paper's three scenarios as complete problems: the team (models,
 // mounts, obstacles) and seeded samplers of valid start and goal
-// configurations. Geometry in scenario_layouts.h; defaults in DESIGN.md
-// section 7 (changes documented there and in README.md).
+// configurations. Geometry in geometry/scene_layouts.h; the scenes and their
+// defaults are described in docs/architecture.md.
 //
 //   absl::StatusOr<Scenario> cage = MakeScenario({"cage", 8, /*obstacles=*/true});
 //   absl::StatusOr<Task> task = SampleTask(*cage, /*seed=*/7);   // start and goal, both valid
@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "experiments/scenario_layouts.h"
+#include "geometry/scene_layouts.h"
 #include "primitives/team.h"
 
 namespace vamrmp {
@@ -52,7 +52,7 @@ struct Task {
 //  cage:   start and goal are random joint configurations with the tool centre
 //          point inside the cage interior, rejection-sampled robot by robot
 //          until each is free of itself, the obstacles and the robots before it;
-//  cross:  the fixed rows of scenario_layouts.h;
+//  cross:  the fixed rows of geometry/scene_layouts.h;
 //  hetero: Panda starts random valid configurations, Panda goals with the tool
 //          centre point in the corridor; spheres swap the corridor's ends.
 // kResourceExhausted if `max_attempts` samples of one robot all fail.

@@ -17,6 +17,7 @@
 #include "geometry/collision.h"
 #include "geometry/collision_benchmark_scalar.h"
 #include "geometry/environment.h"
+#include "geometry/scene_layouts.h"
 #include "hwy/targets.h"
 #include "simd/width.h"
 
@@ -30,23 +31,8 @@ constexpr std::size_t kBatches = 1024;
 constexpr float kSphereRadius = 0.05f;
 
 const Environment& Cage() {
-  static const Environment env = [] {
-    Environment e;
-    const float c = 0.45f;
-    const float corners[4][2] = {{c, c}, {-c, c}, {-c, -c}, {c, -c}};
-    for (const auto& p : corners) {
-      if (!e.AddCylinder({{p[0], p[1], 0}, {p[0], p[1], 1.8f}, 0.025f}).ok()) std::abort();
-    }
-    for (const float z : {0.2f, 1.6f}) {
-      for (int k = 0; k < 4; ++k) {
-        const auto& a = corners[k];
-        const auto& b = corners[(k + 1) % 4];
-        if (!e.AddCylinder({{a[0], a[1], z}, {b[0], b[1], z}, 0.02f}).ok()) std::abort();
-      }
-    }
-    return e;
-  }();
-  return env;
+  static const Environment* const env = new Environment(CageObstacles());
+  return *env;
 }
 
 // Sphere centres spread over the cage's bounding box: most lanes are free,

@@ -7,6 +7,7 @@
 #include "geometry/collision.h"
 #include "geometry/collision_scalar.h"
 #include "geometry/overlap.h"
+#include "geometry/scene_layouts.h"
 #include "gtest/gtest.h"
 #include "simd/width.h"
 
@@ -44,23 +45,8 @@ Environment RandomEnvironment(std::mt19937& rng, int per_type) {
   return env;
 }
 
-// The cage of DESIGN.md section 7: 4 posts, 8 rails.
-Environment Cage() {
-  Environment env;
-  const float c = 0.45f;
-  const float corners[4][2] = {{c, c}, {-c, c}, {-c, -c}, {c, -c}};
-  for (const auto& p : corners) {
-    EXPECT_TRUE(env.AddCylinder({{p[0], p[1], 0}, {p[0], p[1], 1.8f}, 0.025f}).ok());
-  }
-  for (const float z : {0.2f, 1.6f}) {
-    for (int k = 0; k < 4; ++k) {
-      const auto& a = corners[k];
-      const auto& b = corners[(k + 1) % 4];
-      EXPECT_TRUE(env.AddCylinder({{a[0], a[1], z}, {b[0], b[1], z}, 0.02f}).ok());
-    }
-  }
-  return env;
-}
+// The Panda Cage scene: 4 posts, 8 rails.
+Environment Cage() { return CageObstacles(); }
 
 TEST(EnvironmentTest, EmptyAndCounts) {
   Environment env;
@@ -223,8 +209,8 @@ TEST(EnvironmentFrameCacheTest, ComputesEachFrameOnce) {
   EXPECT_EQ(&e1, &e1_again);
   EXPECT_NE(&e1, &e2);
   EXPECT_EQ(cache.size(), 2u);
-  // The post at (0.45, 0.45) seen from a base at (0.6, 0, 0) facing -x.
-  const Vector3 p_B = X_WB.Inverse() * Vector3{0.45f, 0.45f, 0};
+  // The first post, seen from a base at (0.6, 0, 0) facing -x.
+  const Vector3 p_B = X_WB.Inverse() * CageCylinders()[0].p0;
   ExpectNear(e1.cylinders()[0].p0, p_B, 1e-6f);
   EXPECT_NEAR(e2.cylinders()[0].p1.z, 0.0f, 1e-6f);
 }

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/scene_layouts.h"
 #include "gtest/gtest.h"
 #include "planners/planner.h"
 #include "planners/solution_checker.h"
@@ -22,20 +23,19 @@
 namespace vamrmp {
 namespace planners_testing {
 
-// A row-swap like the Mobile Cross: n discs (n even) of radius 0.25 at
-// y = -3 and y = +3 swap rows, with one disc obstacle at the origin when
-// `obstacle`.
+// The Mobile Cross (geometry/scene_layouts.h): n discs (n even) of radius
+// 0.25 at y = -3 and y = +3 swap rows, with one disc obstacle at the origin
+// when `obstacle`.
 inline PlanningProblem DiscSwap(int n, bool obstacle = false) {
-  const RobotModel disc = *MobileSphereModel(0.25f);
+  const RobotModel disc = *MobileSphereModel(kCrossRobotRadius);
   std::vector<TeamMember> robots;
   PlanningProblem p;
-  for (int k = 0; k < n; ++k) {
-    const int half = n / 2;
-    const float x = half == 1 ? 0.0f : -3.0f + 6.0f * float(k % half) / float(half - 1);
-    const float y = k < half ? -3.0f : 3.0f;
+  const absl::StatusOr<std::vector<PlanarStartGoal>> rows = CrossStartsAndGoals(n);
+  EXPECT_TRUE(rows.ok()) << rows.status();
+  for (const PlanarStartGoal& r : rows.value_or(std::vector<PlanarStartGoal>())) {
     robots.push_back({disc, Mount()});
-    p.start.push_back({x, y});
-    p.goal.push_back({x, -y});
+    p.start.push_back({r.start_x, r.start_y});
+    p.goal.push_back({r.goal_x, r.goal_y});
   }
   Environment env;
   if (obstacle) {

@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "geometry/scene_layouts.h"
 #include "gtest/gtest.h"
 #include "primitives/baselines/sphere_hull_mesh.h"
 
@@ -290,17 +291,8 @@ TEST(FclGeometryTest, InvalidInputsAreErrors) {
 
 // The broad phase answers as a brute-force loop over the same obstacles.
 TEST(FclGeometryTest, ObstacleSetMatchesBruteForce) {
-  // A cage like the Panda Cage scenario's: 4 posts and 8 rails.
-  std::vector<Cylinder> cage;
-  const float h = 0.45f;
-  const Vector3 corners[4] = {{h, h, 0}, {-h, h, 0}, {-h, -h, 0}, {h, -h, 0}};
-  for (int i = 0; i < 4; ++i) {
-    cage.push_back({corners[i], corners[i] + Vector3{0, 0, 1.8f}, 0.025f});
-    for (const float z : {0.2f, 1.6f}) {
-      cage.push_back(
-          {corners[i] + Vector3{0, 0, z}, corners[(i + 1) % 4] + Vector3{0, 0, z}, 0.02f});
-    }
-  }
+  // The Panda Cage scene: 4 posts and 8 rails.
+  const std::vector<Cylinder> cage = CageCylinders();
   FclObstacleSet set;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> brute;
   for (const Cylinder& c : cage) {

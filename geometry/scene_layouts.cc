@@ -1,4 +1,4 @@
-#include "experiments/scenario_layouts.h"
+#include "geometry/scene_layouts.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -23,9 +23,10 @@ Pose Mount(float x, float y, float z, float yaw, bool ceiling) {
   return Pose(R, {x, y, z});
 }
 
-// Side k of the cage: 0 = +x, 1 = +y, 2 = -x, 3 = -y. Returns the base at
-// `along` metres along the side, facing the inward normal.
+}  // namespace
+
 Pose CageSideMount(int side, float along, bool ceiling) {
+  side = ((side % 4) + 4) % 4;
   const float normal_yaw = side * kPi / 2;  // outward normal direction
   const float c = std::cos(normal_yaw), s = std::sin(normal_yaw);
   // Position: d * n + along * t, with t the side's tangent (n rotated +90).
@@ -34,29 +35,32 @@ Pose CageSideMount(int side, float along, bool ceiling) {
   return Mount(x, y, ceiling ? kCageCeilingHeight : 0.0f, normal_yaw + kPi, ceiling);
 }
 
-}  // namespace
-
 AxisAlignedBox CageInterior() {
   return {{-kCageHalfWidth, -kCageHalfWidth, kCageBottom},
           {kCageHalfWidth, kCageHalfWidth, kCageTop}};
 }
 
-Environment CageObstacles() {
-  Environment env;
+std::vector<Cylinder> CageCylinders() {
+  std::vector<Cylinder> cylinders;
   const float c = kCageHalfWidth + kCagePostRadius;  // post axes just outside the interior
   const float corners[4][2] = {{c, c}, {-c, c}, {-c, -c}, {c, -c}};
   for (const auto& k : corners) {
-    const absl::Status s =
-        env.AddCylinder({{k[0], k[1], 0.0f}, {k[0], k[1], kCagePostHeight}, kCagePostRadius});
-    if (!s.ok()) std::abort();  // constants: cannot fail
+    cylinders.push_back({{k[0], k[1], 0.0f}, {k[0], k[1], kCagePostHeight}, kCagePostRadius});
   }
   for (const float z : {kCageBottom, kCageTop}) {
     for (int i = 0; i < 4; ++i) {
       const auto& a = corners[i];
       const auto& b = corners[(i + 1) % 4];
-      const absl::Status s = env.AddCylinder({{a[0], a[1], z}, {b[0], b[1], z}, kCageRailRadius});
-      if (!s.ok()) std::abort();
+      cylinders.push_back({{a[0], a[1], z}, {b[0], b[1], z}, kCageRailRadius});
     }
+  }
+  return cylinders;
+}
+
+Environment CageObstacles() {
+  Environment env;
+  for (const Cylinder& c : CageCylinders()) {
+    if (!env.AddCylinder(c).ok()) std::abort();  // constants: cannot fail
   }
   return env;
 }

@@ -1,17 +1,21 @@
-// Where the robots and obstacles of the paper's three scenarios are
-// (DESIGN.md section 7): geometry only, no robot models. scenarios.h builds
-// full problems (models, bounds, start/goal samplers) on top of these.
+// The one description of where the robots and obstacles of the paper's
+// three scenes are (Panda Cage, Mobile Cross, Heterogeneous; see
+// docs/architecture.md): geometry only, no robot models, so tests and
+// benchmarks at every layer use these same scenes. experiments/scenarios.h
+// builds full problems (models, bounds, start/goal samplers) on top.
 //
 //   const Environment cage = CageObstacles();
-//   const std::vector<Pose> mounts = CageMounts(8);  // floor and ceiling, facing the centre
-#ifndef VAMRMP_EXPERIMENTS_SCENARIO_LAYOUTS_H_
-#define VAMRMP_EXPERIMENTS_SCENARIO_LAYOUTS_H_
+//   const std::vector<Pose> mounts = *CageMounts(8);  // floor and ceiling, facing the centre
+//   const Pose X_WB = CageSideMount(0, 0.0f, /*ceiling=*/false);  // the +x floor base
+#ifndef VAMRMP_GEOMETRY_SCENE_LAYOUTS_H_
+#define VAMRMP_GEOMETRY_SCENE_LAYOUTS_H_
 
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "geometry/environment.h"
 #include "geometry/pose.h"
+#include "geometry/shapes.h"
 
 namespace vamrmp {
 
@@ -40,10 +44,19 @@ inline constexpr float kCageSideOffset = 0.25f;  // 16 robots: two per side, +-0
 AxisAlignedBox CageInterior();
 
 // 4 vertical corner posts and 8 horizontal rails (the square's edges at
-// z = 0.2 and z = 1.6), as cylinders. The posts stand just outside the
-// interior (axes at +-(0.45 + 0.025)), so the interior itself is free; the
-// rails join the post axes.
+// z = 0.2 and z = 1.6), as cylinders in the world frame: the 4 posts first,
+// then the rails. The posts stand just outside the interior (axes at
+// +-(0.45 + 0.025)), so the interior itself is free; the rails join the post
+// axes.
+std::vector<Cylinder> CageCylinders();
+// The same cylinders as an Environment.
 Environment CageObstacles();
+
+// The base on side `side` (0 = +x, 1 = +y, 2 = -x, 3 = -y) of the cage,
+// kCageMountDistance from the centre and `along` metres along the side,
+// facing the centre; on the floor (z = 0) or hanging from the ceiling
+// (z = 1.8, base z down). `side` outside 0..3 is taken modulo 4.
+Pose CageSideMount(int side, float along, bool ceiling);
 
 // Bases of a team of 4, 8 or 16 Pandas (any other size: kInvalidArgument).
 // Floor mounts at z = 0, ceiling mounts at z = 1.8 hanging (base z down).
@@ -65,7 +78,7 @@ struct PlanarStartGoal {
 
 // Two rows of n/2 robots at y = -3 and y = +3, evenly spaced in x; robot i of
 // each row goes to the place of robot i of the other row (n/2 head-on
-// conflicts). The rows span x in [-3, 3] (DESIGN.md) unless that leaves less
+// conflicts). The rows span x in [-3, 3] unless that leaves less
 // than 0.6 m between centres (at 16 per row they would be 0.4 m apart and
 // the discs of radius 0.25 would overlap); then they widen to 0.6 m spacing,
 // which fits 16 per row inside the [-5, 5] bound. n must be even, 2..32.
@@ -97,4 +110,4 @@ absl::StatusOr<std::vector<SpatialStartGoal>> HeteroSphereStartsAndGoals(int num
 
 }  // namespace vamrmp
 
-#endif  // VAMRMP_EXPERIMENTS_SCENARIO_LAYOUTS_H_
+#endif  // VAMRMP_GEOMETRY_SCENE_LAYOUTS_H_

@@ -1,4 +1,4 @@
-#include "experiments/scenario_layouts.h"
+#include "geometry/scene_layouts.h"
 
 #include <cmath>
 
@@ -31,6 +31,34 @@ TEST(CageTest, ObstaclesAreFourPostsAndEightRailsOutsideTheInterior) {
   }
   EXPECT_EQ(posts, 4);
   EXPECT_EQ(rails, 8);
+}
+
+TEST(CageTest, CylindersAndObstaclesAreTheSameShapes) {
+  const std::vector<Cylinder> cylinders = CageCylinders();
+  const Environment env = CageObstacles();
+  ASSERT_EQ(cylinders.size(), env.num_cylinders());
+  for (std::size_t k = 0; k < cylinders.size(); ++k) {
+    EXPECT_EQ(cylinders[k].p0.x, env.cylinders()[k].p0.x);
+    EXPECT_EQ(cylinders[k].p1.z, env.cylinders()[k].p1.z);
+    EXPECT_EQ(cylinders[k].radius, env.cylinders()[k].radius);
+  }
+}
+
+TEST(CageTest, SideMountsAreTheTeamMounts) {
+  // The 8-robot team is every side on the floor, then on the ceiling.
+  const std::vector<Pose> eight = *CageMounts(8);
+  for (int k = 0; k < 8; ++k) {
+    const Pose X = CageSideMount(k % 4, 0.0f, k >= 4);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) EXPECT_EQ(X.rotation().r[i][j], eight[k].rotation().r[i][j]);
+    }
+    EXPECT_EQ(X.translation().x, eight[k].translation().x);
+    EXPECT_EQ(X.translation().z, eight[k].translation().z);
+  }
+  EXPECT_EQ(CageSideMount(5, 0.0f, false).translation().y,
+            CageSideMount(1, 0.0f, false).translation().y);
+  EXPECT_EQ(CageSideMount(-1, 0.0f, false).translation().y,
+            CageSideMount(3, 0.0f, false).translation().y);
 }
 
 TEST(CageTest, MountsFaceTheCentreFromTheSideMidlines) {
