@@ -18,6 +18,7 @@ BINARY = os.path.join(os.environ.get("TEST_SRCDIR", ""), os.environ.get("TEST_WO
 # 2 planners x 3 backends x 3 seeds on the 4-disc cross: milliseconds each.
 SWEEP = ["--scenarios=cross-4", "--cross_seeds=3", "--cross_time_limit=2",
          "--backends=vamrmp,ss,fcl"]
+LOCAL_SWEEP = os.path.join(os.path.dirname(BINARY), "sweep", "local_xargs.sh")
 STATISTICS = shutil.which("ompl_benchmark_statistics") or "/usr/bin/ompl_benchmark_statistics"
 
 
@@ -77,6 +78,22 @@ class PlannerBenchmarkCliTest(unittest.TestCase):
         p = run(*SWEEP, "--output=" + self.path("whole.jsonl"), ok=False)
         self.assertNotEqual(p.returncode, 0)
         self.assertIn("--resume", p.stderr)
+
+    def test_the_local_xargs_job_file_runs_and_merges_a_sweep(self):
+        out = self.path("xargs")
+        env = dict(os.environ, PLANNER_BENCHMARK=BINARY, JOBS="2")
+        p = subprocess.run(["bash", LOCAL_SWEEP, "3", out] + SWEEP, capture_output=True,
+                           text=True, env=env)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("18 of 18 trials", p.stdout)
+        run(*SWEEP, "--json=" + self.path("whole.json"))
+        self.assertEqual(keys(json.load(open(os.path.join(out, "all.json")))["trials"]),
+                         keys(json.load(open(self.path("whole.json")))["trials"]))
+        # Run again: every shard is complete, so nothing runs and the merge is the same.
+        p = subprocess.run(["bash", LOCAL_SWEEP, "3", out] + SWEEP, capture_output=True,
+                           text=True, env=env)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("18 of 18 trials", p.stdout)
 
     def test_bad_outputs_fail_before_any_trial(self):
         for flag in ["--output=/nonexistent/dir/x.jsonl", "--json=/nonexistent/x.json",
