@@ -119,9 +119,11 @@ def runtime_cdf(data, scenarios, out_dir):
         # to past the time limit.
         of_scenario = [t for t in trials if t["scenario"] == scenario]
         solved = [t["wall_s"] for t in of_scenario if t["solved"] and t["wall_s"] > 0]
-        slowest = max([t["wall_s"] for t in of_scenario] + [limits.get(scenario) or 0, 1.0])
+        # Unsolved trials are not drawn, so the limit (not their times, a
+        # little past it) bounds the axis.
+        slowest = max(solved + [limits.get(scenario) or 0, 1.0])
         left = 10 ** math.floor(math.log10(min(solved + [0.1]))) if solved else 0.01
-        right = 10 ** math.ceil(math.log10(slowest * 1.01))
+        right = 10 ** math.ceil(math.log10(slowest))
         for row, planner in enumerate(planners):
             ax = axes[row][col]
             mine = [t for t in of_scenario if t["planner"] == planner]
@@ -206,8 +208,10 @@ def validation_table(data, out_dir):
                 fmt_ratio(vs_fcl), fmt_ratio(r.get("vs_ss")),
                 "%.3f" % r["effort"] if finite(r.get("effort")) else "-")
             bold = method != "fcl" and finite(vs_fcl) and vs_fcl == best.get((setting, mode))
+            r_, g_, b_ = mcolors.to_rgb(colour)
+            dark = 0.299 * r_ + 0.587 * g_ + 0.114 * b_ < 0.45  # white text on dark cells
             ax.text(c + 0.5, y + 0.5, text, ha="center", va="center", fontsize=6,
-                    fontweight="bold" if bold else "normal")
+                    fontweight="bold" if bold else "normal", color="white" if dark else "black")
     sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
     bar = fig.colorbar(sm, ax=ax, fraction=0.03, pad=0.01)
     bar.set_label("log10 speedup over FCL", fontsize=7)
