@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package VA-MRMP needs to build, test and run.
-# Idempotent: packages already present are left alone. Run as root or with
-# sudo available:   sudo tools/setup.sh   (or tools/setup.sh as root)
+# Idempotent: packages already present are left alone. Run it as root, or as
+# a user with sudo (it calls sudo for apt-get itself):   tools/setup.sh
 set -euo pipefail
 
 PACKAGES=(
