@@ -284,21 +284,31 @@ int Main(const std::vector<std::string>& args) {
       std::cerr << absl::StrFormat("[planner_benchmark] resuming %s: %d trials done%s\n", out->log,
                                    done.size(), previous.truncated ? " (a cut-off last line dropped)" : "");
     }
+    // What the sweep leaves out, written before the first trial.
+    if (previous.notes.empty()) {
+      absl::StatusOr<TrialList> list = ListTrials(o);
+      if (!list.ok()) return Fail(std::string(list.status().message()));
+      for (const std::string& note : list->notes) {
+        if (absl::Status s = log->AddNote(note); !s.ok()) return Fail(std::string(s.message()));
+      }
+    }
     hooks.skip = &done;
-    hooks.on_trial = [&](const PlannerTrial& t) { return log->Add(t); };
+    hooks.on_trial = [&](const PlannerTrial& t) {
+      if (absl::Status s = log->Add(t); !s.ok()) return s;
+      if (absl::StartsWith(t.status, "CHECK FAILED")) return log->AddNote(CheckFailureNote(t));
+      return absl::OkStatus();
+    };
   }
 
   absl::StatusOr<PlannerBenchmarkResult> r = RunPlannerBenchmark(o, &std::cerr, hooks);
   if (!r.ok()) return Fail(std::string(r.status().message()));
   if (log != nullptr) {
-    if (previous.notes.empty()) {
-      for (const std::string& note : r->notes) {
-        if (absl::Status s = log->AddNote(note); !s.ok()) return Fail(std::string(s.message()));
-      }
-    }
     if (absl::Status s = log->Close(); !s.ok()) return Fail(std::string(s.message()));
     // The table covers the resumed trials too.
     r->trials.insert(r->trials.begin(), previous.trials.begin(), previous.trials.end());
+    for (const PlannerTrial& t : previous.trials) {
+      if (absl::StartsWith(t.status, "CHECK FAILED")) r->notes.push_back(CheckFailureNote(t));
+    }
     std::cerr << "[planner_benchmark] wrote " << out->log << "\n";
   }
 

@@ -317,9 +317,7 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
           if (!check.ok()) {
             trial.solved = false;
             trial.status = "CHECK FAILED: " + check.ToString();
-            result.notes.push_back(absl::StrFormat("%s %s %s task %d seed %d: %s", trial.planner,
-                                                   trial.scenario, trial.backend, t, po.seed,
-                                                   trial.status));
+            result.notes.push_back(CheckFailureNote(trial));
           }
         }
       }
@@ -400,6 +398,11 @@ absl::Status WritePlannerTrialsCsv(const PlannerBenchmarkResult& r, const std::s
     out += '\n';
   }
   return WriteWholeFile(path, out);
+}
+
+std::string CheckFailureNote(const PlannerTrial& t) {
+  return absl::StrFormat("%s %s %s task %d seed %d: %s", t.planner, t.scenario, t.backend, t.task,
+                         t.seed, t.status);
 }
 
 std::string PlannerTrialJson(const PlannerTrial& t) {

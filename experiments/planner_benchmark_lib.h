@@ -141,6 +141,10 @@ MarkdownTable PlannerSummaryTable(const PlannerBenchmarkResult& result);
 absl::Status WritePlannerTrialsCsv(const PlannerBenchmarkResult& result, const std::string& path);
 absl::Status WritePlannerTrialsJson(const PlannerBenchmarkResult& result, const std::string& path);
 
+// The note a trial whose solution failed the check gets ("planner scenario
+// backend task T seed S: CHECK FAILED: ...").
+std::string CheckFailureNote(const PlannerTrial& trial);
+
 // One trial as a flat JSON object (no trailing newline), the unit of the
 // JSON file and of the trial logs.
 std::string PlannerTrialJson(const PlannerTrial& trial);

@@ -117,12 +117,6 @@ absl::Status ParseTrial(const FlatJsonObject& o, const std::string& where, Plann
   return absl::OkStatus();
 }
 
-// The note a failed solution check gets, as RunPlannerBenchmark writes it.
-std::string CheckNote(const PlannerTrial& t) {
-  return absl::StrFormat("%s %s %s task %d seed %d: %s", t.planner, t.scenario, t.backend, t.task,
-                         t.seed, t.status);
-}
-
 void AddUnique(const std::string& note, std::set<std::string>* seen,
                std::vector<std::string>* notes) {
   if (seen->insert(note).second) notes->push_back(note);
@@ -284,7 +278,7 @@ absl::StatusOr<PlannerBenchmarkResult> MergeTrialLogs(const std::vector<std::str
             it->second, path));
       }
       if (absl::StartsWith(t.status, "CHECK FAILED")) {
-        AddUnique(CheckNote(t), &seen_notes, &merged.notes);
+        AddUnique(CheckFailureNote(t), &seen_notes, &merged.notes);
       }
       merged.wall_seconds += t.wall_seconds;
       merged.trials.push_back(std::move(t));
