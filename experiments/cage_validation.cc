@@ -3,13 +3,18 @@
 //
 //   bazel run //experiments:cage_validation                     # default run, a few minutes
 //   bazel run //experiments:cage_validation -- --motions=500    # the paper's size
-//   bazel run //experiments:cage_validation -- --sizes=4 --obstacles=on --output=/tmp/r.json
+//   bazel run //experiments:cage_validation -- --sizes=4 --obstacles=on --output=r.json
+//   bazel run //experiments:cage_validation -- --motions=500 --log=v.jsonl --resume
 //
 // The Markdown table goes to stdout, progress to stderr, every raw time to
-// --output (.csv or .json; the JSON is what `bazel run //experiments:plots`
-// draws the coloured table from). --output is checked before the run.
+// --output (.csv or .json, at the end; the JSON is what `bazel run
+// //experiments:plots` draws the coloured table from). --log appends each
+// motion as it is measured; --resume continues an interrupted --log. Both
+// paths are checked before the run.
 #include <iostream>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/flags/flag.h"
@@ -34,7 +39,11 @@ ABSL_FLAG(std::string, modes, "early,exhaustive", "early, exhaustive or both");
 ABSL_FLAG(int, fcl_exhaustive_every, 4,
           "time exhaustive FCL on every k-th motion only (1 = all); the slowest run by far");
 ABSL_FLAG(int, samples, 5, "timed samples per call; the median is reported");
-ABSL_FLAG(std::string, output, "", "write every raw time here (.csv or .json)");
+ABSL_FLAG(std::string, output, "", "write every raw time here at the end (.csv or .json)");
+ABSL_FLAG(std::string, log, "",
+          "motion log (.jsonl): every motion appended as it is measured, for --resume");
+ABSL_FLAG(bool, resume, false,
+          "continue the run in --log: motions it holds are taken from it, not measured again");
 
 namespace vamrmp {
 namespace {
@@ -91,15 +100,52 @@ int Main() {
   if (!output.empty() && !absl::EndsWith(output, ".csv") && !absl::EndsWith(output, ".json")) {
     return Fail(absl::StrFormat("--output: '%s' must end in .csv or .json", output));
   }
+  const std::string log_path = UserPath(absl::GetFlag(FLAGS_log));
+  if (!log_path.empty() && !absl::EndsWith(log_path, ".jsonl")) {
+    return Fail(absl::StrFormat("--log: '%s' must end in .jsonl", log_path));
+  }
+  const bool resume = absl::GetFlag(FLAGS_resume);
+  if (resume && log_path.empty()) return Fail("--resume needs --log (the motion log to continue)");
   // Found now, not after the run.
-  if (!output.empty()) {
-    if (absl::Status s = CheckWritable(output); !s.ok()) return Fail(std::string(s.message()));
+  for (const std::string& path : {output, log_path}) {
+    if (path.empty()) continue;
+    if (absl::Status s = CheckWritable(path); !s.ok()) return Fail(std::string(s.message()));
+  }
+  // The motion log: resumed (its motions are kept) or started.
+  std::map<std::pair<std::string, int>, MotionRecord> done;
+  ReportFile log;
+  ValidationExperimentHooks hooks;
+  if (!log_path.empty()) {
+    absl::StatusOr<std::map<std::pair<std::string, int>, MotionRecord>> old =
+        ReadMotionLog(log_path, o);
+    if (old.ok() && !resume) {
+      return Fail(absl::StrFormat(
+          "'%s' exists: pass --resume to continue that run, or remove it", log_path));
+    }
+    if (!old.ok() && old.status().code() != absl::StatusCode::kNotFound) {
+      return Fail(std::string(old.status().message()));
+    }
+    if (old.ok()) done = *std::move(old);
+    if (absl::Status s = log.Open(log_path); !s.ok()) return Fail(std::string(s.message()));
+    if (absl::Status s = log.Line(MotionLogHeader(o)); !s.ok()) return Fail(std::string(s.message()));
+    for (const auto& [key, m] : done) {
+      if (absl::Status s = log.Line(MotionRecordJson(o, m)); !s.ok()) {
+        return Fail(std::string(s.message()));
+      }
+    }
+    if (resume) {
+      std::cerr << absl::StrFormat("[cage_validation] resuming %s: %d motions done\n", log_path,
+                                   done.size());
+    }
+    hooks.done = &done;
+    hooks.on_motion = [&](const MotionRecord& m) { return log.Line(MotionRecordJson(o, m)); };
   }
 
   std::cerr << absl::StrFormat("[cage_validation] SIMD target %s (build config %s), %d motions per setting\n",
                                ActiveSimdTargetName(), SimdBuildConfig(), o.motions);
-  absl::StatusOr<ValidationExperimentResult> r = RunValidationExperiment(o, &std::cerr);
+  absl::StatusOr<ValidationExperimentResult> r = RunValidationExperiment(o, &std::cerr, hooks);
   if (!r.ok()) return Fail(std::string(r.status().message()));
+  if (absl::Status s = log.Close(); !s.ok()) return Fail(std::string(s.message()));
 
   std::cout << "# Validation: Panda Cage motions with valid endpoints\n\n"
             << absl::StrFormat(

@@ -150,8 +150,8 @@ TEST(ReportWriterTest, ReportFileKeepsEveryLineAndAppends) {
 TEST(ReportWriterTest, UserPathIsRelativeToTheBazelRunDirectory) {
   unsetenv("BUILD_WORKING_DIRECTORY");
   EXPECT_EQ(UserPath("out.csv"), "out.csv");
-  setenv("BUILD_WORKING_DIRECTORY", "/home/me/work", 1);
-  EXPECT_EQ(UserPath("out.csv"), "/home/me/work/out.csv");
+  setenv("BUILD_WORKING_DIRECTORY", "/home/me/project", 1);
+  EXPECT_EQ(UserPath("out.csv"), "/home/me/project/out.csv");
   EXPECT_EQ(UserPath("/abs/out.csv"), "/abs/out.csv");
   EXPECT_EQ(UserPath(""), "");
   unsetenv("BUILD_WORKING_DIRECTORY");

@@ -6,7 +6,9 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "experiments/report_writer.h"
 #include "experiments/scenarios.h"
@@ -72,7 +74,8 @@ absl::StatusOr<ValidationMethod> ParseValidationMethod(const std::string& name) 
 }
 
 absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
-    const ValidationExperimentOptions& o, std::ostream* progress) {
+    const ValidationExperimentOptions& o, std::ostream* progress,
+    const ValidationExperimentHooks& hooks) {
   if (o.motions <= 0) {
     return absl::InvalidArgumentError(absl::StrFormat("motions must be positive, got %d", o.motions));
   }
@@ -105,6 +108,14 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
       int valid = 0;
       const Clock::time_point setting_start = Clock::now();
       for (int k = 0; k < o.motions; ++k) {
+        if (hooks.done != nullptr) {
+          auto it = hooks.done->find({s->label, k});
+          if (it != hooks.done->end()) {
+            valid += it->second.sphere_valid;
+            result.motions.push_back(it->second);
+            continue;
+          }
+        }
         const uint64_t seed = Mix(o.seed ^ Mix(uint64_t(size) << 32 | uint64_t(obstacles) << 16 | k));
         absl::StatusOr<std::vector<std::vector<float>>> a =
             SampleValidComposite(*s, Mix(seed), /*goal_region=*/true);
@@ -158,6 +169,9 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
             }
             runs.push_back(run);
           }
+        }
+        if (hooks.on_motion) {
+          if (absl::Status st = hooks.on_motion(rec); !st.ok()) return st;
         }
         result.motions.push_back(std::move(rec));
         if (progress != nullptr && ((k + 1) % 10 == 0 || k + 1 == o.motions)) {
@@ -329,6 +343,147 @@ absl::Status WriteValidationJson(const ValidationExperimentResult& r, const std:
   }
   out += "\n  ]\n}\n";
   return WriteWholeFile(path, out);
+}
+
+namespace {
+
+// Keys of one method's run in a motion line: "early.combined-rake.seconds".
+std::string RunKey(bool early, const ValidationMethod& m, const char* field) {
+  return absl::StrCat(early ? "early." : "exhaustive.", m.Name(), ".", field);
+}
+
+}  // namespace
+
+std::string ValidationRunDescription(const ValidationExperimentOptions& o) {
+  std::vector<std::string> methods;
+  for (const ValidationMethod& m : o.methods) methods.push_back(m.Name());
+  return absl::StrFormat(
+      "cage_validation v1; sizes=%s; obstacles=%s; motions=%d; seed=%d; methods=%s; early=%d; "
+      "exhaustive=%d; fcl_exhaustive_every=%d; samples=%d; simd_target=%s",
+      absl::StrJoin(o.sizes, ","),
+      absl::StrJoin(o.obstacles, ",", [](std::string* out, bool b) { out->append(b ? "on" : "off"); }),
+      o.motions, o.seed, absl::StrJoin(methods, ","), o.early_termination, o.exhaustive,
+      o.fcl_exhaustive_every, o.timing.samples, ActiveSimdTargetName());
+}
+
+std::string MotionLogHeader(const ValidationExperimentOptions& o) {
+  return absl::StrCat("{\"record\": \"header\", \"experiment\": \"cage_validation\", \"run\": ",
+                      JsonString(ValidationRunDescription(o)), "}");
+}
+
+std::string MotionRecordJson(const ValidationExperimentOptions& o, const MotionRecord& m) {
+  std::string out = absl::StrCat(
+      "{\"record\": \"motion\", \"setting\": ", JsonString(m.setting), ", \"motion\": ", m.motion,
+      ", \"timesteps\": ", m.timesteps, ", \"sphere_valid\": ", m.sphere_valid ? "true" : "false",
+      ", \"fcl_ran\": ", m.fcl_ran ? "true" : "false", ", \"fcl_valid\": ",
+      m.fcl_valid ? "true" : "false", ", \"nominal_pair_checks\": ",
+      absl::StrFormat("%.17g", m.nominal_pair_checks));
+  for (const bool early : {true, false}) {
+    const std::vector<MethodRun>& runs = early ? m.early : m.exhaustive;
+    for (std::size_t k = 0; k < runs.size() && k < o.methods.size(); ++k) {
+      absl::StrAppend(&out, ", ", JsonString(RunKey(early, o.methods[k], "seconds")), ": ",
+                      absl::StrFormat("%.17g", runs[k].seconds), ", ",
+                      JsonString(RunKey(early, o.methods[k], "valid")), ": ",
+                      runs[k].valid ? "true" : "false", ", ",
+                      JsonString(RunKey(early, o.methods[k], "executed")), ": ",
+                      runs[k].effort.executed, ", ",
+                      JsonString(RunKey(early, o.methods[k], "available")), ": ",
+                      runs[k].effort.available);
+    }
+  }
+  return out + "}";
+}
+
+absl::StatusOr<std::map<std::pair<std::string, int>, MotionRecord>> ReadMotionLog(
+    const std::string& path, const ValidationExperimentOptions& o) {
+  absl::StatusOr<std::string> text = ReadWholeFile(path);
+  if (!text.ok()) return text.status();
+  std::map<std::pair<std::string, int>, MotionRecord> done;
+  const std::vector<absl::string_view> lines = absl::StrSplit(*text, '\n');
+  bool have_header = false;
+  for (std::size_t n = 0; n < lines.size(); ++n) {
+    if (lines[n].empty()) continue;
+    const bool last = n + 1 == lines.size();  // no newline after it: cut off
+    const std::string where = absl::StrFormat("%s line %d", path, n + 1);
+    absl::StatusOr<FlatJsonObject> obj = ParseFlatJsonObject(lines[n]);
+    if (!obj.ok() && last && have_header) break;
+    if (!obj.ok()) return absl::InvalidArgumentError(absl::StrCat(where, ": ", obj.status().message()));
+    auto text_of = [&](const std::string& key, FlatJsonValue::Type type,
+                       std::string* out) -> absl::Status {
+      auto it = obj->find(key);
+      if (it == obj->end() || it->second.type != type) {
+        return absl::InvalidArgumentError(
+            absl::StrFormat("%s: field '%s' is missing or of the wrong type", where, key));
+      }
+      *out = it->second.text;
+      return absl::OkStatus();
+    };
+    std::string record;
+    if (absl::Status st = text_of("record", FlatJsonValue::Type::kString, &record); !st.ok()) {
+      return st;
+    }
+    if (!have_header) {
+      std::string run;
+      if (record != "header") {
+        return absl::InvalidArgumentError(absl::StrFormat("%s: no header line", where));
+      }
+      if (absl::Status st = text_of("run", FlatJsonValue::Type::kString, &run); !st.ok()) return st;
+      if (run != ValidationRunDescription(o)) {
+        return absl::FailedPreconditionError(absl::StrFormat(
+            "cannot resume '%s': it was written by the run (%s), this is the run (%s)", path, run,
+            ValidationRunDescription(o)));
+      }
+      have_header = true;
+      continue;
+    }
+    if (record != "motion") {
+      return absl::InvalidArgumentError(absl::StrFormat("%s: unknown record '%s'", where, record));
+    }
+    MotionRecord m;
+    std::string v;
+    auto number = [&](const std::string& key, double* out) -> absl::Status {
+      if (absl::Status st = text_of(key, FlatJsonValue::Type::kNumber, &v); !st.ok()) return st;
+      if (!absl::SimpleAtod(v, out)) {
+        return absl::InvalidArgumentError(absl::StrFormat("%s: '%s' is not a number", where, v));
+      }
+      return absl::OkStatus();
+    };
+    auto boolean = [&](const std::string& key, bool* out) -> absl::Status {
+      if (absl::Status st = text_of(key, FlatJsonValue::Type::kBool, &v); !st.ok()) return st;
+      *out = v == "true";
+      return absl::OkStatus();
+    };
+    double motion = 0, timesteps = 0;
+    for (absl::Status st : {text_of("setting", FlatJsonValue::Type::kString, &m.setting),
+                            number("motion", &motion), number("timesteps", &timesteps),
+                            boolean("sphere_valid", &m.sphere_valid), boolean("fcl_ran", &m.fcl_ran),
+                            boolean("fcl_valid", &m.fcl_valid),
+                            number("nominal_pair_checks", &m.nominal_pair_checks)}) {
+      if (!st.ok()) return st;
+    }
+    m.motion = static_cast<int>(motion);
+    m.timesteps = static_cast<std::size_t>(timesteps);
+    for (const bool early : {true, false}) {
+      if (early ? !o.early_termination : !o.exhaustive) continue;
+      std::vector<MethodRun>& runs = early ? m.early : m.exhaustive;
+      for (const ValidationMethod& method : o.methods) {
+        MethodRun run;
+        double executed = 0, available = 0;
+        for (absl::Status st : {number(RunKey(early, method, "seconds"), &run.seconds),
+                                boolean(RunKey(early, method, "valid"), &run.valid),
+                                number(RunKey(early, method, "executed"), &executed),
+                                number(RunKey(early, method, "available"), &available)}) {
+          if (!st.ok()) return st;
+        }
+        run.effort.executed = static_cast<uint64_t>(executed);
+        run.effort.available = static_cast<uint64_t>(available);
+        runs.push_back(run);
+      }
+    }
+    done[{m.setting, m.motion}] = std::move(m);
+  }
+  if (!have_header) return absl::InvalidArgumentError(absl::StrFormat("%s: empty", path));
+  return done;
 }
 
 }  // namespace vamrmp

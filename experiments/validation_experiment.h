@@ -12,8 +12,11 @@
 #define VAMRMP_EXPERIMENTS_VALIDATION_EXPERIMENT_H_
 
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -88,9 +91,35 @@ struct ValidationExperimentResult {
 
 inline constexpr double kFlopsPerSpherePairTest = 10;
 
+// Optional hooks of a run: motions already measured (by setting and index,
+// e.g. read back from an interrupted run's log), which are taken as they are
+// instead of being measured again, and a callback after each newly measured
+// motion (a failing status stops the run and is returned).
+struct ValidationExperimentHooks {
+  const std::map<std::pair<std::string, int>, MotionRecord>* done = nullptr;
+  std::function<absl::Status(const MotionRecord&)> on_motion;
+};
+
 // Progress lines go to `progress` (may be null).
 absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
-    const ValidationExperimentOptions& options, std::ostream* progress);
+    const ValidationExperimentOptions& options, std::ostream* progress,
+    const ValidationExperimentHooks& hooks = {});
+
+// The text that fixes what a run measures (every option, and the SIMD target
+// `vamrmp` runs on), for the header of a motion log: a log is resumed only by
+// a run with the same description.
+std::string ValidationRunDescription(const ValidationExperimentOptions& options);
+
+// The motion log (JSON Lines): a header line with the description, then one
+// line per motion as it is measured, so an interrupted run keeps every
+// motion it finished. MotionLogHeader / MotionRecordJson give the lines;
+// ReadMotionLog reads a log back (a cut-off last line is dropped) and fails
+// with kFailedPrecondition if it was written by a run of another
+// description, kInvalidArgument naming the line if it is malformed.
+std::string MotionLogHeader(const ValidationExperimentOptions& options);
+std::string MotionRecordJson(const ValidationExperimentOptions& options, const MotionRecord& m);
+absl::StatusOr<std::map<std::pair<std::string, int>, MotionRecord>> ReadMotionLog(
+    const std::string& path, const ValidationExperimentOptions& options);
 
 // One row of the paper's validation table, as numbers (NaN where a
 // reference did not run).
