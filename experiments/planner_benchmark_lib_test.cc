@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "experiments/internal/status_test_util.h"
 #include "gtest/gtest.h"
 #include "planners/planner_registry.h"
 #include "planners/solution_checker.h"
@@ -29,18 +30,21 @@ bool SamePaths(const PathSet& a, const PathSet& b) {
 // The scenario planners of this issue on the 4-Panda cage: solved, checked,
 // and identical with both sphere backends.
 TEST(PlannerScenarioTest, CageFourIsSolvedIdenticallyByBothSphereBackends) {
-  const Scenario cage = *MakeScenario({"cage", 4, true});
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const Scenario cage, MakeScenario({"cage", 4, true}));
   for (const std::string name : {"composite_rrt_connect", "pp_st_rrt"}) {
-    std::unique_ptr<Planner> planner = *MakePlanner(name, DefaultPlannerParams(name, "cage"));
+    VAMRMP_ASSERT_OK_AND_ASSIGN(std::unique_ptr<Planner> planner,
+                                MakePlanner(name, DefaultPlannerParams(name, "cage")));
     for (int k = 0; k < kTrials; ++k) {
-      const Task task = *SampleTask(cage, 1 + k);
+      VAMRMP_ASSERT_OK_AND_ASSIGN(const Task task, SampleTask(cage, 1 + k));
       const PlanningProblem problem{cage.team, task.start, task.goal};
       PlannerOptions o;
       o.seed = 1 + k;
       o.time_limit_seconds = 120;
       o.max_iterations = 20000;  // decides instead of the clock: backend-independent
-      std::unique_ptr<ValidationBackend> vamrmp = *MakeValidationBackend("vamrmp", cage.team);
-      std::unique_ptr<ValidationBackend> ss = *MakeValidationBackend("ss", cage.team);
+      VAMRMP_ASSERT_OK_AND_ASSIGN(std::unique_ptr<ValidationBackend> vamrmp,
+                                  MakeValidationBackend("vamrmp", cage.team));
+      VAMRMP_ASSERT_OK_AND_ASSIGN(std::unique_ptr<ValidationBackend> ss,
+                                  MakeValidationBackend("ss", cage.team));
       const PlanResult a = planner->Plan(problem, o, *vamrmp);
       const PlanResult b = planner->Plan(problem, o, *ss);
       EXPECT_EQ(a.status, b.status) << name << " task " << k;
@@ -54,12 +58,14 @@ TEST(PlannerScenarioTest, CageFourIsSolvedIdenticallyByBothSphereBackends) {
 }
 
 TEST(PlannerScenarioTest, SixteenPandasHonourAShortTimeLimit) {
-  const Scenario cage = *MakeScenario({"cage", 16, true});
-  const Task task = *SampleTask(cage, 1);
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const Scenario cage, MakeScenario({"cage", 16, true}));
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const Task task, SampleTask(cage, 1));
   const PlanningProblem problem{cage.team, task.start, task.goal};
-  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", cage.team);
+  VAMRMP_ASSERT_OK_AND_ASSIGN(std::unique_ptr<ValidationBackend> mv,
+                              MakeValidationBackend("vamrmp", cage.team));
   for (const std::string name : {"composite_rrt_connect", "pp_st_rrt"}) {
-    std::unique_ptr<Planner> planner = *MakePlanner(name, DefaultPlannerParams(name, "cage"));
+    VAMRMP_ASSERT_OK_AND_ASSIGN(std::unique_ptr<Planner> planner,
+                                MakePlanner(name, DefaultPlannerParams(name, "cage")));
     PlannerOptions o;
     o.time_limit_seconds = 0.2;
     const PlanResult r = planner->Plan(problem, o, *mv);

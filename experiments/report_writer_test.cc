@@ -123,7 +123,7 @@ TEST(ReportWriterTest, ReportFileKeepsEveryLineAndAppends) {
     ASSERT_TRUE(f.Line("one").ok());
     ASSERT_TRUE(f.Line("two").ok());
     // Flushed: visible before Close.
-    EXPECT_EQ(*ReadWholeFile(path), "one\ntwo\n");
+    EXPECT_EQ(ReadWholeFile(path).value_or("(unreadable)"), "one\ntwo\n");
   }
   {
     ReportFile f;
@@ -131,7 +131,7 @@ TEST(ReportWriterTest, ReportFileKeepsEveryLineAndAppends) {
     ASSERT_TRUE(f.Line("three").ok());
     ASSERT_TRUE(f.Close().ok());
   }
-  EXPECT_EQ(*ReadWholeFile(path), "one\ntwo\nthree\n");
+  EXPECT_EQ(ReadWholeFile(path).value_or("(unreadable)"), "one\ntwo\nthree\n");
   ReportFile bad;
   EXPECT_EQ(bad.Open(Temp("missing/dir/x")).code(), kWriteFailedCode);
   EXPECT_EQ(bad.Line("x").code(), kWriteFailedCode);
@@ -142,7 +142,7 @@ TEST(ReportWriterTest, ReportFileKeepsEveryLineAndAppends) {
     EXPECT_EQ(full.Line(std::string(1 << 16, 'x')).code(), kWriteFailedCode);
   }
   EXPECT_TRUE(WriteWholeFile(Temp("whole.txt"), "a\nb\n").ok());
-  EXPECT_EQ(*ReadWholeFile(Temp("whole.txt")), "a\nb\n");
+  EXPECT_EQ(ReadWholeFile(Temp("whole.txt")).value_or("(unreadable)"), "a\nb\n");
   EXPECT_EQ(WriteWholeFile(Temp("missing/dir/whole.txt"), "a").code(), kWriteFailedCode);
   EXPECT_EQ(ReadWholeFile(Temp("never_written")).status().code(), absl::StatusCode::kNotFound);
 }

@@ -1,5 +1,6 @@
 #include "experiments/scenarios.h"
 
+#include "experiments/internal/status_test_util.h"
 #include "gtest/gtest.h"
 #include "primitives/baselines/sequential_sphere.h"
 #include "robots/panda.h"
@@ -13,10 +14,12 @@ void ExpectValidComposite(const Scenario& s, const std::vector<std::vector<float
   ASSERT_TRUE(s.team->CheckComposite(q).ok());
   PathSet paths;
   for (std::size_t i = 0; i < q.size(); ++i) {
-    paths.push_back(*RobotPath::FromStates(s.team->dimensions()[i], q[i]));
+    VAMRMP_ASSERT_OK_AND_ASSIGN(RobotPath p, RobotPath::FromStates(s.team->dimensions()[i], q[i]));
+    paths.push_back(std::move(p));
   }
   auto ss = MakeSequentialSphereBackend(s.team);
-  EXPECT_TRUE(*ss->MotionValidation(paths)) << s.label;
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const bool valid, ss->MotionValidation(paths));
+  EXPECT_TRUE(valid) << s.label;
 }
 
 Vector3 TcpInWorld(const Scenario& s, std::size_t i, const std::vector<float>& q) {
@@ -43,8 +46,10 @@ TEST(ScenariosTest, CageTasksAreValidWithTheToolInsideTheCage) {
 }
 
 TEST(ScenariosTest, SameSeedSameTaskOtherSeedOtherTask) {
-  auto s = *MakeScenario({"cage", 4, true});
-  const Task a = *SampleTask(s, 5), b = *SampleTask(s, 5), c = *SampleTask(s, 6);
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const Scenario s, MakeScenario({"cage", 4, true}));
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const Task a, SampleTask(s, 5));
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const Task b, SampleTask(s, 5));
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const Task c, SampleTask(s, 6));
   EXPECT_EQ(a.start, b.start);
   EXPECT_EQ(a.goal, b.goal);
   EXPECT_NE(a.start, c.start);
@@ -52,8 +57,8 @@ TEST(ScenariosTest, SameSeedSameTaskOtherSeedOtherTask) {
 }
 
 TEST(ScenariosTest, CrossRowsSwap) {
-  auto s = *MakeScenario({"cross", 16, true});
-  const Task t = *SampleTask(s, 1);
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const Scenario s, MakeScenario({"cross", 16, true}));
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const Task t, SampleTask(s, 1));
   ASSERT_EQ(t.start.size(), 16u);
   for (std::size_t i = 0; i < 16; ++i) {
     EXPECT_EQ(t.goal[i][0], t.start[i][0]);
@@ -68,7 +73,7 @@ TEST(ScenariosTest, HeteroPandaGoalsReachIntoTheCorridor) {
   ASSERT_TRUE(s.ok()) << s.status();
   EXPECT_EQ(s->team->size(), 12u);
   EXPECT_EQ(s->label, "hetero-4+8");
-  const Task t = *SampleTask(*s, 3);
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const Task t, SampleTask(*s, 3));
   ExpectValidComposite(*s, t.start);
   ExpectValidComposite(*s, t.goal);
   for (std::size_t i = 0; i < 4; ++i) EXPECT_TRUE(HeteroCorridor().Contains(TcpInWorld(*s, i, t.goal[i])));
@@ -85,7 +90,7 @@ TEST(ScenariosTest, BadNamesAndSizesAreRejected) {
   EXPECT_TRUE(ParseScenarioLabel("cage-8-empty").ok());
   EXPECT_FALSE(ParseScenarioLabel("cage-x").ok());
   EXPECT_FALSE(ParseScenarioLabel("cage-8-full").ok());
-  const ScenarioSpec spec = *ParseScenarioLabel("cage-16-empty");
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const ScenarioSpec spec, ParseScenarioLabel("cage-16-empty"));
   EXPECT_EQ(spec.name, "cage");
   EXPECT_EQ(spec.size, 16);
   EXPECT_FALSE(spec.obstacles);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "experiments/report_writer.h"
+#include "experiments/internal/status_test_util.h"
 #include "gtest/gtest.h"
 
 namespace vamrmp {
@@ -102,8 +103,8 @@ TEST(TrialLogTest, MergeRefusesOtherSweepsRepeatedShardsAndDuplicatedTrials) {
   EXPECT_NE(r.status().message().find("both hold shard 0"), absl::string_view::npos) << r.status();
 
   // Shard 1's header over shard 0's trials: the trials are duplicated.
-  std::string a0 = *ReadWholeFile(Temp("a0.jsonl"));
-  const std::string a1 = *ReadWholeFile(Temp("a1.jsonl"));
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const std::string a0, ReadWholeFile(Temp("a0.jsonl")));
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const std::string a1, ReadWholeFile(Temp("a1.jsonl")));
   const std::string forged = a1.substr(0, a1.find('\n') + 1) + a0.substr(a0.find('\n') + 1);
   ASSERT_TRUE(WriteWholeFile(Temp("forged1.jsonl"), forged).ok());
   r = MergeTrialLogs({Temp("a0.jsonl"), Temp("forged1.jsonl")});
@@ -131,7 +132,7 @@ TEST(TrialLogTest, ResumeKeepsFinishedTrialsAndSkipsThem) {
   const PlannerBenchmarkOptions o = SmallSweep();
   const std::string path = Temp("resume.jsonl");
   RunShard(o, 0, 1, path);
-  std::string text = *ReadWholeFile(path);
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const std::string text, ReadWholeFile(path));
   // Interrupt after 7 trials: header, 7 trial lines, then half a line.
   std::size_t end = 0;
   for (int line = 0; line < 8; ++line) end = text.find('\n', end) + 1;
@@ -139,7 +140,7 @@ TEST(TrialLogTest, ResumeKeepsFinishedTrialsAndSkipsThem) {
                   .ok());
   // Strip the trailing newline WriteWholeFile adds to a line without one.
   {
-    std::string cut = *ReadWholeFile(path);
+    VAMRMP_ASSERT_OK_AND_ASSIGN(std::string cut, ReadWholeFile(path));
     cut.pop_back();
     std::ofstream(path, std::ios::trunc) << cut;
   }
