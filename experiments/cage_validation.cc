@@ -92,7 +92,8 @@ int Main() {
   }
   o.fcl_exhaustive_every = absl::GetFlag(FLAGS_fcl_exhaustive_every);
   if (o.fcl_exhaustive_every <= 0) {
-    return Fail(absl::StrFormat("--fcl_exhaustive_every: %d is not positive", o.fcl_exhaustive_every));
+    return Fail(
+        absl::StrFormat("--fcl_exhaustive_every: %d is not positive", o.fcl_exhaustive_every));
   }
   o.timing.samples = absl::GetFlag(FLAGS_samples);
   if (o.timing.samples <= 0) return Fail("--samples must be positive");
@@ -119,15 +120,16 @@ int Main() {
     absl::StatusOr<std::map<std::pair<std::string, int>, MotionRecord>> old =
         ReadMotionLog(log_path, o);
     if (old.ok() && !resume) {
-      return Fail(absl::StrFormat(
-          "'%s' exists: pass --resume to continue that run, or remove it", log_path));
+      return Fail(absl::StrFormat("'%s' exists: pass --resume to continue that run, or remove it",
+                                  log_path));
     }
     if (!old.ok() && old.status().code() != absl::StatusCode::kNotFound) {
       return Fail(std::string(old.status().message()));
     }
     if (old.ok()) done = *std::move(old);
     if (absl::Status s = log.Open(log_path); !s.ok()) return Fail(std::string(s.message()));
-    if (absl::Status s = log.Line(MotionLogHeader(o)); !s.ok()) return Fail(std::string(s.message()));
+    if (absl::Status s = log.Line(MotionLogHeader(o)); !s.ok())
+      return Fail(std::string(s.message()));
     for (const auto& [key, m] : done) {
       if (absl::Status s = log.Line(MotionRecordJson(o, m)); !s.ok()) {
         return Fail(std::string(s.message()));
@@ -141,8 +143,9 @@ int Main() {
     hooks.on_motion = [&](const MotionRecord& m) { return log.Line(MotionRecordJson(o, m)); };
   }
 
-  std::cerr << absl::StrFormat("[cage_validation] SIMD target %s (build config %s), %d motions per setting\n",
-                               ActiveSimdTargetName(), SimdBuildConfig(), o.motions);
+  std::cerr << absl::StrFormat(
+      "[cage_validation] SIMD target %s (build config %s), %d motions per setting\n",
+      ActiveSimdTargetName(), SimdBuildConfig(), o.motions);
   absl::StatusOr<ValidationExperimentResult> r = RunValidationExperiment(o, &std::cerr, hooks);
   if (!r.ok()) return Fail(std::string(r.status().message()));
   if (absl::Status s = log.Close(); !s.ok()) return Fail(std::string(s.message()));

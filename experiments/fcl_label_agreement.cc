@@ -85,8 +85,8 @@ int Main() {
       std::cerr << "[fcl_label_agreement] " << t.cells().back()[0] << " done\n";
     }
   }
-  std::cout << absl::StrFormat("# FCL mesh vs sphere labels, %d uniformly random states per row\n\n",
-                               states)
+  std::cout << absl::StrFormat(
+                   "# FCL mesh vs sphere labels, %d uniformly random states per row\n\n", states)
             << t.ToString();
   return 0;
 }

@@ -31,8 +31,8 @@ absl::StatusOr<std::string> OmplLogPathFor(const std::string& path, const std::s
 std::string OmplBenchmarkLog(const PlannerBenchmarkResult& result, const std::string& label);
 
 // Writes one log per scenario label in `result`; returns the files written.
-absl::StatusOr<std::vector<std::string>> WriteOmplBenchmarkLogs(const PlannerBenchmarkResult& result,
-                                                                const std::string& path);
+absl::StatusOr<std::vector<std::string>> WriteOmplBenchmarkLogs(
+    const PlannerBenchmarkResult& result, const std::string& path);
 
 }  // namespace vamrmp
 

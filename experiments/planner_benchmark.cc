@@ -32,13 +32,13 @@
 
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
+#include "absl/flags/reflection.h"
 #include "absl/flags/usage.h"
 #include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
-#include "absl/flags/reflection.h"
 #include "experiments/ompl_benchmark_log.h"
 #include "experiments/planner_benchmark_lib.h"
 #include "experiments/report_writer.h"
@@ -111,7 +111,10 @@ absl::StatusOr<Outputs> CheckOutputs(bool merging) {
   out.json = UserPath(absl::GetFlag(FLAGS_json));
   out.ompl_log = UserPath(absl::GetFlag(FLAGS_ompl_log));
   if (!out.log.empty()) {
-    if (merging) return absl::InvalidArgumentError("--output is the trial log of a run; --merge reads trial logs and writes --csv, --json, --ompl_log");
+    if (merging)
+      return absl::InvalidArgumentError(
+          "--output is the trial log of a run; --merge reads trial logs and writes --csv, --json, "
+          "--ompl_log");
     if (!absl::EndsWith(out.log, ".jsonl")) {
       return absl::InvalidArgumentError(absl::StrFormat(
           "--output: '%s' must end in .jsonl (the trial log); use --csv or --json for a table "
@@ -179,9 +182,9 @@ int Merge(const std::vector<std::string>& files) {
   for (const std::string& f : files) paths.push_back(UserPath(f));
   absl::StatusOr<PlannerBenchmarkResult> r = MergeTrialLogs(paths);
   if (!r.ok()) return Fail(std::string(r.status().message()));
-  PrintSummary(*r, absl::StrFormat("Merged %d trial logs of sweep %s (%s): %d of %d trials.",
-                                   paths.size(), r->sweep_id, r->sweep, r->trials.size(),
-                                   r->trials_in_sweep));
+  PrintSummary(
+      *r, absl::StrFormat("Merged %d trial logs of sweep %s (%s): %d of %d trials.", paths.size(),
+                          r->sweep_id, r->sweep, r->trials.size(), r->trials_in_sweep));
   std::cout << absl::StrFormat("\nPlanner time summed over the trials: %.1f s\n", r->wall_seconds);
   if (absl::Status s = WriteOutputs(*out, *r); !s.ok()) return Fail(std::string(s.message()));
   return 0;
@@ -190,8 +193,8 @@ int Merge(const std::vector<std::string>& files) {
 int Main(const std::vector<std::string>& args) {
   if (absl::GetFlag(FLAGS_merge)) return Merge(args);
   if (!args.empty()) {
-    return Fail(absl::StrFormat("unexpected argument '%s' (trial logs are merged with --merge)",
-                                args[0]));
+    return Fail(
+        absl::StrFormat("unexpected argument '%s' (trial logs are merged with --merge)", args[0]));
   }
   PlannerBenchmarkOptions o;
   o.planners = List(absl::GetFlag(FLAGS_planners));
@@ -203,14 +206,13 @@ int Main(const std::vector<std::string>& args) {
   }
   const bool paper = absl::GetFlag(FLAGS_paper);
   if (paper) {
-    for (const absl::CommandLineFlag* f :
-         {&absl::GetFlagReflectionHandle(FLAGS_cage_time_limit),
-          &absl::GetFlagReflectionHandle(FLAGS_cross_time_limit),
-          &absl::GetFlagReflectionHandle(FLAGS_hetero_time_limit),
-          &absl::GetFlagReflectionHandle(FLAGS_cage_tasks),
-          &absl::GetFlagReflectionHandle(FLAGS_cage_seeds),
-          &absl::GetFlagReflectionHandle(FLAGS_cross_seeds),
-          &absl::GetFlagReflectionHandle(FLAGS_hetero_seeds)}) {
+    for (const absl::CommandLineFlag* f : {&absl::GetFlagReflectionHandle(FLAGS_cage_time_limit),
+                                           &absl::GetFlagReflectionHandle(FLAGS_cross_time_limit),
+                                           &absl::GetFlagReflectionHandle(FLAGS_hetero_time_limit),
+                                           &absl::GetFlagReflectionHandle(FLAGS_cage_tasks),
+                                           &absl::GetFlagReflectionHandle(FLAGS_cage_seeds),
+                                           &absl::GetFlagReflectionHandle(FLAGS_cross_seeds),
+                                           &absl::GetFlagReflectionHandle(FLAGS_hetero_seeds)}) {
       if (f->CurrentValue() != f->DefaultValue()) {
         return Fail(absl::StrFormat("--paper fixes --%s: give one or the other", f->Name()));
       }
@@ -239,7 +241,8 @@ int Main(const std::vector<std::string>& args) {
   const std::string fcl_cap = absl::GetFlag(FLAGS_fcl_max_robots);
   int cap = paper ? -1 : 8;
   if (fcl_cap != "auto" && (!absl::SimpleAtoi(fcl_cap, &cap) || cap < -1)) {
-    return Fail(absl::StrFormat("--fcl_max_robots: '%s' is not auto, -1 or a robot count", fcl_cap));
+    return Fail(
+        absl::StrFormat("--fcl_max_robots: '%s' is not auto, -1 or a robot count", fcl_cap));
   }
   o.max_robots_for_backend["fcl"] = cap;
   for (const std::string& entry : List(absl::GetFlag(FLAGS_planner_params))) {
@@ -262,7 +265,8 @@ int Main(const std::vector<std::string>& args) {
   absl::StatusOr<Outputs> out = CheckOutputs(/*merging=*/false);
   if (!out.ok()) return Fail(std::string(out.status().message()));
   const bool resume = absl::GetFlag(FLAGS_resume);
-  if (resume && out->log.empty()) return Fail("--resume needs --output (the trial log to continue)");
+  if (resume && out->log.empty())
+    return Fail("--resume needs --output (the trial log to continue)");
   if (o.shard_count > 1 && out->log.empty()) {
     return Fail("a shard needs --output (its trial log, for --merge)");
   }
@@ -282,7 +286,8 @@ int Main(const std::vector<std::string>& args) {
     for (const PlannerTrial& t : previous.trials) done.insert(t.Key());
     if (resume) {
       std::cerr << absl::StrFormat("[planner_benchmark] resuming %s: %d trials done%s\n", out->log,
-                                   done.size(), previous.truncated ? " (a cut-off last line dropped)" : "");
+                                   done.size(),
+                                   previous.truncated ? " (a cut-off last line dropped)" : "");
     }
     // What the sweep leaves out, written before the first trial.
     if (previous.notes.empty()) {
@@ -326,8 +331,9 @@ int Main(const std::vector<std::string>& args) {
         "at 10 s, hetero 10 seeds at 150 s, and FCL on every scenario): see --paper.";
   }
   if (o.shard_count > 1) {
-    intro += absl::StrFormat(" This is shard %d of %d of sweep %s: merge the shards for the whole table.",
-                             o.shard_index, o.shard_count, r->sweep_id);
+    intro += absl::StrFormat(
+        " This is shard %d of %d of sweep %s: merge the shards for the whole table.", o.shard_index,
+        o.shard_count, r->sweep_id);
   }
   if (std::find(o.backends.begin(), o.backends.end(), "fcl") == o.backends.end()) {
     intro += " FCL did not run (not in --backends), so the vs-FCL columns are empty.";

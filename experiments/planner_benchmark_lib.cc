@@ -100,18 +100,42 @@ std::string PlannerTrial::Key() const {
   return TrialSpec{planner, scenario, backend, task, seed}.Key();
 }
 
+namespace {
+
+// The per-scenario defaults with the options' overrides on top.
+PlannerParams EffectiveParams(const PlannerBenchmarkOptions& o, const std::string& planner,
+                              const std::string& scenario) {
+  PlannerParams params = DefaultPlannerParams(planner, scenario);
+  if (auto it = o.param_overrides.find(planner); it != o.param_overrides.end()) {
+    for (const auto& [k, v] : it->second) params[k] = v;
+  }
+  return params;
+}
+
+}  // namespace
+
 std::string SweepDescription(const PlannerBenchmarkOptions& o) {
   std::vector<std::string> scenarios, limits, caps, params;
   for (const ScenarioSpec& s : o.scenarios) {
     scenarios.push_back(absl::StrFormat("%s-%d%s", s.name, s.size, s.obstacles ? "" : "-empty"));
   }
-  for (const auto& [name, limit] : o.time_limit) limits.push_back(absl::StrFormat("%s:%g", name, limit));
-  for (const auto& [name, cap] : o.max_robots_for_backend) caps.push_back(absl::StrFormat("%s:%d", name, cap));
-  for (const auto& [planner, p] : o.param_overrides) {
-    for (const auto& [k, v] : p) params.push_back(absl::StrFormat("%s.%s=%.17g", planner, k, v));
+  for (const auto& [name, limit] : o.time_limit)
+    limits.push_back(absl::StrFormat("%s:%g", name, limit));
+  for (const auto& [name, cap] : o.max_robots_for_backend)
+    caps.push_back(absl::StrFormat("%s:%d", name, cap));
+  // The parameters every planner runs with, per scenario family in the
+  // sweep: defaults and overrides, so a change of either is another sweep.
+  std::set<std::string> families;
+  for (const ScenarioSpec& s : o.scenarios) families.insert(s.name);
+  for (const std::string& planner : o.planners) {
+    for (const std::string& family : families) {
+      for (const auto& [k, v] : EffectiveParams(o, planner, family)) {
+        params.push_back(absl::StrFormat("%s@%s.%s=%.17g", planner, family, k, v));
+      }
+    }
   }
   return absl::StrFormat(
-      "planner_benchmark v1; planners=%s; scenarios=%s; backends=%s; time_limits=%s; "
+      "planner_benchmark v2; planners=%s; scenarios=%s; backends=%s; time_limits=%s; "
       "trials=cage:%dx%d,cross:%d,hetero:%d; task_seed=%d; seed=%d; max_robots=%s; params=%s; "
       "check=%d",
       absl::StrJoin(o.planners, ","), absl::StrJoin(scenarios, ","), absl::StrJoin(o.backends, ","),
@@ -228,8 +252,8 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
   const Clock::time_point start = Clock::now();
   if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count) {
     return absl::InvalidArgumentError(absl::StrFormat(
-        "shard %d of %d: the index must be in [0, shard_count) and shard_count >= 1",
-        o.shard_index, o.shard_count));
+        "shard %d of %d: the index must be in [0, shard_count) and shard_count >= 1", o.shard_index,
+        o.shard_count));
   }
   absl::StatusOr<TrialList> list = ListTrials(o);
   if (!list.ok()) return list.status();
@@ -269,11 +293,8 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
       }
       if (!planners.count(t->planner)) {
         const std::string& p = t->planner;
-        PlannerParams params = DefaultPlannerParams(p, spec.name);
-        if (auto it = o.param_overrides.find(p); it != o.param_overrides.end()) {
-          for (const auto& [k, v] : it->second) params[k] = v;
-        }
-        absl::StatusOr<std::unique_ptr<Planner>> made = MakePlanner(p, params);
+        absl::StatusOr<std::unique_ptr<Planner>> made =
+            MakePlanner(p, EffectiveParams(o, p, spec.name));
         if (!made.ok()) return made.status();
         planners[p] = *std::move(made);
       }
@@ -388,13 +409,13 @@ absl::Status WritePlannerTrialsCsv(const PlannerBenchmarkResult& r, const std::s
       "planner,scenario,backend,task,seed,solved,checked,wall_s,mv_ffc_s,primitive_s,"
       "iterations,nodes,primitive_calls,path_timesteps,path_length,status\n";
   for (const PlannerTrial& t : r.trials) {
-    out += CsvRow({t.planner, t.scenario, t.backend, absl::StrCat(t.task), absl::StrCat(t.seed),
-                   absl::StrCat(int(t.solved)), absl::StrCat(int(t.checked)),
-                   absl::StrFormat("%.9g", t.wall_seconds), absl::StrFormat("%.9g", t.mv_ffc_seconds),
-                   absl::StrFormat("%.9g", t.primitive_seconds), absl::StrCat(t.iterations),
-                   absl::StrCat(t.nodes), absl::StrCat(t.primitive_calls),
-                   absl::StrCat(t.path_timesteps), absl::StrFormat("%.9g", t.path_length),
-                   t.status});
+    out +=
+        CsvRow({t.planner, t.scenario, t.backend, absl::StrCat(t.task), absl::StrCat(t.seed),
+                absl::StrCat(int(t.solved)), absl::StrCat(int(t.checked)),
+                absl::StrFormat("%.9g", t.wall_seconds), absl::StrFormat("%.9g", t.mv_ffc_seconds),
+                absl::StrFormat("%.9g", t.primitive_seconds), absl::StrCat(t.iterations),
+                absl::StrCat(t.nodes), absl::StrCat(t.primitive_calls),
+                absl::StrCat(t.path_timesteps), absl::StrFormat("%.9g", t.path_length), t.status});
     out += '\n';
   }
   return WriteWholeFile(path, out);
@@ -419,8 +440,9 @@ std::string PlannerTrialJson(const PlannerTrial& t) {
 
 absl::Status WritePlannerTrialsJson(const PlannerBenchmarkResult& r, const std::string& path) {
   std::string out = "{\n  \"experiment\": \"planner_benchmark\",\n";
-  absl::StrAppend(&out, "  \"sweep_id\": ", JsonString(r.sweep_id), ",\n  \"sweep\": ",
-                  JsonString(r.sweep), ",\n  \"trials_in_sweep\": ", r.trials_in_sweep, ",\n");
+  absl::StrAppend(&out, "  \"sweep_id\": ", JsonString(r.sweep_id),
+                  ",\n  \"sweep\": ", JsonString(r.sweep),
+                  ",\n  \"trials_in_sweep\": ", r.trials_in_sweep, ",\n");
   out += "  \"time_limits\": {";
   bool first = true;
   for (const auto& [label, limit] : r.time_limits) {

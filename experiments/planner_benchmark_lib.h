@@ -62,8 +62,9 @@ struct PlannerBenchmarkOptions {
 };
 
 // The text that fixes a sweep's trial list and what each trial does (every
-// option but the shard), and its 64-bit FNV-1a hash in hex: shard files of
-// one sweep carry the same id.
+// option but the shard, and each planner's effective parameters per
+// scenario family), and its 64-bit FNV-1a hash in hex: shard files of one
+// sweep carry the same id.
 std::string SweepDescription(const PlannerBenchmarkOptions& options);
 std::string SweepId(const PlannerBenchmarkOptions& options);
 
@@ -92,12 +93,12 @@ struct PlannerTrial {
   // Summed over robots: the Euclidean length of each robot's path in its own
   // C-space (0 if unsolved).
   double path_length = 0;
-  bool checked = false;  // the solution passed CheckSolution
+  bool checked = false;     // the solution passed CheckSolution
   std::string Key() const;  // as TrialSpec::Key
 };
 
 struct PlannerBenchmarkResult {
-  std::string sweep_id, sweep;  // SweepId and SweepDescription of the options
+  std::string sweep_id, sweep;      // SweepId and SweepDescription of the options
   std::size_t trials_in_sweep = 0;  // every shard's trials together
   std::vector<PlannerTrial> trials;
   std::vector<std::string> notes;  // e.g. backends skipped, and why

@@ -95,11 +95,21 @@ std::string JsonEscape(absl::string_view s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           out += absl::StrFormat("\\u%04x", static_cast<int>(c));
@@ -121,7 +131,8 @@ std::string JsonNumber(double v) {
 absl::StatusOr<FlatJsonObject> ParseFlatJsonObject(absl::string_view line) {
   std::size_t k = 0;
   auto fail = [&](const std::string& what) {
-    return absl::InvalidArgumentError(absl::StrFormat("malformed JSON at column %d: %s", k + 1, what));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("malformed JSON at column %d: %s", k + 1, what));
   };
   auto skip_space = [&] {
     while (k < line.size() && (line[k] == ' ' || line[k] == '\t' || line[k] == '\r')) ++k;
@@ -137,22 +148,40 @@ absl::StatusOr<FlatJsonObject> ParseFlatJsonObject(absl::string_view line) {
       if (++k >= line.size()) return false;
       const char e = line[k++];
       switch (e) {
-        case '"': case '\\': case '/': *out += e; break;
-        case 'n': *out += '\n'; break;
-        case 't': *out += '\t'; break;
-        case 'r': *out += '\r'; break;
-        case 'b': *out += '\b'; break;
-        case 'f': *out += '\f'; break;
+        case '"':
+        case '\\':
+        case '/':
+          *out += e;
+          break;
+        case 'n':
+          *out += '\n';
+          break;
+        case 't':
+          *out += '\t';
+          break;
+        case 'r':
+          *out += '\r';
+          break;
+        case 'b':
+          *out += '\b';
+          break;
+        case 'f':
+          *out += '\f';
+          break;
         case 'u': {
           if (k + 4 > line.size()) return false;
           unsigned code = 0;
           for (int d = 0; d < 4; ++d) {
             const char h = line[k++];
             code <<= 4;
-            if (h >= '0' && h <= '9') code |= h - '0';
-            else if (h >= 'a' && h <= 'f') code |= h - 'a' + 10;
-            else if (h >= 'A' && h <= 'F') code |= h - 'A' + 10;
-            else return false;
+            if (h >= '0' && h <= '9')
+              code |= h - '0';
+            else if (h >= 'a' && h <= 'f')
+              code |= h - 'a' + 10;
+            else if (h >= 'A' && h <= 'F')
+              code |= h - 'A' + 10;
+            else
+              return false;
           }
           // Our writers escape only control characters this way; keep
           // anything else as UTF-8.
@@ -168,7 +197,8 @@ absl::StatusOr<FlatJsonObject> ParseFlatJsonObject(absl::string_view line) {
           }
           break;
         }
-        default: return false;
+        default:
+          return false;
       }
     }
     if (k >= line.size()) return false;

@@ -79,9 +79,9 @@ TEST(ReportWriterTest, JsonStringsRoundTripThroughTheParser) {
 }
 
 TEST(ReportWriterTest, MalformedJsonNamesTheProblem) {
-  for (const char* bad : {"", "{", "{\"a\": }", "{\"a\": 1,}", "{\"a\": [1]}", "{\"a\": {}}",
-                          "{\"a\": 1} x", "{\"a\": \"unterminated}", "{\"a\": 1, \"a\": 2}",
-                          "{\"a\": nope}", "{a: 1}"}) {
+  for (const char* bad :
+       {"", "{", "{\"a\": }", "{\"a\": 1,}", "{\"a\": [1]}", "{\"a\": {}}", "{\"a\": 1} x",
+        "{\"a\": \"unterminated}", "{\"a\": 1, \"a\": 2}", "{\"a\": nope}", "{a: 1}"}) {
     absl::StatusOr<FlatJsonObject> o = ParseFlatJsonObject(bad);
     EXPECT_FALSE(o.ok()) << bad;
     if (!o.ok()) {

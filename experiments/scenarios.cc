@@ -131,14 +131,15 @@ absl::StatusOr<Scenario> MakeScenario(const ScenarioSpec& spec) {
     s.label = absl::StrFormat("hetero-%d+%d", spec.size, 2 * spec.size);
     s.ee_region = HeteroCorridor();
   } else {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "unknown scenario '%s' (known: cage, cross, hetero)", spec.name));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("unknown scenario '%s' (known: cage, cross, hetero)", spec.name));
   }
   if (spec.name != "cage" && !spec.obstacles) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "scenario '%s' has no obstacles to remove: only cage has an empty variant", spec.name));
   }
-  absl::StatusOr<std::shared_ptr<const Team>> team = Team::Create(std::move(robots), std::move(env));
+  absl::StatusOr<std::shared_ptr<const Team>> team =
+      Team::Create(std::move(robots), std::move(env));
   if (!team.ok()) return team.status();
   s.team = *std::move(team);
   return s;

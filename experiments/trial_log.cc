@@ -19,8 +19,7 @@ std::string HeaderJson(const TrialLogHeader& h) {
   std::string out = absl::StrFormat(
       "{\"record\": \"sweep\", \"experiment\": \"planner_benchmark\", \"sweep_id\": %s, "
       "\"sweep\": %s, \"shard_index\": %d, \"shard_count\": %d, \"trials_in_sweep\": %d",
-      JsonString(h.sweep_id), JsonString(h.sweep), h.shard_index, h.shard_count,
-      h.trials_in_sweep);
+      JsonString(h.sweep_id), JsonString(h.sweep), h.shard_index, h.shard_count, h.trials_in_sweep);
   for (const auto& [label, limit] : h.time_limits) {
     absl::StrAppend(&out, ", ", JsonString(absl::StrCat(kTimeLimitPrefix, label)), ": ",
                     JsonNumber(limit));
@@ -51,7 +50,8 @@ class Fields {
       *out = NAN;
       return absl::OkStatus();
     }
-    if (v == nullptr || v->type != FlatJsonValue::Type::kNumber || !absl::SimpleAtod(v->text, out)) {
+    if (v == nullptr || v->type != FlatJsonValue::Type::kNumber ||
+        !absl::SimpleAtod(v->text, out)) {
       return Bad(key, "a number");
     }
     return absl::OkStatus();
@@ -59,7 +59,8 @@ class Fields {
   template <class Int>
   absl::Status Integer(const std::string& key, Int* out) const {
     const FlatJsonValue* v = Find(key);
-    if (v == nullptr || v->type != FlatJsonValue::Type::kNumber || !absl::SimpleAtoi(v->text, out)) {
+    if (v == nullptr || v->type != FlatJsonValue::Type::kNumber ||
+        !absl::SimpleAtoi(v->text, out)) {
       return Bad(key, "an integer");
     }
     return absl::OkStatus();
@@ -86,10 +87,10 @@ absl::Status ParseHeader(const FlatJsonObject& o, const std::string& where, Tria
     return absl::InvalidArgumentError(
         absl::StrFormat("%s: a log of '%s', not of planner_benchmark", where, experiment));
   }
-  for (absl::Status s : {f.String("sweep_id", &h->sweep_id), f.String("sweep", &h->sweep),
-                         f.Integer("shard_index", &h->shard_index),
-                         f.Integer("shard_count", &h->shard_count),
-                         f.Integer("trials_in_sweep", &h->trials_in_sweep)}) {
+  for (absl::Status s :
+       {f.String("sweep_id", &h->sweep_id), f.String("sweep", &h->sweep),
+        f.Integer("shard_index", &h->shard_index), f.Integer("shard_count", &h->shard_count),
+        f.Integer("trials_in_sweep", &h->trials_in_sweep)}) {
     if (!s.ok()) return s;
   }
   for (const auto& [key, value] : o) {
@@ -199,8 +200,8 @@ absl::StatusOr<std::unique_ptr<TrialLogWriter>> TrialLogWriter::Open(const std::
   absl::StatusOr<TrialLog> old = ReadTrialLog(path);
   if (old.ok() || old.status().code() != absl::StatusCode::kNotFound) {
     if (!resume) {
-      return absl::FailedPreconditionError(absl::StrFormat(
-          "'%s' exists: pass --resume to continue that run, or remove it", path));
+      return absl::FailedPreconditionError(
+          absl::StrFormat("'%s' exists: pass --resume to continue that run, or remove it", path));
     }
     if (!old.ok()) return old.status();
     const TrialLogHeader& h = old->header;
@@ -260,16 +261,16 @@ absl::StatusOr<PlannerBenchmarkResult> MergeTrialLogs(const std::vector<std::str
           first_path, path, first_path, merged.sweep, shard_count, path, h.sweep, h.shard_count));
     }
     if (auto [it, fresh] = shard_file.emplace(h.shard_index, path); !fresh) {
-      return absl::FailedPreconditionError(absl::StrFormat(
-          "'%s' and '%s' both hold shard %d of sweep %s", it->second, path, h.shard_index,
-          h.sweep_id));
+      return absl::FailedPreconditionError(
+          absl::StrFormat("'%s' and '%s' both hold shard %d of sweep %s", it->second, path,
+                          h.shard_index, h.sweep_id));
     }
     for (const auto& [label, limit] : h.time_limits) merged.time_limits[label] = limit;
     for (const std::string& note : log->notes) AddUnique(note, &seen_notes, &merged.notes);
     if (log->truncated) {
-      AddUnique(absl::StrFormat("%s: the last line was cut off (an interrupted run) and dropped",
-                                path),
-                &seen_notes, &merged.notes);
+      AddUnique(
+          absl::StrFormat("%s: the last line was cut off (an interrupted run) and dropped", path),
+          &seen_notes, &merged.notes);
     }
     for (PlannerTrial& t : log->trials) {
       if (auto [it, fresh] = trial_file.emplace(t.Key(), path); !fresh) {
@@ -291,8 +292,8 @@ absl::StatusOr<PlannerBenchmarkResult> MergeTrialLogs(const std::vector<std::str
     }
     merged.notes.push_back(absl::StrFormat(
         "%d of the sweep's %d trials are present (shards missing: %s)", merged.trials.size(),
-        merged.trials_in_sweep, missing.empty() ? "none; some shards are unfinished"
-                                                : absl::StrJoin(missing, ", ")));
+        merged.trials_in_sweep,
+        missing.empty() ? "none; some shards are unfinished" : absl::StrJoin(missing, ", ")));
   }
   return merged;
 }

@@ -3,9 +3,10 @@
 // trial it finished, `--resume` continues it, and the shards of a sweep run
 // on many machines merge into one result.
 //
-//   absl::StatusOr<TrialLogWriter> log = TrialLogWriter::Open(path, header, /*resume=*/false, &old);
-//   hooks.on_trial = [&](const PlannerTrial& t) { return log->Add(t); };
-//   absl::StatusOr<PlannerBenchmarkResult> all = MergeTrialLogs({"shard-0.jsonl", "shard-1.jsonl"});
+//   absl::StatusOr<TrialLogWriter> log = TrialLogWriter::Open(path, header, /*resume=*/false,
+//   &old); hooks.on_trial = [&](const PlannerTrial& t) { return log->Add(t); };
+//   absl::StatusOr<PlannerBenchmarkResult> all = MergeTrialLogs({"shard-0.jsonl",
+//   "shard-1.jsonl"});
 //
 // Line 1 is the header: {"record": "sweep", "sweep_id", "sweep" (the
 // description), "shard_index", "shard_count", "trials_in_sweep",

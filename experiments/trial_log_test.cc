@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/report_writer.h"
 #include "experiments/internal/status_test_util.h"
+#include "experiments/report_writer.h"
 #include "gtest/gtest.h"
 
 namespace vamrmp {
@@ -116,8 +116,8 @@ TEST(TrialLogTest, MergeRefusesOtherSweepsRepeatedShardsAndDuplicatedTrials) {
 
   // A broken line that is not the last is an error naming file and line.
   const std::size_t second = a0.find('\n') + 1;
-  ASSERT_TRUE(WriteWholeFile(Temp("broken.jsonl"), a0.substr(0, second) + "{\"record\": \n" +
-                                                       a0.substr(second))
+  ASSERT_TRUE(WriteWholeFile(Temp("broken.jsonl"),
+                             a0.substr(0, second) + "{\"record\": \n" + a0.substr(second))
                   .ok());
   r = MergeTrialLogs({Temp("broken.jsonl")});
   EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
@@ -136,8 +136,8 @@ TEST(TrialLogTest, ResumeKeepsFinishedTrialsAndSkipsThem) {
   // Interrupt after 7 trials: header, 7 trial lines, then half a line.
   std::size_t end = 0;
   for (int line = 0; line < 8; ++line) end = text.find('\n', end) + 1;
-  ASSERT_TRUE(WriteWholeFile(path, text.substr(0, end) + "{\"record\": \"trial\", \"planner\": \"pp")
-                  .ok());
+  ASSERT_TRUE(
+      WriteWholeFile(path, text.substr(0, end) + "{\"record\": \"trial\", \"planner\": \"pp").ok());
   // Strip the trailing newline WriteWholeFile adds to a line without one.
   {
     VAMRMP_ASSERT_OK_AND_ASSIGN(std::string cut, ReadWholeFile(path));

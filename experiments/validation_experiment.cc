@@ -5,8 +5,8 @@
 #include <memory>
 #include <utility>
 
-#include "absl/strings/str_cat.h"
 #include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
@@ -77,7 +77,8 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
     const ValidationExperimentOptions& o, std::ostream* progress,
     const ValidationExperimentHooks& hooks) {
   if (o.motions <= 0) {
-    return absl::InvalidArgumentError(absl::StrFormat("motions must be positive, got %d", o.motions));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("motions must be positive, got %d", o.motions));
   }
   if (o.methods.empty()) return absl::InvalidArgumentError("no methods to run");
   if (o.fcl_exhaustive_every <= 0) {
@@ -116,7 +117,8 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
             continue;
           }
         }
-        const uint64_t seed = Mix(o.seed ^ Mix(uint64_t(size) << 32 | uint64_t(obstacles) << 16 | k));
+        const uint64_t seed =
+            Mix(o.seed ^ Mix(uint64_t(size) << 32 | uint64_t(obstacles) << 16 | k));
         absl::StatusOr<std::vector<std::vector<float>>> a =
             SampleValidComposite(*s, Mix(seed), /*goal_region=*/true);
         if (!a.ok()) return a.status();
@@ -150,7 +152,8 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
             if (!skip) {
               ValidationBackend& backend = *backends.at(m.backend);
               const MvOptions mv{m.order, m.packing, /*check_environment=*/true, early};
-              const absl::StatusOr<bool> valid_run = backend.MotionValidation(*paths, mv, &run.effort);
+              const absl::StatusOr<bool> valid_run =
+                  backend.MotionValidation(*paths, mv, &run.effort);
               if (!valid_run.ok()) return valid_run.status();
               run.valid = *valid_run;
               // Same spheres, same answer: anything else is a bug, not noise.
@@ -164,8 +167,8 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
                 return absl::InternalError(absl::StrFormat(
                     "%s motion %d: fcl's exhaustive and early labels differ", s->label, k));
               }
-              run.seconds = MedianSeconds([&] { (void)backend.MotionValidation(*paths, mv); },
-                                          o.timing);
+              run.seconds =
+                  MedianSeconds([&] { (void)backend.MotionValidation(*paths, mv); }, o.timing);
             }
             runs.push_back(run);
           }
@@ -283,13 +286,14 @@ absl::Status WriteValidationCsv(const ValidationExperimentResult& r, const std::
       const auto& runs = early ? m.early : m.exhaustive;
       for (std::size_t k = 0; k < runs.size(); ++k) {
         if (runs[k].seconds < 0) continue;
-        out += CsvRow({m.setting, absl::StrCat(m.motion), absl::StrCat(m.timesteps),
-                       absl::StrCat(int(m.sphere_valid)),
-                       m.fcl_ran ? absl::StrCat(int(m.fcl_valid)) : std::string(""),
-                       r.options.methods[k].Name(), early ? "early" : "exhaustive",
-                       absl::StrFormat("%.9g", runs[k].seconds), absl::StrCat(int(runs[k].valid)),
-                       absl::StrCat(runs[k].effort.executed), absl::StrCat(runs[k].effort.available),
-                       absl::StrFormat("%.0f", m.nominal_pair_checks)});
+        out +=
+            CsvRow({m.setting, absl::StrCat(m.motion), absl::StrCat(m.timesteps),
+                    absl::StrCat(int(m.sphere_valid)),
+                    m.fcl_ran ? absl::StrCat(int(m.fcl_valid)) : std::string(""),
+                    r.options.methods[k].Name(), early ? "early" : "exhaustive",
+                    absl::StrFormat("%.9g", runs[k].seconds), absl::StrCat(int(runs[k].valid)),
+                    absl::StrCat(runs[k].effort.executed), absl::StrCat(runs[k].effort.available),
+                    absl::StrFormat("%.0f", m.nominal_pair_checks)});
         out += '\n';
       }
     }
@@ -300,12 +304,12 @@ absl::Status WriteValidationCsv(const ValidationExperimentResult& r, const std::
 absl::Status WriteValidationJson(const ValidationExperimentResult& r, const std::string& path) {
   std::string out = "{\n  \"experiment\": \"cage_validation\",\n";
   absl::StrAppend(&out, "  \"simd_target\": ", JsonString(r.simd_target), ",\n");
-  absl::StrAppend(&out, "  \"seed\": ", r.options.seed, ",\n  \"motions_per_setting\": ",
-                  r.options.motions, ",\n  \"fcl_exhaustive_every\": ",
-                  r.options.fcl_exhaustive_every, ",\n  \"wall_seconds\": ",
-                  JsonNumber(r.wall_seconds), ",\n  \"peak_flops\": ", JsonNumber(r.peak_flops),
-                  ",\n  \"peak_pair_checks_per_second\": ",
-                  JsonNumber(r.peak_pair_checks_per_second), ",\n");
+  absl::StrAppend(
+      &out, "  \"seed\": ", r.options.seed, ",\n  \"motions_per_setting\": ", r.options.motions,
+      ",\n  \"fcl_exhaustive_every\": ", r.options.fcl_exhaustive_every,
+      ",\n  \"wall_seconds\": ", JsonNumber(r.wall_seconds),
+      ",\n  \"peak_flops\": ", JsonNumber(r.peak_flops),
+      ",\n  \"peak_pair_checks_per_second\": ", JsonNumber(r.peak_pair_checks_per_second), ",\n");
   // The table's rows, for experiments/plots.py.
   out += "  \"summary\": [\n";
   const std::vector<ValidationSummaryRow> rows = ValidationSummaryRows(r);
@@ -314,11 +318,11 @@ absl::Status WriteValidationJson(const ValidationExperimentResult& r, const std:
     absl::StrAppend(
         &out, "    {\"setting\": ", JsonString(row.setting), ", \"mode\": \"",
         row.early ? "early" : "exhaustive", "\", \"method\": ", JsonString(row.method),
-        ", \"valid\": ", row.valid, ", \"motions\": ", row.motions, ", \"motions_used\": ",
-        row.motions_used, ", \"fcl_disagrees\": ", row.fcl_disagrees, ", \"fcl_labels\": ",
-        row.fcl_labels, ", \"seconds\": ", JsonNumber(row.seconds), ", \"vs_fcl\": ",
-        JsonNumber(row.vs_fcl), ", \"vs_ss\": ", JsonNumber(row.vs_ss), ", \"effort\": ",
-        JsonNumber(row.effort), "}", k + 1 < rows.size() ? ",\n" : "\n");
+        ", \"valid\": ", row.valid, ", \"motions\": ", row.motions,
+        ", \"motions_used\": ", row.motions_used, ", \"fcl_disagrees\": ", row.fcl_disagrees,
+        ", \"fcl_labels\": ", row.fcl_labels, ", \"seconds\": ", JsonNumber(row.seconds),
+        ", \"vs_fcl\": ", JsonNumber(row.vs_fcl), ", \"vs_ss\": ", JsonNumber(row.vs_ss),
+        ", \"effort\": ", JsonNumber(row.effort), "}", k + 1 < rows.size() ? ",\n" : "\n");
   }
   out += "  ],\n  \"runs\": [\n";
   bool first = true;
@@ -330,12 +334,13 @@ absl::Status WriteValidationJson(const ValidationExperimentResult& r, const std:
         absl::StrAppend(
             &out, first ? "" : ",\n", "    {\"setting\": ", JsonString(m.setting),
             ", \"motion\": ", m.motion, ", \"timesteps\": ", m.timesteps,
-            ", \"sphere_valid\": ", m.sphere_valid ? "true" : "false", ", \"fcl_valid\": ",
-            m.fcl_ran ? (m.fcl_valid ? "true" : "false") : "null", ", \"method\": ",
-            JsonString(r.options.methods[k].Name()), ", \"mode\": \"",
+            ", \"sphere_valid\": ", m.sphere_valid ? "true" : "false",
+            ", \"fcl_valid\": ", m.fcl_ran ? (m.fcl_valid ? "true" : "false") : "null",
+            ", \"method\": ", JsonString(r.options.methods[k].Name()), ", \"mode\": \"",
             early ? "early" : "exhaustive", "\", \"seconds\": ", JsonNumber(runs[k].seconds),
-            ", \"valid\": ", runs[k].valid ? "true" : "false", ", \"executed\": ",
-            runs[k].effort.executed, ", \"available\": ", runs[k].effort.available,
+            ", \"valid\": ", runs[k].valid ? "true" : "false",
+            ", \"executed\": ", runs[k].effort.executed,
+            ", \"available\": ", runs[k].effort.available,
             ", \"nominal_pair_checks\": ", absl::StrFormat("%.0f", m.nominal_pair_checks), "}");
         first = false;
       }
@@ -361,7 +366,8 @@ std::string ValidationRunDescription(const ValidationExperimentOptions& o) {
       "cage_validation v1; sizes=%s; obstacles=%s; motions=%d; seed=%d; methods=%s; early=%d; "
       "exhaustive=%d; fcl_exhaustive_every=%d; samples=%d; simd_target=%s",
       absl::StrJoin(o.sizes, ","),
-      absl::StrJoin(o.obstacles, ",", [](std::string* out, bool b) { out->append(b ? "on" : "off"); }),
+      absl::StrJoin(o.obstacles, ",",
+                    [](std::string* out, bool b) { out->append(b ? "on" : "off"); }),
       o.motions, o.seed, absl::StrJoin(methods, ","), o.early_termination, o.exhaustive,
       o.fcl_exhaustive_every, o.timing.samples, ActiveSimdTargetName());
 }
@@ -375,20 +381,19 @@ std::string MotionRecordJson(const ValidationExperimentOptions& o, const MotionR
   std::string out = absl::StrCat(
       "{\"record\": \"motion\", \"setting\": ", JsonString(m.setting), ", \"motion\": ", m.motion,
       ", \"timesteps\": ", m.timesteps, ", \"sphere_valid\": ", m.sphere_valid ? "true" : "false",
-      ", \"fcl_ran\": ", m.fcl_ran ? "true" : "false", ", \"fcl_valid\": ",
-      m.fcl_valid ? "true" : "false", ", \"nominal_pair_checks\": ",
-      absl::StrFormat("%.17g", m.nominal_pair_checks));
+      ", \"fcl_ran\": ", m.fcl_ran ? "true" : "false",
+      ", \"fcl_valid\": ", m.fcl_valid ? "true" : "false",
+      ", \"nominal_pair_checks\": ", absl::StrFormat("%.17g", m.nominal_pair_checks));
   for (const bool early : {true, false}) {
     const std::vector<MethodRun>& runs = early ? m.early : m.exhaustive;
     for (std::size_t k = 0; k < runs.size() && k < o.methods.size(); ++k) {
-      absl::StrAppend(&out, ", ", JsonString(RunKey(early, o.methods[k], "seconds")), ": ",
-                      absl::StrFormat("%.17g", runs[k].seconds), ", ",
-                      JsonString(RunKey(early, o.methods[k], "valid")), ": ",
-                      runs[k].valid ? "true" : "false", ", ",
-                      JsonString(RunKey(early, o.methods[k], "executed")), ": ",
-                      runs[k].effort.executed, ", ",
-                      JsonString(RunKey(early, o.methods[k], "available")), ": ",
-                      runs[k].effort.available);
+      absl::StrAppend(
+          &out, ", ", JsonString(RunKey(early, o.methods[k], "seconds")), ": ",
+          absl::StrFormat("%.17g", runs[k].seconds), ", ",
+          JsonString(RunKey(early, o.methods[k], "valid")), ": ", runs[k].valid ? "true" : "false",
+          ", ", JsonString(RunKey(early, o.methods[k], "executed")), ": ", runs[k].effort.executed,
+          ", ", JsonString(RunKey(early, o.methods[k], "available")), ": ",
+          runs[k].effort.available);
     }
   }
   return out + "}";
@@ -407,7 +412,8 @@ absl::StatusOr<std::map<std::pair<std::string, int>, MotionRecord>> ReadMotionLo
     const std::string where = absl::StrFormat("%s line %d", path, n + 1);
     absl::StatusOr<FlatJsonObject> obj = ParseFlatJsonObject(lines[n]);
     if (!obj.ok() && last && have_header) break;
-    if (!obj.ok()) return absl::InvalidArgumentError(absl::StrCat(where, ": ", obj.status().message()));
+    if (!obj.ok())
+      return absl::InvalidArgumentError(absl::StrCat(where, ": ", obj.status().message()));
     auto text_of = [&](const std::string& key, FlatJsonValue::Type type,
                        std::string* out) -> absl::Status {
       auto it = obj->find(key);
@@ -454,11 +460,11 @@ absl::StatusOr<std::map<std::pair<std::string, int>, MotionRecord>> ReadMotionLo
       return absl::OkStatus();
     };
     double motion = 0, timesteps = 0;
-    for (absl::Status st : {text_of("setting", FlatJsonValue::Type::kString, &m.setting),
-                            number("motion", &motion), number("timesteps", &timesteps),
-                            boolean("sphere_valid", &m.sphere_valid), boolean("fcl_ran", &m.fcl_ran),
-                            boolean("fcl_valid", &m.fcl_valid),
-                            number("nominal_pair_checks", &m.nominal_pair_checks)}) {
+    for (absl::Status st :
+         {text_of("setting", FlatJsonValue::Type::kString, &m.setting), number("motion", &motion),
+          number("timesteps", &timesteps), boolean("sphere_valid", &m.sphere_valid),
+          boolean("fcl_ran", &m.fcl_ran), boolean("fcl_valid", &m.fcl_valid),
+          number("nominal_pair_checks", &m.nominal_pair_checks)}) {
       if (!st.ok()) return st;
     }
     m.motion = static_cast<int>(motion);

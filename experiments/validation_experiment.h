@@ -79,7 +79,7 @@ struct ValidationExperimentResult {
   ValidationExperimentOptions options;
   std::vector<MotionRecord> motions;
   std::vector<std::string> settings;  // in run order
-  std::string simd_target;             // the SIMD target "vamrmp" ran on
+  std::string simd_target;            // the SIMD target "vamrmp" ran on
   double wall_seconds = 0;
   // This core's measured FMA throughput on that target (simd/peak.h), and
   // the sphere-pair tests per second it would allow at
@@ -124,15 +124,15 @@ absl::StatusOr<std::map<std::pair<std::string, int>, MotionRecord>> ReadMotionLo
 // One row of the paper's validation table, as numbers (NaN where a
 // reference did not run).
 struct ValidationSummaryRow {
-  std::string setting;  // "cage-4", "cage-4-empty", ...
-  bool early = true;    // early termination, else exhaustive
-  std::string method;   // ValidationMethod::Name()
+  std::string setting;         // "cage-4", "cage-4-empty", ...
+  bool early = true;           // early termination, else exhaustive
+  std::string method;          // ValidationMethod::Name()
   int valid = 0, motions = 0;  // the sphere model's valid/total
   int fcl_disagrees = 0, fcl_labels = 0;
-  int motions_used = 0;  // motions this row's sums cover (FCL may be subsampled)
-  double seconds = 0;    // summed median time over those motions
-  double vs_fcl = 0, vs_ss = 0;  // ratios of summed times
-  double effort = 0;             // executed / available checks
+  int motions_used = 0;               // motions this row's sums cover (FCL may be subsampled)
+  double seconds = 0;                 // summed median time over those motions
+  double vs_fcl = 0, vs_ss = 0;       // ratios of summed times
+  double effort = 0;                  // executed / available checks
   double pair_checks_per_second = 0;  // exhaustive rows only
 };
 std::vector<ValidationSummaryRow> ValidationSummaryRows(const ValidationExperimentResult& r);

@@ -44,9 +44,9 @@ TEST(ValidationExperimentTest, TinyRunProducesTheTable) {
   }
   const MarkdownTable t = ValidationSummaryTable(*r);
   EXPECT_EQ(t.rows(), 2u * 2u * o.methods.size());
-  EXPECT_EQ(t.header(), (std::vector<std::string>{"setting", "mode", "method", "valid/total",
-                                                  "FCL disagrees", "time (ms)", "vs FCL",
-                                                  "vs SS", "effort", "pair checks/s"}));
+  EXPECT_EQ(t.header(),
+            (std::vector<std::string>{"setting", "mode", "method", "valid/total", "FCL disagrees",
+                                      "time (ms)", "vs FCL", "vs SS", "effort", "pair checks/s"}));
   EXPECT_EQ(t.cells()[0][2], "combined-rake");
   EXPECT_EQ(t.cells()[0][6].back(), 'x') << "a speedup over FCL";
 
@@ -88,7 +88,8 @@ TEST(ValidationExperimentTest, MotionLogResumesAnInterruptedRun) {
     lines.push_back(MotionRecordJson(o, m));
     return absl::OkStatus();
   };
-  const absl::StatusOr<ValidationExperimentResult> full = RunValidationExperiment(o, nullptr, record);
+  const absl::StatusOr<ValidationExperimentResult> full =
+      RunValidationExperiment(o, nullptr, record);
   ASSERT_TRUE(full.ok()) << full.status();
   ASSERT_EQ(lines.size(), 1u + 6u);
   // Interrupted after 4 motions, in the middle of the fifth line.
@@ -114,7 +115,8 @@ TEST(ValidationExperimentTest, MotionLogResumesAnInterruptedRun) {
     ++measured;
     return absl::OkStatus();
   };
-  const absl::StatusOr<ValidationExperimentResult> resumed = RunValidationExperiment(o, nullptr, resume);
+  const absl::StatusOr<ValidationExperimentResult> resumed =
+      RunValidationExperiment(o, nullptr, resume);
   ASSERT_TRUE(resumed.ok()) << resumed.status();
   EXPECT_EQ(measured, 2);
   ASSERT_EQ(resumed->motions.size(), full->motions.size());

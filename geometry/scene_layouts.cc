@@ -69,8 +69,8 @@ absl::StatusOr<std::vector<Pose>> CageMounts(int num_robots) {
   std::vector<Pose> mounts;
   switch (num_robots) {
     case 4:
-      mounts = {CageSideMount(0, 0, false), CageSideMount(2, 0, false),
-                CageSideMount(1, 0, true), CageSideMount(3, 0, true)};
+      mounts = {CageSideMount(0, 0, false), CageSideMount(2, 0, false), CageSideMount(1, 0, true),
+                CageSideMount(3, 0, true)};
       break;
     case 8:
       for (const bool ceiling : {false, true}) {

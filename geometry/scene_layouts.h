@@ -23,8 +23,8 @@ namespace vamrmp {
 struct AxisAlignedBox {
   Vector3 lower, upper;
   bool Contains(const Vector3& p) const {
-    return p.x >= lower.x && p.x <= upper.x && p.y >= lower.y && p.y <= upper.y &&
-           p.z >= lower.z && p.z <= upper.z;
+    return p.x >= lower.x && p.x <= upper.x && p.y >= lower.y && p.y <= upper.y && p.z >= lower.z &&
+           p.z <= upper.z;
   }
 };
 
@@ -86,7 +86,7 @@ absl::StatusOr<std::vector<PlanarStartGoal>> CrossStartsAndGoals(int num_robots)
 
 // ---- Heterogeneous -----------------------------------------------------------
 
-inline constexpr float kHeteroRowY = 0.7f;       // Panda rows at y = +-0.7
+inline constexpr float kHeteroRowY = 0.7f;         // Panda rows at y = +-0.7
 inline constexpr float kHeteroRowHalfSpan = 0.9f;  // evenly over x in [-0.9, 0.9]
 inline constexpr float kHeteroSphereRadius = 0.06f;
 

@@ -111,8 +111,7 @@ TEST(CrossTest, RowsSwapHeadOnWithoutTouchingAtTheStart) {
       EXPECT_LE(std::fabs(r.start_x) + kCrossRobotRadius, kCrossBound);
       for (std::size_t j = 0; j < i; ++j) {
         const auto& o = (*robots)[j];
-        EXPECT_GT(std::hypot(r.start_x - o.start_x, r.start_y - o.start_y),
-                  2 * kCrossRobotRadius);
+        EXPECT_GT(std::hypot(r.start_x - o.start_x, r.start_y - o.start_y), 2 * kCrossRobotRadius);
       }
     }
   }

@@ -16,8 +16,8 @@
 #define VAMRMP_ASSERT_OK_AND_ASSIGN(lhs, rexpr) \
   VAMRMP_ASSERT_OK_AND_ASSIGN_IMPL(VAMRMP_STATUS_TEST_CONCAT(statusor_, __LINE__), lhs, rexpr)
 
-#define VAMRMP_ASSERT_OK_AND_ASSIGN_IMPL(tmp, lhs, rexpr) \
-  auto tmp = (rexpr);                                     \
+#define VAMRMP_ASSERT_OK_AND_ASSIGN_IMPL(tmp, lhs, rexpr)  \
+  auto tmp = (rexpr);                                      \
   ASSERT_TRUE(tmp.ok()) << #rexpr << ": " << tmp.status(); \
   lhs = *std::move(tmp)
 

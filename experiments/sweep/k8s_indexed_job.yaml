@@ -19,7 +19,7 @@ spec:
   completionMode: Indexed
   completions: 64
   parallelism: 16
-  backoffLimitPerIndex: 3
+  backoffLimitPerIndex: 3  # Kubernetes 1.29+; on older clusters use backoffLimit
   template:
     spec:
       restartPolicy: Never
