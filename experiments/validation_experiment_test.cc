@@ -12,16 +12,23 @@
 namespace vamrmp {
 namespace {
 
-// A tiny run of the main job: the table has a row per (setting, mode,
-// method) and the paper's columns, every method ran on every motion, and the
-// SIMD variants label every motion exactly as the scalar sphere checker.
-TEST(ValidationExperimentTest, TinyRunProducesTheTable) {
+// Three motions per setting on the 4-Panda cage, with and without
+// obstacles, timed once each.
+ValidationExperimentOptions TinyOptions() {
   ValidationExperimentOptions o;
   o.sizes = {4};
   o.obstacles = {true, false};
   o.motions = 3;
   o.timing.samples = 1;
   o.timing.min_sample_seconds = 1e-6;
+  return o;
+}
+
+// A tiny run of the main job: the table has a row per (setting, mode,
+// method) and the paper's columns, every method ran on every motion, and the
+// SIMD variants label every motion exactly as the scalar sphere checker.
+TEST(ValidationExperimentTest, TinyRunProducesTheTable) {
+  ValidationExperimentOptions o = TinyOptions();
   const absl::StatusOr<ValidationExperimentResult> r = RunValidationExperiment(o, nullptr);
   ASSERT_TRUE(r.ok()) << r.status();
   ASSERT_EQ(r->motions.size(), 6u);
@@ -75,12 +82,7 @@ TEST(ValidationExperimentTest, RejectsBadOptions) {
 // An interrupted run's motion log gives back every motion it holds, bit for
 // bit; a resumed run measures only the rest and tabulates the same labels.
 TEST(ValidationExperimentTest, MotionLogResumesAnInterruptedRun) {
-  ValidationExperimentOptions o;
-  o.sizes = {4};
-  o.obstacles = {true, false};
-  o.motions = 3;
-  o.timing.samples = 1;
-  o.timing.min_sample_seconds = 1e-6;
+  ValidationExperimentOptions o = TinyOptions();
   o.fcl_exhaustive_every = 2;  // some runs are skipped (seconds -1): they round-trip too
   std::vector<std::string> lines = {MotionLogHeader(o)};
   ValidationExperimentHooks record;
