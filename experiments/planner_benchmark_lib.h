@@ -1,4 +1,4 @@
-// The planner benchmark (paper Sec. IV-C, DESIGN.md section 8): every
+// The planner benchmark (paper Sec. IV-C; docs/architecture.md): every
 // planner x scenario x backend on the same seeded tasks, with the paper's
 // summary (solved k/N, solved under 1 s, median successful runtime, median
 // MV+FFC share, paired geometric-mean speedups over FCL and SS) and every

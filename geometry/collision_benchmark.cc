@@ -1,4 +1,4 @@
-// SphereVsEnvironment over the Panda Cage obstacles (DESIGN.md section 7:
+// SphereVsEnvironment over the Panda Cage obstacles (geometry/scene_layouts.h:
 // 4 posts of radius 0.025, 8 rails of radius 0.02, all cylinders) against a
 // one-lane scalar loop built without auto-vectorisation.
 //

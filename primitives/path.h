@@ -1,7 +1,7 @@
 // Robot paths on the paper's time grid, and composite straight-line motions.
 //
 // Every robot moves at most 1/128 units of Euclidean distance in its own
-// C-space per timestep (DESIGN.md section 4). A composite motion from q_a to
+// C-space per timestep (docs/architecture.md). A composite motion from q_a to
 // q_b lasts T = max_i ceil(128 * |q_b^i - q_a^i|) timesteps (at least 1);
 // every robot is time-scaled to start and finish with the others, so robot i
 // is at q_a^i + (t / T) (q_b^i - q_a^i) at t = 0..T: a path of T + 1 states.

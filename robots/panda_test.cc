@@ -35,7 +35,7 @@ std::array<float, kPandaDof> RandomConfig(std::mt19937& rng) {
   return q;
 }
 
-// The DH table of panda.md as numbers, independent of panda_spheres.h:
+// The DH table of docs/architecture.md as numbers, independent of panda_spheres.h:
 // Rot_x(alpha) Trans_x(a) Rot_z(q) Trans_z(d), in double.
 Eigen::Isometry3d DhLink(double a, double d, double alpha, double q) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();

@@ -16,7 +16,7 @@
 
 namespace vamrmp {
 
-// Defaults: the Mobile Cross bounds [-5, 5]^2 of DESIGN.md section 7.
+// Defaults: the Mobile Cross bounds [-5, 5]^2 (geometry/scene_layouts.h).
 absl::StatusOr<RobotModel> MobileSphereModel(float radius,
                                              std::array<float, 2> lower = {-5.0f, -5.0f},
                                              std::array<float, 2> upper = {5.0f, 5.0f});

@@ -17,7 +17,7 @@
 namespace vamrmp {
 namespace {
 
-// The Panda's modified-DH chain (panda.md), in double, giving the pose in
+// The Panda's modified-DH chain (docs/architecture.md), in double, giving the pose in
 // the base frame of each frame the sphere table uses: DH link frames 0..7 and
 // frame 8, the hand's orientation (frame 7 turned -pi/4 about z7) at o7.
 constexpr int kPandaFrames = 9;

@@ -5,7 +5,7 @@
 //   constexpr auto& s = vamrmp::panda_internal::kSpheres[12];  // frame, x, y, z, r
 //   constexpr auto& b = vamrmp::panda_internal::kGroupBounds[2];
 //
-// Our own model, built from the public facts in /work/shared/reference/panda.md
+// Our own model, built from Franka's public data (docs/architecture.md, "The Panda model")
 // (DH table, link envelopes, hand size); no mesh or third-party sphere file
 // was used. How it was built:
 //  * Frame f (0..7) is DH link frame f of the modified (Craig) convention;
