@@ -1,13 +1,16 @@
 #include "experiments/validation_experiment.h"
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <utility>
 
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "experiments/report_writer.h"
 #include "experiments/scenarios.h"
 #include "primitives/backends.h"
 #include "simd/peak.h"
@@ -43,12 +46,6 @@ double NominalPairChecks(const Team& team, std::size_t timesteps) {
   return per_t * static_cast<double>(timesteps);
 }
 
-std::string Ratio(double num, double den) {
-  if (num <= 0 || den <= 0) return "-";
-  const double r = num / den;
-  return r >= 100 ? absl::StrFormat("%.0fx", r) : absl::StrFormat("%.1fx", r);
-}
-
 }  // namespace
 
 std::string ValidationMethod::Name() const {
@@ -77,9 +74,11 @@ absl::StatusOr<ValidationMethod> ParseValidationMethod(const std::string& name) 
 }
 
 absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
-    const ValidationExperimentOptions& o, std::ostream* progress) {
+    const ValidationExperimentOptions& o, std::ostream* progress,
+    const ValidationExperimentHooks& hooks) {
   if (o.motions <= 0) {
-    return absl::InvalidArgumentError(absl::StrFormat("motions must be positive, got %d", o.motions));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("motions must be positive, got %d", o.motions));
   }
   if (o.methods.empty()) return absl::InvalidArgumentError("no methods to run");
   if (o.fcl_exhaustive_every <= 0) {
@@ -110,7 +109,16 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
       int valid = 0;
       const Clock::time_point setting_start = Clock::now();
       for (int k = 0; k < o.motions; ++k) {
-        const uint64_t seed = Mix(o.seed ^ Mix(uint64_t(size) << 32 | uint64_t(obstacles) << 16 | k));
+        if (hooks.done != nullptr) {
+          auto it = hooks.done->find({s->label, k});
+          if (it != hooks.done->end()) {
+            valid += it->second.sphere_valid;
+            result.motions.push_back(it->second);
+            continue;
+          }
+        }
+        const uint64_t seed =
+            Mix(o.seed ^ Mix(uint64_t(size) << 32 | uint64_t(obstacles) << 16 | k));
         absl::StatusOr<std::vector<std::vector<float>>> a =
             SampleValidComposite(*s, Mix(seed), /*goal_region=*/true);
         if (!a.ok()) return a.status();
@@ -125,11 +133,15 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
         rec.motion = k;
         rec.timesteps = MaxTimesteps(*paths);
         rec.nominal_pair_checks = NominalPairChecks(*s->team, rec.timesteps);
-        rec.sphere_valid = *backends["ss"]->MotionValidation(*paths);
+        const absl::StatusOr<bool> sphere_valid = backends.at("ss")->MotionValidation(*paths);
+        if (!sphere_valid.ok()) return sphere_valid.status();
+        rec.sphere_valid = *sphere_valid;
         valid += rec.sphere_valid;
         if (backends.count("fcl")) {
+          const absl::StatusOr<bool> fcl_valid = backends.at("fcl")->MotionValidation(*paths);
+          if (!fcl_valid.ok()) return fcl_valid.status();
           rec.fcl_ran = true;
-          rec.fcl_valid = *backends["fcl"]->MotionValidation(*paths);
+          rec.fcl_valid = *fcl_valid;
         }
         for (const bool early : {true, false}) {
           if (early ? !o.early_termination : !o.exhaustive) continue;
@@ -138,9 +150,12 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
             MethodRun run;
             const bool skip = !early && m.backend == "fcl" && k % o.fcl_exhaustive_every != 0;
             if (!skip) {
-              ValidationBackend& backend = *backends[m.backend];
+              ValidationBackend& backend = *backends.at(m.backend);
               const MvOptions mv{m.order, m.packing, /*check_environment=*/true, early};
-              run.valid = *backend.MotionValidation(*paths, mv, &run.effort);
+              const absl::StatusOr<bool> valid_run =
+                  backend.MotionValidation(*paths, mv, &run.effort);
+              if (!valid_run.ok()) return valid_run.status();
+              run.valid = *valid_run;
               // Same spheres, same answer: anything else is a bug, not noise.
               if (m.backend != "fcl" && run.valid != rec.sphere_valid) {
                 return absl::InternalError(absl::StrFormat(
@@ -152,11 +167,14 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
                 return absl::InternalError(absl::StrFormat(
                     "%s motion %d: fcl's exhaustive and early labels differ", s->label, k));
               }
-              run.seconds = MedianSeconds([&] { (void)backend.MotionValidation(*paths, mv); },
-                                          o.timing);
+              run.seconds =
+                  MedianSeconds([&] { (void)backend.MotionValidation(*paths, mv); }, o.timing);
             }
             runs.push_back(run);
           }
+        }
+        if (hooks.on_motion) {
+          if (absl::Status st = hooks.on_motion(rec); !st.ok()) return st;
         }
         result.motions.push_back(std::move(rec));
         if (progress != nullptr && ((k + 1) % 10 == 0 || k + 1 == o.motions)) {
@@ -172,15 +190,14 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
   return result;
 }
 
-MarkdownTable ValidationSummaryTable(const ValidationExperimentResult& r) {
+std::vector<ValidationSummaryRow> ValidationSummaryRows(const ValidationExperimentResult& r) {
   const auto& methods = r.options.methods;
   int fcl_index = -1, ss_index = -1;
   for (std::size_t k = 0; k < methods.size(); ++k) {
     if (methods[k].backend == "fcl") fcl_index = static_cast<int>(k);
     if (methods[k].backend == "ss") ss_index = static_cast<int>(k);
   }
-  MarkdownTable t({"setting", "mode", "method", "valid/total", "FCL disagrees", "time (ms)",
-                   "vs FCL", "vs SS", "effort", "pair checks/s"});
+  std::vector<ValidationSummaryRow> rows;
   for (const std::string& setting : r.settings) {
     std::vector<const MotionRecord*> recs;
     for (const MotionRecord& m : r.motions) {
@@ -194,9 +211,6 @@ MarkdownTable ValidationSummaryTable(const ValidationExperimentResult& r) {
         disagree += m->fcl_valid != m->sphere_valid;
       }
     }
-    const std::string valid_cell = absl::StrFormat("%d/%d", valid, recs.size());
-    const std::string disagree_cell =
-        fcl_labels ? absl::StrFormat("%d/%d", disagree, fcl_labels) : std::string("-");
     for (const bool early : {true, false}) {
       if (early ? !r.options.early_termination : !r.options.exhaustive) continue;
       for (std::size_t k = 0; k < methods.size(); ++k) {
@@ -217,79 +231,265 @@ MarkdownTable ValidationSummaryTable(const ValidationExperimentResult& r) {
           available += runs[k].effort.available;
           nominal += m->nominal_pair_checks;
         }
-        std::string name = methods[k].Name();
-        if (used < static_cast<int>(recs.size())) {
-          name += absl::StrFormat(" (%d of %d motions)", used, recs.size());
-        }
-        t.AddRow({setting, early ? "early" : "exhaustive", name, valid_cell, disagree_cell,
-                  absl::StrFormat("%.3f", 1e3 * time), Ratio(fcl, time), Ratio(ss, time),
-                  available ? absl::StrFormat("%.3f", double(executed) / double(available))
-                            : std::string("-"),
-                  early || time <= 0 ? std::string("-") : absl::StrFormat("%.3g", nominal / time)});
+        ValidationSummaryRow row;
+        row.setting = setting;
+        row.early = early;
+        row.method = methods[k].Name();
+        row.valid = valid;
+        row.motions = static_cast<int>(recs.size());
+        row.fcl_labels = fcl_labels;
+        row.fcl_disagrees = disagree;
+        row.motions_used = used;
+        row.seconds = time;
+        row.vs_fcl = fcl > 0 && time > 0 ? fcl / time : NAN;
+        row.vs_ss = ss > 0 && time > 0 ? ss / time : NAN;
+        row.effort = available ? double(executed) / double(available) : NAN;
+        row.pair_checks_per_second = !early && time > 0 ? nominal / time : NAN;
+        rows.push_back(row);
       }
     }
+  }
+  return rows;
+}
+
+MarkdownTable ValidationSummaryTable(const ValidationExperimentResult& r) {
+  MarkdownTable t({"setting", "mode", "method", "valid/total", "FCL disagrees", "time (ms)",
+                   "vs FCL", "vs SS", "effort", "pair checks/s"});
+  auto ratio = [](double x) {
+    if (!(x > 0)) return std::string("-");
+    return x >= 100 ? absl::StrFormat("%.0fx", x) : absl::StrFormat("%.1fx", x);
+  };
+  for (const ValidationSummaryRow& row : ValidationSummaryRows(r)) {
+    std::string name = row.method;
+    if (row.motions_used < row.motions) {
+      name += absl::StrFormat(" (%d of %d motions)", row.motions_used, row.motions);
+    }
+    t.AddRow({row.setting, row.early ? "early" : "exhaustive", name,
+              absl::StrFormat("%d/%d", row.valid, row.motions),
+              row.fcl_labels ? absl::StrFormat("%d/%d", row.fcl_disagrees, row.fcl_labels)
+                             : std::string("-"),
+              absl::StrFormat("%.3f", 1e3 * row.seconds), ratio(row.vs_fcl), ratio(row.vs_ss),
+              std::isnan(row.effort) ? std::string("-") : absl::StrFormat("%.3f", row.effort),
+              std::isnan(row.pair_checks_per_second)
+                  ? std::string("-")
+                  : absl::StrFormat("%.3g", row.pair_checks_per_second)});
   }
   return t;
 }
 
 absl::Status WriteValidationCsv(const ValidationExperimentResult& r, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) return absl::InvalidArgumentError(absl::StrFormat("cannot write '%s'", path));
-  out << "setting,motion,timesteps,sphere_valid,fcl_valid,method,mode,seconds,valid,executed,"
-         "available,nominal_pair_checks\n";
+  std::string out =
+      "setting,motion,timesteps,sphere_valid,fcl_valid,method,mode,seconds,valid,executed,"
+      "available,nominal_pair_checks\n";
   for (const MotionRecord& m : r.motions) {
     for (const bool early : {true, false}) {
       const auto& runs = early ? m.early : m.exhaustive;
       for (std::size_t k = 0; k < runs.size(); ++k) {
         if (runs[k].seconds < 0) continue;
-        out << absl::StrFormat("%s,%d,%d,%d,%s,%s,%s,%.9g,%d,%d,%d,%.0f\n", m.setting, m.motion,
-                               m.timesteps, m.sphere_valid,
-                               m.fcl_ran ? std::to_string(m.fcl_valid) : std::string(""),
-                               r.options.methods[k].Name(), early ? "early" : "exhaustive",
-                               runs[k].seconds, runs[k].valid, runs[k].effort.executed,
-                               runs[k].effort.available, m.nominal_pair_checks);
+        out +=
+            CsvRow({m.setting, absl::StrCat(m.motion), absl::StrCat(m.timesteps),
+                    absl::StrCat(int(m.sphere_valid)),
+                    m.fcl_ran ? absl::StrCat(int(m.fcl_valid)) : std::string(""),
+                    r.options.methods[k].Name(), early ? "early" : "exhaustive",
+                    absl::StrFormat("%.9g", runs[k].seconds), absl::StrCat(int(runs[k].valid)),
+                    absl::StrCat(runs[k].effort.executed), absl::StrCat(runs[k].effort.available),
+                    absl::StrFormat("%.0f", m.nominal_pair_checks)});
+        out += '\n';
       }
     }
   }
-  return out ? absl::OkStatus()
-             : absl::DataLossError(absl::StrFormat("error while writing '%s'", path));
+  return WriteWholeFile(path, out);
 }
 
 absl::Status WriteValidationJson(const ValidationExperimentResult& r, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) return absl::InvalidArgumentError(absl::StrFormat("cannot write '%s'", path));
-  out << "{\n  \"experiment\": \"cage_validation\",\n";
-  out << absl::StrFormat("  \"simd_target\": \"%s\",\n  \"seed\": %d,\n  \"motions_per_setting\": %d,\n",
-                         r.simd_target, r.options.seed, r.options.motions);
-  out << absl::StrFormat("  \"fcl_exhaustive_every\": %d,\n  \"wall_seconds\": %.3f,\n",
-                         r.options.fcl_exhaustive_every, r.wall_seconds);
-  out << absl::StrFormat("  \"peak_flops\": %.4g,\n  \"peak_pair_checks_per_second\": %.4g,\n",
-                         r.peak_flops, r.peak_pair_checks_per_second);
-  out << "  \"runs\": [\n";
+  std::string out = "{\n  \"experiment\": \"cage_validation\",\n";
+  absl::StrAppend(&out, "  \"simd_target\": ", JsonString(r.simd_target), ",\n");
+  absl::StrAppend(
+      &out, "  \"seed\": ", r.options.seed, ",\n  \"motions_per_setting\": ", r.options.motions,
+      ",\n  \"fcl_exhaustive_every\": ", r.options.fcl_exhaustive_every,
+      ",\n  \"wall_seconds\": ", JsonNumber(r.wall_seconds),
+      ",\n  \"peak_flops\": ", JsonNumber(r.peak_flops),
+      ",\n  \"peak_pair_checks_per_second\": ", JsonNumber(r.peak_pair_checks_per_second), ",\n");
+  // The table's rows, for experiments/plots.py.
+  out += "  \"summary\": [\n";
+  const std::vector<ValidationSummaryRow> rows = ValidationSummaryRows(r);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const ValidationSummaryRow& row = rows[k];
+    absl::StrAppend(
+        &out, "    {\"setting\": ", JsonString(row.setting), ", \"mode\": \"",
+        row.early ? "early" : "exhaustive", "\", \"method\": ", JsonString(row.method),
+        ", \"valid\": ", row.valid, ", \"motions\": ", row.motions,
+        ", \"motions_used\": ", row.motions_used, ", \"fcl_disagrees\": ", row.fcl_disagrees,
+        ", \"fcl_labels\": ", row.fcl_labels, ", \"seconds\": ", JsonNumber(row.seconds),
+        ", \"vs_fcl\": ", JsonNumber(row.vs_fcl), ", \"vs_ss\": ", JsonNumber(row.vs_ss),
+        ", \"effort\": ", JsonNumber(row.effort), "}", k + 1 < rows.size() ? ",\n" : "\n");
+  }
+  out += "  ],\n  \"runs\": [\n";
   bool first = true;
   for (const MotionRecord& m : r.motions) {
     for (const bool early : {true, false}) {
       const auto& runs = early ? m.early : m.exhaustive;
       for (std::size_t k = 0; k < runs.size(); ++k) {
         if (runs[k].seconds < 0) continue;
-        out << (first ? "" : ",\n")
-            << absl::StrFormat(
-                   "    {\"setting\": \"%s\", \"motion\": %d, \"timesteps\": %d, "
-                   "\"sphere_valid\": %s, \"fcl_valid\": %s, \"method\": \"%s\", \"mode\": "
-                   "\"%s\", \"seconds\": %.9g, \"valid\": %s, \"executed\": %d, \"available\": "
-                   "%d, \"nominal_pair_checks\": %.0f}",
-                   m.setting, m.motion, m.timesteps, m.sphere_valid ? "true" : "false",
-                   m.fcl_ran ? (m.fcl_valid ? "true" : "false") : "null",
-                   r.options.methods[k].Name(), early ? "early" : "exhaustive", runs[k].seconds,
-                   runs[k].valid ? "true" : "false", runs[k].effort.executed,
-                   runs[k].effort.available, m.nominal_pair_checks);
+        absl::StrAppend(
+            &out, first ? "" : ",\n", "    {\"setting\": ", JsonString(m.setting),
+            ", \"motion\": ", m.motion, ", \"timesteps\": ", m.timesteps,
+            ", \"sphere_valid\": ", m.sphere_valid ? "true" : "false",
+            ", \"fcl_valid\": ", m.fcl_ran ? (m.fcl_valid ? "true" : "false") : "null",
+            ", \"method\": ", JsonString(r.options.methods[k].Name()), ", \"mode\": \"",
+            early ? "early" : "exhaustive", "\", \"seconds\": ", JsonNumber(runs[k].seconds),
+            ", \"valid\": ", runs[k].valid ? "true" : "false",
+            ", \"executed\": ", runs[k].effort.executed,
+            ", \"available\": ", runs[k].effort.available,
+            ", \"nominal_pair_checks\": ", absl::StrFormat("%.0f", m.nominal_pair_checks), "}");
         first = false;
       }
     }
   }
-  out << "\n  ]\n}\n";
-  return out ? absl::OkStatus()
-             : absl::DataLossError(absl::StrFormat("error while writing '%s'", path));
+  out += "\n  ]\n}\n";
+  return WriteWholeFile(path, out);
+}
+
+namespace {
+
+// Keys of one method's run in a motion line: "early.combined-rake.seconds".
+std::string RunKey(bool early, const ValidationMethod& m, const char* field) {
+  return absl::StrCat(early ? "early." : "exhaustive.", m.Name(), ".", field);
+}
+
+}  // namespace
+
+std::string ValidationRunDescription(const ValidationExperimentOptions& o) {
+  std::vector<std::string> methods;
+  for (const ValidationMethod& m : o.methods) methods.push_back(m.Name());
+  return absl::StrFormat(
+      "cage_validation v1; sizes=%s; obstacles=%s; motions=%d; seed=%d; methods=%s; early=%d; "
+      "exhaustive=%d; fcl_exhaustive_every=%d; samples=%d; simd_target=%s",
+      absl::StrJoin(o.sizes, ","),
+      absl::StrJoin(o.obstacles, ",",
+                    [](std::string* out, bool b) { out->append(b ? "on" : "off"); }),
+      o.motions, o.seed, absl::StrJoin(methods, ","), o.early_termination, o.exhaustive,
+      o.fcl_exhaustive_every, o.timing.samples, ActiveSimdTargetName());
+}
+
+std::string MotionLogHeader(const ValidationExperimentOptions& o) {
+  return absl::StrCat("{\"record\": \"header\", \"experiment\": \"cage_validation\", \"run\": ",
+                      JsonString(ValidationRunDescription(o)), "}");
+}
+
+std::string MotionRecordJson(const ValidationExperimentOptions& o, const MotionRecord& m) {
+  std::string out = absl::StrCat(
+      "{\"record\": \"motion\", \"setting\": ", JsonString(m.setting), ", \"motion\": ", m.motion,
+      ", \"timesteps\": ", m.timesteps, ", \"sphere_valid\": ", m.sphere_valid ? "true" : "false",
+      ", \"fcl_ran\": ", m.fcl_ran ? "true" : "false",
+      ", \"fcl_valid\": ", m.fcl_valid ? "true" : "false",
+      ", \"nominal_pair_checks\": ", absl::StrFormat("%.17g", m.nominal_pair_checks));
+  for (const bool early : {true, false}) {
+    const std::vector<MethodRun>& runs = early ? m.early : m.exhaustive;
+    for (std::size_t k = 0; k < runs.size() && k < o.methods.size(); ++k) {
+      absl::StrAppend(
+          &out, ", ", JsonString(RunKey(early, o.methods[k], "seconds")), ": ",
+          absl::StrFormat("%.17g", runs[k].seconds), ", ",
+          JsonString(RunKey(early, o.methods[k], "valid")), ": ", runs[k].valid ? "true" : "false",
+          ", ", JsonString(RunKey(early, o.methods[k], "executed")), ": ", runs[k].effort.executed,
+          ", ", JsonString(RunKey(early, o.methods[k], "available")), ": ",
+          runs[k].effort.available);
+    }
+  }
+  return out + "}";
+}
+
+absl::StatusOr<std::map<std::pair<std::string, int>, MotionRecord>> ReadMotionLog(
+    const std::string& path, const ValidationExperimentOptions& o) {
+  absl::StatusOr<std::string> text = ReadWholeFile(path);
+  if (!text.ok()) return text.status();
+  std::map<std::pair<std::string, int>, MotionRecord> done;
+  const std::vector<absl::string_view> lines = absl::StrSplit(*text, '\n');
+  bool have_header = false;
+  for (std::size_t n = 0; n < lines.size(); ++n) {
+    if (lines[n].empty()) continue;
+    const bool last = n + 1 == lines.size();  // no newline after it: cut off
+    const std::string where = absl::StrFormat("%s line %d", path, n + 1);
+    absl::StatusOr<FlatJsonObject> obj = ParseFlatJsonObject(lines[n]);
+    if (!obj.ok() && last && have_header) break;
+    if (!obj.ok())
+      return absl::InvalidArgumentError(absl::StrCat(where, ": ", obj.status().message()));
+    auto text_of = [&](const std::string& key, FlatJsonValue::Type type,
+                       std::string* out) -> absl::Status {
+      auto it = obj->find(key);
+      if (it == obj->end() || it->second.type != type) {
+        return absl::InvalidArgumentError(
+            absl::StrFormat("%s: field '%s' is missing or of the wrong type", where, key));
+      }
+      *out = it->second.text;
+      return absl::OkStatus();
+    };
+    std::string record;
+    if (absl::Status st = text_of("record", FlatJsonValue::Type::kString, &record); !st.ok()) {
+      return st;
+    }
+    if (!have_header) {
+      std::string run;
+      if (record != "header") {
+        return absl::InvalidArgumentError(absl::StrFormat("%s: no header line", where));
+      }
+      if (absl::Status st = text_of("run", FlatJsonValue::Type::kString, &run); !st.ok()) return st;
+      if (run != ValidationRunDescription(o)) {
+        return absl::FailedPreconditionError(absl::StrFormat(
+            "cannot resume '%s': it was written by the run (%s), this is the run (%s)", path, run,
+            ValidationRunDescription(o)));
+      }
+      have_header = true;
+      continue;
+    }
+    if (record != "motion") {
+      return absl::InvalidArgumentError(absl::StrFormat("%s: unknown record '%s'", where, record));
+    }
+    MotionRecord m;
+    std::string v;
+    auto number = [&](const std::string& key, double* out) -> absl::Status {
+      if (absl::Status st = text_of(key, FlatJsonValue::Type::kNumber, &v); !st.ok()) return st;
+      if (!absl::SimpleAtod(v, out)) {
+        return absl::InvalidArgumentError(absl::StrFormat("%s: '%s' is not a number", where, v));
+      }
+      return absl::OkStatus();
+    };
+    auto boolean = [&](const std::string& key, bool* out) -> absl::Status {
+      if (absl::Status st = text_of(key, FlatJsonValue::Type::kBool, &v); !st.ok()) return st;
+      *out = v == "true";
+      return absl::OkStatus();
+    };
+    double motion = 0, timesteps = 0;
+    for (absl::Status st :
+         {text_of("setting", FlatJsonValue::Type::kString, &m.setting), number("motion", &motion),
+          number("timesteps", &timesteps), boolean("sphere_valid", &m.sphere_valid),
+          boolean("fcl_ran", &m.fcl_ran), boolean("fcl_valid", &m.fcl_valid),
+          number("nominal_pair_checks", &m.nominal_pair_checks)}) {
+      if (!st.ok()) return st;
+    }
+    m.motion = static_cast<int>(motion);
+    m.timesteps = static_cast<std::size_t>(timesteps);
+    for (const bool early : {true, false}) {
+      if (early ? !o.early_termination : !o.exhaustive) continue;
+      std::vector<MethodRun>& runs = early ? m.early : m.exhaustive;
+      for (const ValidationMethod& method : o.methods) {
+        MethodRun run;
+        double executed = 0, available = 0;
+        for (absl::Status st : {number(RunKey(early, method, "seconds"), &run.seconds),
+                                boolean(RunKey(early, method, "valid"), &run.valid),
+                                number(RunKey(early, method, "executed"), &executed),
+                                number(RunKey(early, method, "available"), &available)}) {
+          if (!st.ok()) return st;
+        }
+        run.effort.executed = static_cast<uint64_t>(executed);
+        run.effort.available = static_cast<uint64_t>(available);
+        runs.push_back(run);
+      }
+    }
+    done[{m.setting, m.motion}] = std::move(m);
+  }
+  if (!have_header) return absl::InvalidArgumentError(absl::StrFormat("%s: empty", path));
+  return done;
 }
 
 }  // namespace vamrmp

@@ -12,8 +12,11 @@
 #define VAMRMP_EXPERIMENTS_VALIDATION_EXPERIMENT_H_
 
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -76,7 +79,7 @@ struct ValidationExperimentResult {
   ValidationExperimentOptions options;
   std::vector<MotionRecord> motions;
   std::vector<std::string> settings;  // in run order
-  std::string simd_target;             // the SIMD target "vamrmp" ran on
+  std::string simd_target;            // the SIMD target "vamrmp" ran on
   double wall_seconds = 0;
   // This core's measured FMA throughput on that target (simd/peak.h), and
   // the sphere-pair tests per second it would allow at
@@ -88,16 +91,59 @@ struct ValidationExperimentResult {
 
 inline constexpr double kFlopsPerSpherePairTest = 10;
 
+// Optional hooks of a run: motions already measured (by setting and index,
+// e.g. read back from an interrupted run's log), which are taken as they are
+// instead of being measured again, and a callback after each newly measured
+// motion (a failing status stops the run and is returned).
+struct ValidationExperimentHooks {
+  const std::map<std::pair<std::string, int>, MotionRecord>* done = nullptr;
+  std::function<absl::Status(const MotionRecord&)> on_motion;
+};
+
 // Progress lines go to `progress` (may be null).
 absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
-    const ValidationExperimentOptions& options, std::ostream* progress);
+    const ValidationExperimentOptions& options, std::ostream* progress,
+    const ValidationExperimentHooks& hooks = {});
+
+// The text that fixes what a run measures (every option, and the SIMD target
+// `vamrmp` runs on), for the header of a motion log: a log is resumed only by
+// a run with the same description.
+std::string ValidationRunDescription(const ValidationExperimentOptions& options);
+
+// The motion log (JSON Lines): a header line with the description, then one
+// line per motion as it is measured, so an interrupted run keeps every
+// motion it finished. MotionLogHeader / MotionRecordJson give the lines;
+// ReadMotionLog reads a log back (a cut-off last line is dropped) and fails
+// with kFailedPrecondition if it was written by a run of another
+// description, kInvalidArgument naming the line if it is malformed.
+std::string MotionLogHeader(const ValidationExperimentOptions& options);
+std::string MotionRecordJson(const ValidationExperimentOptions& options, const MotionRecord& m);
+absl::StatusOr<std::map<std::pair<std::string, int>, MotionRecord>> ReadMotionLog(
+    const std::string& path, const ValidationExperimentOptions& options);
+
+// One row of the paper's validation table, as numbers (NaN where a
+// reference did not run).
+struct ValidationSummaryRow {
+  std::string setting;         // "cage-4", "cage-4-empty", ...
+  bool early = true;           // early termination, else exhaustive
+  std::string method;          // ValidationMethod::Name()
+  int valid = 0, motions = 0;  // the sphere model's valid/total
+  int fcl_disagrees = 0, fcl_labels = 0;
+  int motions_used = 0;               // motions this row's sums cover (FCL may be subsampled)
+  double seconds = 0;                 // summed median time over those motions
+  double vs_fcl = 0, vs_ss = 0;       // ratios of summed times
+  double effort = 0;                  // executed / available checks
+  double pair_checks_per_second = 0;  // exhaustive rows only
+};
+std::vector<ValidationSummaryRow> ValidationSummaryRows(const ValidationExperimentResult& r);
 
 // The paper's table: one row per (setting, mode, method) with valid/total,
 // FCL label disagreements, speedup over FCL and over SS (ratios of summed
 // times over the same motions), and effort (executed / available checks).
 MarkdownTable ValidationSummaryTable(const ValidationExperimentResult& r);
 
-// Every raw time, one row per (motion, method, mode).
+// Every raw time, one row per (motion, method, mode); the JSON also holds
+// the summary rows (what experiments/plots.py draws).
 absl::Status WriteValidationCsv(const ValidationExperimentResult& r, const std::string& path);
 absl::Status WriteValidationJson(const ValidationExperimentResult& r, const std::string& path);
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package VA-MRMP needs to build, test and run.
-# Idempotent: packages already present are left alone. Run as root or with
-# sudo available:   sudo tools/setup.sh   (or tools/setup.sh as root)
+# Idempotent: packages already present are left alone. Run it as root, or as
+# a user with sudo (it calls sudo for apt-get itself):   tools/setup.sh
 set -euo pipefail
 
 PACKAGES=(
@@ -19,6 +19,8 @@ PACKAGES=(
   libompl-dev       # OMPL 1.5: nearest-neighbour structures for planners
   liburdfdom-dev    # urdfdom: robot descriptions (URDF) loaded at run time
   libtinyxml2-dev   # TinyXML-2: SRDF files (disabled collision pairs, groups)
+  python3-matplotlib  # experiments/plots.py: the paper's figures
+  ompl-demos        # ompl_benchmark_statistics: OMPL logs -> Planner Arena database
 )
 
 if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
