@@ -15,7 +15,9 @@ PACKAGES=(
   libfcl-dev        # FCL 0.7: the mesh collision baseline
   libccd-dev        # libccd: FCL's GJK/EPA
   liboctomap-dev    # octomap: FCL's headers include it
-  libompl-dev       # OMPL 1.5: nearest-neighbour structures for planners
+  libompl-dev       # OMPL 1.5: its planners on our primitives (planners/ompl)
+  ompl-demos        # ompl_benchmark_statistics: OMPL benchmark logs -> SQLite
+  libyaml-cpp-dev   # yaml-cpp: MoveIt / MotionBenchMaker problem files
 )
 
 if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then

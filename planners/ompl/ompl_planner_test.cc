@@ -1,0 +1,81 @@
+#include "planners/ompl/ompl_planner.h"
+
+#include <memory>
+
+#include "gtest/gtest.h"
+#include "planners/internal/planner_test_util.h"
+#include "planners/solution_checker.h"
+#include "primitives/baselines/sequential_sphere.h"
+#include "primitives/motion_validation.h"
+
+namespace vamrmp {
+namespace {
+
+using planners_testing::DiscSwap;
+using planners_testing::PandaRing;
+using planners_testing::RandomProblem;
+using planners_testing::SamePaths;
+using planners_testing::WalledDiscSwap;
+
+TEST(OmplPlannerTest, EveryAlgorithmSolvesASinglePandaProblemThatPassesTheChecker) {
+  const PlanningProblem p = RandomProblem(PandaRing(1), 4);
+  for (OmplAlgorithm a : {OmplAlgorithm::kRrtConnect, OmplAlgorithm::kPrm, OmplAlgorithm::kKpiece1}) {
+    OmplPlanner planner({.algorithm = a});
+    std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+    const PlanResult r = planner.Plan(p, {.seed = 2, .time_limit_seconds = 20}, *mv);
+    ASSERT_TRUE(r.solved()) << OmplAlgorithmName(a) << ": " << r.status;
+    EXPECT_TRUE(CheckSolution(p, r.paths).ok()) << OmplAlgorithmName(a) << ": "
+                                                << CheckSolution(p, r.paths);
+    EXPECT_GT(r.stats.primitives.total_calls(), 0u);
+  }
+}
+
+TEST(OmplPlannerTest, RrtConnectIsReproducibleAndIdenticalOnBothSphereBackends) {
+  const PlanningProblem p = RandomProblem(PandaRing(2), 9);
+  OmplPlanner planner;
+  std::unique_ptr<ValidationBackend> vamrmp = MakeVamrmpBackend(p.team);
+  std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(p.team);
+  const PlannerOptions o{.seed = 5, .time_limit_seconds = 60};
+  const PlanResult a = planner.Plan(p, o, *vamrmp);
+  ASSERT_TRUE(a.solved()) << a.status;
+  EXPECT_TRUE(CheckSolution(p, a.paths).ok()) << CheckSolution(p, a.paths);
+  const PlanResult b = planner.Plan(p, o, *ss);
+  ASSERT_TRUE(b.solved()) << b.status;
+  EXPECT_TRUE(SamePaths(a.paths, b.paths));
+  EXPECT_EQ(a.stats.primitives.total_calls(), b.stats.primitives.total_calls());
+}
+
+TEST(OmplPlannerTest, ATeamPlansInTheCompoundSpace) {
+  const PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
+  OmplPlanner planner;
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  const PlanResult r = planner.Plan(p, {.seed = 1, .time_limit_seconds = 30}, *mv);
+  ASSERT_TRUE(r.solved()) << r.status;
+  EXPECT_TRUE(CheckSolution(p, r.paths).ok()) << CheckSolution(p, r.paths);
+  EXPECT_GT(r.stats.primitives.mv_calls, 0u);
+}
+
+TEST(OmplPlannerTest, HonoursTheTimeLimitOnAnUnsolvableProblem) {
+  const PlanningProblem p = WalledDiscSwap(2);
+  OmplPlanner planner;
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  const PlanResult r = planner.Plan(p, {.seed = 1, .time_limit_seconds = 0.3}, *mv);
+  EXPECT_FALSE(r.solved());
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << r.status;
+  EXPECT_LT(r.stats.wall_seconds, 0.3 + 0.2);
+}
+
+TEST(OmplPlannerTest, RejectsAnInvalidStartBeforeSearching) {
+  PlanningProblem p = DiscSwap(2);
+  p.start[1] = p.start[0];  // two discs in one place
+  OmplPlanner planner;
+  std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
+  const PlanResult r = planner.Plan(p, {.seed = 1}, *mv);
+  EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument) << r.status;
+  EXPECT_EQ(r.stats.nodes, 0u);
+  OmplPlanner bad({.range = -1});
+  EXPECT_EQ(bad.Plan(DiscSwap(2), {}, *mv).status.code(), absl::StatusCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace vamrmp
