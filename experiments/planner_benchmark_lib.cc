@@ -10,25 +10,12 @@
 
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "experiments/summary_stats.h"
 #include "experiments/timing.h"
 #include "planners/solution_checker.h"
 
 namespace vamrmp {
 namespace {
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::string Seconds(double s) {
-  if (std::isnan(s)) return "-";
-  if (s < 1e-3) return absl::StrFormat("%.0f us", s * 1e6);
-  if (s < 1) return absl::StrFormat("%.1f ms", s * 1e3);
-  return absl::StrFormat("%.2f s", s);
-}
 
 struct TrialKey {
   std::string planner, scenario;
@@ -217,7 +204,7 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
             *progress << absl::StrFormat(
                 "[planner_benchmark] %s %s %s task %d seed %d (%d/%d): %s in %s, MV+FFC %.0f%%\n",
                 trial.planner, trial.scenario, trial.backend, t, po.seed, k + 1, runs.size(),
-                trial.solved ? "solved" : "failed", Seconds(trial.wall_seconds),
+                trial.solved ? "solved" : "failed", FormatSeconds(trial.wall_seconds),
                 trial.wall_seconds > 0 ? 100 * trial.mv_ffc_seconds / trial.wall_seconds : 0.0);
             progress->flush();
           }
@@ -266,7 +253,7 @@ MarkdownTable PlannerSummaryTable(const PlannerBenchmarkResult& r) {
     };
     table.AddRow({std::get<0>(key), std::get<1>(key), backend,
                   absl::StrFormat("%d/%d", solved, trials.size()), absl::StrFormat("%d", under_1s),
-                  Seconds(Median(runtimes)),
+                  FormatSeconds(Median(runtimes)),
                   shares.empty() ? "-" : absl::StrFormat("%.0f", 100 * Median(shares)), vs("fcl"),
                   vs("ss")});
   }

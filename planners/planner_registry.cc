@@ -10,6 +10,7 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
 #include "planners/composite_rrt_connect.h"
+#include "planners/ompl/ompl_planner.h"
 #include "planners/pp_st_rrt.h"
 #include "planners/rrt_connect.h"
 
@@ -58,7 +59,8 @@ class ParamBinder {
 
 const std::vector<std::string>& PlannerNames() {
   static const std::vector<std::string> names = {"composite_rrt_connect", "pp_st_rrt",
-                                                 "rrt_connect"};
+                                                 "rrt_connect", "ompl_rrt_connect",
+                                                 "ompl_kpiece1"};
   return names;
 }
 
@@ -101,6 +103,11 @@ absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const std::string& name,
     bind.Int("goal_roots_per_batch", &p.goal_roots_per_batch);
     bind.Int("sample_attempts", &p.sample_attempts);
     planner = std::make_unique<PpStRrtPlanner>(p);
+  } else if (name == "ompl_rrt_connect" || name == "ompl_kpiece1") {
+    OmplPlannerParams p;
+    p.algorithm = name == "ompl_rrt_connect" ? OmplAlgorithm::kRrtConnect : OmplAlgorithm::kKpiece1;
+    bind.Double("range", &p.range);
+    planner = std::make_unique<OmplPlanner>(p);
   } else {
     return absl::InvalidArgumentError(absl::StrFormat("unknown planner '%s' (known: %s)", name,
                                                       absl::StrJoin(PlannerNames(), ", ")));

@@ -20,6 +20,7 @@ namespace vamrmp {
 
 // Parameter name -> value. Which names a planner accepts:
 //   rrt_connect, composite_rrt_connect: range
+//   ompl_rrt_connect, ompl_kpiece1: range (0 = OMPL's default)
 //   pp_st_rrt: range, batch_iterations, initial_bound_factor, bound_growth,
 //              max_bound_factor, goal_roots_per_batch, sample_attempts
 using PlannerParams = std::map<std::string, double>;
