@@ -1,17 +1,87 @@
 #include "problems/planning_scene.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <initializer_list>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "problems/internal/scene_fields.h"
 #include "problems/internal/yaml_fields.h"
 
 namespace vamrmp {
+namespace problems_internal {
 namespace {
 
-using problems_internal::YamlField;
+// A point as %.9g: every float survives the round trip through text.
+std::string Floats(std::initializer_list<double> v) {
+  std::vector<std::string> parts;
+  for (double x : v) parts.push_back(absl::StrFormat("%.9g", x));
+  return absl::StrCat("[", absl::StrJoin(parts, ", "), "]");
+}
+
+// The unit quaternion (x, y, z, w) of a rotation matrix (Shepperd's method,
+// in double).
+std::array<double, 4> Quaternion(const Rotation3& R) {
+  const double m00 = R.r[0][0], m11 = R.r[1][1], m22 = R.r[2][2];
+  const double trace = m00 + m11 + m22;
+  double x, y, z, w;
+  if (trace > 0) {
+    const double s = 2 * std::sqrt(1 + trace);
+    w = s / 4;
+    x = (double(R.r[2][1]) - R.r[1][2]) / s;
+    y = (double(R.r[0][2]) - R.r[2][0]) / s;
+    z = (double(R.r[1][0]) - R.r[0][1]) / s;
+  } else if (m00 > m11 && m00 > m22) {
+    const double s = 2 * std::sqrt(1 + m00 - m11 - m22);
+    w = (double(R.r[2][1]) - R.r[1][2]) / s;
+    x = s / 4;
+    y = (double(R.r[0][1]) + R.r[1][0]) / s;
+    z = (double(R.r[0][2]) + R.r[2][0]) / s;
+  } else if (m11 > m22) {
+    const double s = 2 * std::sqrt(1 + m11 - m00 - m22);
+    w = (double(R.r[0][2]) - R.r[2][0]) / s;
+    x = (double(R.r[0][1]) + R.r[1][0]) / s;
+    y = s / 4;
+    z = (double(R.r[1][2]) + R.r[2][1]) / s;
+  } else {
+    const double s = 2 * std::sqrt(1 + m22 - m00 - m11);
+    w = (double(R.r[1][0]) - R.r[0][1]) / s;
+    x = (double(R.r[0][2]) + R.r[2][0]) / s;
+    y = (double(R.r[1][2]) + R.r[2][1]) / s;
+    z = s / 4;
+  }
+  const double n = std::sqrt(x * x + y * y + z * z + w * w);
+  return {x / n, y / n, z / n, w / n};
+}
+
+// The rotation of a unit quaternion (x, y, z, w).
+Rotation3 UnitQuaternionToRotation(double x, double y, double z, double w) {
+  Rotation3 R;
+  R.r[0][0] = float(1 - 2 * (y * y + z * z));
+  R.r[0][1] = float(2 * (x * y - z * w));
+  R.r[0][2] = float(2 * (x * z + y * w));
+  R.r[1][0] = float(2 * (x * y + z * w));
+  R.r[1][1] = float(1 - 2 * (x * x + z * z));
+  R.r[1][2] = float(2 * (y * z - x * w));
+  R.r[2][0] = float(2 * (x * z - y * w));
+  R.r[2][1] = float(2 * (y * z + x * w));
+  R.r[2][2] = float(1 - 2 * (x * x + y * y));
+  return R;
+}
+
+// The rotation that maps z onto the unit vector u (cylinder and capsule
+// axes): the quaternion (z x u, 1 + z.u), normalised; it vanishes for u = -z.
+Rotation3 RotationZTo(const Vector3& u) {
+  const double x = -u.y, y = u.x, w = 1.0 + u.z;
+  const double n = std::sqrt(x * x + y * y + w * w);
+  if (n < 1e-9) return Rotation3::RotX(kPi);
+  return UnitQuaternionToRotation(x / n, y / n, 0, w / n);
+}
+
+}  // namespace
 
 // A pose given as {position, orientation} (sequences or maps).
 absl::StatusOr<Pose> ReadPose(const YamlField& f) {
@@ -32,6 +102,8 @@ absl::StatusOr<Pose> ReadPose(const YamlField& f) {
   }
   return Pose(R, {float((*p)[0]), float((*p)[1]), float((*p)[2])});
 }
+
+namespace {
 
 absl::Status AddPrimitive(const YamlField& primitive, const Pose& X_WP, const std::string& object,
                           Environment* env) {
@@ -67,6 +139,13 @@ absl::Status AddPrimitive(const YamlField& primitive, const Pose& X_WP, const st
     const Vector3 half = X_WP.RotateVector({0, 0, float((*d)[0] / 2)});
     const Vector3 c = X_WP.translation();
     added = env->AddCylinder({c - half, c + half, float((*d)[1])});
+  } else if (t == "capsule") {  // our extension: [length, radius], axis along z
+    absl::StatusOr<std::vector<double>> d = dims(2);
+    if (!d.ok()) return d.status();
+    if (absl::Status s = positive(*d); !s.ok()) return s;
+    const Vector3 half = X_WP.RotateVector({0, 0, float((*d)[0] / 2)});
+    const Vector3 c = X_WP.translation();
+    added = env->AddCapsule({c - half, c + half, float((*d)[1])});
   } else if (t == "sphere") {
     absl::StatusOr<std::vector<double>> d = dims(1);
     if (!d.ok()) return d.status();
@@ -74,7 +153,7 @@ absl::Status AddPrimitive(const YamlField& primitive, const Pose& X_WP, const st
     added = env->AddSphere({X_WP.translation(), float((*d)[0])});
   } else {
     return type_field->Error(absl::StrFormat(
-        "object '%s': primitive type '%s' is not supported (box, cylinder, sphere)", object,
+        "object '%s': primitive type '%s' is not supported (box, cylinder, sphere, capsule)", object,
         *type));
   }
   if (!added.ok()) {
@@ -143,18 +222,71 @@ absl::Status AddObject(const YamlField& object, const PlanningSceneOptions& opti
   return absl::OkStatus();
 }
 
+}  // namespace
+
+absl::Status ReadWorld(const YamlField& world, const PlanningSceneOptions& options,
+                       Environment* env) {
+  const YamlField objects = world.Get("collision_objects");
+  if (!objects.present()) return absl::OkStatus();  // an empty world
+  absl::StatusOr<std::vector<YamlField>> list = objects.Elements();
+  if (!list.ok()) return list.status();
+  for (const YamlField& object : *list) {
+    if (absl::Status s = AddObject(object, options, env); !s.ok()) return s;
+  }
+  return absl::OkStatus();
+}
+
+std::string PoseYaml(const Pose& X) {
+  const Vector3& p = X.translation();
+  const std::array<double, 4> q = Quaternion(X.rotation());
+  return absl::StrCat("{position: ", Floats({p.x, p.y, p.z}),
+                      ", orientation: ", Floats({q[0], q[1], q[2], q[3]}), "}");
+}
+
+std::string CollisionObjectsYaml(const Environment& env, int indent) {
+  const std::string pad(indent, ' ');
+  std::string out = pad + "collision_objects:";
+  if (env.empty()) return out + " []\n";
+  out += "\n";
+  int n = 0;
+  auto object = [&](const char* kind, const std::string& type, const std::string& dims,
+                    const Pose& X) {
+    absl::StrAppend(&out, pad, "  - id: ", kind, n++, "\n", pad, "    primitives: [{type: ", type,
+                    ", dimensions: ", dims, "}]\n", pad, "    primitive_poses: [", PoseYaml(X),
+                    "]\n");
+  };
+  for (const Cuboid& c : env.cuboids()) {
+    const Vector3& h = c.half_extents;
+    object("box", "box", Floats({2.0 * h.x, 2.0 * h.y, 2.0 * h.z}), c.X_WC);
+  }
+  auto axial = [&](const char* type, const Vector3& p0, const Vector3& p1, float radius) {
+    const double dx = double(p1.x) - p0.x, dy = double(p1.y) - p0.y, dz = double(p1.z) - p0.z;
+    const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const Vector3 u{float(dx / length), float(dy / length), float(dz / length)};
+    const Vector3 c{float((double(p0.x) + p1.x) / 2), float((double(p0.y) + p1.y) / 2),
+                    float((double(p0.z) + p1.z) / 2)};
+    object(type, type, Floats({length, radius}), Pose(RotationZTo(u), c));
+  };
+  for (const Cylinder& c : env.cylinders()) axial("cylinder", c.p0, c.p1, c.radius);
+  for (const Capsule& c : env.capsules()) axial("capsule", c.p0, c.p1, c.radius);
+  for (const Sphere& s : env.spheres()) {
+    object("sphere", "sphere", Floats({s.radius}), Pose::FromTranslation(s.center));
+  }
+  return out;
+}
+
+}  // namespace problems_internal
+
+namespace {
+
+using problems_internal::YamlField;
+
 absl::StatusOr<Environment> SceneFrom(const YamlField& root, const PlanningSceneOptions& options) {
   if (!root.IsMap()) return root.Error("expected a PlanningScene (a map)");
   absl::StatusOr<YamlField> world = root.Required("world");
   if (!world.ok()) return world.status();
   Environment env;
-  const YamlField objects = world->Get("collision_objects");
-  if (!objects.present()) return env;  // an empty world
-  absl::StatusOr<std::vector<YamlField>> list = objects.Elements();
-  if (!list.ok()) return list.status();
-  for (const YamlField& object : *list) {
-    if (absl::Status s = AddObject(object, options, &env); !s.ok()) return s;
-  }
+  if (absl::Status s = problems_internal::ReadWorld(*world, options, &env); !s.ok()) return s;
   if (const YamlField attached = root.Get("robot_state").Get("attached_collision_objects");
       attached.present() && attached.node.size() > 0) {
     return attached.Error("attached collision objects are not supported");
@@ -171,18 +303,7 @@ absl::StatusOr<Rotation3> RotationFromQuaternion(double x, double y, double z, d
     return absl::InvalidArgumentError(absl::StrFormat(
         "%s: quaternion [%g, %g, %g, %g] has norm %g, not 1", what, x, y, z, w, n));
   }
-  x /= n, y /= n, z /= n, w /= n;
-  Rotation3 R;
-  R.r[0][0] = float(1 - 2 * (y * y + z * z));
-  R.r[0][1] = float(2 * (x * y - z * w));
-  R.r[0][2] = float(2 * (x * z + y * w));
-  R.r[1][0] = float(2 * (x * y + z * w));
-  R.r[1][1] = float(1 - 2 * (x * x + z * z));
-  R.r[1][2] = float(2 * (y * z - x * w));
-  R.r[2][0] = float(2 * (x * z - y * w));
-  R.r[2][1] = float(2 * (y * z + x * w));
-  R.r[2][2] = float(1 - 2 * (x * x + y * y));
-  return R;
+  return problems_internal::UnitQuaternionToRotation(x / n, y / n, z / n, w / n);
 }
 
 absl::StatusOr<Environment> LoadPlanningScene(const std::string& path,

@@ -7,7 +7,8 @@
 //
 // Supported: world.collision_objects[*] with `primitives` (type box:
 // [x, y, z] sizes; cylinder: [height, radius], axis along the primitive's z;
-// sphere: [radius]) and one `primitive_poses` entry per primitive (position
+// sphere: [radius]; and our extension capsule: [length, radius], axis along
+// z, which MoveIt lacks) and one `primitive_poses` entry per primitive (position
 // [x, y, z], orientation quaternion [x, y, z, w], or the same as maps), an
 // optional object `pose` that the primitive poses are relative to, and an
 // optional header.frame_id that must name the scene's world frame. Anything
