@@ -74,7 +74,7 @@ int Main() {
                    "every backend call (states and motions); the speedup is the median over "
                    "problems both solved of %s's time over the method's. Every solution was %s.",
                    absl::StrJoin(o.families, ", "), o.time_limit_seconds, o.seed, o.reference,
-                   o.check_solutions ? "re-checked by the independent checker" : "not checked")
+                   o.check_solutions ? "re-checked by the independent checker on its method's model (spheres: ss; meshes: fcl)" : "not checked")
             << "\n\n"
             << MbmSummaryTable(*r, o.reference).ToString();
   for (const std::string& note : r->notes) std::cout << "\nNote: " << note;

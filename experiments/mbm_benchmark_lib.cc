@@ -107,7 +107,16 @@ absl::StatusOr<MbmBenchmarkResult> RunMbmBenchmark(const MbmBenchmarkOptions& o,
         t.validity_checks = r.stats.primitives.total_calls();
         t.path_timesteps = r.solved() ? r.paths[0].size() : 0;
         if (r.solved() && o.check_solutions) {
-          const absl::Status check = CheckSolution(problem, r.paths);
+          // Checked on the collision model the method planned with: the
+          // exhaustive scalar sphere checker for the sphere backends, FCL on
+          // the meshes for "fcl" (the two models disagree on ~1-3% of states,
+          // so a mesh-valid path can touch the spheres and the other way
+          // round).
+          const std::string checker_name = m.backend == "fcl" ? "fcl" : "ss";
+          absl::StatusOr<std::unique_ptr<ValidationBackend>> checker =
+              MakeValidationBackend(checker_name, *team);
+          if (!checker.ok()) return checker.status();
+          const absl::Status check = CheckSolution(problem, r.paths, **checker);
           t.checked = check.ok();
           if (!check.ok()) {
             t.solved = false;

@@ -33,7 +33,8 @@ struct MbmBenchmarkOptions {
   uint64_t seed = 1;
   // 0 = every problem; otherwise the first N of each family.
   int max_problems = 0;
-  // Re-check every solution with the independent checker (outside timing).
+  // Re-check every solution with the independent checker (outside timing),
+  // on the method's collision model: spheres ("ss") or meshes ("fcl").
   bool check_solutions = true;
 };
 

@@ -65,33 +65,31 @@ std::string OmplPlanner::name() const {
   return "ompl";
 }
 
-PlanResult OmplPlanner::Plan(const PlanningProblem& problem, const PlannerOptions& options,
-                             ValidationBackend& backend) {
-  const Deadline deadline(options.time_limit_seconds);
-  PlanResult result;
+absl::Status OmplPlanner::DoCheckParams() const {
   if (!(params_.range >= 0)) {
-    result.status =
-        absl::InvalidArgumentError(absl::StrFormat("range must be >= 0, got %f", params_.range));
-  } else if (absl::Status s = ValidateOptions(options); !s.ok()) {
-    result.status = s;
-  } else {
-    result.status = ValidateProblem(problem, backend);
+    return absl::InvalidArgumentError(absl::StrFormat("range must be >= 0, got %f", params_.range));
   }
-  if (!result.status.ok()) {
-    result.stats.wall_seconds = deadline.Elapsed();
-    return result;
+  return absl::OkStatus();
+}
+
+absl::Status OmplPlanner::DoCheckSupported(const PlanningProblem& problem) const {
+  if (params_.algorithm == OmplAlgorithm::kKpiece1 && problem.team->size() > 1) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "OMPL KPIECE1 plans single robots only (a team of %d has no default projection)",
+        problem.team->size()));
   }
+  return absl::OkStatus();
+}
+
+absl::Status OmplPlanner::DoPlan(const PlanningProblem& problem, SearchContext& ctx,
+                                 PathSet* paths) {
   // OMPL logs every solve at INFO level; our callers print their own
   // progress.
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-
   const Team& team = *problem.team;
-  MeteredBackend metered(backend, &result.stats.primitives);
-  absl::StatusOr<OmplSetup> setup = MakeOmplSetup(&metered, options.seed);
-  if (!setup.ok()) {
-    result.status = setup.status();
-    return result;
-  }
+  MeteredBackend& metered = ctx.backend();
+  absl::StatusOr<OmplSetup> setup = MakeOmplSetup(&metered, ctx.options().seed);
+  if (!setup.ok()) return setup.status();
   const ob::SpaceInformationPtr& si = setup->si;
   ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
   ToOmplState(team, problem.start, start.get());
@@ -102,48 +100,41 @@ PlanResult OmplPlanner::Plan(const PlanningProblem& problem, const PlannerOption
   ob::PlannerPtr planner = MakeOmplAlgorithm(params_, si);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const double remaining = options.time_limit_seconds - deadline.Elapsed();
-  ob::PlannerStatus status = planner->solve(
-      ob::timedPlannerTerminationCondition(remaining > 0 ? remaining : 0.0));
+  const ob::PlannerStatus status =
+      planner->solve(ob::timedPlannerTerminationCondition(ctx.deadline().Remaining()));
 
   ob::PlannerData data(si);
   planner->getPlannerData(data);
-  result.stats.nodes = data.numVertices();
-  result.stats.iterations = data.numVertices();
+  ctx.stats().nodes += data.numVertices();
+  ctx.stats().iterations += data.numVertices();
 
-  if (!metered.ok()) {
-    result.status = absl::InternalError(metered.error().message());
-  } else if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    result.status = deadline.Expired()
-                        ? absl::DeadlineExceededError(absl::StrFormat(
-                              "OMPL %s: no solution within %g s", OmplAlgorithmName(params_.algorithm),
-                              options.time_limit_seconds))
-                        : absl::NotFoundError(absl::StrFormat("OMPL %s: %s",
-                                                              OmplAlgorithmName(params_.algorithm),
-                                                              status.asString()));
-  } else {
-    auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-    std::vector<CompositeConfig> waypoints;
-    for (std::size_t k = 0; k < path->getStateCount(); ++k) {
-      waypoints.push_back(FromOmplState(team, path->getState(k)));
+  if (absl::Status s = ctx.BackendStatus(); !s.ok()) return s;
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    if (ctx.deadline().Expired()) {
+      return absl::DeadlineExceededError(absl::StrFormat(
+          "OMPL %s: no solution within the time limit", OmplAlgorithmName(params_.algorithm)));
     }
-    // Our contract: the exact start and goal (OMPL keeps them as doubles of
-    // the floats we gave, so the conversion back is exact).
-    waypoints.front() = problem.start;
-    waypoints.back() = problem.goal;
-    result.paths = ToTimeGrid(team, waypoints);
-    PadToCommonLength(&result.paths);
-    if (metered.MotionValidation(result.paths)) {
-      result.status = absl::OkStatus();
-    } else {
-      result.status = absl::InternalError(absl::StrFormat(
-          "OMPL %s returned a path whose discretisation collides",
-          OmplAlgorithmName(params_.algorithm)));
-      result.paths.clear();
-    }
+    return absl::NotFoundError(
+        absl::StrFormat("OMPL %s: %s", OmplAlgorithmName(params_.algorithm), status.asString()));
   }
-  result.stats.wall_seconds = deadline.Elapsed();
-  return result;
+  auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+  std::vector<CompositeConfig> waypoints;
+  for (std::size_t k = 0; k < path->getStateCount(); ++k) {
+    waypoints.push_back(FromOmplState(team, path->getState(k)));
+  }
+  // Our contract: the exact start and goal (OMPL keeps them as doubles of
+  // the floats we gave, so this changes no value).
+  waypoints.front() = problem.start;
+  waypoints.back() = problem.goal;
+  *paths = ToTimeGrid(team, waypoints);
+  if (!metered.MotionValidation(*paths)) {
+    paths->clear();
+    if (absl::Status s = ctx.BackendStatus(); !s.ok()) return s;
+    return absl::InternalError(absl::StrFormat(
+        "OMPL %s returned a path whose discretisation collides",
+        OmplAlgorithmName(params_.algorithm)));
+  }
+  return absl::OkStatus();
 }
 
 }  // namespace vamrmp

@@ -11,7 +11,9 @@
 // re-validated with MotionValidation before they are returned (a planner that
 // shortens its last edge, as KPIECE1 does, may report a path whose
 // discretisation differs from what it checked). Teams plan in the compound
-// space of their robots (composite planning, like Composite RRT-C).
+// space of their robots (composite planning, like Composite RRT-C); KPIECE1
+// needs a projection, which OMPL gives a single robot's RealVectorStateSpace
+// but not a compound space, so it plans single robots only.
 #ifndef VAMRMP_PLANNERS_OMPL_OMPL_PLANNER_H_
 #define VAMRMP_PLANNERS_OMPL_OMPL_PLANNER_H_
 
@@ -19,6 +21,7 @@
 
 #include "absl/status/statusor.h"
 #include "planners/planner.h"
+#include "planners/search_context.h"
 
 namespace vamrmp {
 
@@ -37,12 +40,25 @@ struct OmplPlannerParams {
 class OmplPlanner : public Planner {
  public:
   explicit OmplPlanner(const OmplPlannerParams& params = {}) : params_(params) {}
+  // "ompl_rrt_connect", "ompl_prm", "ompl_kpiece1".
   std::string name() const override;
-  PlanResult Plan(const PlanningProblem& problem, const PlannerOptions& options,
-                  ValidationBackend& backend) override;
 
  private:
+  absl::Status DoCheckParams() const override;
+  absl::Status DoCheckSupported(const PlanningProblem& problem) const override;
+  absl::Status DoPlan(const PlanningProblem& problem, SearchContext& ctx, PathSet* paths) override;
+
   OmplPlannerParams params_;
+};
+
+// The registry row "ompl_rrt_connect" (planner_registry.cc).
+struct OmplRrtConnectParams {
+  double range = 0;
+};
+class OmplRrtConnectPlanner : public OmplPlanner {
+ public:
+  explicit OmplRrtConnectPlanner(const OmplRrtConnectParams& p = {})
+      : OmplPlanner({OmplAlgorithm::kRrtConnect, p.range}) {}
 };
 
 }  // namespace vamrmp

@@ -6,11 +6,13 @@
 #include "planners/internal/planner_test_util.h"
 #include "planners/solution_checker.h"
 #include "primitives/baselines/sequential_sphere.h"
+#include "primitives/backends.h"
 #include "primitives/motion_validation.h"
 
 namespace vamrmp {
 namespace {
 
+using planners_testing::CheckWithSs;
 using planners_testing::DiscSwap;
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
@@ -18,27 +20,29 @@ using planners_testing::SamePaths;
 using planners_testing::WalledDiscSwap;
 
 TEST(OmplPlannerTest, EveryAlgorithmSolvesASinglePandaProblemThatPassesTheChecker) {
-  const PlanningProblem p = RandomProblem(PandaRing(1), 4);
+  const std::shared_ptr<const Team> team = PandaRing(1);
+  const PlanningProblem p = RandomProblem(team, 4, **MakeValidationBackend("ss", team));
   for (OmplAlgorithm a : {OmplAlgorithm::kRrtConnect, OmplAlgorithm::kPrm, OmplAlgorithm::kKpiece1}) {
     OmplPlanner planner({.algorithm = a});
     std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
     const PlanResult r = planner.Plan(p, {.seed = 2, .time_limit_seconds = 20}, *mv);
     ASSERT_TRUE(r.solved()) << OmplAlgorithmName(a) << ": " << r.status;
-    EXPECT_TRUE(CheckSolution(p, r.paths).ok()) << OmplAlgorithmName(a) << ": "
-                                                << CheckSolution(p, r.paths);
+    EXPECT_TRUE(CheckWithSs(p, r.paths).ok()) << OmplAlgorithmName(a) << ": "
+                                                << CheckWithSs(p, r.paths);
     EXPECT_GT(r.stats.primitives.total_calls(), 0u);
   }
 }
 
 TEST(OmplPlannerTest, RrtConnectIsReproducibleAndIdenticalOnBothSphereBackends) {
-  const PlanningProblem p = RandomProblem(PandaRing(2), 9);
+  const std::shared_ptr<const Team> team = PandaRing(2);
+  const PlanningProblem p = RandomProblem(team, 9, **MakeValidationBackend("ss", team));
   OmplPlanner planner;
   std::unique_ptr<ValidationBackend> vamrmp = MakeVamrmpBackend(p.team);
   std::unique_ptr<ValidationBackend> ss = MakeSequentialSphereBackend(p.team);
   const PlannerOptions o{.seed = 5, .time_limit_seconds = 60};
   const PlanResult a = planner.Plan(p, o, *vamrmp);
   ASSERT_TRUE(a.solved()) << a.status;
-  EXPECT_TRUE(CheckSolution(p, a.paths).ok()) << CheckSolution(p, a.paths);
+  EXPECT_TRUE(CheckWithSs(p, a.paths).ok()) << CheckWithSs(p, a.paths);
   const PlanResult b = planner.Plan(p, o, *ss);
   ASSERT_TRUE(b.solved()) << b.status;
   EXPECT_TRUE(SamePaths(a.paths, b.paths));
@@ -51,7 +55,7 @@ TEST(OmplPlannerTest, ATeamPlansInTheCompoundSpace) {
   std::unique_ptr<ValidationBackend> mv = MakeVamrmpBackend(p.team);
   const PlanResult r = planner.Plan(p, {.seed = 1, .time_limit_seconds = 30}, *mv);
   ASSERT_TRUE(r.solved()) << r.status;
-  EXPECT_TRUE(CheckSolution(p, r.paths).ok()) << CheckSolution(p, r.paths);
+  EXPECT_TRUE(CheckWithSs(p, r.paths).ok()) << CheckWithSs(p, r.paths);
   EXPECT_GT(r.stats.primitives.mv_calls, 0u);
 }
 
@@ -73,6 +77,12 @@ TEST(OmplPlannerTest, RejectsAnInvalidStartBeforeSearching) {
   const PlanResult r = planner.Plan(p, {.seed = 1}, *mv);
   EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument) << r.status;
   EXPECT_EQ(r.stats.nodes, 0u);
+  OmplPlanner kpiece({.algorithm = OmplAlgorithm::kKpiece1});
+  const PlanningProblem team = DiscSwap(2);
+  std::unique_ptr<ValidationBackend> team_mv = MakeVamrmpBackend(team.team);
+  const PlanResult k = kpiece.Plan(team, {}, *team_mv);
+  EXPECT_EQ(k.status.code(), absl::StatusCode::kInvalidArgument) << k.status;
+  EXPECT_NE(k.status.message().find("single robots only"), absl::string_view::npos) << k.status;
   OmplPlanner bad({.range = -1});
   EXPECT_EQ(bad.Plan(DiscSwap(2), {}, *mv).status.code(), absl::StatusCode::kInvalidArgument);
 }
