@@ -18,6 +18,8 @@ PACKAGES=(
   libompl-dev       # OMPL 1.5: its planners on our primitives (planners/ompl)
   ompl-demos        # ompl_benchmark_statistics: OMPL benchmark logs -> SQLite
   libyaml-cpp-dev   # yaml-cpp: MoveIt / MotionBenchMaker problem files
+  liburdfdom-dev    # urdfdom: robot descriptions (URDF) loaded at run time
+  libtinyxml2-dev   # TinyXML-2: SRDF files (disabled collision pairs, groups)
 )
 
 if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
