@@ -12,6 +12,7 @@
 #include "planners/arc.h"
 #include "planners/composite_rrt_connect.h"
 #include "planners/mr_drrt.h"
+#include "planners/ompl/ompl_planner.h"
 #include "planners/pp_st_rrt.h"
 #include "planners/rrt_connect.h"
 #include "planners/st_cbs.h"
@@ -96,6 +97,15 @@ std::vector<PlannerEntry> Rows() {
         b.Bool("keep_prefix", &p.keep_prefix);
       },
       {{"cage", {{"range", 2.0}}}, {"cross", {{"range", 3.0}}}, {"hetero", {{"range", 2.0}}}}));
+  // OMPL's RRTConnect on our primitives (planners/ompl): the baseline a user
+  // would otherwise write. range 0 keeps OMPL's default (a fifth of the
+  // space's largest extent). Other OMPL planners run through OmplPlanner or
+  // the adapter directly (projection-based ones such as KPIECE1 need a
+  // projection for a team's compound space, which OMPL does not provide).
+  rows.push_back(PlannerRow<OmplRrtConnectParams, OmplRrtConnectPlanner>(
+      "ompl_rrt_connect", "OMPL's RRTConnect on our checker (composite space for teams)",
+      [](ParamBinder& b, OmplRrtConnectParams& p) { b.Double("range", &p.range); },
+      {{"cage", {}}, {"cross", {}}, {"hetero", {}}}));
   return rows;
 }
 

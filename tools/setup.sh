@@ -16,7 +16,9 @@ PACKAGES=(
   libassimp-dev     # Assimp: reads the STL/OBJ/DAE collision meshes of URDFs
   libccd-dev        # libccd: FCL's GJK/EPA
   liboctomap-dev    # octomap: FCL's headers include it
-  libompl-dev       # OMPL 1.5: nearest-neighbour structures for planners
+  libompl-dev       # OMPL 1.5: its planners on our primitives (planners/ompl)
+  ompl-demos        # ompl_benchmark_statistics: OMPL benchmark logs -> SQLite
+  libyaml-cpp-dev   # yaml-cpp: MoveIt / MotionBenchMaker problem files
   liburdfdom-dev    # urdfdom: robot descriptions (URDF) loaded at run time
   libtinyxml2-dev   # TinyXML-2: SRDF files (disabled collision pairs, groups)
   python3-matplotlib  # experiments/plots.py: the paper's figures
