@@ -7,6 +7,13 @@ set -euo pipefail
 PACKAGES=(
   bazel-bootstrap   # Bazel 4.2.3, the build system (WORKSPACE mode)
   g++               # the C++17 compiler Bazel's auto-configured toolchain uses
+  python3-dev       # the vamrmp Python module (//python): CPython headers
+  pybind11-dev      # ... its C++ bindings
+  python3-numpy     # ... its arrays
+  python3-build     # ... its wheel (python3 -m build --wheel --no-isolation)
+  python3-setuptools
+  python3-wheel
+  python3-venv      # ... installing the wheel into a virtual environment
   libhwy-dev        # Highway: portable SIMD with runtime dispatch
   libeigen3-dev     # Eigen: reference transforms in tests, FCL's math
   libabsl-dev       # Abseil: flags, status, strings, time

@@ -1,0 +1,306 @@
+"""Tests of the vamrmp Python module against independent references.
+
+validate / validate_motion / first_conflict: the SIMD "vamrmp" backend against
+the scalar "ss" backend (separate C++ code, same sphere model) on random
+inputs, asserting that both answers occur. fk: a numpy re-implementation for
+the point robots, the C++ scalar reference FK for the Panda. Bad inputs: each
+raises with the C++ message.
+"""
+
+import math
+import unittest
+
+import numpy as np
+
+import _vamrmp_testing
+import vamrmp
+
+RNG_SEED = 20261215
+
+
+def uniform_config(rng, robot):
+    lo, hi = robot.lower, robot.upper
+    return (lo + (hi - lo) * rng.random(robot.dof, dtype=np.float32)).astype(np.float32)
+
+
+def step_towards(rng, robot, q, max_step):
+    """A configuration at most max_step from q (C-space), clipped to bounds."""
+    d = rng.normal(size=robot.dof).astype(np.float32)
+    d *= np.float32(max_step * rng.random() / max(np.linalg.norm(d), 1e-6))
+    return np.clip(q + d, robot.lower, robot.upper).astype(np.float32)
+
+
+def mixed_team():
+    """A Panda, a mobile disc and a flying sphere among every obstacle type."""
+    env = vamrmp.Environment()
+    env.add_box([0.0, 0.6, 0.3], [0.2, 0.1, 0.3])
+    c, s = math.cos(0.4), math.sin(0.4)
+    env.add_box([-0.7, -0.5, 0.5], [0.1, 0.3, 0.05], rotation=[[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    env.add_cylinder([0.6, -0.6, 0.0], [0.6, -0.6, 1.2], 0.05)
+    env.add_capsule([-0.5, 0.5, 0.8], [0.5, 0.5, 0.8], 0.04)
+    env.add_sphere([0.3, 0.0, 1.1], 0.1)
+    robots = [
+        (vamrmp.panda(), vamrmp.Mount.floor([0.0, 0.0, 0.0], 0.3)),
+        (vamrmp.mobile_sphere(0.2, [-1.0, -1.0], [1.0, 1.0]), vamrmp.Mount.floor([0.1, 0.2, 0.0])),
+        (vamrmp.flying_sphere(0.1, [-1.0, -1.0, 0.0], [1.0, 1.0, 1.5]), vamrmp.Mount()),
+    ]
+    return vamrmp.Team(robots, env)
+
+
+def random_motions(rng, team, count, max_step, anchors=()):
+    """Straight-line composite motions: from uniform configurations or from
+    given valid ones (anchors), to a nearby configuration."""
+    robots = [team.robot(i) for i in range(len(team))]
+    for k in range(count):
+        if anchors and k % 2 == 0:
+            a = [q.copy() for q in anchors[(k // 2) % len(anchors)]]
+        else:
+            a = [uniform_config(rng, r) for r in robots]
+        b = [step_towards(rng, r, q, max_step) for r, q in zip(robots, a)]
+        yield team.discretise(a, b)
+
+
+class DifferentialTest(unittest.TestCase):
+    """vamrmp (SIMD) and ss (scalar) must agree on every query."""
+
+    def setUp(self):
+        self.rng = np.random.default_rng(RNG_SEED)
+        self.cage = vamrmp.scenario("cage-4")
+        self.cage_anchors = [self.cage.task(seed).start for seed in range(1, 4)]
+
+    def check_motions(self, team, anchors, count):
+        answers = set()
+        options = [
+            dict(order=o, packing=p, check_environment=e, early_termination=t)
+            for o in ("combined", "hierarchical")
+            for p in ("rake", "linear")
+            for e in (True, False)
+            for t in (True, False)
+        ]
+        for k, paths in enumerate(random_motions(self.rng, team, count, 0.6, anchors)):
+            opts = options[k % len(options)]
+            ss = team.validate_motion(paths, backend="ss", **opts)
+            simd = team.validate_motion(paths, backend="vamrmp", **opts)
+            self.assertEqual(simd, ss, f"motion {k}, options {opts}")
+            answers.add(ss)
+            ffc_ss = team.first_conflict(paths, backend="ss")
+            ffc_simd = team.first_conflict(paths, backend="vamrmp")
+            self.assertEqual(ffc_simd, ffc_ss, f"motion {k}")
+            answers.add(("ffc", ffc_ss is None))
+        self.assertEqual(answers, {True, False, ("ffc", True), ("ffc", False)})
+
+    def test_validate_motion_and_first_conflict_match_ss_in_the_cage(self):
+        self.check_motions(self.cage.team, self.cage_anchors, 120)
+
+    def test_validate_motion_and_first_conflict_match_ss_on_a_mixed_team(self):
+        team = mixed_team()
+        anchors = []
+        rng = np.random.default_rng(7)
+        while len(anchors) < 3:
+            q = [uniform_config(rng, team.robot(i)) for i in range(len(team))]
+            if team.validate(q, backend="ss"):
+                anchors.append(q)
+        self.check_motions(team, anchors, 120)
+
+    def test_validate_and_state_valid_match_ss(self):
+        for team in (self.cage.team, mixed_team()):
+            composite, single = set(), set()
+            for _ in range(200):
+                q = [uniform_config(self.rng, team.robot(i)) for i in range(len(team))]
+                ss = team.validate(q, backend="ss")
+                self.assertEqual(team.validate(q), ss)
+                composite.add(ss)
+                for i, qi in enumerate(q):
+                    ss_i = team.state_valid(i, qi, backend="ss")
+                    self.assertEqual(team.state_valid(i, qi), ss_i)
+                    single.add(ss_i)
+            for start in self.cage_anchors if team is self.cage.team else []:
+                self.assertTrue(team.validate(start))
+                composite.add(True)
+            self.assertEqual(single, {True, False})
+            self.assertEqual(composite, {True, False})
+
+    def test_effort_is_reported(self):
+        paths = next(random_motions(self.rng, self.cage.team, 1, 0.5, self.cage_anchors))
+        valid, executed, available = self.cage.team.validate_motion(
+            paths, early_termination=False, return_effort=True)
+        self.assertEqual(executed, available)
+        # (timesteps) x (4 robot-environment + 6 robot-robot relations)
+        self.assertEqual(available, len(paths[0]) * 10)
+
+
+class FkTest(unittest.TestCase):
+    def setUp(self):
+        self.rng = np.random.default_rng(RNG_SEED + 1)
+
+    def test_point_robots_match_numpy(self):
+        team = mixed_team()
+        for i, lift in ((1, lambda q: np.c_[q, np.zeros(len(q))]), (2, lambda q: q)):
+            robot = team.robot(i)
+            R, t = team.mount(i).pose
+            q = np.stack([uniform_config(self.rng, robot) for _ in range(21)])
+            centers, radii = team.fk(i, q)
+            expected = lift(q.astype(np.float64)) @ R.T.astype(np.float64) + t
+            self.assertEqual(centers.shape, (21, 1, 3))
+            np.testing.assert_allclose(centers[:, 0, :], expected, rtol=0, atol=1e-6)
+            np.testing.assert_array_equal(radii, robot.radii)
+            one, _ = team.fk(i, q[5])
+            np.testing.assert_array_equal(one, centers[5])
+
+    def test_panda_matches_the_scalar_reference(self):
+        # At the identity mount the batched FK and the scalar reference give
+        # the same bits; at another mount, the same up to the rounding of the
+        # world transform (done here in float64).
+        identity = vamrmp.Team([(vamrmp.panda(), vamrmp.Mount())])
+        team = mixed_team()
+        R, t = team.mount(0).pose
+        robot = team.robot(0)
+        q = np.stack([uniform_config(self.rng, robot) for _ in range(19)])  # not a multiple of 8
+        base, radii = identity.fk(0, q)
+        world, _ = team.fk(0, q)
+        self.assertEqual(base.shape, (19, robot.num_spheres, 3))
+        self.assertEqual(radii.shape, (robot.num_spheres,))
+        for k in range(len(q)):
+            ref = _vamrmp_testing.panda_spheres_scalar(q[k])
+            np.testing.assert_array_equal(base[k], ref)
+            np.testing.assert_allclose(world[k], ref.astype(np.float64) @ R.T + t, rtol=0, atol=2e-6)
+        # Different configurations give different spheres (no constant answer).
+        self.assertGreater(np.abs(base[0] - base[1]).max(), 1e-3)
+
+
+def fmt(v):
+    """A float as absl::StrCat prints it (6 significant digits)."""
+    return f"{float(v):g}"
+
+
+class BadInputTest(unittest.TestCase):
+    def setUp(self):
+        self.team = vamrmp.scenario("cage-4").team
+        self.problem = vamrmp.scenario("cage-4").task(1)
+        self.paths = self.team.discretise(self.problem.start, self.problem.goal)
+        self.panda = self.team.robot(0)
+
+    def assertRaisesMessage(self, exc, message, fn, *args, **kwargs):
+        with self.assertRaises(exc) as cm:
+            fn(*args, **kwargs)
+        self.assertEqual(str(cm.exception), message)
+
+    def test_wrong_dtype_is_a_type_error(self):
+        bad = [p.astype(np.float64) for p in self.paths]
+        self.assertRaisesMessage(
+            TypeError, "path of robot 0: dtype float64, expected float32 (use .astype(numpy.float32))",
+            self.team.validate_motion, bad)
+        with self.assertRaises(TypeError):
+            self.team.first_conflict([["a", "b"]] * 4)
+        with self.assertRaises(TypeError):
+            self.team.fk(0, np.zeros(7, dtype=np.int32))
+
+    def test_wrong_shape(self):
+        paths = list(self.paths)
+        paths[2] = paths[2][:, :6].copy()
+        self.assertRaisesMessage(ValueError, "path of robot 2 has dimension 6, the robot has 7",
+                                 self.team.validate_motion, paths)
+        self.assertRaisesMessage(ValueError, "3 paths given for a team of 4 robots",
+                                 self.team.first_conflict, paths[:3])
+        self.assertRaisesMessage(ValueError, "path of robot 1: expected shape (T, dof), got shape (7,)",
+                                 self.team.validate_motion, [paths[0], paths[1][0]] + paths[2:])
+        empty = [np.zeros((0, 7), np.float32)] * 4
+        self.assertRaisesMessage(ValueError, "path of robot 0: path has no states",
+                                 self.team.validate_motion, empty)
+        self.assertRaisesMessage(
+            ValueError,
+            "composite configuration has 3 robot configurations, the team has 4 robots",
+            self.team.validate, self.problem.start[:3])
+        self.assertRaisesMessage(ValueError, f"{self.panda.name}: configuration has 6 values, expected 7",
+                                 self.team.fk, 0, self.problem.start[0][:6])
+
+    def test_nan(self):
+        paths = [p.copy() for p in self.paths]
+        paths[3][4, 2] = np.nan
+        self.assertRaisesMessage(ValueError, "path of robot 3: path state 4, coordinate 2 is nan",
+                                 self.team.validate_motion, paths)
+        q = [s.copy() for s in self.problem.start]
+        q[1][5] = np.nan
+        joint = self.panda.joint_names[5]
+        self.assertRaisesMessage(ValueError, f"robot 1 ({self.panda.name}): {self.panda.name}: {joint} (index 5) is nan",
+                                 self.team.validate, q)
+
+    def test_out_of_bounds(self):
+        paths = [p.copy() for p in self.paths]
+        hi = self.panda.upper[3]
+        paths[1][2, 3] = hi + np.float32(0.5)
+        joint = self.panda.joint_names[3]
+        cpp = (f"{self.panda.name}: {joint} (index 3) = {fmt(paths[1][2, 3])} is outside "
+               f"[{fmt(self.panda.lower[3])}, {fmt(hi)}]")
+        self.assertRaisesMessage(ValueError, f"path of robot 1, timestep 2: {cpp}",
+                                 self.team.validate_motion, paths)
+        self.assertRaisesMessage(ValueError, cpp, self.panda.check_configuration, paths[1][2])
+        self.assertRaisesMessage(ValueError, cpp, self.team.fk, 1, paths[1][2])
+        start = [s.copy() for s in self.problem.start]
+        start[1] = paths[1][2]
+        self.assertRaisesMessage(ValueError, f"robot 1 ({self.panda.name}): {cpp}",
+                                 vamrmp.Problem, self.team, start, self.problem.goal)
+
+    def test_unknown_names(self):
+        self.assertRaisesMessage(
+            ValueError, "unknown planner 'nope' (known: " + ", ".join(vamrmp.planners()) + ")",
+            vamrmp.plan, self.problem, planner="nope")
+        self.assertRaisesMessage(
+            ValueError,
+            "unknown validation backend 'gpu' (known: " + ", ".join(vamrmp.validation_backends()) + ")",
+            self.team.validate_motion, self.paths, backend="gpu")
+        with self.assertRaises(ValueError) as cm:
+            vamrmp.plan(self.problem, params={"rnage": 1.0})
+        self.assertIn("rnage", str(cm.exception))
+        with self.assertRaises(ValueError) as cm:
+            vamrmp.scenario("cube-4")
+        self.assertIn("cube", str(cm.exception))
+        self.assertRaisesMessage(ValueError, "robot 4 out of range: the team has 4 robots",
+                                 self.team.fk, 4, self.problem.start[0])
+
+    def test_bad_obstacle(self):
+        env = vamrmp.Environment()
+        with self.assertRaises(ValueError) as cm:
+            env.add_sphere([0, 0, 0], -1.0)
+        self.assertIn("-1", str(cm.exception))
+        self.assertEqual(len(env), 0)
+        with self.assertRaises(ValueError):
+            env.add_cylinder([0, 0, 0], [0, 0, 0], 0.1)
+
+
+class PlanTest(unittest.TestCase):
+    def test_every_planner_solves_a_cage_task_and_the_checker_agrees(self):
+        problem = vamrmp.scenario("cage-4").task(2)
+        for name in ("composite_rrt_connect", "pp_st_rrt"):
+            r = vamrmp.plan(problem, planner=name, seed=3, time_limit=30)
+            self.assertTrue(r.solved, r.status)
+            self.assertEqual(r.code, "OK")
+            self.assertEqual(len(r.paths), 4)
+            self.assertTrue(vamrmp.check_solution(problem, r.paths))
+            np.testing.assert_array_equal(r.paths[0][0], problem.start[0])
+            np.testing.assert_array_equal(r.paths[3][-1], problem.goal[3])
+            self.assertGreater(r.stats["iterations"], 0)
+            self.assertTrue(problem.team.validate_motion(r.paths, backend="ss"))
+            # Same seed, same paths.
+            again = vamrmp.plan(problem, planner=name, seed=3, time_limit=30)
+            for a, b in zip(r.paths, again.paths):
+                np.testing.assert_array_equal(a, b)
+
+    def test_a_broken_solution_is_rejected(self):
+        problem = vamrmp.scenario("cage-4").task(2)
+        r = vamrmp.plan(problem, seed=3)
+        paths = [p.copy() for p in r.paths]
+        paths[0][len(paths[0]) // 2] = problem.start[0]  # a teleport
+        with self.assertRaises(ValueError):
+            vamrmp.check_solution(problem, paths)
+
+    def test_a_failed_search_says_why(self):
+        problem = vamrmp.scenario("cage-4").task(2)
+        r = vamrmp.plan(problem, seed=3, max_iterations=1)
+        self.assertFalse(r.solved)
+        self.assertEqual(r.code, "RESOURCE_EXHAUSTED")
+        self.assertNotEqual(r.status, "OK")
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,813 @@
+// The `vamrmp` Python module: teams, forward kinematics, the validation
+// primitives (MotionValidation, FindFirstConflict), the planner registry and
+// the built-in scenarios, on numpy arrays. The Python package (vamrmp/
+// __init__.py) re-exports everything here; the docstrings are the reference.
+//
+//   import vamrmp, numpy as np
+//   problem = vamrmp.scenario("cage-4").task(seed=1)
+//   result = vamrmp.plan(problem, planner="composite_rrt_connect", seed=1)
+//
+// Conversions are checked once at this boundary and raise what Python users
+// expect: TypeError for a wrong dtype or a non-numeric value, ValueError for a
+// wrong shape or a value the C++ API rejects (with the C++ message: NaN,
+// bounds, dimension, unknown names). Configurations and paths are float32,
+// because that is what the kernels compute in; a float64 array is refused
+// rather than silently rounded. Python lists of numbers are read as float32.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "experiments/scenarios.h"
+#include "geometry/environment.h"
+#include "geometry/pose.h"
+#include "geometry/shapes.h"
+#include "planners/planner.h"
+#include "planners/planner_registry.h"
+#include "planners/solution_checker.h"
+#include "primitives/backends.h"
+#include "primitives/packing.h"
+#include "primitives/path.h"
+#include "primitives/team.h"
+#include "primitives/validation_backend.h"
+#include "robots/kinematics.h"
+#include "robots/mount.h"
+#include "robots/panda.h"
+#include "robots/point_robots.h"
+#include "robots/robot_model.h"
+#include "robots/sphere_batch.h"
+#include "simd/width.h"
+
+namespace py = pybind11;
+
+namespace vamrmp {
+namespace python_internal {
+namespace {
+
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+
+// kInvalidArgument and kOutOfRange are the caller's fault: ValueError with
+// the C++ message. Anything else is a failure of ours: RuntimeError.
+[[noreturn]] void Raise(const absl::Status& status) {
+  const std::string message(status.message());
+  if (absl::IsInvalidArgument(status) || absl::IsOutOfRange(status)) {
+    throw py::value_error(message);
+  }
+  throw std::runtime_error(absl::StrCat(absl::StatusCodeToString(status.code()), ": ", message));
+}
+
+void Check(const absl::Status& status) {
+  if (!status.ok()) Raise(status);
+}
+
+template <class T>
+T Unwrap(absl::StatusOr<T> value) {
+  if (!value.ok()) Raise(value.status());
+  return *std::move(value);
+}
+
+std::string ShapeString(const std::vector<py::ssize_t>& shape) {
+  return absl::StrCat("(", absl::StrJoin(shape, ", "), shape.size() == 1 ? ",)" : ")");
+}
+
+// The values of a numpy float32 array or a (nested) list of numbers, C
+// order, with its shape. `what` names the argument in errors.
+struct FloatInput {
+  std::vector<float> values;
+  std::vector<py::ssize_t> shape;
+};
+
+FloatInput ReadFloats(const py::handle& obj, const std::string& what) {
+  FloatArray array;
+  if (py::isinstance<py::array>(obj)) {
+    const py::array a = py::reinterpret_borrow<py::array>(obj);
+    if (!a.dtype().is(py::dtype::of<float>())) {
+      throw py::type_error(absl::StrCat(what, ": dtype ", std::string(py::str(a.dtype())),
+                                        ", expected float32 (use .astype(numpy.float32))"));
+    }
+    array = FloatArray::ensure(a);
+  } else {
+    // A list or tuple of numbers; anything numpy cannot read as numbers
+    // (strings, None, ragged lists) is a TypeError.
+    py::array a;
+    try {
+      a = py::array(py::module_::import("numpy").attr("asarray")(obj));
+    } catch (const py::error_already_set&) {
+      a = py::array();
+    }
+    if (!a || a.dtype().kind() == 'O' || a.dtype().kind() == 'U' || a.dtype().kind() == 'S' ||
+        a.dtype().kind() == 'b') {
+      throw py::type_error(
+          absl::StrCat(what, ": expected a numpy float32 array or a list of numbers, got ",
+                       std::string(py::str(py::type::handle_of(obj).attr("__name__")))));
+    }
+    array = FloatArray::ensure(a);
+  }
+  if (!array) throw py::error_already_set();
+  FloatInput in;
+  in.shape.assign(array.shape(), array.shape() + array.ndim());
+  in.values.assign(array.data(), array.data() + array.size());
+  return in;
+}
+
+// One configuration: shape (n,). The dimension, finiteness and bounds are
+// checked by the C++ API (so the messages are its own).
+std::vector<float> ReadConfiguration(const py::handle& obj, const std::string& what) {
+  FloatInput in = ReadFloats(obj, what);
+  if (in.shape.size() != 1) {
+    throw py::value_error(
+        absl::StrCat(what, ": expected a configuration of shape (dof,), got shape ",
+                     ShapeString(in.shape)));
+  }
+  return std::move(in.values);
+}
+
+// One configuration per robot.
+std::vector<std::vector<float>> ReadComposite(const py::handle& obj, const std::string& what) {
+  if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj)) {
+    throw py::type_error(absl::StrCat(what, ": expected a list with one configuration per robot"));
+  }
+  std::vector<std::vector<float>> q;
+  const py::sequence seq = py::reinterpret_borrow<py::sequence>(obj);
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    q.push_back(ReadConfiguration(seq[i], absl::StrCat(what, " of robot ", i)));
+  }
+  return q;
+}
+
+py::array_t<float> ToArray(const std::vector<float>& values, std::vector<py::ssize_t> shape) {
+  py::array_t<float> a(shape);
+  std::copy(values.begin(), values.end(), a.mutable_data());
+  return a;
+}
+
+py::array_t<float> PathToArray(const RobotPath& path) {
+  py::array_t<float> a({static_cast<py::ssize_t>(path.size()),
+                        static_cast<py::ssize_t>(path.dimension())});
+  std::copy(path.states().begin(), path.states().end(), a.mutable_data());
+  return a;
+}
+
+py::list PathsToList(const PathSet& paths) {
+  py::list out;
+  for (const RobotPath& p : paths) out.append(PathToArray(p));
+  return out;
+}
+
+Vector3 ReadVector3(const py::handle& obj, const std::string& what) {
+  const std::vector<float> v = ReadConfiguration(obj, what);
+  if (v.size() != 3) {
+    throw py::value_error(absl::StrCat(what, ": expected 3 values, got ", v.size()));
+  }
+  return {v[0], v[1], v[2]};
+}
+
+Rotation3 ReadRotation(const py::handle& obj, const std::string& what) {
+  const FloatInput in = ReadFloats(obj, what);
+  if (in.shape != std::vector<py::ssize_t>{3, 3}) {
+    throw py::value_error(
+        absl::StrCat(what, ": expected a 3 x 3 rotation matrix, got shape ", ShapeString(in.shape)));
+  }
+  Rotation3 R;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) R.r[i][j] = in.values[3 * i + j];
+  }
+  return R;
+}
+
+py::tuple PoseToTuple(const Pose& X) {
+  std::vector<float> R(9);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) R[3 * i + j] = X.rotation().r[i][j];
+  }
+  const Vector3& t = X.translation();
+  return py::make_tuple(ToArray(R, {3, 3}), ToArray({t.x, t.y, t.z}, {3}));
+}
+
+// A team and its validation backends, made on first use by name and kept
+// (a backend's scratch buffers are reused across calls; the GIL serialises
+// the calls, as a backend is not thread-safe).
+struct PyTeam {
+  std::shared_ptr<const Team> team;
+  std::map<std::string, std::unique_ptr<ValidationBackend>> backends;
+
+  ValidationBackend& Backend(const std::string& name) {
+    auto it = backends.find(name);
+    if (it == backends.end()) {
+      it = backends.emplace(name, Unwrap(MakeValidationBackend(name, team))).first;
+    }
+    return *it->second;
+  }
+
+  void CheckRobot(int robot) const {
+    if (robot < 0 || static_cast<std::size_t>(robot) >= team->size()) {
+      throw py::value_error(
+          absl::StrCat("robot ", robot, " out of range: the team has ", team->size(), " robots"));
+    }
+  }
+
+  // User paths, one T x dof array per robot: shape and dtype here, the
+  // structure by ValidatePathSet, finiteness by RobotPath::FromStates, and
+  // bounds per state (the backends trust their states).
+  PathSet ReadPaths(const py::handle& obj) const {
+    if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj)) {
+      throw py::type_error("paths: expected a list with one T x dof array per robot");
+    }
+    const py::sequence seq = py::reinterpret_borrow<py::sequence>(obj);
+    PathSet paths;
+    paths.reserve(seq.size());
+    for (std::size_t i = 0; i < seq.size(); ++i) {
+      const std::string what = absl::StrCat("path of robot ", i);
+      FloatInput in = ReadFloats(seq[i], what);
+      if (in.shape.size() != 2) {
+        throw py::value_error(absl::StrCat(what, ": expected shape (T, dof), got shape ",
+                                           ShapeString(in.shape)));
+      }
+      if (in.shape[1] == 0) {
+        throw py::value_error(absl::StrCat(what, ": expected shape (T, dof), got shape ",
+                                           ShapeString(in.shape)));
+      }
+      absl::StatusOr<RobotPath> p = RobotPath::FromStates(static_cast<int>(in.shape[1]),
+                                                          std::move(in.values));
+      if (!p.ok()) {
+        throw py::value_error(absl::StrCat(what, ": ", p.status().message()));
+      }
+      paths.push_back(*std::move(p));
+    }
+    Check(ValidatePathSet(paths, team->dimensions()));
+    for (std::size_t i = 0; i < paths.size(); ++i) CheckBounds(static_cast<int>(i), paths[i]);
+    return paths;
+  }
+
+  void CheckBounds(int robot, const RobotPath& path) const {
+    const RobotDescription& d = team->model(robot).description();
+    const std::size_t dof = d.dof();
+    const float* q = path.states().data();
+    for (std::size_t t = 0; t < path.size(); ++t, q += dof) {
+      bool inside = true;
+      for (std::size_t j = 0; j < dof; ++j) inside &= (q[j] >= d.lower[j]) & (q[j] <= d.upper[j]);
+      if (inside) continue;
+      const absl::Status s = team->model(robot).CheckConfiguration(absl::MakeConstSpan(q, dof));
+      throw py::value_error(
+          absl::StrCat("path of robot ", robot, ", timestep ", t, ": ", s.message()));
+    }
+  }
+};
+
+MvOptions ReadMvOptions(const std::string& order, const std::string& packing,
+                        bool check_environment, bool early_termination) {
+  MvOptions o;
+  if (order == "combined") {
+    o.order = MvOrder::kCombined;
+  } else if (order == "hierarchical") {
+    o.order = MvOrder::kHierarchical;
+  } else {
+    throw py::value_error(
+        absl::StrCat("unknown MV order '", order, "' (known: combined, hierarchical)"));
+  }
+  if (packing == "rake") {
+    o.packing = Packing::kRake;
+  } else if (packing == "linear") {
+    o.packing = Packing::kLinear;
+  } else {
+    throw py::value_error(absl::StrCat("unknown packing '", packing, "' (known: rake, linear)"));
+  }
+  o.check_environment = check_environment;
+  o.early_termination = early_termination;
+  return o;
+}
+
+// A problem as Python holds it: the team (with its backends), start, goal,
+// and the scenario family whose tuned planner defaults apply ("" = none).
+struct PyProblem {
+  std::shared_ptr<PyTeam> team;
+  CompositeConfig start, goal;
+  std::string family;
+
+  PlanningProblem ToCpp() const { return {team->team, start, goal}; }
+};
+
+struct PyScenario {
+  Scenario scenario;
+  std::shared_ptr<PyTeam> team;
+};
+
+py::dict StatsToDict(const PlannerStats& s) {
+  py::dict d;
+  d["iterations"] = s.iterations;
+  d["nodes"] = s.nodes;
+  d["wall_seconds"] = s.wall_seconds;
+  const PrimitiveStats& p = s.primitives;
+  d["mv_calls"] = p.mv_calls;
+  d["ffc_calls"] = p.ffc_calls;
+  d["prioritized_calls"] = p.prioritized_calls;
+  d["robot_motion_calls"] = p.robot_motion_calls;
+  d["state_calls"] = p.state_calls;
+  d["mv_seconds"] = p.mv_seconds;
+  d["ffc_seconds"] = p.ffc_seconds;
+  d["prioritized_seconds"] = p.prioritized_seconds;
+  d["robot_motion_seconds"] = p.robot_motion_seconds;
+  d["state_seconds"] = p.state_seconds;
+  d["mv_ffc_seconds"] = p.mv_ffc_seconds();
+  d["primitive_seconds"] = p.total_seconds();
+  d["effort_executed"] = p.effort.executed;
+  d["effort_available"] = p.effort.available;
+  return d;
+}
+
+struct PyPlanResult {
+  bool solved = false;
+  std::string status;  // "OK" or the reason
+  std::string code;    // absl status code name, e.g. "DEADLINE_EXCEEDED"
+  py::list paths;
+  py::dict stats;
+  std::string planner;
+};
+
+PyPlanResult Plan(const PyProblem& problem, const std::string& planner_name,
+                  const std::map<std::string, double>& params, uint64_t seed, double time_limit,
+                  uint64_t max_iterations, const std::string& backend_name) {
+  PlannerParams values;
+  if (!problem.family.empty()) values = Unwrap(DefaultPlannerParams(planner_name, problem.family));
+  for (const auto& [name, value] : params) values[name] = value;
+  std::unique_ptr<Planner> planner = Unwrap(MakePlanner(planner_name, values));
+  PlannerOptions options;
+  options.seed = seed;
+  options.time_limit_seconds = time_limit;
+  options.max_iterations = max_iterations;
+  Check(ValidateOptions(options));
+  ValidationBackend& backend = problem.team->Backend(backend_name);
+  const PlanningProblem cpp = problem.ToCpp();
+  PlanResult r;
+  {
+    py::gil_scoped_release release;
+    r = planner->Plan(cpp, options, backend);
+  }
+  // A bad start or goal is the caller's error, raised like every other.
+  if (absl::IsInvalidArgument(r.status)) Raise(r.status);
+  PyPlanResult out;
+  out.solved = r.solved();
+  out.status = r.status.ok() ? "OK" : std::string(r.status.message());
+  out.code = absl::StatusCodeToString(r.status.code());
+  out.paths = PathsToList(r.paths);
+  out.stats = StatsToDict(r.stats);
+  out.planner = planner_name;
+  return out;
+}
+
+void DefineModule(py::module_& m) {
+  m.doc() =
+      "VA-MRMP: vector-accelerated multi-robot motion planning (SIMD sphere collision checking, "
+      "MotionValidation, FindFirstConflict and planners), on numpy float32 arrays.";
+
+  py::class_<RobotModel>(m, "RobotModel",
+                         "A robot model: dimension, joint bounds and collision spheres. Made by "
+                         "panda(), mobile_sphere() or flying_sphere().")
+      .def_property_readonly("name", &RobotModel::name, "The model's name.")
+      .def_property_readonly("dof", &RobotModel::dof, "Degrees of freedom.")
+      .def_property_readonly(
+          "joint_names", [](const RobotModel& r) { return r.description().joint_names; },
+          "The joint (C-space coordinate) names, in order.")
+      .def_property_readonly("num_spheres", &RobotModel::num_spheres,
+                             "Number of collision spheres.")
+      .def_property_readonly(
+          "lower", [](const RobotModel& r) { return ToArray(r.description().lower, {(py::ssize_t)r.dof()}); },
+          "Lower joint (C-space) bounds, float32 array of shape (dof,).")
+      .def_property_readonly(
+          "upper", [](const RobotModel& r) { return ToArray(r.description().upper, {(py::ssize_t)r.dof()}); },
+          "Upper joint (C-space) bounds, float32 array of shape (dof,).")
+      .def_property_readonly(
+          "radii",
+          [](const RobotModel& r) {
+            return ToArray(std::vector<float>(r.layout().sphere_radius,
+                                              r.layout().sphere_radius + r.num_spheres()),
+                           {(py::ssize_t)r.num_spheres()});
+          },
+          "Radii of the collision spheres, float32 array of shape (num_spheres,).")
+      .def(
+          "check_configuration",
+          [](const RobotModel& r, const py::handle& q) {
+            Check(r.CheckConfiguration(ReadConfiguration(q, "q")));
+          },
+          py::arg("q"),
+          "Raises ValueError unless q has dof finite values within the joint bounds "
+          "(RobotModel::CheckConfiguration).")
+      .def("__repr__", [](const RobotModel& r) {
+        return absl::StrCat("<vamrmp.RobotModel ", r.name(), ": ", r.dof(), " dof, ",
+                            r.num_spheres(), " spheres>");
+      });
+
+  m.def("panda", &PandaModel, "The Franka Emika Panda (7 DOF) with the default sphere model.");
+  m.def(
+      "mobile_sphere",
+      [](float radius, std::array<float, 2> lower, std::array<float, 2> upper) {
+        return Unwrap(MobileSphereModel(radius, lower, upper));
+      },
+      py::arg("radius"), py::arg("lower") = std::array<float, 2>{-5.0f, -5.0f},
+      py::arg("upper") = std::array<float, 2>{5.0f, 5.0f},
+      "A mobile disc robot in the plane: q = (x, y), one sphere of `radius` at (x, y, 0).");
+  m.def(
+      "flying_sphere",
+      [](float radius, std::array<float, 3> lower, std::array<float, 3> upper) {
+        return Unwrap(FlyingSphereModel(radius, lower, upper));
+      },
+      py::arg("radius"), py::arg("lower") = std::array<float, 3>{-2.0f, -0.35f, 0.2f},
+      py::arg("upper") = std::array<float, 3>{2.0f, 0.35f, 1.0f},
+      "A flying sphere: q = (x, y, z), one sphere of `radius` at q.");
+
+  py::class_<Mount>(m, "Mount", "Where a robot's base stands in the world (X_WB).")
+      .def(py::init<>(), "The identity: base frame = world frame.")
+      .def_static(
+          "floor",
+          [](const py::handle& p, float yaw) { return Mount::Floor(ReadVector3(p, "position"), yaw); },
+          py::arg("position"), py::arg("yaw") = 0.0f,
+          "Base origin at `position`, base z up, base x rotated by `yaw` (radians) about z.")
+      .def_static(
+          "ceiling",
+          [](const py::handle& p, float yaw) {
+            return Mount::Ceiling(ReadVector3(p, "position"), yaw);
+          },
+          py::arg("position"), py::arg("yaw") = 0.0f,
+          "Hanging from a ceiling at `position`: base z = world -z, base x = (cos yaw, sin yaw, 0).")
+      .def_static(
+          "from_pose",
+          [](const py::handle& R, const py::handle& p) {
+            return Unwrap(Mount::FromPose(Pose(ReadRotation(R, "rotation"), ReadVector3(p, "translation"))));
+          },
+          py::arg("rotation"), py::arg("translation"),
+          "Any rigid pose: a 3 x 3 rotation (orthonormal, det +1) and a translation.")
+      .def_property_readonly(
+          "pose", [](const Mount& mt) { return PoseToTuple(mt.X_WB()); },
+          "(rotation 3 x 3, translation (3,)) of the base in the world, float32.");
+
+  py::class_<Environment>(m, "Environment",
+                          "Static obstacles: spheres, capsules, cylinders and boxes, in the world "
+                          "frame. Each add_* validates the shape (ValueError with the C++ message).")
+      .def(py::init<>(), "An empty environment.")
+      .def(
+          "add_sphere",
+          [](Environment& e, const py::handle& c, float r) {
+            Check(e.AddSphere({ReadVector3(c, "center"), r}));
+          },
+          py::arg("center"), py::arg("radius"), "Adds a solid ball.")
+      .def(
+          "add_capsule",
+          [](Environment& e, const py::handle& p0, const py::handle& p1, float r) {
+            Check(e.AddCapsule({ReadVector3(p0, "p0"), ReadVector3(p1, "p1"), r}));
+          },
+          py::arg("p0"), py::arg("p1"), py::arg("radius"),
+          "Adds a capsule: all points within `radius` of the segment p0-p1.")
+      .def(
+          "add_cylinder",
+          [](Environment& e, const py::handle& p0, const py::handle& p1, float r) {
+            Check(e.AddCylinder({ReadVector3(p0, "p0"), ReadVector3(p1, "p1"), r}));
+          },
+          py::arg("p0"), py::arg("p1"), py::arg("radius"),
+          "Adds a cylinder with flat caps on the axis p0-p1 (p0 != p1).")
+      .def(
+          "add_box",
+          [](Environment& e, const py::handle& center, const py::handle& half_extents,
+             const py::object& rotation) {
+            const Rotation3 R = rotation.is_none() ? Rotation3::Identity()
+                                                   : ReadRotation(rotation, "rotation");
+            Check(e.AddCuboid({Pose(R, ReadVector3(center, "center")),
+                               ReadVector3(half_extents, "half_extents")}));
+          },
+          py::arg("center"), py::arg("half_extents"), py::arg("rotation") = py::none(),
+          "Adds an oriented box: |x| <= half_extents in its own frame, placed at `center` with "
+          "an optional 3 x 3 `rotation` (default: axis-aligned).")
+      .def("__len__", &Environment::size, "Number of obstacles.")
+      .def(
+          "obstacles",
+          [](const Environment& e) {
+            py::list out;
+            auto v = [](const Vector3& p) { return ToArray({p.x, p.y, p.z}, {3}); };
+            for (const Sphere& s : e.spheres()) {
+              out.append(py::dict(py::arg("type") = "sphere", py::arg("center") = v(s.center),
+                                  py::arg("radius") = s.radius));
+            }
+            for (const Capsule& c : e.capsules()) {
+              out.append(py::dict(py::arg("type") = "capsule", py::arg("p0") = v(c.p0),
+                                  py::arg("p1") = v(c.p1), py::arg("radius") = c.radius));
+            }
+            for (const Cylinder& c : e.cylinders()) {
+              out.append(py::dict(py::arg("type") = "cylinder", py::arg("p0") = v(c.p0),
+                                  py::arg("p1") = v(c.p1), py::arg("radius") = c.radius));
+            }
+            for (const Cuboid& c : e.cuboids()) {
+              py::tuple pose = PoseToTuple(c.X_WC);
+              out.append(py::dict(py::arg("type") = "box", py::arg("rotation") = pose[0],
+                                  py::arg("center") = pose[1],
+                                  py::arg("half_extents") = v(c.half_extents)));
+            }
+            return out;
+          },
+          "The obstacles as a list of dicts (type, geometry), spheres first, then capsules, "
+          "cylinders and boxes.");
+
+  py::class_<Conflict>(m, "Conflict", "The earliest robot-robot collision: timestep t, robots i < j.")
+      .def_readonly("t", &Conflict::t, "The timestep.")
+      .def_readonly("robot_i", &Conflict::robot_i, "The lower robot index.")
+      .def_readonly("robot_j", &Conflict::robot_j, "The higher robot index.")
+      .def("__eq__", [](const Conflict& a, const Conflict& b) { return a == b; })
+      .def("__repr__", [](const Conflict& c) {
+        return absl::StrCat("Conflict(t=", c.t, ", robot_i=", c.robot_i, ", robot_j=", c.robot_j,
+                            ")");
+      });
+
+  py::class_<PyTeam, std::shared_ptr<PyTeam>>(
+      m, "Team",
+      "Robots sharing a workspace: (model, mount) pairs and the static environment. Validation "
+      "calls take backend='vamrmp' (SIMD), 'ss' (scalar spheres, same answers) or 'fcl' (meshes).")
+      .def(py::init([](const std::vector<std::pair<RobotModel, Mount>>& robots,
+                       const Environment& environment) {
+             std::vector<TeamMember> members;
+             for (const auto& [model, mount] : robots) members.push_back({model, mount});
+             auto t = std::make_shared<PyTeam>();
+             t->team = Unwrap(Team::Create(std::move(members), environment));
+             return t;
+           }),
+           py::arg("robots"), py::arg("environment") = Environment(),
+           "A team from a list of (RobotModel, Mount) pairs and an Environment.")
+      .def("__len__", [](const PyTeam& t) { return t.team->size(); }, "Number of robots.")
+      .def_property_readonly(
+          "dimensions", [](const PyTeam& t) { return t.team->dimensions(); },
+          "Degrees of freedom of every robot, in team order.")
+      .def(
+          "robot",
+          [](const PyTeam& t, int i) {
+            t.CheckRobot(i);
+            return t.team->model(i);
+          },
+          py::arg("i"), "The model of robot i.")
+      .def(
+          "mount",
+          [](const PyTeam& t, int i) {
+            t.CheckRobot(i);
+            return t.team->mount(i);
+          },
+          py::arg("i"), "The mount (base pose) of robot i.")
+      .def_property_readonly(
+          "environment", [](const PyTeam& t) { return t.team->world(); },
+          "The obstacles, in the world frame.")
+      .def(
+          "fk",
+          [](const PyTeam& t, int robot, const py::handle& q_obj) {
+            t.CheckRobot(robot);
+            const RobotModel& model = t.team->model(robot);
+            const Mount& mount = t.team->mount(robot);
+            FloatInput in = ReadFloats(q_obj, "q");
+            const bool single = in.shape.size() == 1;
+            if (single) in.shape.insert(in.shape.begin(), 1);
+            if (in.shape.size() != 2) {
+              throw py::value_error(absl::StrCat(
+                  "q: expected shape (dof,) or (N, dof), got shape ", ShapeString(in.shape)));
+            }
+            const std::size_t n = in.shape[0], dof = in.shape[1];
+            for (std::size_t k = 0; k < n; ++k) {
+              const absl::Status s =
+                  model.CheckConfiguration(absl::MakeConstSpan(in.values.data() + k * dof, dof));
+              if (!s.ok()) {
+                throw py::value_error(
+                    single ? std::string(s.message()) : absl::StrCat("q[", k, "]: ", s.message()));
+              }
+            }
+            const std::size_t S = model.num_spheres();
+            std::vector<float> centers(n * S * 3);
+            SphereBatch spheres_B(model), spheres_W(model);
+            std::vector<float> q_soa(dof * kBatchWidth);
+            for (std::size_t k0 = 0; k0 < n; k0 += kBatchWidth) {
+              for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
+                const std::size_t k = std::min(k0 + lane, n - 1);  // pad with the last one
+                for (std::size_t j = 0; j < dof; ++j) {
+                  q_soa[j * kBatchWidth + lane] = in.values[k * dof + j];
+                }
+              }
+              ComputeSpheres(model, q_soa.data(), &spheres_B);
+              SpheresToWorld(model, mount, spheres_B, &spheres_W);
+              for (std::size_t lane = 0; lane < kBatchWidth && k0 + lane < n; ++lane) {
+                float* out = centers.data() + (k0 + lane) * S * 3;
+                for (std::size_t s = 0; s < S; ++s) {
+                  const Vector3 p = spheres_W.sphere(s, lane);
+                  out[3 * s] = p.x;
+                  out[3 * s + 1] = p.y;
+                  out[3 * s + 2] = p.z;
+                }
+              }
+            }
+            std::vector<py::ssize_t> shape = {(py::ssize_t)n, (py::ssize_t)S, 3};
+            if (single) shape.erase(shape.begin());
+            return py::make_tuple(
+                ToArray(centers, shape),
+                ToArray(std::vector<float>(model.layout().sphere_radius,
+                                           model.layout().sphere_radius + S),
+                        {(py::ssize_t)S}));
+          },
+          py::arg("robot"), py::arg("q"),
+          "Forward kinematics of robot `robot` (batched SIMD): q of shape (dof,) or (N, dof), "
+          "float32. Returns (centers, radii): sphere centres in the world frame, shape (S, 3) or "
+          "(N, S, 3), and radii, shape (S,).")
+      .def(
+          "state_valid",
+          [](PyTeam& t, int robot, const py::handle& q, const std::string& backend) {
+            t.CheckRobot(robot);
+            const std::vector<float> v = ReadConfiguration(q, "q");
+            Check(t.team->model(robot).CheckConfiguration(v));
+            return Unwrap(t.Backend(backend).StateValid(robot, v));
+          },
+          py::arg("robot"), py::arg("q"), py::arg("backend") = "vamrmp",
+          "True iff robot `robot` at configuration q is free of the environment and itself.")
+      .def(
+          "validate",
+          [](PyTeam& t, const py::handle& config, const std::string& backend) {
+            const CompositeConfig q = ReadComposite(config, "configuration");
+            Check(t.team->CheckComposite(q));
+            PathSet paths;
+            for (const std::vector<float>& qi : q) {
+              paths.push_back(Unwrap(RobotPath::FromStates(static_cast<int>(qi.size()), qi)));
+            }
+            return Unwrap(t.Backend(backend).MotionValidation(paths));
+          },
+          py::arg("configuration"), py::arg("backend") = "vamrmp",
+          "True iff the composite configuration (one (dof,) array per robot) is valid: every "
+          "robot free of the environment and itself, and no two robots in contact.")
+      .def(
+          "validate_motion",
+          [](PyTeam& t, const py::handle& paths_obj, const std::string& backend,
+             const std::string& order, const std::string& packing, bool check_environment,
+             bool early_termination, bool return_effort) -> py::object {
+            const MvOptions options =
+                ReadMvOptions(order, packing, check_environment, early_termination);
+            const PathSet paths = t.ReadPaths(paths_obj);
+            Effort effort;
+            const bool valid =
+                Unwrap(t.Backend(backend).MotionValidation(paths, options, &effort));
+            if (!return_effort) return py::bool_(valid);
+            return py::make_tuple(valid, effort.executed, effort.available);
+          },
+          py::arg("paths"), py::arg("backend") = "vamrmp", py::arg("order") = "combined",
+          py::arg("packing") = "rake", py::arg("check_environment") = true,
+          py::arg("early_termination") = true, py::arg("return_effort") = false,
+          "MotionValidation (Alg. 1) of one float32 path of shape (T_i, dof_i) per robot on the "
+          "1/128 time grid (shorter paths are padded with their last state). True iff no robot "
+          "hits the environment or itself (if check_environment) and no two robots collide at any "
+          "timestep. order: 'combined' | 'hierarchical'; packing: 'rake' | 'linear'. With "
+          "return_effort, returns (valid, checks executed, checks available).")
+      .def(
+          "first_conflict",
+          [](PyTeam& t, const py::handle& paths_obj, const std::string& backend) {
+            const PathSet paths = t.ReadPaths(paths_obj);
+            return Unwrap(t.Backend(backend).FindFirstConflict(paths));
+          },
+          py::arg("paths"), py::arg("backend") = "vamrmp",
+          "FindFirstConflict (Alg. 2): the earliest robot-robot collision of the paths as a "
+          "Conflict(t, robot_i, robot_j), ties to the lowest (i, j), or None. Obstacles are not "
+          "checked.")
+      .def(
+          "discretise",
+          [](const PyTeam& t, const py::handle& a, const py::handle& b) {
+            const CompositeConfig qa = ReadComposite(a, "q_a"), qb = ReadComposite(b, "q_b");
+            Check(t.team->CheckComposite(qa));
+            Check(t.team->CheckComposite(qb));
+            return PathsToList(Unwrap(DiscretiseCompositeMotion(qa, qb)));
+          },
+          py::arg("q_a"), py::arg("q_b"),
+          "The composite straight-line motion q_a -> q_b on the 1/128 time grid "
+          "(DiscretiseCompositeMotion): one (T + 1, dof) float32 array per robot.");
+
+  py::class_<PyProblem>(m, "Problem",
+                        "A planning problem: a team, a composite start and goal, and the "
+                        "scenario family whose tuned planner parameters plan() starts from.")
+      .def(py::init([](std::shared_ptr<PyTeam> team, const py::handle& start,
+                       const py::handle& goal, const std::string& family) {
+             PyProblem p{std::move(team), ReadComposite(start, "start"),
+                         ReadComposite(goal, "goal"), family};
+             Check(p.team->team->CheckComposite(p.start));
+             Check(p.team->team->CheckComposite(p.goal));
+             return p;
+           }),
+           py::arg("team"), py::arg("start"), py::arg("goal"), py::arg("family") = "",
+           "start and goal: one (dof,) float32 configuration per robot. family: '' (the "
+           "planner's own defaults) or 'cage' | 'cross' | 'hetero'.")
+      .def_readonly("team", &PyProblem::team, "The team.")
+      .def_property_readonly(
+          "start",
+          [](const PyProblem& p) {
+            py::list l;
+            for (const auto& q : p.start) l.append(ToArray(q, {(py::ssize_t)q.size()}));
+            return l;
+          },
+          "The start, one (dof,) array per robot.")
+      .def_property_readonly(
+          "goal",
+          [](const PyProblem& p) {
+            py::list l;
+            for (const auto& q : p.goal) l.append(ToArray(q, {(py::ssize_t)q.size()}));
+            return l;
+          },
+          "The goal, one (dof,) array per robot.")
+      .def_readonly("family", &PyProblem::family, "The scenario family ('' if none).");
+
+  py::class_<PyScenario>(m, "Scenario",
+                         "A built-in scenario (Panda cage, mobile cross, heterogeneous): the team "
+                         "and a seeded sampler of valid tasks.")
+      .def_property_readonly(
+          "label", [](const PyScenario& s) { return s.scenario.label; },
+          "e.g. 'cage-4', 'cage-8-empty', 'cross-16', 'hetero-4+8'.")
+      .def_property_readonly(
+          "family", [](const PyScenario& s) { return s.scenario.spec.name; },
+          "'cage', 'cross' or 'hetero'.")
+      .def_readonly("team", &PyScenario::team, "The team (robots, mounts, obstacles).")
+      .def(
+          "task",
+          [](const PyScenario& s, uint64_t seed) {
+            Task task = Unwrap(SampleTask(s.scenario, seed));
+            return PyProblem{s.team, std::move(task.start), std::move(task.goal),
+                             s.scenario.spec.name};
+          },
+          py::arg("seed"),
+          "A Problem with a valid start and goal sampled deterministically from `seed` "
+          "(SampleTask).");
+
+  m.def(
+      "scenario",
+      [](const std::string& label) {
+        PyScenario s;
+        s.scenario = Unwrap(MakeScenario(Unwrap(ParseScenarioLabel(label))));
+        s.team = std::make_shared<PyTeam>();
+        s.team->team = s.scenario.team;
+        return s;
+      },
+      py::arg("label"),
+      "The built-in scenario of a label (ParseScenarioLabel + MakeScenario): 'cage-4', "
+      "'cage-8-empty', 'cross-16', 'hetero-4', ...");
+
+  py::class_<PyPlanResult>(m, "PlanResult", "What plan() returns.")
+      .def_readonly("solved", &PyPlanResult::solved, "True iff paths hold a solution.")
+      .def_readonly("status", &PyPlanResult::status, "'OK' or why it failed.")
+      .def_readonly("code", &PyPlanResult::code,
+                    "The status code: 'OK', 'DEADLINE_EXCEEDED', 'RESOURCE_EXHAUSTED', ...")
+      .def_readonly("paths", &PyPlanResult::paths,
+                    "One (T, dof) float32 array per robot on the 1/128 grid, all of one length.")
+      .def_readonly("stats", &PyPlanResult::stats,
+                    "Iterations, nodes, wall_seconds and per-primitive calls and seconds.")
+      .def_readonly("planner", &PyPlanResult::planner, "The planner's registry name.")
+      .def("__bool__", [](const PyPlanResult& r) { return r.solved; })
+      .def("__repr__", [](const PyPlanResult& r) {
+        return absl::StrCat("<vamrmp.PlanResult ", r.planner, ": ", r.status, ">");
+      });
+
+  m.def("plan", &Plan, py::arg("problem"), py::arg("planner") = "composite_rrt_connect",
+        py::arg("params") = std::map<std::string, double>{}, py::arg("seed") = 1,
+        py::arg("time_limit") = 10.0, py::arg("max_iterations") = 0,
+        py::arg("backend") = "vamrmp",
+        "Plans with a registered planner (see planners()). params: {name: value} over the "
+        "problem family's tuned defaults (planner_parameters(name) lists the names). seed and "
+        "time_limit (seconds) as PlannerOptions; max_iterations 0 = unlimited. A bad planner, "
+        "parameter, start or goal raises ValueError; a failed search returns solved=False with "
+        "the reason. The GIL is released while planning.");
+  m.def("planners", &PlannerNames, "The registered planners' names.");
+  m.def(
+      "planner_parameters",
+      [](const std::string& name) { return Unwrap(FindPlanner(name))->parameters; },
+      py::arg("name"), "The parameter names planner `name` accepts.");
+  m.def(
+      "default_planner_params",
+      [](const std::string& name, const std::string& family) {
+        return Unwrap(DefaultPlannerParams(name, family));
+      },
+      py::arg("name"), py::arg("family"),
+      "The planner's tuned parameters for a scenario family ('cage', 'cross', 'hetero').");
+  m.def(
+      "check_solution",
+      [](const PyProblem& problem, const py::handle& paths_obj, const std::string& backend) {
+        const PathSet paths = problem.team->ReadPaths(paths_obj);
+        Check(CheckSolution(problem.ToCpp(), paths, problem.team->Backend(backend)));
+        return true;
+      },
+      py::arg("problem"), py::arg("paths"), py::arg("backend") = "ss",
+      "Independent check of a solution (CheckSolution): endpoints, the 1/128 speed rule, bounds "
+      "and exhaustive collision checks with `backend` (default the scalar 'ss'). Returns True, "
+      "or raises ValueError saying what is wrong, where.");
+  m.def("validation_backends", &ValidationBackendNames,
+        "The validation backends' names ('vamrmp', 'ss', 'fcl').");
+}
+
+}  // namespace
+}  // namespace python_internal
+}  // namespace vamrmp
+
+PYBIND11_MODULE(_vamrmp, m) { vamrmp::python_internal::DefineModule(m); }
