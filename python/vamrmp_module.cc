@@ -86,8 +86,12 @@ std::string ShapeString(const std::vector<py::ssize_t>& shape) {
 // The values of a numpy float32 array or a (nested) list of numbers, C
 // order, with its shape. `what` names the argument in errors.
 struct FloatInput {
-  std::vector<float> values;
+  FloatArray array;  // keeps `data` alive
+  const float* data = nullptr;
+  std::size_t size = 0;
   std::vector<py::ssize_t> shape;
+
+  std::vector<float> values() const { return std::vector<float>(data, data + size); }
 };
 
 FloatInput ReadFloats(const py::handle& obj, const std::string& what) {
@@ -119,7 +123,9 @@ FloatInput ReadFloats(const py::handle& obj, const std::string& what) {
   if (!array) throw py::error_already_set();
   FloatInput in;
   in.shape.assign(array.shape(), array.shape() + array.ndim());
-  in.values.assign(array.data(), array.data() + array.size());
+  in.data = array.data();
+  in.size = static_cast<std::size_t>(array.size());
+  in.array = std::move(array);
   return in;
 }
 
@@ -132,7 +138,7 @@ std::vector<float> ReadConfiguration(const py::handle& obj, const std::string& w
         absl::StrCat(what, ": expected a configuration of shape (dof,), got shape ",
                      ShapeString(in.shape)));
   }
-  return std::move(in.values);
+  return in.values();
 }
 
 // One configuration per robot.
@@ -183,7 +189,7 @@ Rotation3 ReadRotation(const py::handle& obj, const std::string& what) {
   }
   Rotation3 R;
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) R.r[i][j] = in.values[3 * i + j];
+    for (int j = 0; j < 3; ++j) R.r[i][j] = in.data[3 * i + j];
   }
   return R;
 }
@@ -219,9 +225,13 @@ struct PyTeam {
     }
   }
 
-  // User paths, one T x dof array per robot: shape and dtype here, the
-  // structure by ValidatePathSet, finiteness by RobotPath::FromStates, and
-  // bounds per state (the backends trust their states).
+  // User paths, one T x dof array per robot. The common case (a float32
+  // array of the robot's dimension) is copied into the RobotPath in one pass
+  // that also checks every value against the joint bounds (NaN fails the
+  // comparison too); only on a failure is the C++ check that names it run
+  // (RobotPath::FromStates for non-finite values, CheckConfiguration for
+  // bounds). Anything else (wrong dimension, no states, a list) goes
+  // through FromStates and ValidatePathSet for their messages.
   PathSet ReadPaths(const py::handle& obj) const {
     if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj)) {
       throw py::type_error("paths: expected a list with one T x dof array per robot");
@@ -232,38 +242,51 @@ struct PyTeam {
     for (std::size_t i = 0; i < seq.size(); ++i) {
       const std::string what = absl::StrCat("path of robot ", i);
       FloatInput in = ReadFloats(seq[i], what);
-      if (in.shape.size() != 2) {
+      if (in.shape.size() != 2 || in.shape[1] == 0) {
         throw py::value_error(absl::StrCat(what, ": expected shape (T, dof), got shape ",
                                            ShapeString(in.shape)));
       }
-      if (in.shape[1] == 0) {
-        throw py::value_error(absl::StrCat(what, ": expected shape (T, dof), got shape ",
-                                           ShapeString(in.shape)));
+      const int dim = static_cast<int>(in.shape[1]);
+      if (i < team->size() && dim == team->dimensions()[i] && in.shape[0] > 0) {
+        paths.push_back(CopyCheckedPath(static_cast<int>(i), in));
+        continue;
       }
-      absl::StatusOr<RobotPath> p = RobotPath::FromStates(static_cast<int>(in.shape[1]),
-                                                          std::move(in.values));
-      if (!p.ok()) {
-        throw py::value_error(absl::StrCat(what, ": ", p.status().message()));
-      }
+      absl::StatusOr<RobotPath> p = RobotPath::FromStates(dim, in.values());
+      if (!p.ok()) throw py::value_error(absl::StrCat(what, ": ", p.status().message()));
       paths.push_back(*std::move(p));
     }
     Check(ValidatePathSet(paths, team->dimensions()));
-    for (std::size_t i = 0; i < paths.size(); ++i) CheckBounds(static_cast<int>(i), paths[i]);
     return paths;
   }
 
-  void CheckBounds(int robot, const RobotPath& path) const {
+  RobotPath CopyCheckedPath(int robot, const FloatInput& in) const {
     const RobotDescription& d = team->model(robot).description();
-    const std::size_t dof = d.dof();
-    const float* q = path.states().data();
-    for (std::size_t t = 0; t < path.size(); ++t, q += dof) {
+    const std::size_t dof = d.dof(), T = in.shape[0];
+    const float* lo = d.lower.data();
+    const float* hi = d.upper.data();
+    RobotPath path(static_cast<int>(dof));
+    path.Resize(T);
+    const float* src = in.data;
+    for (std::size_t t = 0; t < T; ++t, src += dof) {
+      float* dst = path.MutableStateAt(t);
       bool inside = true;
-      for (std::size_t j = 0; j < dof; ++j) inside &= (q[j] >= d.lower[j]) & (q[j] <= d.upper[j]);
+      for (std::size_t j = 0; j < dof; ++j) {
+        dst[j] = src[j];
+        inside &= (src[j] >= lo[j]) & (src[j] <= hi[j]);
+      }
       if (inside) continue;
-      const absl::Status s = team->model(robot).CheckConfiguration(absl::MakeConstSpan(q, dof));
+      // Earlier states passed, so a non-finite value here is the path's
+      // first one: FromStates names it with its index in the whole path.
+      const absl::StatusOr<RobotPath> finite =
+          RobotPath::FromStates(static_cast<int>(dof), in.values());
+      if (!finite.ok()) {
+        throw py::value_error(absl::StrCat("path of robot ", robot, ": ", finite.status().message()));
+      }
+      const absl::Status s = team->model(robot).CheckConfiguration(absl::MakeConstSpan(src, dof));
       throw py::value_error(
           absl::StrCat("path of robot ", robot, ", timestep ", t, ": ", s.message()));
     }
+    return path;
   }
 };
 
@@ -579,7 +602,7 @@ void DefineModule(py::module_& m) {
             const std::size_t n = in.shape[0], dof = in.shape[1];
             for (std::size_t k = 0; k < n; ++k) {
               const absl::Status s =
-                  model.CheckConfiguration(absl::MakeConstSpan(in.values.data() + k * dof, dof));
+                  model.CheckConfiguration(absl::MakeConstSpan(in.data + k * dof, dof));
               if (!s.ok()) {
                 throw py::value_error(
                     single ? std::string(s.message()) : absl::StrCat("q[", k, "]: ", s.message()));
@@ -593,7 +616,7 @@ void DefineModule(py::module_& m) {
               for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
                 const std::size_t k = std::min(k0 + lane, n - 1);  // pad with the last one
                 for (std::size_t j = 0; j < dof; ++j) {
-                  q_soa[j * kBatchWidth + lane] = in.values[k * dof + j];
+                  q_soa[j * kBatchWidth + lane] = in.data[k * dof + j];
                 }
               }
               ComputeSpheres(model, q_soa.data(), &spheres_B);

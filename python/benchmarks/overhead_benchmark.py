@@ -1,0 +1,151 @@
+"""What calling VA-MRMP from Python costs over calling it from C++.
+
+Runs //python:overhead_reference (the C++ side), then repeats every
+measurement through the vamrmp module on the same tasks, motions and seeds
+with the same timing method (experiments/timing.h: median over samples of
+calls lasting >= 20 us each; the fastest of --plan_repeats runs of each
+identical planning search), and prints a Markdown table of the ratios
+Python / C++. "C++ copy+MV" also builds the PathSet from arrays
+(RobotPath::FromStates), as a C++ caller holding its own states must:
+
+    bazel run -c opt //python:overhead_benchmark -- --tasks=5 --plan_seeds=3
+
+Targets: MotionValidation of a motion of >= 100 timesteps at most 2x the C++
+call; the Composite RRT-C median within 10% of the C++ median. Timings are
+wall-clock and noisy on a loaded machine: rerun and compare.
+"""
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+import vamrmp
+
+
+def median_seconds(f, samples, min_sample_seconds=20e-6, max_calls=1 << 16):
+    """experiments/timing.h's MedianSeconds, in Python."""
+    t0 = time.perf_counter()
+    f()
+    if time.perf_counter() - t0 >= 2e-3:  # a long call: timed once more
+        t0 = time.perf_counter()
+        f()
+        return time.perf_counter() - t0
+    calls = 1
+    while True:
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            f()
+        s = time.perf_counter() - t0
+        if s >= min_sample_seconds or calls >= max_calls:
+            break
+        calls = min(max_calls, calls * (2 if s > 0 else 16))
+    per_call = []
+    for _ in range(samples):
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            f()
+        per_call.append((time.perf_counter() - t0) / calls)
+    return sorted(per_call)[len(per_call) // 2]
+
+
+def reference_binary():
+    """The C++ side, next to this script in the runfiles tree."""
+    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    path = os.path.join(here, "overhead_reference")
+    if not os.path.isfile(path):
+        sys.exit("overhead_benchmark: run it with `bazel run //python:overhead_benchmark`")
+    return path
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenario", default="cage-4")
+    parser.add_argument("--tasks", type=int, default=5)
+    parser.add_argument("--plan_seeds", type=int, default=3)
+    parser.add_argument("--time_limit", type=float, default=30.0)
+    parser.add_argument("--samples", type=int, default=21)
+    parser.add_argument("--plan_repeats", type=int, default=3,
+                        help="runs of each (task, seed); the fastest counts")
+    args = parser.parse_args()
+
+    flags = [f"--scenario={args.scenario}", f"--tasks={args.tasks}",
+             f"--plan_seeds={args.plan_seeds}", f"--time_limit={args.time_limit}",
+             f"--samples={args.samples}", f"--plan_repeats={args.plan_repeats}"]
+    print("C++ side ...", file=sys.stderr)
+    out = subprocess.run([reference_binary()] + flags, check=True, capture_output=True, text=True)
+    cpp = [json.loads(line) for line in out.stdout.splitlines() if line.strip()]
+
+    print("Python side ...", file=sys.stderr)
+    scenario = vamrmp.scenario(args.scenario)
+    team = scenario.team
+    py_plan, solutions, rows = {}, {}, []
+    for task_seed in range(1, args.tasks + 1):
+        problem = scenario.task(task_seed)
+        for seed in range(1, args.plan_seeds + 1):
+            best = None
+            for _ in range(args.plan_repeats):
+                t0 = time.perf_counter()
+                r = vamrmp.plan(problem, planner="composite_rrt_connect", seed=seed,
+                                time_limit=args.time_limit)
+                s = time.perf_counter() - t0
+                best = s if best is None else min(best, s)
+            py_plan[(task_seed, seed)] = (best, r)
+            if seed == 1 and r.solved:
+                solutions[task_seed] = r.paths
+        motions = {"straight": team.discretise(problem.start, problem.goal)}
+        if task_seed in solutions:
+            motions["solution"] = solutions[task_seed]
+        for name, paths in motions.items():
+            for early in (True, False):
+                valid = team.validate_motion(paths, early_termination=early)
+                s = median_seconds(lambda: team.validate_motion(paths, early_termination=early),
+                                   args.samples)
+                rows.append(dict(task=task_seed, motion=name, early_termination=early,
+                                 timesteps=max(len(p) for p in paths), valid=valid, seconds=s))
+
+    # MV: pair each Python row with its C++ row.
+    cpp_mv = {(c["task"], c["motion"], c["early_termination"]): c for c in cpp if c["kind"] == "mv"}
+    print(f"## Python overhead ({args.scenario}, {args.tasks} tasks, -c opt, median of "
+          f"{args.samples} samples)\n")
+    print("| task | motion | mode | timesteps | valid | C++ MV (us) | C++ copy+MV (us) "
+          "| Python (us) | Python / C++ MV | Python / C++ copy+MV |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    mv_ratios = []
+    for row in rows:
+        c = cpp_mv[(row["task"], row["motion"], row["early_termination"])]
+        if c["timesteps"] != row["timesteps"] or c["valid"] != row["valid"]:
+            sys.exit(f"overhead_benchmark: C++ and Python motions differ: {c} vs {row}")
+        ratio, ratio_copy = row["seconds"] / c["seconds"], row["seconds"] / c["seconds_with_copy"]
+        if row["timesteps"] >= 100:
+            mv_ratios.append(ratio)
+        mode = "early" if row["early_termination"] else "exhaustive"
+        print(f"| {row['task']} | {row['motion']} | {mode} | {row['timesteps']} | {row['valid']} "
+              f"| {c['seconds'] * 1e6:.2f} | {c['seconds_with_copy'] * 1e6:.2f} "
+              f"| {row['seconds'] * 1e6:.2f} | {ratio:.2f}x | {ratio_copy:.2f}x |")
+
+    cpp_plan = {(c["task"], c["seed"]): c for c in cpp if c["kind"] == "plan"}
+    same_search = all(cpp_plan[k]["iterations"] == r.stats["iterations"]
+                      and cpp_plan[k]["solved"] == r.solved for k, (_, r) in py_plan.items())
+    cpp_med = statistics.median(c["seconds"] for c in cpp_plan.values())
+    py_med = statistics.median(s for s, _ in py_plan.values())
+    print()
+    print(f"Composite RRT-C, {len(py_plan)} runs (tasks x seeds), identical searches "
+          f"(same iterations and outcome): {same_search}")
+    print(f"| C++ median (ms) | Python median (ms) | Python / C++ |")
+    print(f"|---|---|---|")
+    print(f"| {cpp_med * 1e3:.3f} | {py_med * 1e3:.3f} | {py_med / cpp_med:.3f} |")
+    print()
+    worst = max(mv_ratios) if mv_ratios else float("nan")
+    print(f"MV target (<= 2x, motions of >= 100 timesteps): worst {worst:.2f}x, median "
+          f"{statistics.median(mv_ratios):.2f}x -> {'met' if worst <= 2 else 'NOT met'}")
+    plan_ok = abs(py_med / cpp_med - 1) <= 0.10
+    print(f"Planning target (within 10%): {py_med / cpp_med - 1:+.1%} -> "
+          f"{'met' if plan_ok else 'NOT met'}")
+
+
+if __name__ == "__main__":
+    main()
