@@ -209,6 +209,10 @@ py::tuple PoseToTuple(const Pose& X) {
 struct PyTeam {
   std::shared_ptr<const Team> team;
   std::map<std::string, std::unique_ptr<ValidationBackend>> backends;
+  // The paths of the last validate_motion / first_conflict call, refilled
+  // in place by the next one (RobotPath::Resize keeps the capacity), so a
+  // call allocates nothing once the paths fit.
+  PathSet scratch;
 
   ValidationBackend& Backend(const std::string& name) {
     auto it = backends.find(name);
@@ -233,12 +237,24 @@ struct PyTeam {
   // bounds). Anything else (wrong dimension, no states, a list) goes
   // through FromStates and ValidatePathSet for their messages.
   PathSet ReadPaths(const py::handle& obj) const {
+    PathSet paths;
+    ReadPathsInto(obj, &paths);
+    return paths;
+  }
+
+  // ReadPaths into `paths`, reusing the storage of the paths it holds.
+  void ReadPathsInto(const py::handle& obj, PathSet* out) const {
     if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj)) {
       throw py::type_error("paths: expected a list with one T x dof array per robot");
     }
     const py::sequence seq = py::reinterpret_borrow<py::sequence>(obj);
-    PathSet paths;
-    paths.reserve(seq.size());
+    PathSet& paths = *out;
+    std::size_t n = 0;  // paths filled so far
+    auto slot = [&](int dim) -> RobotPath& {
+      if (n == paths.size()) paths.emplace_back(dim);
+      if (paths[n].dimension() != dim) paths[n] = RobotPath(dim);
+      return paths[n++];
+    };
     for (std::size_t i = 0; i < seq.size(); ++i) {
       const std::string what = absl::StrCat("path of robot ", i);
       FloatInput in = ReadFloats(seq[i], what);
@@ -248,23 +264,23 @@ struct PyTeam {
       }
       const int dim = static_cast<int>(in.shape[1]);
       if (i < team->size() && dim == team->dimensions()[i] && in.shape[0] > 0) {
-        paths.push_back(CopyCheckedPath(static_cast<int>(i), in));
+        CopyCheckedPath(static_cast<int>(i), in, &slot(dim));
         continue;
       }
       absl::StatusOr<RobotPath> p = RobotPath::FromStates(dim, in.values());
       if (!p.ok()) throw py::value_error(absl::StrCat(what, ": ", p.status().message()));
-      paths.push_back(*std::move(p));
+      slot(dim) = *std::move(p);
     }
+    paths.resize(n, RobotPath(1));  // shrinks only
     Check(ValidatePathSet(paths, team->dimensions()));
-    return paths;
   }
 
-  RobotPath CopyCheckedPath(int robot, const FloatInput& in) const {
+  void CopyCheckedPath(int robot, const FloatInput& in, RobotPath* out) const {
     const RobotDescription& d = team->model(robot).description();
     const std::size_t dof = d.dof(), T = in.shape[0];
     const float* lo = d.lower.data();
     const float* hi = d.upper.data();
-    RobotPath path(static_cast<int>(dof));
+    RobotPath& path = *out;
     path.Resize(T);
     const float* src = in.data;
     for (std::size_t t = 0; t < T; ++t, src += dof) {
@@ -286,7 +302,6 @@ struct PyTeam {
       throw py::value_error(
           absl::StrCat("path of robot ", robot, ", timestep ", t, ": ", s.message()));
     }
-    return path;
   }
 };
 
@@ -674,10 +689,10 @@ void DefineModule(py::module_& m) {
              bool early_termination, bool return_effort) -> py::object {
             const MvOptions options =
                 ReadMvOptions(order, packing, check_environment, early_termination);
-            const PathSet paths = t.ReadPaths(paths_obj);
+            ValidationBackend& b = t.Backend(backend);
+            t.ReadPathsInto(paths_obj, &t.scratch);
             Effort effort;
-            const bool valid =
-                Unwrap(t.Backend(backend).MotionValidation(paths, options, &effort));
+            const bool valid = Unwrap(b.MotionValidation(t.scratch, options, &effort));
             if (!return_effort) return py::bool_(valid);
             return py::make_tuple(valid, effort.executed, effort.available);
           },
@@ -692,8 +707,9 @@ void DefineModule(py::module_& m) {
       .def(
           "first_conflict",
           [](PyTeam& t, const py::handle& paths_obj, const std::string& backend) {
-            const PathSet paths = t.ReadPaths(paths_obj);
-            return Unwrap(t.Backend(backend).FindFirstConflict(paths));
+            ValidationBackend& b = t.Backend(backend);
+            t.ReadPathsInto(paths_obj, &t.scratch);
+            return Unwrap(b.FindFirstConflict(t.scratch));
           },
           py::arg("paths"), py::arg("backend") = "vamrmp",
           "FindFirstConflict (Alg. 2): the earliest robot-robot collision of the paths as a "
