@@ -99,8 +99,8 @@ int Run() {
     }
     absl::StatusOr<PathSet> straight = DiscretiseCompositeMotion(task->start, task->goal);
     if (!straight.ok()) return Fail(straight.status());
-    const std::vector<std::pair<const char*, const PathSet*>> motions = {
-        {"straight", &*straight}, {"solution", &solution}};
+    const std::vector<std::pair<const char*, const PathSet*>> motions = {{"straight", &*straight},
+                                                                         {"solution", &solution}};
     for (const auto& [name, paths] : motions) {
       if (paths->empty()) continue;
       for (const bool early : {true, false}) {

@@ -134,9 +134,8 @@ FloatInput ReadFloats(const py::handle& obj, const std::string& what) {
 std::vector<float> ReadConfiguration(const py::handle& obj, const std::string& what) {
   FloatInput in = ReadFloats(obj, what);
   if (in.shape.size() != 1) {
-    throw py::value_error(
-        absl::StrCat(what, ": expected a configuration of shape (dof,), got shape ",
-                     ShapeString(in.shape)));
+    throw py::value_error(absl::StrCat(
+        what, ": expected a configuration of shape (dof,), got shape ", ShapeString(in.shape)));
   }
   return in.values();
 }
@@ -161,10 +160,16 @@ py::array_t<float> ToArray(const std::vector<float>& values, std::vector<py::ssi
 }
 
 py::array_t<float> PathToArray(const RobotPath& path) {
-  py::array_t<float> a({static_cast<py::ssize_t>(path.size()),
-                        static_cast<py::ssize_t>(path.dimension())});
+  py::array_t<float> a(
+      {static_cast<py::ssize_t>(path.size()), static_cast<py::ssize_t>(path.dimension())});
   std::copy(path.states().begin(), path.states().end(), a.mutable_data());
   return a;
+}
+
+py::list CompositeToList(const CompositeConfig& q) {
+  py::list out;
+  for (const std::vector<float>& qi : q) out.append(ToArray(qi, {(py::ssize_t)qi.size()}));
+  return out;
 }
 
 py::list PathsToList(const PathSet& paths) {
@@ -184,8 +189,8 @@ Vector3 ReadVector3(const py::handle& obj, const std::string& what) {
 Rotation3 ReadRotation(const py::handle& obj, const std::string& what) {
   const FloatInput in = ReadFloats(obj, what);
   if (in.shape != std::vector<py::ssize_t>{3, 3}) {
-    throw py::value_error(
-        absl::StrCat(what, ": expected a 3 x 3 rotation matrix, got shape ", ShapeString(in.shape)));
+    throw py::value_error(absl::StrCat(what, ": expected a 3 x 3 rotation matrix, got shape ",
+                                       ShapeString(in.shape)));
   }
   Rotation3 R;
   for (int i = 0; i < 3; ++i) {
@@ -259,8 +264,8 @@ struct PyTeam {
       const std::string what = absl::StrCat("path of robot ", i);
       FloatInput in = ReadFloats(seq[i], what);
       if (in.shape.size() != 2 || in.shape[1] == 0) {
-        throw py::value_error(absl::StrCat(what, ": expected shape (T, dof), got shape ",
-                                           ShapeString(in.shape)));
+        throw py::value_error(
+            absl::StrCat(what, ": expected shape (T, dof), got shape ", ShapeString(in.shape)));
       }
       const int dim = static_cast<int>(in.shape[1]);
       if (i < team->size() && dim == team->dimensions()[i] && in.shape[0] > 0) {
@@ -296,7 +301,8 @@ struct PyTeam {
       const absl::StatusOr<RobotPath> finite =
           RobotPath::FromStates(static_cast<int>(dof), in.values());
       if (!finite.ok()) {
-        throw py::value_error(absl::StrCat("path of robot ", robot, ": ", finite.status().message()));
+        throw py::value_error(
+            absl::StrCat("path of robot ", robot, ": ", finite.status().message()));
       }
       const absl::Status s = team->model(robot).CheckConfiguration(absl::MakeConstSpan(src, dof));
       throw py::value_error(
@@ -422,10 +428,16 @@ void DefineModule(py::module_& m) {
       .def_property_readonly("num_spheres", &RobotModel::num_spheres,
                              "Number of collision spheres.")
       .def_property_readonly(
-          "lower", [](const RobotModel& r) { return ToArray(r.description().lower, {(py::ssize_t)r.dof()}); },
+          "lower",
+          [](const RobotModel& r) {
+            return ToArray(r.description().lower, {(py::ssize_t)r.dof()});
+          },
           "Lower joint (C-space) bounds, float32 array of shape (dof,).")
       .def_property_readonly(
-          "upper", [](const RobotModel& r) { return ToArray(r.description().upper, {(py::ssize_t)r.dof()}); },
+          "upper",
+          [](const RobotModel& r) {
+            return ToArray(r.description().upper, {(py::ssize_t)r.dof()});
+          },
           "Upper joint (C-space) bounds, float32 array of shape (dof,).")
       .def_property_readonly(
           "radii",
@@ -470,7 +482,9 @@ void DefineModule(py::module_& m) {
       .def(py::init<>(), "The identity: base frame = world frame.")
       .def_static(
           "floor",
-          [](const py::handle& p, float yaw) { return Mount::Floor(ReadVector3(p, "position"), yaw); },
+          [](const py::handle& p, float yaw) {
+            return Mount::Floor(ReadVector3(p, "position"), yaw);
+          },
           py::arg("position"), py::arg("yaw") = 0.0f,
           "Base origin at `position`, base z up, base x rotated by `yaw` (radians) about z.")
       .def_static(
@@ -479,11 +493,13 @@ void DefineModule(py::module_& m) {
             return Mount::Ceiling(ReadVector3(p, "position"), yaw);
           },
           py::arg("position"), py::arg("yaw") = 0.0f,
-          "Hanging from a ceiling at `position`: base z = world -z, base x = (cos yaw, sin yaw, 0).")
+          "Hanging from a ceiling at `position`: base z = world -z, base x = (cos yaw, sin yaw, "
+          "0).")
       .def_static(
           "from_pose",
           [](const py::handle& R, const py::handle& p) {
-            return Unwrap(Mount::FromPose(Pose(ReadRotation(R, "rotation"), ReadVector3(p, "translation"))));
+            return Unwrap(
+                Mount::FromPose(Pose(ReadRotation(R, "rotation"), ReadVector3(p, "translation"))));
           },
           py::arg("rotation"), py::arg("translation"),
           "Any rigid pose: a 3 x 3 rotation (orthonormal, det +1) and a translation.")
@@ -491,9 +507,10 @@ void DefineModule(py::module_& m) {
           "pose", [](const Mount& mt) { return PoseToTuple(mt.X_WB()); },
           "(rotation 3 x 3, translation (3,)) of the base in the world, float32.");
 
-  py::class_<Environment>(m, "Environment",
-                          "Static obstacles: spheres, capsules, cylinders and boxes, in the world "
-                          "frame. Each add_* validates the shape (ValueError with the C++ message).")
+  py::class_<Environment>(
+      m, "Environment",
+      "Static obstacles: spheres, capsules, cylinders and boxes, in the world "
+      "frame. Each add_* validates the shape (ValueError with the C++ message).")
       .def(py::init<>(), "An empty environment.")
       .def(
           "add_sphere",
@@ -519,8 +536,8 @@ void DefineModule(py::module_& m) {
           "add_box",
           [](Environment& e, const py::handle& center, const py::handle& half_extents,
              const py::object& rotation) {
-            const Rotation3 R = rotation.is_none() ? Rotation3::Identity()
-                                                   : ReadRotation(rotation, "rotation");
+            const Rotation3 R =
+                rotation.is_none() ? Rotation3::Identity() : ReadRotation(rotation, "rotation");
             Check(e.AddCuboid({Pose(R, ReadVector3(center, "center")),
                                ReadVector3(half_extents, "half_extents")}));
           },
@@ -556,7 +573,8 @@ void DefineModule(py::module_& m) {
           "The obstacles as a list of dicts (type, geometry), spheres first, then capsules, "
           "cylinders and boxes.");
 
-  py::class_<Conflict>(m, "Conflict", "The earliest robot-robot collision: timestep t, robots i < j.")
+  py::class_<Conflict>(m, "Conflict",
+                       "The earliest robot-robot collision: timestep t, robots i < j.")
       .def_readonly("t", &Conflict::t, "The timestep.")
       .def_readonly("robot_i", &Conflict::robot_i, "The lower robot index.")
       .def_readonly("robot_j", &Conflict::robot_j, "The higher robot index.")
@@ -580,7 +598,8 @@ void DefineModule(py::module_& m) {
            }),
            py::arg("robots"), py::arg("environment") = Environment(),
            "A team from a list of (RobotModel, Mount) pairs and an Environment.")
-      .def("__len__", [](const PyTeam& t) { return t.team->size(); }, "Number of robots.")
+      .def(
+          "__len__", [](const PyTeam& t) { return t.team->size(); }, "Number of robots.")
       .def_property_readonly(
           "dimensions", [](const PyTeam& t) { return t.team->dimensions(); },
           "Degrees of freedom of every robot, in team order.")
@@ -611,16 +630,16 @@ void DefineModule(py::module_& m) {
             const bool single = in.shape.size() == 1;
             if (single) in.shape.insert(in.shape.begin(), 1);
             if (in.shape.size() != 2) {
-              throw py::value_error(absl::StrCat(
-                  "q: expected shape (dof,) or (N, dof), got shape ", ShapeString(in.shape)));
+              throw py::value_error(absl::StrCat("q: expected shape (dof,) or (N, dof), got shape ",
+                                                 ShapeString(in.shape)));
             }
             const std::size_t n = in.shape[0], dof = in.shape[1];
             for (std::size_t k = 0; k < n; ++k) {
               const absl::Status s =
                   model.CheckConfiguration(absl::MakeConstSpan(in.data + k * dof, dof));
               if (!s.ok()) {
-                throw py::value_error(
-                    single ? std::string(s.message()) : absl::StrCat("q[", k, "]: ", s.message()));
+                throw py::value_error(single ? std::string(s.message())
+                                             : absl::StrCat("q[", k, "]: ", s.message()));
               }
             }
             const std::size_t S = model.num_spheres();
@@ -648,11 +667,10 @@ void DefineModule(py::module_& m) {
             }
             std::vector<py::ssize_t> shape = {(py::ssize_t)n, (py::ssize_t)S, 3};
             if (single) shape.erase(shape.begin());
-            return py::make_tuple(
-                ToArray(centers, shape),
-                ToArray(std::vector<float>(model.layout().sphere_radius,
-                                           model.layout().sphere_radius + S),
-                        {(py::ssize_t)S}));
+            return py::make_tuple(ToArray(centers, shape),
+                                  ToArray(std::vector<float>(model.layout().sphere_radius,
+                                                             model.layout().sphere_radius + S),
+                                          {(py::ssize_t)S}));
           },
           py::arg("robot"), py::arg("q"),
           "Forward kinematics of robot `robot` (batched SIMD): q of shape (dof,) or (N, dof), "
@@ -743,20 +761,10 @@ void DefineModule(py::module_& m) {
            "planner's own defaults) or 'cage' | 'cross' | 'hetero'.")
       .def_readonly("team", &PyProblem::team, "The team.")
       .def_property_readonly(
-          "start",
-          [](const PyProblem& p) {
-            py::list l;
-            for (const auto& q : p.start) l.append(ToArray(q, {(py::ssize_t)q.size()}));
-            return l;
-          },
+          "start", [](const PyProblem& p) { return CompositeToList(p.start); },
           "The start, one (dof,) array per robot.")
       .def_property_readonly(
-          "goal",
-          [](const PyProblem& p) {
-            py::list l;
-            for (const auto& q : p.goal) l.append(ToArray(q, {(py::ssize_t)q.size()}));
-            return l;
-          },
+          "goal", [](const PyProblem& p) { return CompositeToList(p.goal); },
           "The goal, one (dof,) array per robot.")
       .def_readonly("family", &PyProblem::family, "The scenario family ('' if none).");
 
@@ -811,8 +819,7 @@ void DefineModule(py::module_& m) {
 
   m.def("plan", &Plan, py::arg("problem"), py::arg("planner") = "composite_rrt_connect",
         py::arg("params") = std::map<std::string, double>{}, py::arg("seed") = 1,
-        py::arg("time_limit") = 10.0, py::arg("max_iterations") = 0,
-        py::arg("backend") = "vamrmp",
+        py::arg("time_limit") = 10.0, py::arg("max_iterations") = 0, py::arg("backend") = "vamrmp",
         "Plans with a registered planner (see planners()). params: {name: value} over the "
         "problem family's tuned defaults (planner_parameters(name) lists the names). seed and "
         "time_limit (seconds) as PlannerOptions; max_iterations 0 = unlimited. A bad planner, "
