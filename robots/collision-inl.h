@@ -9,8 +9,8 @@
 //   const MaskBatch<> hit = hn::RobotVsEnvironmentKernel(layout, spheres_B, env_B, false);
 //
 // Culling never changes an answer: every sphere lies inside its group bound
-// with a 1 mm margin (panda_spheres.h), and every group bound inside the lane
-// bound, so a lane whose bounds are apart has no overlapping spheres there.
+// with a margin (kGroupBoundPad of robots/robot_loader.h), and every group
+// bound inside the lane bound, so a lane whose bounds are apart has no overlapping spheres there.
 // The masks are therefore those of the brute-force tests, bit for bit
 // (collision_test.cc checks this against the scalar brute force on every
 // target). Centres must be finite (the API boundary checks configurations).

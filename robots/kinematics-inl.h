@@ -27,7 +27,6 @@
 #include "geometry/pose.h"
 #include "hwy/highway.h"
 #include "robots/internal/chain_program.h"
-#include "robots/internal/panda_spheres.h"
 #include "robots/robot_model.h"
 #include "robots/sphere_batch.h"
 #include "simd/batch-inl.h"
@@ -36,56 +35,6 @@
 HWY_BEFORE_NAMESPACE();
 namespace vamrmp {
 namespace HWY_NAMESPACE {
-
-namespace panda_fk {
-using Real = FloatBatch<kBatchWidth>;
-HWY_INLINE Real K(float v) { return Real::Broadcast(v); }
-// Unfused on every target, like scalar_unfused (robots/internal/scalar_ops.h):
-// the sphere centres are then the same bits on AVX-512, AVX2, SSE4 and the
-// portable target, and equal to PandaSpheresScalar's, so the "ss" baseline
-// and every CPU make the same collision decisions.
-HWY_INLINE Real MulAdd(const Real& a, const Real& b, const Real& c) { return a * b + c; }
-HWY_INLINE Real NegMulAdd(const Real& a, const Real& b, const Real& c) { return c - a * b; }
-#include "robots/internal/panda_fk_chain.inc"
-
-struct StoreSink {
-  const SphereBatchView& out;
-  HWY_INLINE void Sphere(std::size_t i, const Real& x, const Real& y, const Real& z) {
-    x.Store(out.x + i * kBatchWidth);
-    y.Store(out.y + i * kBatchWidth);
-    z.Store(out.z + i * kBatchWidth);
-  }
-  HWY_INLINE void Group(std::size_t i, const Real& x, const Real& y, const Real& z) {
-    x.Store(out.gx + i * kBatchWidth);
-    y.Store(out.gy + i * kBatchWidth);
-    z.Store(out.gz + i * kBatchWidth);
-  }
-};
-}  // namespace panda_fk
-
-// cos and sin of the 7 joints of kBatchWidth configurations q[j * W + lane].
-HWY_INLINE void PandaSinCos(const float* HWY_RESTRICT q, FloatBatch<kBatchWidth>* c,
-                            FloatBatch<kBatchWidth>* s) {
-  using FB = FloatBatch<kBatchWidth>;
-  // SinCos (simd/batch-inl.h): the same bits on every target and as
-  // ScalarSinCos, unlike Highway's contrib Sin/Cos (FMA where available).
-  for (int j = 0; j < panda_internal::kDof; ++j) {
-    SinCos(FB::Load(q + j * kBatchWidth), &s[j], &c[j]);
-  }
-}
-
-HWY_INLINE void PandaSpheresFromSinCos(const FloatBatch<kBatchWidth>* c,
-                                       const FloatBatch<kBatchWidth>* s,
-                                       const SphereBatchView& out) {
-  panda_fk::StoreSink sink{out};
-  panda_fk::PandaChain(c, s, sink);
-}
-
-HWY_INLINE void PandaSpheresKernel(const float* HWY_RESTRICT q, const SphereBatchView& out) {
-  FloatBatch<kBatchWidth> c[panda_internal::kDof], s[panda_internal::kDof];
-  PandaSinCos(q, c, s);
-  PandaSpheresFromSinCos(c, s, out);
-}
 
 namespace chain_fk {
 using Real = FloatBatch<kBatchWidth>;
@@ -98,7 +47,9 @@ using robots_internal::StepKind;
 HWY_INLINE Real K(float v) { return Real::Broadcast(v); }
 HWY_INLINE Real LoadDof(const float* q, int dof) { return Real::Load(q + dof * kBatchWidth); }
 HWY_INLINE void SinCosR(const Real& x, Real* s, Real* c) { SinCos(x, s, c); }
+#define CHAIN_INLINE HWY_INLINE
 #include "robots/internal/chain_fk.inc"
+#undef CHAIN_INLINE
 
 // Stores at the offsets the program precomputed for a SphereBatch.
 struct BatchSink {

@@ -14,7 +14,6 @@ namespace vamrmp {
 namespace HWY_NAMESPACE {
 namespace {
 
-void PandaSpheresImpl(const float* q, SphereBatchView out) { PandaSpheresKernel(q, out); }
 void RobotSpheresImpl(const RobotLayout& layout, const float* q, SphereBatchView out) {
   RobotSpheresKernel(layout, q, out);
 }
@@ -33,13 +32,8 @@ HWY_AFTER_NAMESPACE();
 
 namespace vamrmp {
 
-HWY_EXPORT(PandaSpheresImpl);
 HWY_EXPORT(RobotSpheresImpl);
 HWY_EXPORT(ToWorldImpl);
-
-void PandaSpheresBatch(const float* q_soa, SphereBatch* out) noexcept {
-  HWY_DYNAMIC_DISPATCH(PandaSpheresImpl)(q_soa, out->view());
-}
 
 void ComputeSpheres(const RobotModel& model, const float* q_soa, SphereBatch* out) noexcept {
   HWY_DYNAMIC_DISPATCH(RobotSpheresImpl)(model.layout(), q_soa, out->view());

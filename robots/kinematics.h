@@ -23,9 +23,6 @@ namespace vamrmp {
 // group centres in the base frame. The whole-robot bound is left unset.
 void ComputeSpheres(const RobotModel& model, const float* q_soa, SphereBatch* out) noexcept;
 
-// The Panda kernel alone (what ComputeSpheres runs for a Panda).
-void PandaSpheresBatch(const float* q_soa, SphereBatch* out) noexcept;
-
 // Sphere and group centres mapped by the mount into the world frame, and the
 // whole-robot bounding sphere of every lane (SphereBatch::bx() ... br()).
 void SpheresToWorld(const RobotModel& model, const Mount& mount, const SphereBatch& spheres_B,

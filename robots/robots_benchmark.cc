@@ -6,10 +6,9 @@
 // (robot pairs), so items_per_second converts to ns per configuration.
 // Every SIMD benchmark is registered once per target this CPU supports
 // (suffix AVX3 = AVX-512, AVX2, SSE4, SCALAR/EMU128), next to the scalar
-// twin, and checks that both agree before it is timed. Models: the default
-// Panda (VAMP's 59 spheres), our 50-sphere Panda, the UR5. BM_HandPandaFk
-// is the hand-written Panda kernel on its own 50-sphere table, to compare
-// with the generic kernel on the same model (BM_Fk_Simd<1>).
+// twin, and checks that both agree before it is timed. Models (the
+// template argument): 0 = the default Panda (VAMP's 59 spheres), 1 = our
+// 50-sphere Panda, 2 = the UR5.
 #include <cstdint>
 #include <random>
 #include <string>
@@ -122,20 +121,6 @@ void BM_Fk_Simd(benchmark::State& state, int64_t target) {
   std::size_t b = 0;
   for (auto _ : state) {
     ComputeSpheres(m, FreePool(kModel)[b].data(), &out);
-    benchmark::DoNotOptimize(out.x());
-    b = (b + 1) % kPoolBatches;
-  }
-  state.SetItemsProcessed(state.iterations() * kW);
-  hwy::SetSupportedTargetsForTest(0);
-}
-
-// The hand-written Panda kernel (constexpr 50-sphere table in DH frames).
-void BM_HandPandaFk_Simd(benchmark::State& state, int64_t target) {
-  hwy::SetSupportedTargetsForTest(target);
-  SphereBatch out(50, 11);
-  std::size_t b = 0;
-  for (auto _ : state) {
-    PandaSpheresBatch(FreePool(1)[b].data(), &out);
     benchmark::DoNotOptimize(out.x());
     b = (b + 1) % kPoolBatches;
   }
@@ -261,7 +246,6 @@ void RegisterPerTarget() {
   RegisterPerSimdTarget("BM_Fk_Simd<0>", BM_Fk_Simd<0>);
   RegisterPerSimdTarget("BM_Fk_Simd<1>", BM_Fk_Simd<1>);
   RegisterPerSimdTarget("BM_Fk_Simd<2>", BM_Fk_Simd<2>);
-  RegisterPerSimdTarget("BM_HandPandaFk_Simd", BM_HandPandaFk_Simd);
   RegisterPerSimdTarget("BM_PandaFkSelfCage_Simd", BM_PandaFkSelfCage_Simd);
   RegisterPerSimdTarget("BM_PandaPair_Simd", BM_PandaPair_Simd);
   RegisterPerSimdTarget("BM_PandaSelfOnly_Simd", BM_PandaSelfOnly_Simd);

@@ -18,7 +18,9 @@ using robots_internal::StepKind;
 inline float K(float v) { return v; }
 inline float LoadDof(const float* q, int dof) { return q[dof]; }
 inline void SinCosR(float x, float* s, float* c) { ScalarSinCos(x, s, c); }
+#define CHAIN_INLINE inline __attribute__((always_inline))
 #include "robots/internal/chain_fk.inc"
+#undef CHAIN_INLINE
 
 struct ArraySink {
   uint32_t num_spheres;

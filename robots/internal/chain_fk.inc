@@ -11,6 +11,7 @@
 //   Real LoadDof(const float* q, int dof)
 //   void SinCosR(const Real& x, Real* s, Real* c)
 //   +, -, *, unary - on Real
+//   CHAIN_INLINE                    forces inlining (every call is in the hot loop)
 // and after robots/internal/chain_program.h. A Sink has
 //   void Store(const ChainPoint& p, const Real& x, const Real& y, const Real& z)
 //   void StoreConstant(const ChainPoint& p)   // p.x, p.y, p.z in the base frame
@@ -21,60 +22,43 @@ struct ChainFrame {
   Real o[3];
 };
 
-// k_a * x + k_b * y for constants k_a, k_b, with the zero terms dropped and
-// +-1 factors applied as a copy or a negation.
-inline Real ChainScaled(float k, const Real& x) {
-  if (k == 1.0f) return x;
-  if (k == -1.0f) return -x;
-  return K(k) * x;
-}
-inline Real ChainLin2(float ka, const Real& x, float kb, const Real& y) {
-  if (ka == 0.0f && kb == 0.0f) return K(0.0f);
-  if (kb == 0.0f) return ChainScaled(ka, x);
-  if (ka == 0.0f) return ChainScaled(kb, y);
-  return K(ka) * x + K(kb) * y;
-}
-
-// sum_k A[k][j] P_k[c] with the zero terms dropped.
-inline Real ChainCombine(const ChainFrame& P, const float (&A)[3][3], int j, int c) {
-  Real acc = K(0.0f);
-  bool any = false;
-  for (int k = 0; k < 3; ++k) {
-    const float a = A[k][j];
-    if (a == 0.0f) continue;
-    if (!any) {
-      acc = ChainScaled(a, P.ax[k][c]);
-      any = true;
-    } else if (a == 1.0f) {
-      acc = acc + P.ax[k][c];
-    } else if (a == -1.0f) {
-      acc = acc - P.ax[k][c];
-    } else {
-      acc = acc + K(a) * P.ax[k][c];
-    }
-  }
-  return acc;
-}
-
 // The points of class kClass of one step: o + x ax_0 + y ax_1 + z ax_2 with
 // the class's zero coordinates dropped.
 template <int kClass, class Sink>
-inline void ChainEmit(const ChainFrame& F, const ChainPoint* p, const ChainPoint* end, Sink& sink) {
+CHAIN_INLINE void ChainEmit(const ChainFrame& F, const ChainPoint* p, const ChainPoint* end,
+                            Sink& sink) {
+  if (p == end) return;
+  // Named copies, so the frame stays in registers through the loop (the
+  // stores go through float pointers, which may alias an array in memory).
+  const Real o0 = F.o[0], o1 = F.o[1], o2 = F.o[2];
+  const Real x0 = F.ax[0][0], x1 = F.ax[0][1], x2 = F.ax[0][2];
+  const Real y0 = F.ax[1][0], y1 = F.ax[1][1], y2 = F.ax[1][2];
+  const Real z0 = F.ax[2][0], z1 = F.ax[2][1], z2 = F.ax[2][2];
+  constexpr bool kX = (kClass & 1) != 0, kY = (kClass & 2) != 0, kZ = (kClass & 4) != 0;
   for (; p != end; ++p) {
-    Real v[3];
-    for (int c = 0; c < 3; ++c) {
-      Real acc = F.o[c];
-      if constexpr ((kClass & 1) != 0) acc = acc + K(p->x) * F.ax[0][c];
-      if constexpr ((kClass & 2) != 0) acc = acc + K(p->y) * F.ax[1][c];
-      if constexpr ((kClass & 4) != 0) acc = acc + K(p->z) * F.ax[2][c];
-      v[c] = acc;
+    const Real px = K(p->x), py = K(p->y), pz = K(p->z);
+    Real v0 = o0, v1 = o1, v2 = o2;
+    if constexpr (kX) {
+      v0 = v0 + px * x0;
+      v1 = v1 + px * x1;
+      v2 = v2 + px * x2;
     }
-    sink.Store(*p, v[0], v[1], v[2]);
+    if constexpr (kY) {
+      v0 = v0 + py * y0;
+      v1 = v1 + py * y1;
+      v2 = v2 + py * y2;
+    }
+    if constexpr (kZ) {
+      v0 = v0 + pz * z0;
+      v1 = v1 + pz * z1;
+      v2 = v2 + pz * z2;
+    }
+    sink.Store(*p, v0, v1, v2);
   }
 }
 
 template <class Sink>
-inline void ChainEmitStep(const ChainProgram& prog, const ChainStep& st, const ChainFrame& F,
+CHAIN_INLINE void ChainEmitStep(const ChainProgram& prog, const ChainStep& st, const ChainFrame& F,
                           Sink& sink) {
   const ChainPoint* pts = prog.points.data();
   const uint32_t* b = st.point_begin;
@@ -88,54 +72,76 @@ inline void ChainEmitStep(const ChainProgram& prog, const ChainStep& st, const C
   ChainEmit<7>(F, pts + b[7], pts + b[8], sink);
 }
 
-// One step's frame from its parent's. `base` = the parent is the base frame
-// (the identity), so the step's constants are the frame's entries before
-// the joint moves it.
-inline void ChainStepFrame(const ChainStep& st, const ChainFrame* parent, const Real& v,
-                           const Real& s, const Real& c, ChainFrame* F) {
-  if (parent == nullptr) {
-    for (int k = 0; k < 3; ++k) F->o[k] = K(st.t[k]);
-    if (st.kind == StepKind::kRevolute) {
+// o_P + sum_k t[k] P_k over the non-zero t[k] (bit k of kMask).
+template <int kMask>
+CHAIN_INLINE void ChainOrigin(const ChainStep& st, const ChainFrame& P, ChainFrame* F) {
+#pragma GCC unroll 3
+  for (int c = 0; c < 3; ++c) {
+    Real acc = P.o[c];
+    if constexpr ((kMask & 1) != 0) acc = acc + K(st.t[0]) * P.ax[0][c];
+    if constexpr ((kMask & 2) != 0) acc = acc + K(st.t[1]) * P.ax[1][c];
+    if constexpr ((kMask & 4) != 0) acc = acc + K(st.t[2]) * P.ax[2][c];
+    F->o[c] = acc;
+  }
+}
+
+// One step's frame from its parent's: B_j = sum_k A[k][j] P_k, then for a
+// revolute joint F_0 = c B_0 + s B_1, F_1 = c B_1 - s B_0, F_2 = B_2, for a
+// prismatic one o_F += v B_2. A signed permutation folds its signs into the
+// factors (x * +-1 is exact, so the order of the sign does not matter).
+CHAIN_INLINE void ChainStepFrame(const ChainStep& st, const ChainFrame& P, const Real& v,
+                                 const Real& s, const Real& c, ChainFrame* F) {
+  switch (st.t_mask) {
+    case 0: ChainOrigin<0>(st, P, F); break;
+    case 1: ChainOrigin<1>(st, P, F); break;
+    case 2: ChainOrigin<2>(st, P, F); break;
+    case 3: ChainOrigin<3>(st, P, F); break;
+    case 4: ChainOrigin<4>(st, P, F); break;
+    case 5: ChainOrigin<5>(st, P, F); break;
+    case 6: ChainOrigin<6>(st, P, F); break;
+    default: ChainOrigin<7>(st, P, F); break;
+  }
+  const bool revolute = st.kind == StepKind::kRevolute;
+  if (st.permutation) {
+    const Real* b0 = P.ax[st.perm[0]];
+    const Real* b1 = P.ax[st.perm[1]];
+    const Real* b2 = P.ax[st.perm[2]];
+    const Real s2 = K(st.sign[2]);
+#pragma GCC unroll 3
+    for (int k = 0; k < 3; ++k) F->ax[2][k] = s2 * b2[k];
+    if (revolute) {
+      const Real c0 = K(st.sign[0]) * c, s0 = K(st.sign[0]) * s;
+      const Real c1 = K(st.sign[1]) * c, s1 = K(st.sign[1]) * s;
+#pragma GCC unroll 3
       for (int k = 0; k < 3; ++k) {
-        // Axis j of B = A's column j; ax0 = c B0 + s B1, ax1 = c B1 - s B0.
-        F->ax[0][k] = ChainLin2(st.A[k][0], c, st.A[k][1], s);
-        F->ax[1][k] = ChainLin2(st.A[k][1], c, -st.A[k][0], s);
-        F->ax[2][k] = K(st.A[k][2]);
+        F->ax[0][k] = c0 * b0[k] + s1 * b1[k];
+        F->ax[1][k] = c1 * b1[k] - s0 * b0[k];
       }
     } else {
-      for (int j = 0; j < 3; ++j) {
-        for (int k = 0; k < 3; ++k) F->ax[j][k] = K(st.A[k][j]);
-      }
-      if (st.kind == StepKind::kPrismatic) {
-        for (int k = 0; k < 3; ++k) {
-          if (st.A[k][2] != 0.0f) F->o[k] = F->o[k] + ChainScaled(st.A[k][2], v);
-        }
+      const Real s0 = K(st.sign[0]), s1 = K(st.sign[1]);
+#pragma GCC unroll 3
+      for (int k = 0; k < 3; ++k) {
+        F->ax[0][k] = s0 * b0[k];
+        F->ax[1][k] = s1 * b1[k];
       }
     }
-    return;
-  }
-  const ChainFrame& P = *parent;
-  for (int k = 0; k < 3; ++k) {
-    Real acc = P.o[k];
-    for (int a = 0; a < 3; ++a) {
-      if (st.t[a] != 0.0f) acc = acc + K(st.t[a]) * P.ax[a][k];
+  } else {
+    Real B[3][3];
+#pragma GCC unroll 3
+    for (int j = 0; j < 3; ++j) {
+      const Real a0 = K(st.A[0][j]), a1 = K(st.A[1][j]), a2 = K(st.A[2][j]);
+#pragma GCC unroll 3
+      for (int k = 0; k < 3; ++k) B[j][k] = a0 * P.ax[0][k] + a1 * P.ax[1][k] + a2 * P.ax[2][k];
     }
-    F->o[k] = acc;
-  }
-  if (st.kind == StepKind::kRevolute) {
+#pragma GCC unroll 3
     for (int k = 0; k < 3; ++k) {
-      const Real b0 = ChainCombine(P, st.A, 0, k);
-      const Real b1 = ChainCombine(P, st.A, 1, k);
-      F->ax[0][k] = c * b0 + s * b1;
-      F->ax[1][k] = c * b1 - s * b0;
-      F->ax[2][k] = ChainCombine(P, st.A, 2, k);
+      F->ax[2][k] = B[2][k];
+      F->ax[0][k] = revolute ? c * B[0][k] + s * B[1][k] : B[0][k];
+      F->ax[1][k] = revolute ? c * B[1][k] - s * B[0][k] : B[1][k];
     }
-    return;
-  }
-  for (int j = 0; j < 3; ++j) {
-    for (int k = 0; k < 3; ++k) F->ax[j][k] = ChainCombine(P, st.A, j, k);
   }
   if (st.kind == StepKind::kPrismatic) {
+#pragma GCC unroll 3
     for (int k = 0; k < 3; ++k) F->o[k] = F->o[k] + v * F->ax[2][k];
   }
 }
@@ -143,20 +149,33 @@ inline void ChainStepFrame(const ChainStep& st, const ChainFrame* parent, const 
 // Every sphere and group centre of the program, in the base frame, for the
 // configuration(s) q (the layout LoadDof reads).
 template <class Sink>
-inline void ChainRun(const ChainProgram& prog, const float* q, Sink& sink) {
+CHAIN_INLINE void ChainRun(const ChainProgram& prog, const float* q, Sink& sink) {
   for (const ChainPoint& p : prog.constant_points) sink.StoreConstant(p);
   ChainFrame frames[kMaxChainSteps];
+  // The base frame (the identity), for steps whose parent is the base.
+  ChainFrame base;
+  for (int a = 0; a < 3; ++a) {
+    for (int k = 0; k < 3; ++k) base.ax[a][k] = K(a == k ? 1.0f : 0.0f);
+    base.o[a] = K(0.0f);
+  }
   const std::size_t n = prog.steps.size();
+  // Joint values and their sines and cosines first: independent of each
+  // other, so they pipeline, where the frames below form a chain.
+  Real v[kMaxChainSteps], s[kMaxChainSteps], c[kMaxChainSteps];
   for (std::size_t i = 0; i < n; ++i) {
     const ChainStep& st = prog.steps[i];
-    Real v = K(0.0f), s = K(0.0f), c = K(1.0f);
-    if (st.kind != StepKind::kFixed) {
-      const ChainValue& cv = prog.values[st.value];
-      v = LoadDof(q, cv.dof);
-      if (!cv.identity) v = v * K(cv.multiplier) + K(cv.offset);
-      if (st.kind == StepKind::kRevolute) SinCosR(v, &s, &c);
-    }
-    ChainStepFrame(st, st.parent < 0 ? nullptr : &frames[st.parent], v, s, c, &frames[i]);
+    v[i] = K(0.0f);
+    s[i] = K(0.0f);
+    c[i] = K(1.0f);
+    if (st.kind == StepKind::kFixed) continue;
+    const ChainValue& cv = prog.values[st.value];
+    v[i] = LoadDof(q, cv.dof);
+    if (!cv.identity) v[i] = v[i] * K(cv.multiplier) + K(cv.offset);
+    if (st.kind == StepKind::kRevolute) SinCosR(v[i], &s[i], &c[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const ChainStep& st = prog.steps[i];
+    ChainStepFrame(st, st.parent < 0 ? base : frames[st.parent], v[i], s[i], c[i], &frames[i]);
     ChainEmitStep(prog, st, frames[i], sink);
   }
 }

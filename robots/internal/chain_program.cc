@@ -93,21 +93,11 @@ int PointsCost(const std::vector<ChainPoint>& pts) {
   return ops;
 }
 
-// Operations of a step's constant part: axes sum_k A[k][j] P_k (a lone +-1
-// term is a copy or a negation) and the origin's offset.
+// Operations of a step's constant part, as the kernel does them: the axes
+// sum_k A[k][j] P_k (9 multiplies by +-1 for a signed permutation, else 45
+// operations) and the origin's offset (6 per non-zero t[k]).
 int StepCost(const ChainStep& s) {
-  int ops = 0;
-  for (int j = 0; j < 3; ++j) {
-    int terms = 0;
-    bool unit = false;
-    for (int k = 0; k < 3; ++k) {
-      if (s.A[k][j] != 0.0f) {
-        ++terms;
-        unit = s.A[k][j] == 1.0f || s.A[k][j] == -1.0f;
-      }
-    }
-    ops += (terms == 1 && unit) ? 0 : 3 * (2 * terms - 1);
-  }
+  int ops = s.permutation ? 9 : 45;
   for (int k = 0; k < 3; ++k) ops += s.t[k] != 0.0f ? 6 : 0;
   return ops;
 }
@@ -116,6 +106,21 @@ void SetConstants(const LinkPose& X, ChainStep* s) {
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) s->A[i][j] = static_cast<float>(Snap(X.R[i][j]));
     s->t[i] = static_cast<float>(Snap(X.p[i]));
+  }
+  s->t_mask = 0;
+  for (int k = 0; k < 3; ++k) s->t_mask |= s->t[k] != 0.0f ? (1u << k) : 0u;
+  s->permutation = true;
+  for (int j = 0; j < 3; ++j) {
+    int nonzero = 0;
+    for (int k = 0; k < 3; ++k) {
+      const float a = s->A[k][j];
+      if (a == 0.0f) continue;
+      ++nonzero;
+      s->perm[j] = static_cast<uint8_t>(k);
+      s->sign[j] = a;
+      if (a != 1.0f && a != -1.0f) s->permutation = false;
+    }
+    if (nonzero != 1) s->permutation = false;
   }
 }
 

@@ -50,6 +50,13 @@ struct ChainStep {
   int value = -1;  // index into ChainProgram::values (revolute, prismatic)
   float A[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   float t[3] = {0, 0, 0};
+  // Set by CompileChain so the kernel branches once per step, not per
+  // entry: A is a signed permutation (F_j = sign[j] P_perm[j]), or dense;
+  // bit k of t_mask is set iff t[k] != 0.
+  bool permutation = true;
+  uint8_t perm[3] = {0, 1, 2};
+  float sign[3] = {1, 1, 1};
+  uint8_t t_mask = 0;
   // The step's points, in frame F: class c is [point_begin[c], point_begin[c + 1]).
   uint32_t point_begin[kNumPointClasses + 1] = {};
 };
