@@ -26,6 +26,7 @@
 #include "gtest/gtest.h"
 #include "hwy/highway.h"
 #include "hwy/tests/hwy_gtest.h"
+#include "robots/internal/test_models.h"
 #include "robots/internal/test_scenes.h"
 #include "robots/kinematics.h"
 #include "robots/mount.h"
@@ -93,35 +94,43 @@ namespace {
 
 using namespace collision_test;  // NOLINT
 
-void TestPandaSelfAndCageMatchReference() {
-  const RobotModel panda = PandaModel();
+void TestArmSelfAndCageMatchReference() {
   const Mount mount = test_scenes::CageMount(0, false);
   const Environment env_B = test_scenes::CageCylinders().InFrame(mount.X_WB().Inverse());
   const EnvironmentView env = env_B.view();
   std::mt19937 rng(21);
-  SphereBatch s(panda), scratch(panda);
-  float q[kPandaDof * kW];
-  long self_hits = 0, env_hits = 0;
-  for (int n = 0; n < kBatches; ++n) {
-    RandomBatch(panda, rng, q);
-    ComputeSpheres(panda, q, &s);
-    const uint32_t self = reference::SelfCollisionBruteForce(panda, s);
-    ExpectMasks(
-        self, reference::SelfCollision(panda, s),
-        [&](bool early) { return SelfCollisionMask(panda, s, early); }, "self");
-    const uint32_t envm = reference::EnvironmentCollisionBruteForce(panda, s, env);
-    ExpectMasks(
-        envm, reference::EnvironmentCollision(panda, s, env),
-        [&](bool early) { return EnvironmentCollisionMask(panda, s, env, early); }, "environment");
-    ExpectMasks(
-        self | envm, self | envm,
-        [&](bool early) { return StateCollisionMask(panda, q, env, early, &scratch); }, "state");
-    self_hits += __builtin_popcount(self);
-    env_hits += __builtin_popcount(envm);
+  for (const RobotModel& arm : test_models::Arms()) {
+    SphereBatch s(arm), scratch(arm);
+    std::vector<float> qv(arm.dof() * kW);
+    float* q = qv.data();
+    long self_hits = 0, env_hits = 0;
+    for (int n = 0; n < kBatches; ++n) {
+      RandomBatch(arm, rng, q);
+      ComputeSpheres(arm, q, &s);
+      const uint32_t self = reference::SelfCollisionBruteForce(arm, s);
+      ExpectMasks(
+          self, reference::SelfCollision(arm, s),
+          [&](bool early) { return SelfCollisionMask(arm, s, early); }, "self");
+      const uint32_t envm = reference::EnvironmentCollisionBruteForce(arm, s, env);
+      ExpectMasks(
+          envm, reference::EnvironmentCollision(arm, s, env),
+          [&](bool early) { return EnvironmentCollisionMask(arm, s, env, early); },
+          "environment");
+      ExpectMasks(
+          self | envm, self | envm,
+          [&](bool early) { return StateCollisionMask(arm, q, env, early, &scratch); }, "state");
+      self_hits += __builtin_popcount(self);
+      env_hits += __builtin_popcount(envm);
+    }
+    const long total = kBatches * static_cast<long>(kW);
+    std::printf("%s: %s self-collision %.3f, cage collision %.3f of %ld states\n",
+                hwy::TargetName(HWY_TARGET), arm.name().c_str(), self_hits / double(total),
+                env_hits / double(total), total);
+    // Both answers occur, so a constant mask cannot pass.
+    EXPECT_GT(env_hits, 0) << arm.name();
+    EXPECT_LT(env_hits, total) << arm.name();
+    EXPECT_LT(self_hits, total) << arm.name();
   }
-  std::printf("%s: Panda self-collision %.3f, cage collision %.3f of %d states\n",
-              hwy::TargetName(HWY_TARGET), self_hits / double(kBatches * kW),
-              env_hits / double(kBatches * kW), kBatches * static_cast<int>(kW));
 }
 
 void TestPandaNearTouchingObstacles() {
@@ -153,34 +162,41 @@ void TestPandaNearTouchingObstacles() {
   }
 }
 
-void TestPandaPairsMatchReference() {
-  const RobotModel panda = PandaModel();
+void TestArmPairsMatchReference() {
+  const RobotModel panda = PandaModel(), ur5 = Ur5Model();
   std::mt19937 rng(23);
-  SphereBatch a_B(panda), b_B(panda), a_W(panda), b_W(panda);
-  float qa[kPandaDof * kW], qb[kPandaDof * kW];
   // Facing across the cage, side by side on a level, floor vs ceiling, and
   // close enough to collide often.
   const Mount mounts[] = {test_scenes::CageMount(2, false), test_scenes::CageMount(1, true),
                           test_scenes::CageMount(1, false), test_scenes::CageMount(0, true),
                           Mount::Floor({0.0f, 0.0f, 0.0f}, 0.0f)};
   const Mount mount_a = test_scenes::CageMount(0, false);
-  long hits = 0;
-  for (int n = 0; n < kBatches; ++n) {
-    RandomBatch(panda, rng, qa);
-    RandomBatch(panda, rng, qb);
-    ComputeSpheres(panda, qa, &a_B);
-    ComputeSpheres(panda, qb, &b_B);
-    SpheresToWorld(panda, mount_a, a_B, &a_W);
-    SpheresToWorld(panda, mounts[n % 5], b_B, &b_W);
-    const uint32_t expected = reference::RobotRobotCollisionBruteForce(panda, a_W, panda, b_W);
-    ExpectMasks(
-        expected, reference::RobotRobotCollision(panda, a_W, panda, b_W),
-        [&](bool early) { return RobotRobotCollisionMask(panda, a_W, panda, b_W, early); },
-        "panda-panda");
-    hits += __builtin_popcount(expected);
+  const std::pair<const RobotModel*, const RobotModel*> teams[] = {
+      {&panda, &panda}, {&panda, &ur5}, {&ur5, &ur5}};
+  for (const auto& [ma, mb] : teams) {
+    SphereBatch a_B(*ma), b_B(*mb), a_W(*ma), b_W(*mb);
+    std::vector<float> qa(ma->dof() * kW), qb(mb->dof() * kW);
+    long hits = 0;
+    for (int n = 0; n < kBatches; ++n) {
+      RandomBatch(*ma, rng, qa.data());
+      RandomBatch(*mb, rng, qb.data());
+      ComputeSpheres(*ma, qa.data(), &a_B);
+      ComputeSpheres(*mb, qb.data(), &b_B);
+      SpheresToWorld(*ma, mount_a, a_B, &a_W);
+      SpheresToWorld(*mb, mounts[n % 5], b_B, &b_W);
+      const uint32_t expected = reference::RobotRobotCollisionBruteForce(*ma, a_W, *mb, b_W);
+      ExpectMasks(
+          expected, reference::RobotRobotCollision(*ma, a_W, *mb, b_W),
+          [&](bool early) { return RobotRobotCollisionMask(*ma, a_W, *mb, b_W, early); },
+          "arm-arm");
+      hits += __builtin_popcount(expected);
+    }
+    const long total = kBatches * static_cast<long>(kW);
+    std::printf("%s: %s-%s collision rate %.3f\n", hwy::TargetName(HWY_TARGET),
+                ma->name().c_str(), mb->name().c_str(), hits / double(total));
+    EXPECT_GT(hits, 0);
+    EXPECT_LT(hits, total);
   }
-  std::printf("%s: Panda-Panda collision rate %.3f\n", hwy::TargetName(HWY_TARGET),
-              hits / double(kBatches * kW));
 }
 
 void TestPointRobotsMatchReference() {
@@ -288,9 +304,9 @@ HWY_AFTER_NAMESPACE();
 namespace vamrmp {
 namespace {
 HWY_BEFORE_TEST(CollisionTest);
-HWY_EXPORT_AND_TEST_P(CollisionTest, TestPandaSelfAndCageMatchReference);
+HWY_EXPORT_AND_TEST_P(CollisionTest, TestArmSelfAndCageMatchReference);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestPandaNearTouchingObstacles);
-HWY_EXPORT_AND_TEST_P(CollisionTest, TestPandaPairsMatchReference);
+HWY_EXPORT_AND_TEST_P(CollisionTest, TestArmPairsMatchReference);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestPointRobotsMatchReference);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestNearTouchingRobots);
 }  // namespace
