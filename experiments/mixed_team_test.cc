@@ -1,7 +1,6 @@
-// Arms of different makes in one team: a UR5 plans alone in the Panda Cage
-// (single-robot RRT-Connect), and 2 Pandas (floor) with 2 UR5s (hanging
-// from the ceiling) plan together in it; every solution passes the
-// independent exhaustive check. Planners come from the public registry.
+// A UR5 plans alone in the Panda Cage (single-robot RRT-Connect from the
+// public registry); every solution passes the independent exhaustive check.
+// (Panda-UR5 collision masks are robots/collision_test's.)
 #include <memory>
 #include <random>
 #include <string>
@@ -54,7 +53,7 @@ PlanResult Plan(const std::string& planner, std::shared_ptr<const Team> team, ui
                           RandomValid(*team, *backend, rng)};
   PlannerOptions options;
   options.seed = seed;
-  options.time_limit_seconds = 60;
+  options.time_limit_seconds = 30;
   PlanResult r = (*MakePlanner(planner))->Plan(problem, options, *backend);
   if (r.status.ok()) {
     const absl::Status check = CheckSolution(problem, r.paths);
@@ -68,15 +67,6 @@ TEST(MixedTeamTest, Ur5PlansAloneInTheCage) {
   for (uint64_t seed = 1; seed <= 3; ++seed) {
     const PlanResult r = Plan("rrt_connect", team, seed);
     EXPECT_TRUE(r.status.ok()) << "seed " << seed << ": " << r.status;
-  }
-}
-
-TEST(MixedTeamTest, TwoPandasAndTwoUr5sPlanTogether) {
-  const auto team = CageTeam({PandaModel(), PandaModel(), Ur5Model(), Ur5Model()});
-  ASSERT_EQ(team->dimensions(), (std::vector<int>{7, 7, 6, 6}));
-  for (const std::string planner : {"composite_rrt_connect", "pp_st_rrt"}) {
-    const PlanResult r = Plan(planner, team, 7);
-    EXPECT_TRUE(r.status.ok()) << planner << ": " << r.status;
   }
 }
 

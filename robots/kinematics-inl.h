@@ -38,12 +38,6 @@ namespace HWY_NAMESPACE {
 
 namespace chain_fk {
 using Real = FloatBatch<kBatchWidth>;
-using robots_internal::ChainPoint;
-using robots_internal::ChainProgram;
-using robots_internal::ChainStep;
-using robots_internal::ChainValue;
-using robots_internal::kMaxChainSteps;
-using robots_internal::StepKind;
 HWY_INLINE Real K(float v) { return Real::Broadcast(v); }
 HWY_INLINE Real LoadDof(const float* q, int dof) { return Real::Load(q + dof * kBatchWidth); }
 HWY_INLINE void SinCosR(const Real& x, Real* s, Real* c) { SinCos(x, s, c); }

@@ -2,8 +2,12 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <utility>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
@@ -53,6 +57,33 @@ absl::StatusOr<std::string> RobotDataPath(const std::string& relative) {
       "robot data file third_party/robots/", relative, " not found; looked in: ",
       absl::StrJoin(tried, ", "),
       ". Depend on //third_party/robots:panda or :ur5 as data, or set VAMRMP_ROBOTS_DIR"));
+}
+
+absl::StatusOr<RobotModel> LoadShippedRobot(RobotFiles files) {
+  for (std::string* name : {&files.urdf, &files.spheres_urdf, &files.srdf}) {
+    if (name->empty()) continue;
+    absl::StatusOr<std::string> path = RobotDataPath(*name);
+    if (!path.ok()) return path.status();
+    *name = *path;
+  }
+  return LoadRobotModel(files);
+}
+
+const RobotModel& LoadOnceOrDie(absl::StatusOr<RobotModel> (*load)(), const char* what) {
+  static std::mutex* const mu = new std::mutex;
+  static auto* const loaded = new std::map<absl::StatusOr<RobotModel> (*)(), const RobotModel*>;
+  std::lock_guard<std::mutex> lock(*mu);
+  const RobotModel*& m = (*loaded)[load];
+  if (m == nullptr) {
+    absl::StatusOr<RobotModel> r = load();
+    if (!r.ok()) {
+      std::fprintf(stderr, "vamrmp: cannot load the %s: %s\n", what,
+                   std::string(r.status().message()).c_str());
+      std::abort();
+    }
+    m = new RobotModel(*std::move(r));
+  }
+  return *m;
 }
 
 }  // namespace vamrmp

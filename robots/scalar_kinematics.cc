@@ -9,12 +9,6 @@
 namespace vamrmp {
 namespace scalar_chain {
 using Real = float;
-using robots_internal::ChainPoint;
-using robots_internal::ChainProgram;
-using robots_internal::ChainStep;
-using robots_internal::ChainValue;
-using robots_internal::kMaxChainSteps;
-using robots_internal::StepKind;
 inline float K(float v) { return v; }
 inline float LoadDof(const float* q, int dof) { return q[dof]; }
 inline void SinCosR(float x, float* s, float* c) { ScalarSinCos(x, s, c); }

@@ -16,6 +16,13 @@
 //   void Store(const ChainPoint& p, const Real& x, const Real& y, const Real& z)
 //   void StoreConstant(const ChainPoint& p)   // p.x, p.y, p.z in the base frame
 
+using robots_internal::ChainPoint;
+using robots_internal::ChainProgram;
+using robots_internal::ChainStep;
+using robots_internal::ChainValue;
+using robots_internal::kMaxChainSteps;
+using robots_internal::StepKind;
+
 // Axis a of a frame is ax[a][0..2] (base-frame components), o its origin.
 struct ChainFrame {
   Real ax[3][3];
