@@ -9,16 +9,12 @@
 namespace vamrmp {
 namespace scalar_chain {
 using Real = float;
-using robots_internal::ChainPoint;
-using robots_internal::ChainProgram;
-using robots_internal::ChainStep;
-using robots_internal::ChainValue;
-using robots_internal::kMaxChainSteps;
-using robots_internal::StepKind;
 inline float K(float v) { return v; }
 inline float LoadDof(const float* q, int dof) { return q[dof]; }
 inline void SinCosR(float x, float* s, float* c) { ScalarSinCos(x, s, c); }
+#define CHAIN_INLINE inline __attribute__((always_inline))
 #include "robots/internal/chain_fk.inc"
+#undef CHAIN_INLINE
 
 struct ArraySink {
   uint32_t num_spheres;
