@@ -56,7 +56,8 @@ PlanResult Plan(const std::string& planner, std::shared_ptr<const Team> team, ui
   options.time_limit_seconds = 30;
   PlanResult r = (*MakePlanner(planner))->Plan(problem, options, *backend);
   if (r.status.ok()) {
-    const absl::Status check = CheckSolution(problem, r.paths);
+    std::unique_ptr<ValidationBackend> ss = *MakeValidationBackend("ss", team);
+    const absl::Status check = CheckSolution(problem, r.paths, *ss);
     EXPECT_TRUE(check.ok()) << planner << " seed " << seed << ": " << check;
   }
   return r;

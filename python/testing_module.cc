@@ -11,6 +11,7 @@
 
 #include "geometry/pose.h"
 #include "robots/panda.h"
+#include "robots/scalar_kinematics.h"
 
 namespace py = pybind11;
 
@@ -18,8 +19,8 @@ namespace vamrmp {
 namespace python_internal {
 namespace {
 
-// The Panda's scalar FK (PandaSpheresScalar: no SIMD; its own scalar sin/cos, the bits of
-// the kernels) for one float32 configuration of 7 values: sphere centres in
+// The Panda's scalar FK (RobotSpheresScalar: no SIMD; the scalar sin/cos
+// that give the bits of the kernels) for one float32 configuration of 7 values: sphere centres in
 // the base frame.
 py::array_t<float> PandaSpheresScalarPy(
     py::array_t<float, py::array::c_style | py::array::forcecast> q) {
@@ -28,7 +29,7 @@ py::array_t<float> PandaSpheresScalarPy(
   }
   const RobotModel panda = PandaModel();
   std::vector<Vector3> spheres(panda.num_spheres()), groups(panda.num_groups());
-  PandaSpheresScalar(q.data(), spheres.data(), groups.data());
+  RobotSpheresScalar(panda, q.data(), spheres.data(), groups.data());
   py::array_t<float> out({static_cast<py::ssize_t>(spheres.size()), py::ssize_t{3}});
   float* o = out.mutable_data();
   for (const Vector3& p : spheres) {
