@@ -24,6 +24,7 @@
 // Planner names come from the registry (planners/planner_registry.h), so
 // new planners are benchmarked by naming them in --planners.
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -43,6 +44,7 @@
 #include "experiments/planner_benchmark_lib.h"
 #include "experiments/report_writer.h"
 #include "experiments/trial_log.h"
+#include "problems/problem_file.h"
 
 ABSL_FLAG(std::string, planners, "composite_rrt_connect,pp_st_rrt",
           "planners to run (registry names), comma-separated");
@@ -69,6 +71,13 @@ ABSL_FLAG(std::string, planner_params, "",
 ABSL_FLAG(std::string, fcl_max_robots, "auto",
           "run fcl only on scenarios with at most this many robots (-1: all; auto: 8, and all "
           "with --paper)");
+ABSL_FLAG(std::string, problem, "",
+          "plan this problem file (problems/problem_file.h; e.g. experiments/problems/cage-4.yaml) "
+          "instead of --scenarios: every planner x backend, --problem_seeds seeds");
+ABSL_FLAG(std::string, problem_family, "cage",
+          "with --problem: whose tuned planner parameters to use (cage, cross, hetero)");
+ABSL_FLAG(int, problem_seeds, 5, "with --problem: planner seeds");
+ABSL_FLAG(double, problem_time_limit, 10, "with --problem: seconds per trial");
 ABSL_FLAG(bool, check, true, "check every solution with the exhaustive ss checker");
 ABSL_FLAG(int, shard_index, 0, "this shard's index in [0, --shard_count)");
 ABSL_FLAG(int, shard_count, 1, "split the trial list into this many shards (round robin)");
@@ -190,6 +199,32 @@ int Merge(const std::vector<std::string>& files) {
   return 0;
 }
 
+// --problem: the planners on one problem file; a table like the sweep's.
+int PlanProblemFile(const std::string& file, const PlannerBenchmarkOptions& o) {
+  // As typed in the directory of `bazel run` (the shipped examples are
+  // found from the checkout's root, as experiments/problems/NAME.yaml).
+  absl::StatusOr<PlanningProblem> problem = LoadProblemFile(UserPath(file));
+  if (!problem.ok()) return Fail("--problem: " + std::string(problem.status().message()));
+  ProblemBenchmarkOptions p;
+  p.label = std::filesystem::path(file).filename().string();
+  p.family = absl::GetFlag(FLAGS_problem_family);
+  p.seeds = absl::GetFlag(FLAGS_problem_seeds);
+  p.time_limit_seconds = absl::GetFlag(FLAGS_problem_time_limit);
+  absl::StatusOr<PlannerBenchmarkResult> r = RunProblemBenchmark(*problem, p, o, &std::cerr);
+  if (!r.ok()) return Fail(std::string(r.status().message()));
+  std::cout << "# Planner benchmark: " << file << "\n\n"
+            << absl::StrFormat(
+                   "%d planner seeds, %g s per trial, %s parameters. Backends: %s. Every "
+                   "solution was %s.",
+                   p.seeds, p.time_limit_seconds, p.family, absl::StrJoin(o.backends, ", "),
+                   o.check_solutions ? "checked by the exhaustive ss checker" : "not checked")
+            << "\n\n"
+            << PlannerSummaryTable(*r).ToString();
+  for (const std::string& note : r->notes) std::cout << "\nNote: " << note;
+  std::cout << absl::StrFormat("\n\nWall time: %.1f s\n", r->wall_seconds);
+  return 0;
+}
+
 int Main(const std::vector<std::string>& args) {
   if (absl::GetFlag(FLAGS_merge)) return Merge(args);
   if (!args.empty()) {
@@ -253,6 +288,9 @@ int Main(const std::vector<std::string>& args) {
     absl::StatusOr<PlannerParams> p = ParsePlannerParams(parts[1]);
     if (!p.ok()) return Fail("--planner_params: " + std::string(p.status().message()));
     for (const auto& [k, v] : *p) o.param_overrides[parts[0]][k] = v;
+  }
+  if (const std::string file = absl::GetFlag(FLAGS_problem); !file.empty()) {
+    return PlanProblemFile(file, o);
   }
   o.shard_index = absl::GetFlag(FLAGS_shard_index);
   o.shard_count = absl::GetFlag(FLAGS_shard_count);

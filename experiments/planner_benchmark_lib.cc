@@ -8,6 +8,7 @@
 #include <tuple>
 #include <utility>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
@@ -167,6 +168,39 @@ double PathLength(const PathSet& paths) {
   return length;
 }
 
+// One plan of `problem`, measured, and checked on `checker` when given (a
+// failed check makes the trial unsolved with a "CHECK FAILED" status). The
+// caller fills in scenario, backend and task.
+PlannerTrial RunOneTrial(Planner& planner, const PlanningProblem& problem,
+                         const PlannerOptions& po, ValidationBackend& backend,
+                         ValidationBackend* checker) {
+  const PlanResult r = planner.Plan(problem, po, backend);
+  PlannerTrial trial;
+  trial.planner = planner.name();
+  trial.seed = po.seed;
+  trial.solved = r.solved();
+  trial.status = r.status.ok() ? "OK" : r.status.ToString();
+  trial.wall_seconds = r.stats.wall_seconds;
+  trial.mv_ffc_seconds = r.stats.primitives.mv_ffc_seconds();
+  trial.primitive_seconds = r.stats.primitives.total_seconds();
+  trial.iterations = r.stats.iterations;
+  trial.nodes = r.stats.nodes;
+  trial.primitive_calls = r.stats.primitives.total_calls();
+  if (r.solved()) {
+    trial.path_timesteps = r.paths[0].size();
+    trial.path_length = PathLength(r.paths);
+    if (checker != nullptr) {
+      const absl::Status check = CheckSolution(problem, r.paths, *checker);
+      trial.checked = check.ok();
+      if (!check.ok()) {
+        trial.solved = false;
+        trial.status = "CHECK FAILED: " + check.ToString();
+      }
+    }
+  }
+  return trial;
+}
+
 }  // namespace
 
 absl::StatusOr<TrialList> ListTrials(const PlannerBenchmarkOptions& o) {
@@ -302,33 +336,13 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
       po.seed = spec_trial->seed;
       po.time_limit_seconds = limit;
       Planner& planner = *planners[spec_trial->planner];
-      const PlanResult r = planner.Plan(problem, po, *backends[spec_trial->backend]);
-      PlannerTrial trial;
-      trial.planner = spec_trial->planner;
+      PlannerTrial trial = RunOneTrial(planner, problem, po, *backends[spec_trial->backend],
+                                       checker.get());
       trial.scenario = scenario->label;
       trial.backend = spec_trial->backend;
       trial.task = t;
-      trial.seed = po.seed;
-      trial.solved = r.solved();
-      trial.status = r.status.ok() ? "OK" : r.status.ToString();
-      trial.wall_seconds = r.stats.wall_seconds;
-      trial.mv_ffc_seconds = r.stats.primitives.mv_ffc_seconds();
-      trial.primitive_seconds = r.stats.primitives.total_seconds();
-      trial.iterations = r.stats.iterations;
-      trial.nodes = r.stats.nodes;
-      trial.primitive_calls = r.stats.primitives.total_calls();
-      if (r.solved()) {
-        trial.path_timesteps = r.paths[0].size();
-        trial.path_length = PathLength(r.paths);
-        if (o.check_solutions) {
-          const absl::Status check = CheckSolution(problem, r.paths, *checker);
-          trial.checked = check.ok();
-          if (!check.ok()) {
-            trial.solved = false;
-            trial.status = "CHECK FAILED: " + check.ToString();
-            result.notes.push_back(CheckFailureNote(trial));
-          }
-        }
+      if (absl::StartsWith(trial.status, "CHECK FAILED")) {
+        result.notes.push_back(CheckFailureNote(trial));
       }
       ++done;
       if (progress != nullptr) {
@@ -449,6 +463,71 @@ absl::Status WritePlannerTrialsJson(const PlannerBenchmarkResult& r, const std::
   }
   out += "  ]\n}\n";
   return WriteWholeFile(path, out);
+}
+
+absl::StatusOr<PlannerBenchmarkResult> RunProblemBenchmark(const PlanningProblem& problem,
+                                                           const ProblemBenchmarkOptions& p,
+                                                           const PlannerBenchmarkOptions& o,
+                                                           std::ostream* progress) {
+  const Clock::time_point start = Clock::now();
+  if (problem.team == nullptr) return absl::InvalidArgumentError("the problem has no team");
+  if (!(p.time_limit_seconds > 0) || p.seeds < 1) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "problem benchmark: time limit %g and seeds %d must be positive", p.time_limit_seconds,
+        p.seeds));
+  }
+  if (o.planners.empty() || o.backends.empty()) {
+    return absl::InvalidArgumentError("no planners or backends to run");
+  }
+  std::vector<std::unique_ptr<Planner>> planners;
+  for (const std::string& name : o.planners) {
+    absl::StatusOr<PlannerParams> params = EffectiveParams(o, name, p.family);
+    if (!params.ok()) return params.status();
+    absl::StatusOr<std::unique_ptr<Planner>> made = MakePlanner(name, *params);
+    if (!made.ok()) return made.status();
+    planners.push_back(*std::move(made));
+  }
+  std::vector<std::unique_ptr<ValidationBackend>> backends;
+  for (const std::string& b : o.backends) {
+    absl::StatusOr<std::unique_ptr<ValidationBackend>> made = o.make_backend(b, problem.team);
+    if (!made.ok()) return made.status();
+    backends.push_back(*std::move(made));
+  }
+  std::unique_ptr<ValidationBackend> checker;
+  if (o.check_solutions) {
+    absl::StatusOr<std::unique_ptr<ValidationBackend>> made =
+        o.make_backend(o.checker_backend, problem.team);
+    if (!made.ok()) return made.status();
+    checker = *std::move(made);
+  }
+  PlannerBenchmarkResult result;
+  result.time_limits[p.label] = p.time_limit_seconds;
+  const std::size_t total = planners.size() * backends.size() * std::size_t(p.seeds);
+  for (int s = 0; s < p.seeds; ++s) {
+    PlannerOptions po;
+    po.seed = o.seed_base + uint64_t(s);
+    po.time_limit_seconds = p.time_limit_seconds;
+    for (const std::unique_ptr<Planner>& planner : planners) {
+      for (std::size_t b = 0; b < backends.size(); ++b) {
+        PlannerTrial trial = RunOneTrial(*planner, problem, po, *backends[b], checker.get());
+        trial.scenario = p.label;
+        trial.backend = o.backends[b];
+        if (absl::StartsWith(trial.status, "CHECK FAILED")) {
+          result.notes.push_back(CheckFailureNote(trial));
+        }
+        if (progress != nullptr) {
+          *progress << absl::StrFormat("[planner_benchmark] %s %s %s seed %d (%d/%d): %s in %s\n",
+                                       trial.planner, trial.scenario, trial.backend, po.seed,
+                                       result.trials.size() + 1, total,
+                                       trial.solved ? "solved" : "failed",
+                                       FormatSeconds(trial.wall_seconds));
+        }
+        result.trials.push_back(std::move(trial));
+      }
+    }
+  }
+  result.wall_seconds = SecondsSince(start);
+  return result;
 }
 
 }  // namespace vamrmp

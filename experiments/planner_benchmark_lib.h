@@ -125,6 +125,21 @@ struct PlannerBenchmarkHooks {
   std::function<absl::Status(const PlannerTrial&)> on_trial;
 };
 
+// A problem given as a file (problems/problem_file.h) instead of a
+// scenario: every planner x backend of `options` on it, `seeds` planner
+// seeds (options.seed_base on), each run with `family`'s default parameters
+// and the options' overrides; checked as RunPlannerBenchmark does.
+struct ProblemBenchmarkOptions {
+  std::string label;            // the scenario column, e.g. the file name
+  std::string family = "cage";  // whose tuned parameters to use
+  int seeds = 5;
+  double time_limit_seconds = 10;
+};
+absl::StatusOr<PlannerBenchmarkResult> RunProblemBenchmark(const PlanningProblem& problem,
+                                                           const ProblemBenchmarkOptions& p,
+                                                           const PlannerBenchmarkOptions& options,
+                                                           std::ostream* progress);
+
 // Runs this shard's trials; progress (one line per trial) to `progress`.
 // Fails on unknown planners, backends or scenarios, a bad shard, or a task
 // that cannot be sampled; a solution that fails the check is reported as

@@ -1,4 +1,5 @@
 #include "experiments/planner_benchmark_lib.h"
+#include "problems/problem_file.h"
 
 #include <cstdio>
 #include <fstream>
@@ -111,6 +112,37 @@ TEST(PlannerBenchmarkTest, RejectsUnknownNames) {
   o.planners = {"pp_st_rrt"};
   o.backends = {"bullet"};  // not a backend
   EXPECT_EQ(RunPlannerBenchmark(o, nullptr).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+// A problem file instead of a scenario: every planner x backend x seed,
+// checked, and identical on the two sphere backends.
+TEST(ProblemBenchmarkTest, PlansAShippedProblemFile) {
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const PlanningProblem problem,
+                              LoadProblemFile("experiments/problems/cross-8.yaml"));
+  PlannerBenchmarkOptions o;
+  o.planners = {"pp_st_rrt", "arc"};
+  o.backends = {"vamrmp", "ss"};
+  ProblemBenchmarkOptions p;
+  p.label = "cross-8.yaml";
+  p.family = "cross";
+  p.seeds = 2;
+  p.time_limit_seconds = 30;
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const PlannerBenchmarkResult r,
+                              RunProblemBenchmark(problem, p, o, nullptr));
+  ASSERT_EQ(r.trials.size(), 2u * 2u * 2u);
+  for (std::size_t k = 0; k < r.trials.size(); k += 2) {
+    const PlannerTrial& a = r.trials[k];
+    const PlannerTrial& b = r.trials[k + 1];
+    EXPECT_TRUE(a.solved && a.checked) << a.planner << " " << a.status;
+    EXPECT_EQ(a.backend, "vamrmp");
+    EXPECT_EQ(b.backend, "ss");
+    EXPECT_EQ(a.solved, b.solved);
+    EXPECT_EQ(a.iterations, b.iterations) << a.planner;
+    EXPECT_EQ(a.path_timesteps, b.path_timesteps) << a.planner;
+  }
+  p.seeds = 0;
+  EXPECT_EQ(RunProblemBenchmark(problem, p, o, nullptr).status().code(),
+            absl::StatusCode::kInvalidArgument);
 }
 
 }  // namespace

@@ -291,22 +291,13 @@ class UstRrt {
     return false;
   }
 
-  // From (q_near, t_near) towards (q_s, t_s): at most `range` in space, time
-  // scaled in proportion (rounded up: never faster than the full edge).
+  // From (q_near, t_near) towards (q_s, t_s): the shared space-time steer
+  // (node_store.h), forward in time.
   bool SpaceTimeSteer(const float* q_near, int64_t t_near, const float* q_s, int64_t t_s,
                       float* q_new, int64_t* t_new) const {
-    const int64_t span = t_s - t_near;
-    if (span < 1) return false;
-    double lambda = 1;
-    if (Steer(q_near, q_s, params_.range, space_, q_new, &lambda)) {
-      *t_new = t_s;
-      return Timesteps(q_near, q_new, dim_) <= span;
-    }
-    const int64_t steps =
-        std::max<int64_t>(static_cast<int64_t>(std::ceil(lambda * static_cast<double>(span))),
-                          Timesteps(q_near, q_new, dim_));
-    *t_new = t_near + steps;
-    return steps <= span;
+    bool reached = false;
+    return SteerSpaceTime(q_near, t_near, q_s, t_s, TimeDirection::kForward, params_.range, space_,
+                          q_new, t_new, &reached);
   }
 
   // Root .. node, then the edge to the goal arriving at t_goal. The prefix

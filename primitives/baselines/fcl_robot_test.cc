@@ -9,6 +9,7 @@
 
 #include "gtest/gtest.h"
 #include "geometry/environment.h"
+#include "geometry/scene_layouts.h"
 #include "geometry/mesh_checks.h"
 #include "geometry/mesh_loader.h"
 #include "geometry/overlap.h"
@@ -116,23 +117,8 @@ TEST(FclRobotTest, MeshLinkPosesMatchTheSphereModel) {
   EXPECT_EQ(links_checked.size(), robot.parts().size());
 }
 
-// The cage of the Panda Cage scenario (DESIGN.md section 7).
-Environment Cage() {
-  Environment env;
-  const float h = 0.45f;
-  const float corners[4][2] = {{h, h}, {-h, h}, {-h, -h}, {h, -h}};
-  for (const auto& c : corners) {
-    EXPECT_TRUE(env.AddCylinder({{c[0], c[1], 0.0f}, {c[0], c[1], 1.8f}, 0.025f}).ok());
-  }
-  for (const float z : {0.2f, 1.6f}) {
-    for (int i = 0; i < 4; ++i) {
-      const auto& a = corners[i];
-      const auto& b = corners[(i + 1) % 4];
-      EXPECT_TRUE(env.AddCylinder({{a[0], a[1], z}, {b[0], b[1], z}, 0.02f}).ok());
-    }
-  }
-  return env;
-}
+// The cage of the Panda Cage scenario (the one layout, geometry/scene_layouts.h).
+Environment Cage() { return CageObstacles(); }
 
 // A robot's sphere model at a configuration (world frame), for brute-force
 // labels with every radius scaled by `scale` and grown by `pad`.
