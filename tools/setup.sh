@@ -24,12 +24,11 @@ PACKAGES=(
   libccd-dev        # libccd: FCL's GJK/EPA
   liboctomap-dev    # octomap: FCL's headers include it
   libompl-dev       # OMPL 1.5: its planners on our primitives (planners/ompl)
-  ompl-demos        # ompl_benchmark_statistics: OMPL benchmark logs -> SQLite
+  ompl-demos        # ompl_benchmark_statistics: OMPL benchmark logs -> Planner Arena (SQLite)
   libyaml-cpp-dev   # yaml-cpp: MoveIt / MotionBenchMaker problem files
   liburdfdom-dev    # urdfdom: robot descriptions (URDF) loaded at run time
   libtinyxml2-dev   # TinyXML-2: SRDF files (disabled collision pairs, groups)
   python3-matplotlib  # experiments/plots.py: the paper's figures
-  ompl-demos        # ompl_benchmark_statistics: OMPL logs -> Planner Arena database
 )
 
 if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
