@@ -25,12 +25,7 @@ PlanResult SolvedIdentically(Planner& planner, const PlanningProblem& p,
 }
 
 PlannerOptions Options(uint64_t seed) {
-  PlannerOptions o;
-  o.seed = seed;
-  // The iteration cap decides, never the clock: backend-independent.
-  o.time_limit_seconds = 60;
-  o.max_iterations = 200000;
-  return o;
+  return planners_testing::CappedOptions(seed, 200000);
 }
 
 std::unique_ptr<ValidationBackend> Vamrmp(const PlanningProblem& p) {

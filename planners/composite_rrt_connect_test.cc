@@ -13,13 +13,7 @@ using planners_testing::RandomProblem;
 using planners_testing::SamePaths;
 
 PlannerOptions Options(uint64_t seed) {
-  PlannerOptions o;
-  o.seed = seed;
-  // Large enough never to bind in a test: the iteration cap decides, so the
-  // outcome does not depend on the machine's speed or on the backend.
-  o.time_limit_seconds = 60;
-  o.max_iterations = 100000;
-  return o;
+  return planners_testing::CappedOptions(seed, 100000);
 }
 
 CompositeRrtConnectParams CompositeRange(double range) {

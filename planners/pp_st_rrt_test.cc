@@ -14,11 +14,7 @@ using planners_testing::RandomProblem;
 using planners_testing::SamePaths;
 
 PlannerOptions Options(uint64_t seed) {
-  PlannerOptions o;
-  o.seed = seed;
-  o.time_limit_seconds = 60;  // never binds: the iteration cap decides
-  o.max_iterations = 200000;
-  return o;
+  return planners_testing::CappedOptions(seed, 200000);
 }
 
 PpStRrtParams Range(double range) {

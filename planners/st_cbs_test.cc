@@ -20,11 +20,7 @@ using planners_testing::RandomProblem;
 using planners_testing::SamePaths;
 
 PlannerOptions Options(uint64_t seed) {
-  PlannerOptions o;
-  o.seed = seed;
-  o.time_limit_seconds = 60;  // never binds: the iteration cap decides
-  o.max_iterations = 400000;
-  return o;
+  return planners_testing::CappedOptions(seed, 400000);
 }
 
 StCbsParams Range(double range) {
