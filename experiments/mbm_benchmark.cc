@@ -8,7 +8,8 @@
 //
 // A Markdown table on stdout (per family and method: solved, < 1 s, median and
 // 95th-percentile time, median validity checks, median paired speedup over
-// --reference), progress on stderr.
+// --reference), progress on stderr; --csv, --json and --ompl_log keep every
+// trial (the planner benchmark's formats; OMPL's log opens in Planner Arena).
 #include <iostream>
 #include <string>
 #include <vector>
@@ -16,10 +17,14 @@
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "experiments/mbm_benchmark_lib.h"
+#include "experiments/ompl_benchmark_log.h"
+#include "experiments/planner_benchmark_lib.h"
+#include "experiments/report_writer.h"
 #include "problems/mbm_problems.h"
 
 ABSL_FLAG(std::string, families, "",
@@ -35,6 +40,10 @@ ABSL_FLAG(double, time_limit, 10, "seconds per problem and method");
 ABSL_FLAG(int, max_problems, 0, "the first N problems of each family (0: all)");
 ABSL_FLAG(uint64_t, seed, 1, "planner seed");
 ABSL_FLAG(bool, check, true, "re-check every solution with the independent checker");
+ABSL_FLAG(std::string, csv, "", "write every trial here (.csv)");
+ABSL_FLAG(std::string, json, "", "write every trial here (.json)");
+ABSL_FLAG(std::string, ompl_log, "",
+          "write OMPL benchmark logs (for Planner Arena): FILE.log -> FILE.<family>.log");
 
 namespace vamrmp {
 namespace {
@@ -65,6 +74,22 @@ int Main() {
   o.max_problems = absl::GetFlag(FLAGS_max_problems);
   o.seed = absl::GetFlag(FLAGS_seed);
   o.check_solutions = absl::GetFlag(FLAGS_check);
+  // Output paths are checked before the run, not found unwritable after it.
+  const std::string csv = UserPath(absl::GetFlag(FLAGS_csv));
+  const std::string json = UserPath(absl::GetFlag(FLAGS_json));
+  const std::string ompl_log = UserPath(absl::GetFlag(FLAGS_ompl_log));
+  for (const auto& [flag, path] : {std::pair<const char*, const std::string&>{"csv", csv},
+                                   {"json", json}, {"ompl_log", ompl_log}}) {
+    if (path.empty()) continue;
+    if (absl::Status s = CheckWritable(path); !s.ok()) {
+      return Fail(absl::StrCat("--", flag, ": ", s.message()));
+    }
+  }
+  if (!ompl_log.empty()) {
+    if (absl::StatusOr<std::string> p = OmplLogPathFor(ompl_log, "family"); !p.ok()) {
+      return Fail("--ompl_log: " + std::string(p.status().message()));
+    }
+  }
   absl::StatusOr<MbmBenchmarkResult> r = RunMbmBenchmark(o, &std::cerr);
   if (!r.ok()) return Fail(std::string(r.status().message()));
   std::cout << "# MotionBenchMaker benchmark (one Panda)\n\n"
@@ -79,6 +104,22 @@ int Main() {
             << MbmSummaryTable(*r, o.reference).ToString();
   for (const std::string& note : r->notes) std::cout << "\nNote: " << note;
   std::cout << absl::StrFormat("\n\nWall time: %.1f s\n", r->wall_seconds);
+  const PlannerBenchmarkResult trials = ToPlannerBenchmarkResult(*r, o);
+  if (!csv.empty()) {
+    if (absl::Status s = WritePlannerTrialsCsv(trials, csv); !s.ok()) {
+      return Fail(std::string(s.message()));
+    }
+  }
+  if (!json.empty()) {
+    if (absl::Status s = WritePlannerTrialsJson(trials, json); !s.ok()) {
+      return Fail(std::string(s.message()));
+    }
+  }
+  if (!ompl_log.empty()) {
+    absl::StatusOr<std::vector<std::string>> files = WriteOmplBenchmarkLogs(trials, ompl_log);
+    if (!files.ok()) return Fail(std::string(files.status().message()));
+    for (const std::string& f : *files) std::cerr << "[mbm_benchmark] wrote " << f << "\n";
+  }
   return 0;
 }
 

@@ -9,6 +9,7 @@
 #include <set>
 #include <utility>
 
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
@@ -142,6 +143,47 @@ absl::StatusOr<MbmBenchmarkResult> RunMbmBenchmark(const MbmBenchmarkOptions& o,
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
+}
+
+PlannerBenchmarkResult ToPlannerBenchmarkResult(const MbmBenchmarkResult& r,
+                                                const MbmBenchmarkOptions& o) {
+  PlannerBenchmarkResult out;
+  // The run's identity, as the planner benchmark's sweeps carry one (OMPL's
+  // log needs a value): the options as text and their 64-bit FNV-1a hash.
+  out.sweep = absl::StrFormat("mbm_benchmark; families=%s; methods=%s; time_limit=%g; seed=%d; "
+                              "max_problems=%d; check=%d",
+                              absl::StrJoin(o.families, ","), absl::StrJoin(o.methods, ","),
+                              o.time_limit_seconds, o.seed, o.max_problems, o.check_solutions);
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (const unsigned char c : out.sweep) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  out.sweep_id = absl::StrFormat("%016x", h);
+  out.notes = r.notes;
+  out.wall_seconds = r.wall_seconds;
+  for (const MbmTrial& t : r.trials) {
+    PlannerTrial p;
+    const std::size_t slash = t.method.find('/');
+    p.planner = t.method.substr(0, slash);
+    p.backend = t.method.substr(slash + 1);
+    p.scenario = t.family;
+    // "family/0042" -> 42 (names are made by LoadMbmFamily, so the number parses).
+    const std::size_t at = t.problem.rfind('/');
+    if (!absl::SimpleAtoi(t.problem.substr(at + 1), &p.task)) p.task = -1;
+    p.seed = o.seed;
+    p.solved = t.solved;
+    p.status = t.status;
+    p.wall_seconds = t.seconds;
+    p.primitive_seconds = t.primitive_seconds;
+    p.primitive_calls = t.validity_checks;
+    p.path_timesteps = t.path_timesteps;
+    p.checked = t.checked;
+    out.time_limits[t.family] = o.time_limit_seconds;
+    out.trials.push_back(std::move(p));
+  }
+  out.trials_in_sweep = out.trials.size();
+  return out;
 }
 
 MarkdownTable MbmSummaryTable(const MbmBenchmarkResult& r, const std::string& reference) {

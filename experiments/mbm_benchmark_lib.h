@@ -17,6 +17,7 @@
 
 #include "absl/status/statusor.h"
 #include "experiments/markdown_table.h"
+#include "experiments/planner_benchmark_lib.h"
 
 namespace vamrmp {
 
@@ -63,6 +64,14 @@ absl::StatusOr<MbmBenchmarkResult> RunMbmBenchmark(const MbmBenchmarkOptions& op
 // median over problems both solved of the reference's time over this
 // method's (with the pair count).
 MarkdownTable MbmSummaryTable(const MbmBenchmarkResult& result, const std::string& reference);
+
+// The trials in the planner benchmark's form, for its CSV/JSON writers and
+// OMPL's benchmark log (one experiment per family): planner and backend from
+// the method, scenario = family, task = the problem's number, primitive calls
+// = validity checks. MV+FFC time is 0: a single arm makes no multi-robot
+// primitive calls.
+PlannerBenchmarkResult ToPlannerBenchmarkResult(const MbmBenchmarkResult& result,
+                                                const MbmBenchmarkOptions& options);
 
 }  // namespace vamrmp
 

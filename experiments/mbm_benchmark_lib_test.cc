@@ -1,5 +1,9 @@
 #include "experiments/mbm_benchmark_lib.h"
 
+#include <string>
+
+#include "experiments/ompl_benchmark_log.h"
+
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
@@ -33,6 +37,21 @@ TEST(MbmBenchmarkTest, RunsEveryMethodOnEveryProblemAndChecksTheSolutions) {
     EXPECT_EQ(r->trials[k].solved, r->trials[k + 1].solved) << r->trials[k].problem;
     EXPECT_EQ(r->trials[k].validity_checks, r->trials[k + 1].validity_checks);
   }
+  // The planner benchmark's form, for its writers and OMPL's log.
+  const PlannerBenchmarkResult p = ToPlannerBenchmarkResult(*r, o);
+  ASSERT_EQ(p.trials.size(), r->trials.size());
+  EXPECT_EQ(p.trials[0].planner, "rrt_connect");
+  EXPECT_EQ(p.trials[0].backend, "vamrmp");
+  EXPECT_EQ(p.trials[0].scenario, "box_panda");
+  EXPECT_EQ(p.trials[0].task, 1);
+  EXPECT_EQ(p.trials[8].planner, "ompl_rrt_connect");
+  EXPECT_EQ(p.trials[8].task, 3);
+  EXPECT_EQ(p.trials[8].primitive_calls, r->trials[8].validity_checks);
+  EXPECT_EQ(p.time_limits.at("table_pick_panda"), 20);
+  EXPECT_EQ(p.sweep_id.size(), 16u);
+  const std::string log = OmplBenchmarkLog(p, "box_panda");
+  EXPECT_NE(log.find("ompl_rrt_connect"), std::string::npos) << log;
+  EXPECT_NE(log.find("rrt_connect [ss]"), std::string::npos) << log.substr(0, 2000);
   const MarkdownTable table = MbmSummaryTable(*r, o.reference);
   EXPECT_EQ(table.rows(), 2u * 3u);
   EXPECT_EQ(table.cells()[0][0], "box_panda");
