@@ -13,6 +13,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "experiments/report_writer.h"
 #include "experiments/summary_stats.h"
 #include "planners/planner_registry.h"
 #include "planners/solution_checker.h"
@@ -149,17 +150,12 @@ PlannerBenchmarkResult ToPlannerBenchmarkResult(const MbmBenchmarkResult& r,
                                                 const MbmBenchmarkOptions& o) {
   PlannerBenchmarkResult out;
   // The run's identity, as the planner benchmark's sweeps carry one (OMPL's
-  // log needs a value): the options as text and their 64-bit FNV-1a hash.
+  // log needs a value): the options as text and their fingerprint.
   out.sweep = absl::StrFormat("mbm_benchmark; families=%s; methods=%s; time_limit=%g; seed=%d; "
                               "max_problems=%d; check=%d",
                               absl::StrJoin(o.families, ","), absl::StrJoin(o.methods, ","),
                               o.time_limit_seconds, o.seed, o.max_problems, o.check_solutions);
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (const unsigned char c : out.sweep) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  out.sweep_id = absl::StrFormat("%016x", h);
+  out.sweep_id = FingerprintHex(out.sweep);
   out.notes = r.notes;
   out.wall_seconds = r.wall_seconds;
   for (const MbmTrial& t : r.trials) {

@@ -126,12 +126,7 @@ std::string SweepDescription(const PlannerBenchmarkOptions& o) {
 }
 
 std::string SweepId(const PlannerBenchmarkOptions& o) {
-  uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a, 64 bit
-  for (const unsigned char c : SweepDescription(o)) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  return absl::StrFormat("%016x", h);
+  return FingerprintHex(SweepDescription(o));
 }
 
 namespace {

@@ -1,5 +1,7 @@
 #include "experiments/report_writer.h"
 
+#include <cstdint>
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -35,6 +37,15 @@ bool IsDirectory(const std::string& path) {
 }
 
 }  // namespace
+
+std::string FingerprintHex(absl::string_view text) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return absl::StrFormat("%016x", h);
+}
 
 std::string UserPath(const std::string& path) {
   if (path.empty() || path[0] == '/') return path;

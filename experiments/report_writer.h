@@ -37,6 +37,10 @@ absl::Status CheckWritable(const std::string& path);
 // with its parents, if missing).
 absl::Status CheckWritableDirectory(const std::string& dir);
 
+// The 64-bit FNV-1a hash of `text` as 16 hex digits: the identity that
+// result files of one run (a sweep's shards, a benchmark's logs) carry.
+std::string FingerprintHex(absl::string_view text);
+
 // "a,b" -> "\"a,b\"": RFC 4180 quoting, only where a field needs it.
 std::string CsvField(absl::string_view s);
 std::string CsvRow(const std::vector<std::string>& fields);

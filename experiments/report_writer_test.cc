@@ -157,5 +157,12 @@ TEST(ReportWriterTest, UserPathIsRelativeToTheBazelRunDirectory) {
   unsetenv("BUILD_WORKING_DIRECTORY");
 }
 
+TEST(ReportWriterTest, FingerprintIsFnv1a64) {
+  // The published FNV-1a test vectors.
+  EXPECT_EQ(FingerprintHex(""), "cbf29ce484222325");
+  EXPECT_EQ(FingerprintHex("a"), "af63dc4c8601ec8c");
+  EXPECT_EQ(FingerprintHex("foobar"), "85944171f73967e8");
+}
+
 }  // namespace
 }  // namespace vamrmp

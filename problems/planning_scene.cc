@@ -15,12 +15,6 @@ namespace vamrmp {
 namespace problems_internal {
 namespace {
 
-// A point as %.9g: every float survives the round trip through text.
-std::string Floats(std::initializer_list<double> v) {
-  std::vector<std::string> parts;
-  for (double x : v) parts.push_back(absl::StrFormat("%.9g", x));
-  return absl::StrCat("[", absl::StrJoin(parts, ", "), "]");
-}
 
 // The unit quaternion (x, y, z, w) of a rotation matrix (Shepperd's method,
 // in double).
@@ -236,11 +230,17 @@ absl::Status ReadWorld(const YamlField& world, const PlanningSceneOptions& optio
   return absl::OkStatus();
 }
 
+std::string NumberListYaml(const std::vector<double>& values) {
+  std::vector<std::string> parts;
+  for (double x : values) parts.push_back(absl::StrFormat("%.9g", x));
+  return absl::StrCat("[", absl::StrJoin(parts, ", "), "]");
+}
+
 std::string PoseYaml(const Pose& X) {
   const Vector3& p = X.translation();
   const std::array<double, 4> q = Quaternion(X.rotation());
-  return absl::StrCat("{position: ", Floats({p.x, p.y, p.z}),
-                      ", orientation: ", Floats({q[0], q[1], q[2], q[3]}), "}");
+  return absl::StrCat("{position: ", NumberListYaml({p.x, p.y, p.z}),
+                      ", orientation: ", NumberListYaml({q[0], q[1], q[2], q[3]}), "}");
 }
 
 std::string CollisionObjectsYaml(const Environment& env, int indent) {
@@ -257,7 +257,7 @@ std::string CollisionObjectsYaml(const Environment& env, int indent) {
   };
   for (const Cuboid& c : env.cuboids()) {
     const Vector3& h = c.half_extents;
-    object("box", "box", Floats({2.0 * h.x, 2.0 * h.y, 2.0 * h.z}), c.X_WC);
+    object("box", "box", NumberListYaml({2.0 * h.x, 2.0 * h.y, 2.0 * h.z}), c.X_WC);
   }
   auto axial = [&](const char* type, const Vector3& p0, const Vector3& p1, float radius) {
     const double dx = double(p1.x) - p0.x, dy = double(p1.y) - p0.y, dz = double(p1.z) - p0.z;
@@ -265,12 +265,12 @@ std::string CollisionObjectsYaml(const Environment& env, int indent) {
     const Vector3 u{float(dx / length), float(dy / length), float(dz / length)};
     const Vector3 c{float((double(p0.x) + p1.x) / 2), float((double(p0.y) + p1.y) / 2),
                     float((double(p0.z) + p1.z) / 2)};
-    object(type, type, Floats({length, radius}), Pose(RotationZTo(u), c));
+    object(type, type, NumberListYaml({length, radius}), Pose(RotationZTo(u), c));
   };
   for (const Cylinder& c : env.cylinders()) axial("cylinder", c.p0, c.p1, c.radius);
   for (const Capsule& c : env.capsules()) axial("capsule", c.p0, c.p1, c.radius);
   for (const Sphere& s : env.spheres()) {
-    object("sphere", "sphere", Floats({s.radius}), Pose::FromTranslation(s.center));
+    object("sphere", "sphere", NumberListYaml({s.radius}), Pose::FromTranslation(s.center));
   }
   return out;
 }

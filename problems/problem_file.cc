@@ -17,9 +17,7 @@ namespace {
 using problems_internal::YamlField;
 
 std::string Floats(const std::vector<float>& v) {
-  std::vector<std::string> parts;
-  for (float x : v) parts.push_back(absl::StrFormat("%.9g", x));
-  return absl::StrCat("[", absl::StrJoin(parts, ", "), "]");
+  return problems_internal::NumberListYaml(std::vector<double>(v.begin(), v.end()));
 }
 
 absl::StatusOr<std::vector<float>> ReadFloats(const YamlField& f, std::size_t n) {

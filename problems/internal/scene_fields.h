@@ -4,6 +4,7 @@
 #define VAMRMP_PROBLEMS_INTERNAL_SCENE_FIELDS_H_
 
 #include <string>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "geometry/environment.h"
@@ -19,6 +20,10 @@ absl::StatusOr<Pose> ReadPose(const YamlField& f);
 // The obstacles of a `world` map (its collision_objects) added to `env`.
 absl::Status ReadWorld(const YamlField& world, const PlanningSceneOptions& options,
                        Environment* env);
+
+// "[a, b, c]" with every value at 9 significant digits (a float survives
+// the round trip through text).
+std::string NumberListYaml(const std::vector<double>& values);
 
 // "{position: [..], orientation: [x, y, z, w]}" with every float exact
 // (%.9g) and the quaternion of the rotation (to double precision).
