@@ -44,10 +44,12 @@
 #include "experiments/planner_benchmark_lib.h"
 #include "experiments/report_writer.h"
 #include "experiments/trial_log.h"
+#include "planners/planner_registry.h"
 #include "problems/problem_file.h"
 
-ABSL_FLAG(std::string, planners, "composite_rrt_connect,pp_st_rrt",
-          "planners to run (registry names), comma-separated");
+ABSL_FLAG(std::string, planners, absl::StrJoin(vamrmp::DefaultBenchmarkPlanners(), ","),
+          "planners to run (registry names: also rrt_connect for one robot and the "
+          "ompl_rrt_connect baseline), comma-separated");
 ABSL_FLAG(std::string, scenarios,
           "cage-4,cage-8,cage-16,cross-4,cross-8,cross-16,cross-32,hetero-4,hetero-8",
           "scenario labels (cage-N, cage-N-empty, cross-N, hetero-N), comma-separated");

@@ -16,7 +16,7 @@ import unittest
 BINARY = os.path.join(os.environ.get("TEST_SRCDIR", ""), os.environ.get("TEST_WORKSPACE", ""),
                       "experiments", "planner_benchmark")
 # 2 planners x 3 backends x 3 seeds on the 4-disc cross: milliseconds each.
-SWEEP = ["--scenarios=cross-4", "--cross_seeds=3", "--cross_time_limit=2",
+SWEEP = ["--planners=composite_rrt_connect,pp_st_rrt", "--scenarios=cross-4", "--cross_seeds=3", "--cross_time_limit=2",
          "--backends=vamrmp,ss,fcl"]
 LOCAL_SWEEP = os.path.join(os.path.dirname(BINARY), "sweep", "local_xargs.sh")
 STATISTICS = shutil.which("ompl_benchmark_statistics") or "/usr/bin/ompl_benchmark_statistics"
@@ -78,6 +78,14 @@ class PlannerBenchmarkCliTest(unittest.TestCase):
         p = run(*SWEEP, "--output=" + self.path("whole.jsonl"), ok=False)
         self.assertNotEqual(p.returncode, 0)
         self.assertIn("--resume", p.stderr)
+
+    def test_the_default_runs_the_five_team_planners(self):
+        run("--scenarios=cross-4", "--cross_seeds=1", "--backends=vamrmp",
+            "--json=" + self.path("default.json"))
+        trials = json.load(open(self.path("default.json")))["trials"]
+        self.assertEqual([t["planner"] for t in trials],
+                         ["composite_rrt_connect", "pp_st_rrt", "mr_drrt", "arc", "st_cbs"])
+        self.assertTrue(all(t["solved"] and t["checked"] for t in trials), trials)
 
     def test_the_local_xargs_job_file_runs_and_merges_a_sweep(self):
         out = self.path("xargs")

@@ -36,7 +36,8 @@ using BackendFactory = std::function<absl::StatusOr<std::unique_ptr<ValidationBa
     const std::string& name, std::shared_ptr<const Team> team)>;
 
 struct PlannerBenchmarkOptions {
-  std::vector<std::string> planners = {"composite_rrt_connect", "pp_st_rrt"};
+  // Registry names; by default the paper's five team planners.
+  std::vector<std::string> planners = DefaultBenchmarkPlanners();
   std::vector<ScenarioSpec> scenarios;
   std::vector<std::string> backends = {"vamrmp", "ss"};
   BackendFactory make_backend = MakeValidationBackend;

@@ -3,8 +3,11 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
+#include "absl/strings/ascii.h"
+#include "absl/strings/str_split.h"
 #include "experiments/internal/status_test_util.h"
 #include "gtest/gtest.h"
 #include "planners/planner_registry.h"
@@ -78,29 +81,53 @@ TEST(PlannerScenarioTest, SixteenPandasHonourAShortTimeLimit) {
   }
 }
 
+// The default planners (the registry's five team planners) on the 4-disc
+// cross: every trial solved and checked, one table row per planner and
+// backend, one CSV line per trial.
 TEST(PlannerBenchmarkTest, RunsAndReports) {
   PlannerBenchmarkOptions o;
+  ASSERT_EQ(o.planners, DefaultBenchmarkPlanners());
+  ASSERT_EQ(o.planners.size(), 5u);
   o.scenarios = {{"cross", 4, true}};
   o.cross_seeds = 2;
   o.time_limit["cross"] = 2;
   std::ostringstream progress;
   absl::StatusOr<PlannerBenchmarkResult> r = RunPlannerBenchmark(o, &progress);
   ASSERT_TRUE(r.ok()) << r.status();
-  EXPECT_EQ(r->trials.size(), 2u * 2u * 2u);  // planners x backends x seeds
+  const std::size_t trials = o.planners.size() * 2u * 2u;  // planners x backends x seeds
+  EXPECT_EQ(r->trials.size(), trials);
+  std::map<std::string, int> per_planner;
   for (const PlannerTrial& t : r->trials) {
     EXPECT_TRUE(t.solved) << t.planner << " " << t.backend << " " << t.status;
     EXPECT_TRUE(t.checked);
+    ++per_planner[t.planner];
   }
+  for (const std::string& name : o.planners) EXPECT_EQ(per_planner[name], 4) << name;
   const std::string table = PlannerSummaryTable(*r).ToString();
-  EXPECT_NE(table.find("pp_st_rrt"), std::string::npos);
-  EXPECT_NE(table.find("2/2"), std::string::npos) << table;
+  // Row cells by (planner, scenario, backend), from the printed table.
+  std::map<std::string, std::vector<std::string>> rows;
+  for (absl::string_view line : absl::StrSplit(table, '\n', absl::SkipEmpty())) {
+    std::vector<std::string> cells;
+    for (absl::string_view c : absl::StrSplit(line, '|')) {
+      cells.emplace_back(absl::StripAsciiWhitespace(c));
+    }
+    if (cells.size() > 4) rows[cells[1] + "/" + cells[2] + "/" + cells[3]] = cells;
+  }
+  EXPECT_EQ(rows.size(), 2 + o.planners.size() * 2) << table;  // + header and rule
+  for (const std::string& name : o.planners) {
+    for (const std::string backend : {"vamrmp", "ss"}) {
+      auto row = rows.find(name + "/cross-4/" + backend);
+      ASSERT_NE(row, rows.end()) << name << " " << backend << "\n" << table;
+      EXPECT_EQ(row->second[4], "2/2") << name << " " << backend;
+    }
+  }
   EXPECT_NE(progress.str().find("cross-4"), std::string::npos);
   const std::string csv = ::testing::TempDir() + "/trials.csv";
   ASSERT_TRUE(WritePlannerTrialsCsv(*r, csv).ok());
   std::ifstream in(csv);
   int lines = 0;
   for (std::string line; std::getline(in, line);) ++lines;
-  EXPECT_EQ(lines, 1 + 8);
+  EXPECT_EQ(lines, 1 + int(trials));
   EXPECT_TRUE(WritePlannerTrialsJson(*r, ::testing::TempDir() + "/trials.json").ok());
 }
 

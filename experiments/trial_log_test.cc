@@ -19,6 +19,7 @@ std::string Temp(const std::string& name) { return ::testing::TempDir() + "/" + 
 // 3 seeds on cross-4, plus cage-4 (fcl) listed but capped away.
 PlannerBenchmarkOptions SmallSweep() {
   PlannerBenchmarkOptions o;
+  o.planners = {"composite_rrt_connect", "pp_st_rrt"};
   o.scenarios = {{"cross", 4, true}};
   o.backends = {"vamrmp", "ss", "fcl"};
   o.cross_seeds = 3;

@@ -82,6 +82,7 @@ std::vector<PlannerEntry> Rows() {
       "rrt_connect", "single-robot RRT-Connect (teams of one robot)",
       [](ParamBinder& b, RrtConnectParams& p) { b.Double("range", &p.range); },
       {{"cage", {{"range", 2.0}}}, {"cross", {{"range", 3.0}}}, {"hetero", {{"range", 2.0}}}}));
+  rows.back().in_default_benchmark = false;  // plans one robot, not a team
   rows.push_back(PlannerRow<StCbsParams, StCbsPlanner>(
       "st_cbs", "conflict-based search, a space-time RRT per robot under constraints, FFC",
       [](ParamBinder& b, StCbsParams& p) {
@@ -106,6 +107,7 @@ std::vector<PlannerEntry> Rows() {
       "ompl_rrt_connect", "OMPL's RRTConnect on our checker (composite space for teams)",
       [](ParamBinder& b, OmplRrtConnectParams& p) { b.Double("range", &p.range); },
       {{"cage", {}}, {"cross", {}}, {"hetero", {}}}));
+  rows.back().in_default_benchmark = false;  // a baseline row, run when named
   return rows;
 }
 
@@ -164,6 +166,17 @@ const std::vector<std::string>& PlannerNames() {
   static const std::vector<std::string>* names = [] {
     auto* v = new std::vector<std::string>;
     for (const PlannerEntry& e : RegisteredPlanners()) v->push_back(e.name);
+    return v;
+  }();
+  return *names;
+}
+
+const std::vector<std::string>& DefaultBenchmarkPlanners() {
+  static const std::vector<std::string>* names = [] {
+    auto* v = new std::vector<std::string>;
+    for (const PlannerEntry& e : RegisteredPlanners()) {
+      if (e.in_default_benchmark) v->push_back(e.name);
+    }
     return v;
   }();
   return *names;

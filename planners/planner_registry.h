@@ -84,6 +84,9 @@ struct PlannerEntry {
   // Makes the planner; kInvalidArgument for an unknown parameter or a bad
   // value (the planner's CheckParams included).
   std::function<absl::StatusOr<std::unique_ptr<Planner>>(const PlannerParams&)> make;
+  // Whether experiments run it when no planner is named: the paper's team
+  // planners do; single-robot planners and baselines are opt-in.
+  bool in_default_benchmark = true;
 };
 
 // A row for PlannerT constructed from Params, whose fields `bind` names.
@@ -120,6 +123,9 @@ PlannerEntry PlannerRow(std::string name, std::string description,
 const std::vector<PlannerEntry>& RegisteredPlanners();
 // Their names, in that order.
 const std::vector<std::string>& PlannerNames();
+// The names of the rows with in_default_benchmark, in that order (what
+// planner_benchmark runs by default: the paper's five team planners).
+const std::vector<std::string>& DefaultBenchmarkPlanners();
 // The row of `name`; kInvalidArgument for an unknown name (listing the
 // known ones).
 absl::StatusOr<const PlannerEntry*> FindPlanner(const std::string& name);

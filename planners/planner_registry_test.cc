@@ -24,6 +24,23 @@ TEST(PlannerRegistryTest, MakesEveryRegisteredPlannerUnderItsName) {
   }
 }
 
+// The default benchmark is the paper's five team planners, in registry
+// order; the single-robot planner and the OMPL baseline run only when named.
+TEST(PlannerRegistryTest, DefaultBenchmarkIsThePapersFiveTeamPlanners) {
+  EXPECT_EQ(DefaultBenchmarkPlanners(),
+            (std::vector<std::string>{"composite_rrt_connect", "pp_st_rrt", "mr_drrt", "arc",
+                                      "st_cbs"}));
+  std::vector<std::string> flagged;
+  for (const PlannerEntry& e : RegisteredPlanners()) {
+    if (e.in_default_benchmark) flagged.push_back(e.name);
+  }
+  EXPECT_EQ(flagged, DefaultBenchmarkPlanners());
+  for (const std::string name : {"rrt_connect", "ompl_rrt_connect"}) {
+    ASSERT_TRUE(FindPlanner(name).ok()) << name;
+    EXPECT_FALSE((*FindPlanner(name))->in_default_benchmark) << name;
+  }
+}
+
 TEST(PlannerRegistryTest, EveryRowHasDefaultsForEveryFamilyThatMakeAPlanner) {
   for (const PlannerEntry& e : RegisteredPlanners()) {
     EXPECT_EQ(e.defaults.size(), ScenarioFamilies().size()) << e.name;
