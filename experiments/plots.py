@@ -98,7 +98,7 @@ def ordered(values):
     return seen
 
 
-def runtime_cdf(data, scenarios, out_dir):
+def runtime_cdf(data, scenarios, out_dir, dpi=150):
     trials = data.get("trials", [])
     present = ordered(t["scenario"] for t in trials)
     chosen = [s for s in scenarios if s in present]
@@ -155,10 +155,10 @@ def runtime_cdf(data, scenarios, out_dir):
                ncol=len(handles), fontsize=8, frameon=False)
     fig.suptitle("Runtime CDFs (all trials; the vertical line marks 1 s)", fontsize=10)
     fig.tight_layout(rect=(0, 0.05, 1, 1))
-    return save(fig, out_dir, "runtime_cdf")
+    return save(fig, out_dir, "runtime_cdf", dpi)
 
 
-def validation_table(data, out_dir):
+def validation_table(data, out_dir, dpi=150):
     rows = data.get("summary")
     if not rows:
         raise PlotError("the cage_validation result has no summary rows")
@@ -219,7 +219,7 @@ def validation_table(data, out_dir):
     ax.set_title("Validation: %d motions per setting, SIMD target %s" %
                  (data.get("motions_per_setting", 0), data.get("simd_target", "?")), fontsize=9)
     fig.subplots_adjust(left=1.8 / fig_w, right=0.93, top=1 - 0.45 / fig_h, bottom=0.02)
-    return save(fig, out_dir, "validation_table")
+    return save(fig, out_dir, "validation_table", dpi)
 
 
 def fmt_ratio(x):
@@ -228,12 +228,12 @@ def fmt_ratio(x):
     return "%.0fx" % x if x >= 100 else "%.1fx" % x
 
 
-def save(fig, out_dir, stem):
+def save(fig, out_dir, stem, dpi):
     written = []
     for ext in FORMATS:
         path = os.path.join(out_dir, "%s.%s" % (stem, ext))
         try:
-            fig.savefig(path, dpi=150, metadata={"Date": None} if ext == "svg" else None)
+            fig.savefig(path, dpi=dpi, metadata={"Date": None} if ext == "svg" else None)
         except OSError as e:
             raise PlotError("cannot write '%s': %s" % (path, e.strerror or e))
         written.append(path)
@@ -249,17 +249,21 @@ def main(argv=None):
     parser.add_argument("--out_dir", default="plots", help="folder for the PNG and SVG files")
     parser.add_argument("--cdf_scenarios", default=",".join(DEFAULT_CDF_SCENARIOS),
                         help="scenario labels of the runtime CDF columns, comma-separated")
+    parser.add_argument("--dpi", type=float, default=150,
+                        help="PNG resolution (dots per inch; e.g. 80 for small images in docs)")
     args = parser.parse_args(argv)
     try:
+        if not (args.dpi >= 20 and args.dpi <= 1200):
+            raise PlotError("--dpi: %g is not in [20, 1200]" % args.dpi)
         out_dir = user_path(args.out_dir)
         check_out_dir(out_dir)
         scenarios = [s for s in args.cdf_scenarios.split(",") if s]
         results = [(p, load(user_path(p))) for p in args.inputs]
         for path, data in results:
             if data["experiment"] == "planner_benchmark":
-                files = runtime_cdf(data, scenarios, out_dir)
+                files = runtime_cdf(data, scenarios, out_dir, args.dpi)
             else:
-                files = validation_table(data, out_dir)
+                files = validation_table(data, out_dir, args.dpi)
             print("plots: %s -> %s" % (path, ", ".join(files)))
     except PlotError as e:
         print("plots: %s" % e, file=sys.stderr)

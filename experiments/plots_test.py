@@ -61,6 +61,19 @@ class PlotsTest(unittest.TestCase):
         self.check_files("validation_table", ["cage-8-empty", "combined-rake early",
                                               "log10 speedup over FCL"])
 
+    def test_dpi_scales_the_png(self):
+        small = os.path.join(self.out, "small")
+        self.assertEqual(plots.main([os.path.join(TESTDATA, "cage_validation_small.json"),
+                                     "--out_dir", self.out]), 0)
+        self.assertEqual(plots.main([os.path.join(TESTDATA, "cage_validation_small.json"),
+                                     "--out_dir", small, "--dpi", "75"]), 0)
+        w150, h150 = png_size(os.path.join(self.out, "validation_table.png"))
+        w75, h75 = png_size(os.path.join(small, "validation_table.png"))
+        self.assertAlmostEqual(w75 / w150, 0.5, delta=0.02)
+        self.assertAlmostEqual(h75 / h150, 0.5, delta=0.02)
+        self.assertEqual(plots.main([os.path.join(TESTDATA, "cage_validation_small.json"),
+                                     "--out_dir", small, "--dpi", "0"]), 2)
+
     def test_cdf_steps_match_a_direct_count(self):
         times = [0.5, 0.01, 3.0, 0.2]
         xs, ys = plots.cdf_steps(times, 10)
