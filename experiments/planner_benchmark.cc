@@ -2,17 +2,22 @@
 // the same seeded tasks; a Markdown summary on stdout, progress on stderr,
 // each trial appended to --output (JSON Lines) as it finishes.
 //
-//   bazel run //experiments:planner_benchmark                    # default: ~20 min on 2 cores
+//   bazel run //experiments:planner_benchmark                    # default: ~20 min
 //   bazel run //experiments:planner_benchmark -- --scenarios=cage-4 --planners=pp_st_rrt
 //   bazel run //experiments:planner_benchmark -- --paper --output=paper.jsonl --json=paper.json
 //
-// The default run is scaled down to finish in minutes: fewer trials (cage
-// 2 tasks x 3 seeds, cross 5 seeds, hetero 3 seeds), shorter time limits
-// (cage and hetero 10 s, cross 2 s), and FCL only on scenarios of at most
-// --fcl_max_robots robots (8). --paper gives the paper's trial counts and
-// limits (cage 5 tasks x 10 seeds at 150 s, cross 30 seeds at 10 s, hetero
-// 10 seeds at 150 s) and runs FCL everywhere (unless --fcl_max_robots is
-// given). The summary says which of the two it ran.
+// The default run (all five registered team planners) is scaled down to
+// about 20 minutes on one core of a 2-core machine (measured under load:
+// docs/reproducing-the-paper.md): fewer trials, chosen per scenario by what
+// each costs (cage 2 tasks x 2 seeds, but cage-4 5 x 10 and cage-16 1 x 2;
+// cross 10 seeds, cross-32 5; hetero-4+8 5 seeds, hetero-8+16 3), shorter
+// time limits (cage and hetero 10 s, cross 2 s), and FCL only on scenarios
+// of at most --fcl_max_robots robots (8). --paper gives the paper's trial
+// counts and limits (cage 5 tasks x 10 seeds at 150 s, cross 30 seeds at
+// 10 s, hetero 10 seeds at 150 s) and runs FCL everywhere (unless
+// --fcl_max_robots is given). The summary says which of the two it ran.
+// `experiments/sweep/local_xargs.sh 2 OUT` runs the same trials as two
+// shards at once.
 //
 // Sweeps (docs/reproducing-the-paper.md): --shard_index=i --shard_count=n
 // runs every n-th trial of the list from i and writes its own --output;
@@ -59,11 +64,17 @@ ABSL_FLAG(double, cage_time_limit, 10, "seconds per cage trial (the paper: 150)"
 ABSL_FLAG(double, cross_time_limit, 2, "seconds per cross trial (the paper: 10)");
 ABSL_FLAG(double, hetero_time_limit, 10, "seconds per hetero trial (the paper: 150)");
 ABSL_FLAG(int, cage_tasks, 2, "random cage tasks (the paper: 5)");
-ABSL_FLAG(int, cage_seeds, 3, "planner seeds per cage task (the paper: 10)");
-ABSL_FLAG(int, cross_seeds, 5, "planner seeds on the cross (the paper: 30)");
-ABSL_FLAG(int, hetero_seeds, 3, "hetero tasks, one seed each (the paper: 10)");
+ABSL_FLAG(int, cage_seeds, 2, "planner seeds per cage task (the paper: 10)");
+ABSL_FLAG(int, cross_seeds, 10, "planner seeds on the cross (the paper: 30)");
+ABSL_FLAG(int, hetero_seeds, 5, "hetero tasks, one seed each (the paper: 10)");
+// The default run's per-scenario counts, chosen by measurement (see the
+// file comment): trials where they are cheap, few where every trial runs
+// to its limit.
+ABSL_FLAG(std::string, scenario_trials, "cage-4=5x10,cage-16=1x2,cross-32=5,hetero-8+16=3",
+          "trial counts of single scenarios instead of their family's: LABEL=TASKSxSEEDS for a "
+          "cage, LABEL=SEEDS otherwise, comma-separated (empty: the family counts everywhere)");
 ABSL_FLAG(bool, paper, false,
-          "the paper's trial counts and time limits (cannot be combined with the seven flags "
+          "the paper's trial counts and time limits (cannot be combined with the eight flags "
           "above) and FCL on every scenario");
 ABSL_FLAG(uint64_t, task_seed, 1, "seed of the first sampled task");
 ABSL_FLAG(uint64_t, seed, 1, "seed of the first planner run");
@@ -249,7 +260,8 @@ int Main(const std::vector<std::string>& args) {
                                            &absl::GetFlagReflectionHandle(FLAGS_cage_tasks),
                                            &absl::GetFlagReflectionHandle(FLAGS_cage_seeds),
                                            &absl::GetFlagReflectionHandle(FLAGS_cross_seeds),
-                                           &absl::GetFlagReflectionHandle(FLAGS_hetero_seeds)}) {
+                                           &absl::GetFlagReflectionHandle(FLAGS_hetero_seeds),
+                                           &absl::GetFlagReflectionHandle(FLAGS_scenario_trials)}) {
       if (f->CurrentValue() != f->DefaultValue()) {
         return Fail(absl::StrFormat("--paper fixes --%s: give one or the other", f->Name()));
       }
@@ -267,6 +279,22 @@ int Main(const std::vector<std::string>& args) {
     o.cage_seeds = absl::GetFlag(FLAGS_cage_seeds);
     o.cross_seeds = absl::GetFlag(FLAGS_cross_seeds);
     o.hetero_seeds = absl::GetFlag(FLAGS_hetero_seeds);
+    absl::StatusOr<std::map<std::string, PlannerBenchmarkOptions::Trials>> per_label =
+        ParseTrialsForLabel(absl::GetFlag(FLAGS_scenario_trials));
+    if (!per_label.ok()) return Fail("--scenario_trials: " + std::string(per_label.status().message()));
+    // The default names the default scenarios: a run of other scenarios
+    // keeps the entries of those it has (a flag given otherwise must name
+    // scenarios of the run).
+    const absl::CommandLineFlag& given = absl::GetFlagReflectionHandle(FLAGS_scenario_trials);
+    if (given.CurrentValue() != given.DefaultValue()) {
+      o.trials_for_label = *std::move(per_label);
+    } else {
+      for (const auto& [label, t] : *per_label) {
+        for (const ScenarioSpec& spec : o.scenarios) {
+          if (ScenarioLabel(spec) == label) o.trials_for_label[label] = t;
+        }
+      }
+    }
   }
   for (const auto& [name, limit] : o.time_limit) {
     if (!(limit > 0))
@@ -363,12 +391,17 @@ int Main(const std::vector<std::string>& args) {
       o.time_limit["cage"], o.time_limit["cross"], o.time_limit["hetero"], o.cage_tasks,
       o.cage_seeds, o.cross_seeds, o.hetero_seeds, absl::StrJoin(o.backends, ", "),
       o.check_solutions ? "checked by the exhaustive ss checker" : "not checked");
+  if (!o.trials_for_label.empty()) {
+    intro += absl::StrFormat(" Per scenario (--scenario_trials): %s.",
+                             FormatTrialsForLabel(o.trials_for_label));
+  }
   if (paper) {
     intro += " These are the paper's trial counts and time limits (--paper).";
   } else {
     intro +=
         " Scaled down from the paper (which runs cage 5 tasks x 10 seeds at 150 s, cross 30 seeds "
-        "at 10 s, hetero 10 seeds at 150 s, and FCL on every scenario): see --paper.";
+        "at 10 s, hetero 10 seeds at 150 s, and FCL on every scenario): fewer trials, shorter "
+        "limits, so fewer large teams are solved; see --paper.";
   }
   if (o.shard_count > 1) {
     intro += absl::StrFormat(

@@ -9,9 +9,11 @@
 #include <utility>
 
 #include "absl/strings/match.h"
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
 #include "experiments/report_writer.h"
 #include "experiments/summary_stats.h"
 #include "experiments/timing.h"
@@ -115,14 +117,54 @@ std::string SweepDescription(const PlannerBenchmarkOptions& o) {
       }
     }
   }
+  // Per-label counts only when given, so sweeps without them keep their id.
+  const std::string per_label =
+      o.trials_for_label.empty() ? ""
+                                 : absl::StrCat(",", FormatTrialsForLabel(o.trials_for_label));
   return absl::StrFormat(
       "planner_benchmark v2; planners=%s; scenarios=%s; backends=%s; time_limits=%s; "
-      "trials=cage:%dx%d,cross:%d,hetero:%d; task_seed=%d; seed=%d; max_robots=%s; params=%s; "
+      "trials=cage:%dx%d,cross:%d,hetero:%d%s; task_seed=%d; seed=%d; max_robots=%s; params=%s; "
       "check=%d; checker=%s",
       absl::StrJoin(o.planners, ","), absl::StrJoin(scenarios, ","), absl::StrJoin(o.backends, ","),
       absl::StrJoin(limits, ","), o.cage_tasks, o.cage_seeds, o.cross_seeds, o.hetero_seeds,
-      o.task_seed_base, o.seed_base, absl::StrJoin(caps, ","), absl::StrJoin(params, ","),
-      o.check_solutions, o.checker_backend);
+      per_label, o.task_seed_base, o.seed_base, absl::StrJoin(caps, ","),
+      absl::StrJoin(params, ","), o.check_solutions, o.checker_backend);
+}
+
+absl::StatusOr<std::map<std::string, PlannerBenchmarkOptions::Trials>> ParseTrialsForLabel(
+    const std::string& text) {
+  std::map<std::string, PlannerBenchmarkOptions::Trials> out;
+  for (absl::string_view entry : absl::StrSplit(text, ',', absl::SkipEmpty())) {
+    const std::vector<absl::string_view> kv = absl::StrSplit(entry, absl::MaxSplits('=', 1));
+    const auto bad = [&](absl::string_view why) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "'%s' is not LABEL=TASKSxSEEDS (cage) or LABEL=SEEDS: %s", entry, why));
+    };
+    if (kv.size() != 2 || kv[0].empty()) return bad("no label");
+    PlannerBenchmarkOptions::Trials t;
+    const std::vector<absl::string_view> counts = absl::StrSplit(kv[1], 'x');
+    const bool cage = absl::StartsWith(kv[0], "cage-");
+    if (counts.size() != (cage ? 2u : 1u)) {
+      return bad(cage ? "a cage needs tasks x seeds" : "only cage scenarios have tasks x seeds");
+    }
+    if (!absl::SimpleAtoi(counts.back(), &t.seeds) ||
+        (cage && !absl::SimpleAtoi(counts.front(), &t.tasks)) || t.seeds < 1 || t.tasks < 1) {
+      return bad("counts must be positive integers");
+    }
+    if (!out.emplace(std::string(kv[0]), t).second) return bad("the label is given twice");
+  }
+  return out;
+}
+
+std::string FormatTrialsForLabel(
+    const std::map<std::string, PlannerBenchmarkOptions::Trials>& trials) {
+  std::vector<std::string> parts;
+  for (const auto& [label, t] : trials) {
+    parts.push_back(absl::StartsWith(label, "cage-")
+                        ? absl::StrFormat("%s=%dx%d", label, t.tasks, t.seeds)
+                        : absl::StrFormat("%s=%d", label, t.seeds));
+  }
+  return absl::StrJoin(parts, ",");
 }
 
 std::string SweepId(const PlannerBenchmarkOptions& o) {
@@ -131,16 +173,22 @@ std::string SweepId(const PlannerBenchmarkOptions& o) {
 
 namespace {
 
-// The (task, seed index) pairs of a scenario, in run order.
+// The (task, seed index) pairs of a scenario, in run order: its family's
+// counts, or its label's from trials_for_label.
 std::vector<std::pair<int, uint64_t>> ScenarioRuns(const PlannerBenchmarkOptions& o,
-                                                   const std::string& name) {
+                                                   const std::string& name,
+                                                   const std::string& label) {
   std::vector<std::pair<int, uint64_t>> runs;
+  auto given = o.trials_for_label.find(label);
+  const bool own = given != o.trials_for_label.end();
   if (name == "cage") {
-    for (int t = 0; t < o.cage_tasks; ++t) {
-      for (int s = 0; s < o.cage_seeds; ++s) runs.push_back({t, uint64_t(s)});
+    const int tasks = own ? given->second.tasks : o.cage_tasks;
+    const int seeds = own ? given->second.seeds : o.cage_seeds;
+    for (int t = 0; t < tasks; ++t) {
+      for (int s = 0; s < seeds; ++s) runs.push_back({t, uint64_t(s)});
     }
   } else {
-    const int seeds = name == "cross" ? o.cross_seeds : o.hetero_seeds;
+    const int seeds = own ? given->second.seeds : name == "cross" ? o.cross_seeds : o.hetero_seeds;
     for (int s = 0; s < seeds; ++s) runs.push_back({name == "cross" ? 0 : s, uint64_t(s)});
   }
   return runs;
@@ -244,12 +292,24 @@ absl::StatusOr<TrialList> ListTrials(const PlannerBenchmarkOptions& o) {
       }
       backends.push_back(b);
     }
-    for (const auto& [t, s] : ScenarioRuns(o, spec.name)) {
+    for (const auto& [t, s] : ScenarioRuns(o, spec.name, scenario->label)) {
       for (const std::string& p : o.planners) {
         for (const std::string& b : backends) {
           list.trials.push_back({p, scenario->label, b, t, o.seed_base + s});
         }
       }
+    }
+  }
+  for (const auto& [label, t] : o.trials_for_label) {
+    if (!labels.count(label)) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "trial counts are given for scenario '%s', which is not in the sweep (%s)", label,
+          absl::StrJoin(labels, ", ")));
+    }
+    if (t.tasks < 1 || t.seeds < 1 || (t.tasks != 1 && !absl::StartsWith(label, "cage-"))) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "trial counts of '%s': %d tasks x %d seeds (positive; tasks only for cage scenarios)",
+          label, t.tasks, t.seeds));
     }
   }
   return list;

@@ -46,6 +46,14 @@ struct PlannerBenchmarkOptions {
   // Trials: cage runs tasks x seeds; cross has one fixed task; hetero one
   // task per seed (as in the paper: 5 x 10, 30, 10).
   int cage_tasks = 5, cage_seeds = 10, cross_seeds = 30, hetero_seeds = 10;
+  // Per scenario label (e.g. "cage-16"): its trial count instead of its
+  // family's, so a cheap scenario can get more trials than a slow one.
+  // Cage: tasks x seeds; cross and hetero: seeds (tasks stays 1). Every
+  // label must be one of `scenarios`.
+  struct Trials {
+    int tasks = 1, seeds = 1;
+  };
+  std::map<std::string, Trials> trials_for_label;
   // Tasks are SampleTask(scenario, task_seed_base + task); planner seeds
   // are seed_base + seed.
   uint64_t task_seed_base = 1, seed_base = 1;
@@ -66,6 +74,15 @@ struct PlannerBenchmarkOptions {
   // scenario).
   std::string checker_backend = "ss";
 };
+
+// "cage-16=1x2,cross-32=5" (cage: tasks x seeds; others: seeds) into
+// PlannerBenchmarkOptions::trials_for_label; kInvalidArgument naming a
+// malformed entry (scenario labels are checked by ListTrials).
+absl::StatusOr<std::map<std::string, PlannerBenchmarkOptions::Trials>> ParseTrialsForLabel(
+    const std::string& text);
+// Its inverse, in label order ("" for none).
+std::string FormatTrialsForLabel(
+    const std::map<std::string, PlannerBenchmarkOptions::Trials>& trials);
 
 // The text that fixes a sweep's trial list and what each trial does (every
 // option but the shard, and each planner's effective parameters per

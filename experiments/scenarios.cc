@@ -94,6 +94,7 @@ absl::Status PlaceRobots(const Scenario& s, ValidationBackend& checker, std::mt1
 absl::StatusOr<Scenario> MakeScenario(const ScenarioSpec& spec) {
   Scenario s;
   s.spec = spec;
+  s.label = ScenarioLabel(spec);
   std::vector<TeamMember> robots;
   Environment env;
   if (spec.name == "cage") {
@@ -103,7 +104,6 @@ absl::StatusOr<Scenario> MakeScenario(const ScenarioSpec& spec) {
     if (!pandas.ok()) return pandas.status();
     robots = std::move(*pandas);
     if (spec.obstacles) env = CageObstacles();
-    s.label = absl::StrFormat("cage-%d%s", spec.size, spec.obstacles ? "" : "-empty");
     s.ee_region = CageInterior();
   } else if (spec.name == "cross") {
     absl::StatusOr<std::vector<PlanarStartGoal>> rows = CrossStartsAndGoals(spec.size);
@@ -112,7 +112,6 @@ absl::StatusOr<Scenario> MakeScenario(const ScenarioSpec& spec) {
         kCrossRobotRadius, {-kCrossBound, -kCrossBound}, {kCrossBound, kCrossBound});
     if (!disc.ok()) return disc.status();
     for (std::size_t i = 0; i < rows->size(); ++i) robots.push_back({*disc, Mount()});
-    s.label = absl::StrFormat("cross-%d", spec.size);
   } else if (spec.name == "hetero") {
     if (spec.size != 4 && spec.size != 8) {
       return absl::InvalidArgumentError(absl::StrFormat(
@@ -128,7 +127,6 @@ absl::StatusOr<Scenario> MakeScenario(const ScenarioSpec& spec) {
         kHeteroSphereRadius, {b.lower.x, b.lower.y, b.lower.z}, {b.upper.x, b.upper.y, b.upper.z});
     if (!ball.ok()) return ball.status();
     for (int k = 0; k < 2 * spec.size; ++k) robots.push_back({*ball, Mount()});
-    s.label = absl::StrFormat("hetero-%d+%d", spec.size, 2 * spec.size);
     s.ee_region = HeteroCorridor();
   } else {
     return absl::InvalidArgumentError(
@@ -143,6 +141,11 @@ absl::StatusOr<Scenario> MakeScenario(const ScenarioSpec& spec) {
   if (!team.ok()) return team.status();
   s.team = *std::move(team);
   return s;
+}
+
+std::string ScenarioLabel(const ScenarioSpec& spec) {
+  if (spec.name == "hetero") return absl::StrFormat("hetero-%d+%d", spec.size, 2 * spec.size);
+  return absl::StrFormat("%s-%d%s", spec.name, spec.size, spec.obstacles ? "" : "-empty");
 }
 
 absl::StatusOr<ScenarioSpec> ParseScenarioLabel(const std::string& label) {

@@ -40,6 +40,10 @@ struct Scenario {
 // kInvalidArgument naming the value for an unknown name or unsupported size.
 absl::StatusOr<Scenario> MakeScenario(const ScenarioSpec& spec);
 
+// The label of a spec, as Scenario::label ("hetero-4+8" for {"hetero", 4}),
+// without building the scenario.
+std::string ScenarioLabel(const ScenarioSpec& spec);
+
 // Parses "cage-8", "cage-8-empty", "cross-16", "hetero-4" (Pandas) into a spec.
 absl::StatusOr<ScenarioSpec> ParseScenarioLabel(const std::string& label);
 
