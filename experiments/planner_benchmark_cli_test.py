@@ -87,6 +87,20 @@ class PlannerBenchmarkCliTest(unittest.TestCase):
                          ["composite_rrt_connect", "pp_st_rrt", "mr_drrt", "arc", "st_cbs"])
         self.assertTrue(all(t["solved"] and t["checked"] for t in trials), trials)
 
+    def test_scenario_trials(self):
+        one = ["--scenarios=cross-4", "--planners=arc", "--backends=vamrmp"]
+        # The default's entries name other scenarios: cross-4 keeps the family's 10 seeds.
+        run(*one, "--json=" + self.path("family.json"))
+        self.assertEqual(len(json.load(open(self.path("family.json")))["trials"]), 10)
+        p = run(*one, "--scenario_trials=cross-4=2", "--json=" + self.path("own.json"))
+        self.assertEqual([t["seed"] for t in json.load(open(self.path("own.json")))["trials"]],
+                         [1, 2])
+        self.assertIn("Per scenario (--scenario_trials): cross-4=2.", p.stdout)
+        # Given on the command line, every label must be in the run.
+        p = run(*one, "--scenario_trials=cross-32=5", ok=False)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("'cross-32', which is not in the sweep", p.stderr)
+
     def test_the_local_xargs_job_file_runs_and_merges_a_sweep(self):
         out = self.path("xargs")
         env = dict(os.environ, PLANNER_BENCHMARK=BINARY, JOBS="2")

@@ -88,6 +88,13 @@ TEST(ScenariosTest, BadNamesAndSizesAreRejected) {
   EXPECT_FALSE(MakeScenario({"hetero", 6, true}).ok());
   EXPECT_FALSE(MakeScenario({"cross", 4, false}).ok());
   EXPECT_TRUE(ParseScenarioLabel("cage-8-empty").ok());
+  // ScenarioLabel is the label MakeScenario gives.
+  for (const ScenarioSpec spec : {ScenarioSpec{"cage", 8, false}, ScenarioSpec{"cross", 16, true},
+                                  ScenarioSpec{"hetero", 4, true}}) {
+    VAMRMP_ASSERT_OK_AND_ASSIGN(const Scenario made, MakeScenario(spec));
+    EXPECT_EQ(ScenarioLabel(spec), made.label);
+  }
+  EXPECT_EQ(ScenarioLabel({"hetero", 8, true}), "hetero-8+16");
   EXPECT_FALSE(ParseScenarioLabel("cage-x").ok());
   EXPECT_FALSE(ParseScenarioLabel("cage-8-full").ok());
   VAMRMP_ASSERT_OK_AND_ASSIGN(const ScenarioSpec spec, ParseScenarioLabel("cage-16-empty"));

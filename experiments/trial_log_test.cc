@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -256,7 +257,12 @@ TEST(TrialLogTest, TheSweepIdFollowsTheTrialsNotTheShard) {
   v = o;
   v.task_seed_base = 2;
   ids.insert(SweepId(v));
-  EXPECT_EQ(ids.size(), 6u);
+  v = o;
+  v.trials_for_label["cross-4"] = {1, 2};
+  ids.insert(SweepId(v));
+  EXPECT_NE(SweepDescription(v).find("hetero:10,cross-4=2;"), std::string::npos)
+      << SweepDescription(v);
+  EXPECT_EQ(ids.size(), 7u);
   EXPECT_EQ(SweepId(o).size(), 16u);
 }
 
@@ -276,6 +282,57 @@ TEST(TrialLogTest, TrialListIsCheckedAndShardsAreValidated) {
   for (const TrialSpec& t : list->trials) EXPECT_NE(t.backend, "fcl");
   ASSERT_EQ(list->notes.size(), 1u);
   EXPECT_NE(list->notes[0].find("fcl skipped on cage-16"), std::string::npos);
+}
+
+// Per-scenario counts replace the family's for that label only, as a
+// direct enumeration of (task, seed) pairs gives them.
+TEST(TrialLogTest, ScenarioTrialsOverrideTheFamilyCountsOfOneLabel) {
+  PlannerBenchmarkOptions o = SmallSweep();
+  o.backends = {"vamrmp"};
+  o.scenarios = {{"cross", 4, true}, {"cross", 8, true}, {"cage", 4, true}, {"cage", 8, true}};
+  o.cage_tasks = 2;
+  o.cage_seeds = 2;
+  o.trials_for_label = {{"cross-8", {1, 1}}, {"cage-8", {3, 1}}};
+  VAMRMP_ASSERT_OK_AND_ASSIGN(const TrialList list, ListTrials(o));
+  std::map<std::string, std::set<std::pair<int, uint64_t>>> runs;
+  for (const TrialSpec& t : list.trials) runs[t.scenario].insert({t.task, t.seed});
+  using Runs = std::set<std::pair<int, uint64_t>>;
+  EXPECT_EQ(runs["cross-4"], (Runs{{0, 1}, {0, 2}, {0, 3}}));  // the family's 3 seeds
+  EXPECT_EQ(runs["cross-8"], (Runs{{0, 1}}));
+  EXPECT_EQ(runs["cage-4"], (Runs{{0, 1}, {0, 2}, {1, 1}, {1, 2}}));
+  EXPECT_EQ(runs["cage-8"], (Runs{{0, 1}, {1, 1}, {2, 1}}));
+  EXPECT_EQ(list.trials.size(), o.planners.size() * (3 + 1 + 4 + 3));
+
+  o.trials_for_label = {{"cross-16", {1, 1}}};  // not in the sweep
+  absl::Status bad = ListTrials(o).status();
+  EXPECT_EQ(bad.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(bad.message().find("'cross-16'"), absl::string_view::npos) << bad;
+  o.trials_for_label = {{"cross-4", {2, 1}}};  // tasks only on the cage
+  EXPECT_EQ(ListTrials(o).status().code(), absl::StatusCode::kInvalidArgument);
+  o.trials_for_label = {{"cage-4", {1, 0}}};
+  EXPECT_EQ(ListTrials(o).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST(TrialLogTest, ScenarioTrialsParseAndFormat) {
+  VAMRMP_ASSERT_OK_AND_ASSIGN(auto t,
+                              ParseTrialsForLabel("cage-16=1x2,cross-32=5,hetero-8+16=3"));
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t["cage-16"].tasks, 1);
+  EXPECT_EQ(t["cage-16"].seeds, 2);
+  EXPECT_EQ(t["cross-32"].tasks, 1);
+  EXPECT_EQ(t["cross-32"].seeds, 5);
+  EXPECT_EQ(t["hetero-8+16"].seeds, 3);
+  EXPECT_EQ(FormatTrialsForLabel(t), "cage-16=1x2,cross-32=5,hetero-8+16=3");
+  EXPECT_TRUE(ParseTrialsForLabel("")->empty());
+  for (const std::string bad : {"cage-16=2", "cross-4=1x2", "cross-4=0", "cross-4=-1",
+                                "cross-4=x", "=3", "cross-4", "cage-4=1x1,cage-4=2x2",
+                                "cage-4=1x2x3"}) {
+    absl::StatusOr<std::map<std::string, PlannerBenchmarkOptions::Trials>> r =
+        ParseTrialsForLabel(bad);
+    EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument) << bad;
+  }
+  EXPECT_NE(ParseTrialsForLabel("cross-4=1x2").status().message().find("cross-4=1x2"),
+            absl::string_view::npos);
 }
 
 }  // namespace
