@@ -422,7 +422,13 @@ int Main(const std::vector<std::string>& args) {
 
 int main(int argc, char** argv) {
   absl::SetProgramUsageMessage(
-      "Planner benchmark: planners x scenarios x backends (see the file comment).");
+      "Planner benchmark: the five team planners x cage 4/8/16, cross 4-32, hetero 4+8 and 8+16 "
+      "x vamrmp/ss/fcl, a Markdown table on stdout. The default run is scaled down to about 20 "
+      "minutes: fewer trials (--cage_tasks, --cage_seeds, --cross_seeds, --hetero_seeds, "
+      "--scenario_trials), shorter limits (--cage_time_limit, --cross_time_limit, "
+      "--hetero_time_limit) and FCL only up to 8 robots (--fcl_max_robots). --paper runs the "
+      "paper's counts and limits (days on one core: shard it, see "
+      "docs/reproducing-the-paper.md).");
   std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
   return vamrmp::Main(std::vector<std::string>(positional.begin() + 1, positional.end()));
 }
