@@ -72,7 +72,8 @@ ABSL_FLAG(int, hetero_seeds, 5, "hetero tasks, one seed each (the paper: 10)");
 // to its limit.
 ABSL_FLAG(std::string, scenario_trials, "cage-4=5x10,cage-16=1x2,cross-32=5,hetero-8+16=3",
           "trial counts of single scenarios instead of their family's: LABEL=TASKSxSEEDS for a "
-          "cage, LABEL=SEEDS otherwise, comma-separated (empty: the family counts everywhere)");
+          "cage, LABEL=SEEDS otherwise, comma-separated (empty: the family counts everywhere; "
+          "the default's entries apply only to families whose counts are not given)");
 ABSL_FLAG(bool, paper, false,
           "the paper's trial counts and time limits (cannot be combined with the eight flags "
           "above) and FCL on every scenario");
@@ -281,16 +282,29 @@ int Main(const std::vector<std::string>& args) {
     o.hetero_seeds = absl::GetFlag(FLAGS_hetero_seeds);
     absl::StatusOr<std::map<std::string, PlannerBenchmarkOptions::Trials>> per_label =
         ParseTrialsForLabel(absl::GetFlag(FLAGS_scenario_trials));
-    if (!per_label.ok()) return Fail("--scenario_trials: " + std::string(per_label.status().message()));
-    // The default names the default scenarios: a run of other scenarios
-    // keeps the entries of those it has (a flag given otherwise must name
-    // scenarios of the run).
+    if (!per_label.ok()) {
+      return Fail("--scenario_trials: " + std::string(per_label.status().message()));
+    }
+    // The default names the default scenarios: a run keeps the entries of
+    // the scenarios it has, and none of a family whose counts were given
+    // (--cage_seeds=2 means 2 on every cage). A flag given otherwise must
+    // name scenarios of the run.
     const absl::CommandLineFlag& given = absl::GetFlagReflectionHandle(FLAGS_scenario_trials);
-    if (given.CurrentValue() != given.DefaultValue()) {
+    auto changed = [](const absl::CommandLineFlag& f) {
+      return f.CurrentValue() != f.DefaultValue();
+    };
+    const std::map<std::string, bool> family_given = {
+        {"cage", changed(absl::GetFlagReflectionHandle(FLAGS_cage_tasks)) ||
+                     changed(absl::GetFlagReflectionHandle(FLAGS_cage_seeds))},
+        {"cross", changed(absl::GetFlagReflectionHandle(FLAGS_cross_seeds))},
+        {"hetero", changed(absl::GetFlagReflectionHandle(FLAGS_hetero_seeds))}};
+    if (changed(given)) {
       o.trials_for_label = *std::move(per_label);
     } else {
       for (const auto& [label, t] : *per_label) {
         for (const ScenarioSpec& spec : o.scenarios) {
+          auto family = family_given.find(spec.name);
+          if (family != family_given.end() && family->second) continue;
           if (ScenarioLabel(spec) == label) o.trials_for_label[label] = t;
         }
       }

@@ -96,6 +96,13 @@ class PlannerBenchmarkCliTest(unittest.TestCase):
         self.assertEqual([t["seed"] for t in json.load(open(self.path("own.json")))["trials"]],
                          [1, 2])
         self.assertIn("Per scenario (--scenario_trials): cross-4=2.", p.stdout)
+        # Family counts given on the command line hold for the whole family: the
+        # default's cage-4=5x10 gives way to --cage_tasks/--cage_seeds.
+        run("--scenarios=cage-4", "--cage_tasks=1", "--cage_seeds=2", "--planners=arc",
+            "--backends=vamrmp", "--json=" + self.path("cage.json"))
+        self.assertEqual(
+            [(t["task"], t["seed"]) for t in json.load(open(self.path("cage.json")))["trials"]],
+            [(0, 1), (0, 2)])
         # Given on the command line, every label must be in the run.
         p = run(*one, "--scenario_trials=cross-32=5", ok=False)
         self.assertNotEqual(p.returncode, 0)
