@@ -31,11 +31,11 @@ bool SamePaths(const PathSet& a, const PathSet& b) {
   return true;
 }
 
-// The scenario planners of this issue on the 4-Panda cage: solved, checked,
+// The default benchmark planners on the 4-Panda cage: solved, checked,
 // and identical with both sphere backends.
 TEST(PlannerScenarioTest, CageFourIsSolvedIdenticallyByBothSphereBackends) {
   VAMRMP_ASSERT_OK_AND_ASSIGN(const Scenario cage, MakeScenario({"cage", 4, true}));
-  for (const std::string name : {"composite_rrt_connect", "pp_st_rrt"}) {
+  for (const std::string& name : DefaultBenchmarkPlanners()) {
     VAMRMP_ASSERT_OK_AND_ASSIGN(const PlannerParams params, DefaultPlannerParams(name, "cage"));
     VAMRMP_ASSERT_OK_AND_ASSIGN(std::unique_ptr<Planner> planner, MakePlanner(name, params));
     for (int k = 0; k < kTrials; ++k) {
@@ -67,7 +67,7 @@ TEST(PlannerScenarioTest, SixteenPandasHonourAShortTimeLimit) {
   const PlanningProblem problem{cage.team, task.start, task.goal};
   VAMRMP_ASSERT_OK_AND_ASSIGN(std::unique_ptr<ValidationBackend> mv,
                               MakeValidationBackend("vamrmp", cage.team));
-  for (const std::string name : {"composite_rrt_connect", "pp_st_rrt"}) {
+  for (const std::string& name : DefaultBenchmarkPlanners()) {
     VAMRMP_ASSERT_OK_AND_ASSIGN(const PlannerParams params, DefaultPlannerParams(name, "cage"));
     VAMRMP_ASSERT_OK_AND_ASSIGN(std::unique_ptr<Planner> planner, MakePlanner(name, params));
     PlannerOptions o;
