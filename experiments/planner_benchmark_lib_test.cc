@@ -77,6 +77,7 @@ TEST(PlannerScenarioTest, SixteenPandasHonourAShortTimeLimit) {
     EXPECT_LT(r.stats.wall_seconds, 0.2 + 0.1) << name;
     if (!r.solved()) {
       EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << name << r.status;
+      EXPECT_GT(r.stats.wall_seconds, 0.2 * 0.9) << name << ": gave up before its limit";
     }
   }
 }
