@@ -79,7 +79,9 @@ const RobotModel& LoadOnceOrDie(absl::StatusOr<RobotModel> (*load)(), const char
     if (!r.ok()) {
       std::fprintf(stderr, "vamrmp: cannot load the %s: %s\n", what,
                    std::string(r.status().message()).c_str());
-      std::abort();
+      // A missing data file is a setup error, not a bug: exit with a
+      // failure code rather than abort()'s core dump and "signal 6".
+      std::exit(EXIT_FAILURE);
     }
     m = new RobotModel(*std::move(r));
   }
