@@ -14,6 +14,7 @@
 #include "planners/random.h"
 #include "planners/rrt_connect.h"
 #include "planners/sampler.h"
+#include "primitives/composite_motion.h"
 #include "planners/search_context.h"
 
 namespace vamrmp {
@@ -28,13 +29,21 @@ bool SameState(const float* a, const float* b, int dim) {
   return std::memcmp(a, b, sizeof(float) * dim) == 0;
 }
 
-// States first..last (padded) of p as a path of their own.
+// States first..last (padded) of p as a path of their own: one bulk copy of
+// the stored states, then the padding (these copies run once per repair on
+// every robot's whole path, so they are kept cheap).
 RobotPath Slice(const RobotPath& p, std::size_t first, std::size_t last) {
-  const int dim = p.dimension();
-  std::vector<float> s;
-  s.reserve((last - first + 1) * dim);
-  for (std::size_t t = first; t <= last; ++t) s.insert(s.end(), p.StateAt(t), p.StateAt(t) + dim);
-  return *RobotPath::FromStates(dim, std::move(s));
+  const std::size_t dim = static_cast<std::size_t>(p.dimension());
+  RobotPath out(p.dimension());
+  out.Resize(last - first + 1);
+  const std::size_t stored = first < p.size() ? std::min(last + 1, p.size()) - first : 0;
+  if (stored > 0) {
+    std::memcpy(out.MutableStateAt(0), p.StateAt(first), sizeof(float) * dim * stored);
+  }
+  for (std::size_t t = stored; t < out.size(); ++t) {
+    std::memcpy(out.MutableStateAt(t), p.StateAt(p.size() - 1), sizeof(float) * dim);
+  }
+  return out;
 }
 
 // Drops trailing repeats of every path's last state, then pads all paths to
@@ -44,32 +53,45 @@ void TrimAndPad(PathSet* paths) {
     std::size_t n = p.size();
     const int dim = p.dimension();
     while (n > 1 && SameState(p.StateAt(n - 1), p.StateAt(n - 2), dim)) --n;
-    if (n < p.size()) p = Slice(p, 0, n - 1);
+    p.Resize(n);
   }
   PadToCommonLength(paths);
 }
 
 // Random shortcuts of timestep-synchronised paths: `attempts` times, two
 // timesteps a < b are drawn and, if the straight composite motion between
-// the states there is faster than the path and `valid` accepts it, it
-// replaces the states between them. Endpoints never change.
+// the states there is faster than the path and `valid` accepts it (given
+// its endpoints as composite configurations, so a motion that fails early
+// is never built), it replaces the states between them. Endpoints never
+// change.
 template <class Valid>
 void Shortcut(int attempts, Rng& rng, Valid&& valid, PathSet* paths) {
-  std::vector<int> all(paths->size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  std::vector<int> all(paths->size()), dims(paths->size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    all[i] = static_cast<int>(i);
+    dims[i] = (*paths)[i].dimension();
+  }
   std::vector<std::vector<float>> qa(paths->size()), qb(paths->size());
+  std::vector<float> ca, cb;
   for (int k = 0; k < attempts; ++k) {
     const std::size_t n = (*paths)[0].size();
     if (n < 3) return;
     const std::size_t a = static_cast<std::size_t>(rng.UniformInt(0, int64_t(n) - 3));
     const std::size_t b = static_cast<std::size_t>(rng.UniformInt(int64_t(a) + 2, int64_t(n) - 1));
+    ca.clear();
+    cb.clear();
+    for (const RobotPath& p : *paths) {
+      ca.insert(ca.end(), p.StateAt(a), p.StateAt(a) + p.dimension());
+      cb.insert(cb.end(), p.StateAt(b), p.StateAt(b) + p.dimension());
+    }
+    const int T = CompositeMotionTimesteps(dims, ca.data(), cb.data());
+    if (static_cast<std::size_t>(T) >= b - a || !valid(ca, cb)) continue;
     for (std::size_t i = 0; i < paths->size(); ++i) {
       qa[i] = StateVector((*paths)[i], a);
       qb[i] = StateVector((*paths)[i], b);
     }
     absl::StatusOr<PathSet> motion = DiscretiseCompositeMotion(qa, qb);
-    if (!motion.ok() || (*motion)[0].size() - 1 >= b - a) continue;
-    if (!valid(*motion)) continue;
+    if (!motion.ok()) continue;
     SpliceLocalSolution(all, {a, b}, *motion, paths);
   }
 }
@@ -141,14 +163,17 @@ class ArcSearch {
       PathSet alone(1, paths_.back());
       Shortcut(
           params_.shortcut_attempts, ctx_.rng(),
-          [&](const PathSet& m) { return ctx_.backend().RobotMotionValid(i, m[0]); }, &alone);
+          [&](const std::vector<float>& qa, const std::vector<float>& qb) {
+            return ctx_.backend().RobotMotionValid(i, qa, qb);
+          },
+          &alone);
       paths_.back() = std::move(alone[0]);
     }
     TrimAndPad(&paths_);
     // 2. Repair the first conflict until there is none.
     for (;;) {
       if (absl::Status s = ctx_.CheckLimits(0); !s.ok()) return s;
-      const std::optional<Conflict> conflict = ctx_.backend().FindFirstConflict(paths_);
+      const std::optional<Conflict> conflict = FirstConflict();
       if (absl::Status s = ctx_.BackendStatus(); !s.ok()) return s;
       if (!conflict.has_value()) return absl::OkStatus();
       if (absl::Status s = Resolve(*conflict); !s.ok()) return s;
@@ -198,6 +223,22 @@ class ArcSearch {
   }
 
   std::size_t Last() const { return paths_[0].size() - 1; }
+
+  // FindFirstConflict on all paths, from timestep free_before_ on: a repair
+  // changes its robots' paths only from its window's lo, and the conflict it
+  // repaired was the first, so no conflict lies before that lo (the paths
+  // there are unchanged). On long paths this turns each FFC's cost from the
+  // whole prefix into the stretch up to the next conflict.
+  std::optional<Conflict> FirstConflict() {
+    const std::size_t from = std::min(free_before_, Last());
+    if (from == 0) return ctx_.backend().FindFirstConflict(paths_);
+    PathSet rest;
+    rest.reserve(paths_.size());
+    for (const RobotPath& p : paths_) rest.push_back(Slice(p, from, Last()));
+    std::optional<Conflict> c = ctx_.backend().FindFirstConflict(rest);
+    if (c.has_value()) c->t += from;
+    return c;
+  }
 
   // True iff the robots' states at timestep t are mutually collision-free.
   bool StatesFree(ValidationBackend& sub, const std::vector<int>& robots, std::size_t t) {
@@ -256,6 +297,7 @@ class ArcSearch {
         if (metered.MotionValidation(pair, o)) {
           paths[waiter] = std::move(waited);
           TrimAndPad(&paths);
+          free_before_ = window.lo;
           ++wait_repairs_;
           return true;
         }
@@ -370,7 +412,10 @@ class ArcSearch {
       if (local.ok()) {
         Shortcut(
             params_.shortcut_attempts, ctx_.rng(),
-            [&](const PathSet& m) { return sub_metered.MotionValidation(m); }, &local_paths);
+            [&](const std::vector<float>& qa, const std::vector<float>& qb) {
+              return sub_metered.MotionValidation(qa, qb);
+            },
+            &local_paths);
         if (absl::Status s = local_ctx.BackendStatus(); !s.ok()) return s;
         const int hit = params_.check_others ? FirstOtherHit(robots, window, local_paths) : -1;
         if (absl::Status s = ctx_.BackendStatus(); !s.ok()) return s;
@@ -385,6 +430,7 @@ class ArcSearch {
           continue;
         }
         SpliceLocalSolution(robots, window, local_paths, &paths_);
+        free_before_ = window.lo;
         ++solved_;
         robots_sum_ += robots.size();
         robots_max_ = std::max(robots_max_, robots.size());
@@ -414,6 +460,7 @@ class ArcSearch {
   const int n_;
   std::vector<Repair> repairs_;
   absl::Status sub_error_;
+  std::size_t free_before_ = 0;  // no conflict before this timestep (see FirstConflict)
   std::size_t solved_ = 0, attempts_ = 0, wait_repairs_ = 0;
   std::size_t robots_sum_ = 0, robots_max_ = 0, window_sum_ = 0, window_max_ = 0;
 };
@@ -432,16 +479,12 @@ void SpliceLocalSolution(absl::Span<const int> robots, TimeWindow window, const 
                          PathSet* paths) {
   for (std::size_t k = 0; k < robots.size(); ++k) {
     RobotPath& p = (*paths)[robots[k]];
-    const int dim = p.dimension();
-    std::vector<float> s;
-    const std::size_t tail = p.size() > window.hi + 1 ? p.size() - window.hi - 1 : 0;
-    s.reserve((window.lo + local[k].size() + tail) * dim);
-    for (std::size_t t = 0; t < window.lo; ++t) s.insert(s.end(), p.StateAt(t), p.StateAt(t) + dim);
-    s.insert(s.end(), local[k].states().begin(), local[k].states().end());
-    for (std::size_t t = window.hi + 1; t < p.size(); ++t) {
-      s.insert(s.end(), p.StateAt(t), p.StateAt(t) + dim);
-    }
-    p = *RobotPath::FromStates(dim, std::move(s));
+    RobotPath spliced = Slice(p, 0, window.lo);
+    spliced.Resize(window.lo);  // the prefix before lo (padded if p is shorter)
+    spliced.Reserve(window.lo + local[k].size() + (p.size() > window.hi ? p.size() - window.hi : 0));
+    spliced.AppendPath(local[k]);
+    spliced.AppendPath(p, window.hi + 1);
+    p = std::move(spliced);
   }
   TrimAndPad(paths);
 }

@@ -112,6 +112,7 @@ void PadToCommonLength(PathSet* paths) {
     if (p.empty()) continue;
     // Copy the last state first: Append may reallocate the storage it points into.
     std::vector<float> last(p.StateAt(p.size() - 1), p.StateAt(p.size() - 1) + p.dimension());
+    p.Reserve(n);
     while (p.size() < n) p.Append(last.data());
   }
 }
