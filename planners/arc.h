@@ -70,20 +70,31 @@
 //    only (planner_registry.cc), off otherwise.
 //  - window: w0 = 32 timesteps, doubling (window_factor 2): adding 32 took
 //    40 failed attempts to reach the whole paths on a 16-Panda conflict.
-//  - coupling: couple_after 2 (263 ms) vs 0 (299 ms); joining at the first
-//    such conflict made a repair of all 8 robots within 9 subproblems of an
-//    8-Panda trial (which then failed); local_margin 0.5 (263 ms) vs 0
-//    (whole bounds, 199 ms) vs 1 (255 ms): noise-level on cage-8; the box
-//    halves the local solutions' length on the 16-Panda cage.
+//  - coupling: off by default (couple_after 0). Joining an earlier repair's
+//    robots after 2 conflicts with outsiders was faster on cage-8 (50
+//    trials, 30 s limit, load ~10: 50/50, median 262 ms, 47 under 1 s, vs
+//    50/50, 398 ms, 41 under 1 s without), but on the 16-Panda cage it
+//    escalates: repairs of 3, then 7+ Pandas whose composite problems do
+//    not solve, so 0/10 trials within 150 s with it against 10/10 without
+//    (also 1/8 with coupling capped at 3 robots). local_margin 0.5 vs 0
+//    (whole bounds) vs 1: noise-level on cage-8; on cage-16 0.25 and 1 were
+//    2-4x slower than 0.5 (4 tasks), and the box halves the local
+//    solutions' length there.
 //  - shortcutting (64 attempts) is what made the 8-Panda cage solvable:
-//    3 of the first 9 trials solved within 30 s without it, 20/20 with it.
-//  - the 16-Panda cage is not solved: defaults 0/10 within 150 s; also 0/2
-//    within 60 s each with check_others + others_retries 16 + couple_after
-//    0, with shortcut_attempts 256 + wait_repair, and with a repeated pair
-//    conflict growing w (which also fell to 7/10 solved on cage-8). Pair
-//    repairs there succeed in milliseconds but keep creating conflicts with
-//    neighbours (the same pairs conflict over a hundred times), and couplings
-//    escalate to 7+ Pandas whose composite problems do not solve.
+//    3 of the first 9 trials solved within 30 s without it, 20/20 with it;
+//    on cage-16, 16 or 32 attempts per local solution were within noise of
+//    64, 256 about 3x slower.
+//  - the 16-Panda cage (no coupling): pair repairs of 2 robots solve at the
+//    first attempt in milliseconds but keep creating conflicts with
+//    neighbours, so a trial takes 300-1,300 repairs; each FindFirstConflict
+//    therefore starts at the last repair's window start (nothing before it
+//    changed), which with bulk path copies and shortcuts validated from
+//    their endpoints made trials 2-3x faster with the same decisions. Also
+//    measured there (4 tasks, 30 s): initial_window 16 about the same as
+//    32, 64 solved 1 of 4; composite_range 1.5 2-10x slower than 3;
+//    check_others accepting the local solution after others_retries hits
+//    instead of growing R 2-5x slower; padding each local solution to its
+//    window's length (so the suffix keeps its timing) solved 1 of 3.
 //  - sub-team MV through ForTeam rather than MV of the whole team with the
 //    other robots on their own paths (which would also report the others'
 //    conflicts with each other, so a valid repair could be rejected): a
@@ -136,8 +147,8 @@ struct ArcParams {
   // robot joins the subproblem.
   int others_retries = 4;
   // Conflicts of an earlier repair's robots with outsiders inside its
-  // window before those outsiders join its robots (0: never).
-  int couple_after = 2;
+  // window before those outsiders join its robots (0: never; see Choices).
+  int couple_after = 0;
 };
 
 // A subproblem's time window: timesteps lo..hi, both included.
