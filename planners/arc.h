@@ -95,6 +95,10 @@
 //    check_others accepting the local solution after others_retries hits
 //    instead of growing R 2-5x slower; padding each local solution to its
 //    window's length (so the suffix keeps its timing) solved 1 of 3.
+//    Result (5 tasks x 2 seeds, 150 s, load ~17): 10/10 solved, median
+//    2.50 s (1.43-12.2 s); cage-8 (5 x 10) 50/50, 48 under 1 s, median
+//    226 ms; cage-4 10/10, median 2.3-16 ms (load-bound); cross-16 (30
+//    seeds, 10 s) 30/30, median 19.7 ms.
 //  - sub-team MV through ForTeam rather than MV of the whole team with the
 //    other robots on their own paths (which would also report the others'
 //    conflicts with each other, so a valid repair could be rejected): a
