@@ -14,8 +14,8 @@
 #include "planners/random.h"
 #include "planners/rrt_connect.h"
 #include "planners/sampler.h"
-#include "primitives/composite_motion.h"
 #include "planners/search_context.h"
+#include "primitives/composite_motion.h"
 
 namespace vamrmp {
 namespace {
