@@ -1,12 +1,121 @@
-#include "planners/node_store.h"
+// clang-format off
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "planners/node_store.cc"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "hwy/highway.h"
+#include "planners/node_store.h"
 #include "primitives/path.h"
 
+// The scans, once per SIMD target: every lane does the scalar loop's IEEE
+// operations in the scalar loop's order (subtract, multiply, add, coordinate
+// by coordinate; no FMA), so the distances, and the answers, are the same
+// bits on every target and as the scalar tail.
+HWY_BEFORE_NAMESPACE();
 namespace vamrmp {
+namespace HWY_NAMESPACE {
+namespace {
+
+namespace hn = hwy::HWY_NAMESPACE;
+
+float ScalarSquaredDistance(const float* const* columns, int dimension, std::size_t i,
+                            const float* q) {
+  float e = columns[0][i] - q[0];
+  float d = e * e;
+  for (int j = 1; j < dimension; ++j) {
+    e = columns[j][i] - q[j];
+    d += e * e;
+  }
+  return d;
+}
+
+// |node i - q|^2 for the lanes of nodes i, i + 1, ...
+template <class D>
+HWY_INLINE hn::Vec<D> SquaredDistanceLanes(D df, const float* const* columns, int dimension,
+                                           std::size_t i, const float* q) {
+  auto e = hn::Sub(hn::LoadU(df, columns[0] + i), hn::Set(df, q[0]));
+  auto d = hn::Mul(e, e);
+  for (int j = 1; j < dimension; ++j) {
+    e = hn::Sub(hn::LoadU(df, columns[j] + i), hn::Set(df, q[j]));
+    d = hn::Add(d, hn::Mul(e, e));
+  }
+  return d;
+}
+
+}  // namespace
+
+void SquaredDistancesImpl(const float* const* columns, int dimension, std::size_t n,
+                          const float* q, float* out) {
+  const hn::ScalableTag<float> df;
+  const std::size_t lanes = hn::Lanes(df);
+  std::size_t i = 0;
+  for (; i + lanes <= n; i += lanes) {
+    hn::StoreU(SquaredDistanceLanes(df, columns, dimension, i, q), df, out + i);
+  }
+  for (; i < n; ++i) out[i] = ScalarSquaredDistance(columns, dimension, i, q);
+}
+
+// The lowest index of the smallest |node i - q|^2 (n >= 1). Each lane keeps
+// its own best (strictly smaller replaces, so the lane's lowest index wins a
+// tie); the lanes are merged by value, then index.
+int64_t NearestImpl(const float* const* columns, int dimension, std::size_t n, const float* q) {
+  const hn::ScalableTag<float> df;
+  const hn::RebindToSigned<decltype(df)> di;
+  const std::size_t lanes = hn::Lanes(df);
+  auto best = hn::Set(df, std::numeric_limits<float>::infinity());
+  auto best_index = hn::Set(di, -1);
+  auto index = hn::Iota(di, 0);
+  const auto step = hn::Set(di, static_cast<int32_t>(lanes));
+  std::size_t i = 0;
+  for (; i + lanes <= n; i += lanes) {
+    const auto d = SquaredDistanceLanes(df, columns, dimension, i, q);
+    const auto closer = hn::Lt(d, best);
+    best = hn::IfThenElse(closer, d, best);
+    best_index = hn::IfThenElse(hn::RebindMask(di, closer), index, best_index);
+    index = hn::Add(index, step);
+  }
+  constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
+  alignas(HWY_MAX_BYTES) float lane_best[kMaxLanes];
+  alignas(HWY_MAX_BYTES) int32_t lane_index[kMaxLanes];
+  hn::Store(best, df, lane_best);
+  hn::Store(best_index, di, lane_index);
+  // A node whose distance is infinite (never, for finite coordinates) is
+  // still a candidate: the scalar scan returns node 0 then.
+  int64_t result = 0;
+  float result_d = std::numeric_limits<float>::infinity();
+  for (std::size_t k = 0; k < lanes; ++k) {
+    const int64_t ki = lane_index[k];
+    if (ki < 0) continue;
+    if (lane_best[k] < result_d || (lane_best[k] == result_d && ki < result)) {
+      result_d = lane_best[k];
+      result = ki;
+    }
+  }
+  for (; i < n; ++i) {
+    const float d = ScalarSquaredDistance(columns, dimension, i, q);
+    if (d < result_d) {
+      result_d = d;
+      result = static_cast<int64_t>(i);
+    }
+  }
+  return result;
+}
+
+// NOLINTNEXTLINE(google-readability-namespace-comments)
+}  // namespace HWY_NAMESPACE
+}  // namespace vamrmp
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vamrmp {
+
+HWY_EXPORT(SquaredDistancesImpl);
+HWY_EXPORT(NearestImpl);
 
 void NodeStore::Init(int dimension, std::size_t reserve) {
   dimension_ = dimension;
@@ -33,38 +142,19 @@ std::vector<int> NodeStore::RootPath(int node) const {
   return chain;
 }
 
+const float* const* NodeStore::Columns() const {
+  columns_.resize(coords_.size());
+  for (std::size_t j = 0; j < coords_.size(); ++j) columns_[j] = coords_[j].data();
+  return columns_.data();
+}
+
 void NodeStore::SquaredDistances(const float* q) const {
-  const std::size_t n = size();
-  dist_.resize(n);
-  float* d = dist_.data();
-  // The first coordinate writes, the others add: 0 + e * e would give the
-  // same bits, this saves a pass.
-  {
-    const float* c = coords_[0].data();
-    const float qj = q[0];
-    for (std::size_t i = 0; i < n; ++i) {
-      const float e = c[i] - qj;
-      d[i] = e * e;
-    }
-  }
-  for (int j = 1; j < dimension_; ++j) {
-    const float* c = coords_[j].data();
-    const float qj = q[j];
-    for (std::size_t i = 0; i < n; ++i) {
-      const float e = c[i] - qj;
-      d[i] += e * e;
-    }
-  }
+  dist_.resize(size());
+  HWY_DYNAMIC_DISPATCH(SquaredDistancesImpl)(Columns(), dimension_, size(), q, dist_.data());
 }
 
 int NodeStore::Nearest(const float* q) const {
-  SquaredDistances(q);
-  const float* d = dist_.data();
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < size(); ++i) {
-    if (d[i] < d[best]) best = i;
-  }
-  return static_cast<int>(best);
+  return static_cast<int>(HWY_DYNAMIC_DISPATCH(NearestImpl)(Columns(), dimension_, size(), q));
 }
 
 int NodeStore::NearestReachable(const float* q, int64_t t, TimeDirection direction) const {
@@ -144,3 +234,4 @@ bool SteerSpaceTime(const float* q_near, int64_t t_near, const float* q_s, int64
 }
 
 }  // namespace vamrmp
+#endif  // HWY_ONCE

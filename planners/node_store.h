@@ -53,9 +53,11 @@ class NodeStore {
 
   // The node nearest to q by squared Euclidean distance (float); ties go to
   // the lowest index, so the answer does not depend on vectorisation.
-  // Requires !empty(). A linear scan: for the trees these planners grow
-  // (hundreds to tens of thousands of nodes) a few microseconds, with no
-  // rebalancing or per-node heap objects.
+  // Requires !empty(). A linear SIMD scan, fused with the minimum: for the
+  // trees these planners grow (hundreds to tens of thousands of nodes in 28
+  // to 32 dimensions) it beats nanoflann's kd-trees and OMPL's GNAT at every
+  // size (planners/node_store_benchmark), with no rebalancing or per-node
+  // heap objects.
   int Nearest(const float* q) const;
 
   // Space-time trees: among the nodes from which (q, t) can be reached under
@@ -73,14 +75,18 @@ class NodeStore {
   void NearestK(const float* q, std::size_t k, std::vector<int>* out) const;
 
  private:
-  // dist_[i] = |node i - q|^2 in float, accumulated coordinate by coordinate.
+  // dist_[i] = |node i - q|^2 in float, accumulated coordinate by coordinate
+  // (SIMD, dispatched at run time; the same bits on every target).
   void SquaredDistances(const float* q) const;
+  // Pointers to the coordinate arrays (refreshed per query: Add may move them).
+  const float* const* Columns() const;
 
   int dimension_ = 0;
   std::vector<std::vector<float>> coords_;
   std::vector<int> parent_;
   std::vector<int64_t> time_;
   mutable std::vector<float> dist_;
+  mutable std::vector<const float*> columns_;
 };
 
 // Moves at most `range` (Euclidean, computed in double) from `from` towards

@@ -24,6 +24,7 @@ PACKAGES=(
   libccd-dev        # libccd: FCL's GJK/EPA
   liboctomap-dev    # octomap: FCL's headers include it
   libompl-dev       # OMPL 1.5: its planners on our primitives (planners/ompl)
+  libnanoflann-dev  # nanoflann: kd-trees, measured against our nearest-neighbour scan
   ompl-demos        # ompl_benchmark_statistics: OMPL benchmark logs -> Planner Arena (SQLite)
   libyaml-cpp-dev   # yaml-cpp: MoveIt / MotionBenchMaker problem files
   liburdfdom-dev    # urdfdom: robot descriptions (URDF) loaded at run time
