@@ -55,6 +55,60 @@ TEST(NodeStoreTest, NearestMatchesABruteForceScanWithTiesToTheLowestIndex) {
   EXPECT_GT(ties, 50);  // the tie rule was exercised
 }
 
+// The float scan the SIMD one must reproduce bit for bit: coordinate by
+// coordinate, subtract, square, add; strictly smaller replaces.
+int ScalarNearest(const std::vector<std::vector<float>>& nodes, const std::vector<float>& q) {
+  int best = 0;
+  float best_d = std::numeric_limits<float>::infinity();
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    float d = 0;
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      const float e = nodes[k][j] - q[j];
+      d = j == 0 ? e * e : d + e * e;
+    }
+    if (k == 0 || d < best_d) {
+      best_d = d;
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
+TEST(NodeStoreTest, NearestMatchesTheScalarFloatScanAtPlannerDimensionsAndLaneBoundaries) {
+  Rng rng(5);
+  int duplicates_won = 0;
+  for (const int dim : {1, 3, 8, 17, 28, 32}) {
+    for (const int n : {1, 2, 7, 15, 16, 17, 31, 33, 64, 100, 1000}) {
+      std::vector<std::vector<float>> nodes;
+      NodeStore store(dim, 8);
+      for (int k = 0; k < n; ++k) {
+        std::vector<float> q(dim);
+        // Every fifth node repeats an earlier one: an exact tie the lower index must win.
+        if (k % 5 == 4) {
+          q = nodes[static_cast<std::size_t>(rng.UniformInt(0, k - 1))];
+        } else {
+          for (float& x : q) x = rng.Uniform(-3.0f, 3.0f);
+        }
+        nodes.push_back(q);
+        store.Add(q.data(), -1);
+      }
+      for (int query = 0; query < 10; ++query) {
+        std::vector<float> q(dim);
+        // Half the queries sit on a repeated node, so the tie is the answer.
+        if (query % 2 == 1 && n >= 5) {
+          q = nodes[4 + 5 * static_cast<std::size_t>(rng.UniformInt(0, (n - 5) / 5))];
+        } else {
+          for (float& x : q) x = rng.Uniform(-3.0f, 3.0f);
+        }
+        const int expected = ScalarNearest(nodes, q);
+        duplicates_won += query % 2 == 1 && n >= 5 && nodes[expected] == q;
+        ASSERT_EQ(store.Nearest(q.data()), expected) << "dim " << dim << " n " << n;
+      }
+    }
+  }
+  EXPECT_GT(duplicates_won, 100);
+}
+
 TEST(NodeStoreTest, NearestKMatchesASortedBruteForceScan) {
   Rng rng(21);
   std::vector<int> got;
