@@ -47,36 +47,27 @@ HWY_INLINE hn::Vec<D> SquaredDistanceLanes(D df, const float* const* columns, in
   return d;
 }
 
-// The same for four consecutive groups of lanes at once: four independent
-// add chains hide the adder's latency (one chain is latency-bound at a
-// quarter of the throughput); each lane's operations are unchanged.
+// Adds coordinates [j_begin, j_end) of four consecutive groups of lanes
+// (nodes i .. i + 4 lanes - 1) to d[0..3]: four independent add chains hide
+// the adder's latency (one chain is latency-bound at a quarter of the
+// throughput); each lane's operations are those of the loop above (starting
+// from +0: 0 + e * e is e * e, bit for bit).
 template <class D>
-HWY_INLINE void SquaredDistanceLanes4(D df, const float* const* columns, int dimension,
-                                      std::size_t i, const float* q, hn::Vec<D>* d) {
+HWY_INLINE void AddSquares4(D df, const float* const* columns, int j_begin, int j_end,
+                            std::size_t i, const float* q, hn::Vec<D>* d) {
   const std::size_t lanes = hn::Lanes(df);
-  const float* c = columns[0] + i;
-  auto qj = hn::Set(df, q[0]);
-  auto e0 = hn::Sub(hn::LoadU(df, c), qj);
-  auto e1 = hn::Sub(hn::LoadU(df, c + lanes), qj);
-  auto e2 = hn::Sub(hn::LoadU(df, c + 2 * lanes), qj);
-  auto e3 = hn::Sub(hn::LoadU(df, c + 3 * lanes), qj);
-  auto d0 = hn::Mul(e0, e0), d1 = hn::Mul(e1, e1), d2 = hn::Mul(e2, e2), d3 = hn::Mul(e3, e3);
-  for (int j = 1; j < dimension; ++j) {
-    c = columns[j] + i;
-    qj = hn::Set(df, q[j]);
-    e0 = hn::Sub(hn::LoadU(df, c), qj);
-    e1 = hn::Sub(hn::LoadU(df, c + lanes), qj);
-    e2 = hn::Sub(hn::LoadU(df, c + 2 * lanes), qj);
-    e3 = hn::Sub(hn::LoadU(df, c + 3 * lanes), qj);
-    d0 = hn::Add(d0, hn::Mul(e0, e0));
-    d1 = hn::Add(d1, hn::Mul(e1, e1));
-    d2 = hn::Add(d2, hn::Mul(e2, e2));
-    d3 = hn::Add(d3, hn::Mul(e3, e3));
+  for (int j = j_begin; j < j_end; ++j) {
+    const float* c = columns[j] + i;
+    const auto qj = hn::Set(df, q[j]);
+    const auto e0 = hn::Sub(hn::LoadU(df, c), qj);
+    const auto e1 = hn::Sub(hn::LoadU(df, c + lanes), qj);
+    const auto e2 = hn::Sub(hn::LoadU(df, c + 2 * lanes), qj);
+    const auto e3 = hn::Sub(hn::LoadU(df, c + 3 * lanes), qj);
+    d[0] = hn::Add(d[0], hn::Mul(e0, e0));
+    d[1] = hn::Add(d[1], hn::Mul(e1, e1));
+    d[2] = hn::Add(d[2], hn::Mul(e2, e2));
+    d[3] = hn::Add(d[3], hn::Mul(e3, e3));
   }
-  d[0] = d0;
-  d[1] = d1;
-  d[2] = d2;
-  d[3] = d3;
 }
 
 }  // namespace
@@ -87,8 +78,8 @@ void SquaredDistancesImpl(const float* const* columns, int dimension, std::size_
   const std::size_t lanes = hn::Lanes(df);
   std::size_t i = 0;
   for (; i + 4 * lanes <= n; i += 4 * lanes) {
-    hn::Vec<decltype(df)> d[4];
-    SquaredDistanceLanes4(df, columns, dimension, i, q, d);
+    hn::Vec<decltype(df)> d[4] = {hn::Zero(df), hn::Zero(df), hn::Zero(df), hn::Zero(df)};
+    AddSquares4(df, columns, 0, dimension, i, q, d);
     for (std::size_t k = 0; k < 4; ++k) hn::StoreU(d[k], df, out + i + k * lanes);
   }
   for (; i + lanes <= n; i += lanes) {
@@ -116,32 +107,14 @@ int64_t NearestImpl(const float* const* columns, int dimension, std::size_t n, c
   auto bound = best;
   constexpr int kCheckEvery = 8;
   for (; i + 4 * lanes <= n; i += 4 * lanes) {
-    const float* c = columns[0] + i;
-    auto qj = hn::Set(df, q[0]);
-    auto e0 = hn::Sub(hn::LoadU(df, c), qj);
-    auto e1 = hn::Sub(hn::LoadU(df, c + lanes), qj);
-    auto e2 = hn::Sub(hn::LoadU(df, c + 2 * lanes), qj);
-    auto e3 = hn::Sub(hn::LoadU(df, c + 3 * lanes), qj);
-    hn::Vec<decltype(df)> d[4] = {hn::Mul(e0, e0), hn::Mul(e1, e1), hn::Mul(e2, e2),
-                                  hn::Mul(e3, e3)};
+    hn::Vec<decltype(df)> d[4] = {hn::Zero(df), hn::Zero(df), hn::Zero(df), hn::Zero(df)};
     bool dropped = false;
-    for (int j = 1; j < dimension; ++j) {
-      c = columns[j] + i;
-      qj = hn::Set(df, q[j]);
-      e0 = hn::Sub(hn::LoadU(df, c), qj);
-      e1 = hn::Sub(hn::LoadU(df, c + lanes), qj);
-      e2 = hn::Sub(hn::LoadU(df, c + 2 * lanes), qj);
-      e3 = hn::Sub(hn::LoadU(df, c + 3 * lanes), qj);
-      d[0] = hn::Add(d[0], hn::Mul(e0, e0));
-      d[1] = hn::Add(d[1], hn::Mul(e1, e1));
-      d[2] = hn::Add(d[2], hn::Mul(e2, e2));
-      d[3] = hn::Add(d[3], hn::Mul(e3, e3));
-      if (j % kCheckEvery == 0 &&
-          hn::AllTrue(df, hn::And(hn::And(hn::Ge(d[0], bound), hn::Ge(d[1], bound)),
-                                  hn::And(hn::Ge(d[2], bound), hn::Ge(d[3], bound))))) {
-        dropped = true;
-        break;
-      }
+    for (int j = 0; j < dimension && !dropped; j += kCheckEvery) {
+      const int j_end = std::min(dimension, j + kCheckEvery);
+      AddSquares4(df, columns, j, j_end, i, q, d);
+      dropped = j_end < dimension &&
+                hn::AllTrue(df, hn::And(hn::And(hn::Ge(d[0], bound), hn::Ge(d[1], bound)),
+                                        hn::And(hn::Ge(d[2], bound), hn::Ge(d[3], bound))));
     }
     if (dropped) {
       index = hn::Add(index, hn::Set(di, static_cast<int32_t>(4 * lanes)));
