@@ -326,7 +326,7 @@ class DrrtSearch {
       connect_.emplace_back(spaces_[i].dimension());
     }
     edge_cache_.resize(robots_);
-    tree_.Init(composite_dim_, std::min<std::size_t>(ctx.options().max_nodes, 1 << 14));
+    tree_.Init(composite_dim_, std::min<std::size_t>(ctx.options().max_nodes, 1 << 10));
     std::fill(tuples_.probe().begin(), tuples_.probe().end(), 0);  // the start everywhere
     AddProbe(-1);
   }
