@@ -246,7 +246,7 @@ void Sizes(benchmark::internal::Benchmark* b) {
 
 void GrowSizes(benchmark::internal::Benchmark* b) {
   for (const int dim : {28, 32}) {
-    for (const int n : {100, 1000, 10000}) b->Args({dim, n});
+    for (const int n : {100, 1000}) b->Args({dim, n});
   }
 }
 
