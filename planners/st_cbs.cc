@@ -495,6 +495,14 @@ absl::Status StCbsPlanner::DoPlan(const PlanningProblem& problem, SearchContext&
   std::vector<CtNode> open;
   open.push_back(std::move(root));
 
+  // The expanded node's paths as one PathSet for FindFirstConflict. A child
+  // differs from its parent in one robot's path, so only the paths that
+  // differ from the previous node's are copied, into storage kept from node
+  // to node (copying every path of every node was ST-CBS's largest cost
+  // outside the backend). `assembled` holds the sources: a path cannot be
+  // freed and another allocated at its address while it is cached.
+  PathSet paths;
+  std::vector<std::shared_ptr<const RobotPath>> assembled;
   while (!open.empty()) {
     if (ctx.deadline().Expired()) {
       return absl::DeadlineExceededError(
@@ -505,9 +513,16 @@ absl::Status StCbsPlanner::DoPlan(const PlanningProblem& problem, SearchContext&
     CtNode node = std::move(open.back());
     open.pop_back();
     ++trace_.ct_nodes_expanded;
-    PathSet paths;
-    paths.reserve(n);
-    for (const auto& p : node.paths) paths.push_back(*p);
+    if (paths.empty()) {
+      for (const auto& p : node.paths) paths.push_back(*p);
+      assembled = node.paths;
+    } else {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (assembled[i] == node.paths[i]) continue;
+        paths[i] = *node.paths[i];
+        assembled[i] = node.paths[i];
+      }
+    }
     const std::optional<Conflict> conflict = ctx.backend().FindFirstConflict(paths);
     if (absl::Status s = ctx.BackendStatus(); !s.ok()) return s;
     if (!conflict.has_value()) {
