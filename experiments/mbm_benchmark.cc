@@ -5,6 +5,7 @@
 //   bazel run //experiments:mbm_benchmark                      # the 3 vendored families
 //   bazel run //experiments:mbm_benchmark -- --families=/data/mbm/cage_panda --max_problems=20
 //   bazel run //experiments:mbm_benchmark -- --methods=rrt_connect/vamrmp,ompl_rrt_connect/fcl
+//   bazel run //experiments:mbm_benchmark -- --repeats=21   # median of 21 runs (fast methods)
 //
 // A Markdown table on stdout (per family and method: solved, < 1 s, median and
 // 95th-percentile time, median validity checks, median paired speedup over
@@ -39,6 +40,10 @@ ABSL_FLAG(std::string, reference, "ompl_rrt_connect/fcl", "the method speedups a
 ABSL_FLAG(double, time_limit, 10, "seconds per problem and method");
 ABSL_FLAG(int, max_problems, 0, "the first N problems of each family (0: all)");
 ABSL_FLAG(uint64_t, seed, 1, "planner seed");
+ABSL_FLAG(int, repeats, 1,
+          "plan each problem up to N times per method (same seed) and time the median run");
+ABSL_FLAG(double, repeat_budget, 1.0,
+          "stop repeating a trial once its runs took this many seconds together");
 ABSL_FLAG(bool, check, true, "re-check every solution with the independent checker");
 ABSL_FLAG(std::string, csv, "", "write every trial here (.csv)");
 ABSL_FLAG(std::string, json, "", "write every trial here (.json)");
@@ -73,6 +78,8 @@ int Main() {
   o.time_limit_seconds = absl::GetFlag(FLAGS_time_limit);
   o.max_problems = absl::GetFlag(FLAGS_max_problems);
   o.seed = absl::GetFlag(FLAGS_seed);
+  o.repeats = absl::GetFlag(FLAGS_repeats);
+  o.repeat_budget_seconds = absl::GetFlag(FLAGS_repeat_budget);
   o.check_solutions = absl::GetFlag(FLAGS_check);
   // Output paths are checked before the run, not found unwritable after it.
   const std::string csv = UserPath(absl::GetFlag(FLAGS_csv));
@@ -95,10 +102,12 @@ int Main() {
   std::cout << "# MotionBenchMaker benchmark (one Panda)\n\n"
             << absl::StrFormat(
                    "Families: %s. Time limit %g s per problem and method, seed %d. Times are the "
-                   "whole Plan() call (checks of start and goal included); validity checks count "
+                   "whole Plan() call (checks of start and goal included), the median of up to %d "
+                   "runs per trial within %g s; validity checks count "
                    "every backend call (states and motions); the speedup is the median over "
                    "problems both solved of %s's time over the method's. Every solution was %s.",
-                   absl::StrJoin(o.families, ", "), o.time_limit_seconds, o.seed, o.reference,
+                   absl::StrJoin(o.families, ", "), o.time_limit_seconds, o.seed, o.repeats,
+                   o.repeat_budget_seconds, o.reference,
                    o.check_solutions ? "re-checked by the independent checker on its method's model (spheres: ss; meshes: fcl)" : "not checked")
             << "\n\n"
             << MbmSummaryTable(*r, o.reference).ToString();

@@ -64,6 +64,13 @@ absl::StatusOr<MbmBenchmarkResult> RunMbmBenchmark(const MbmBenchmarkOptions& o,
     return absl::InvalidArgumentError(
         absl::StrFormat("max_problems %d is negative", o.max_problems));
   }
+  if (o.repeats < 1) {
+    return absl::InvalidArgumentError(absl::StrFormat("repeats %d is not positive", o.repeats));
+  }
+  if (!(o.repeat_budget_seconds >= 0)) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("repeat budget %g s is negative", o.repeat_budget_seconds));
+  }
   absl::StatusOr<std::vector<Method>> methods = ParseMethods(o.methods);
   if (!methods.ok()) return methods.status();
 
@@ -96,16 +103,36 @@ absl::StatusOr<MbmBenchmarkResult> RunMbmBenchmark(const MbmBenchmarkOptions& o,
             MakeValidationBackend(m.backend, *team);
         if (!planner.ok()) return planner.status();
         if (!backend.ok()) return backend.status();
-        const PlanResult r = (*planner)->Plan(
-            problem, {.seed = o.seed, .time_limit_seconds = o.time_limit_seconds}, **backend);
+        const PlannerOptions plan_options{.seed = o.seed,
+                                          .time_limit_seconds = o.time_limit_seconds};
+        const PlanResult r = (*planner)->Plan(problem, plan_options, **backend);
+        std::vector<double> seconds = {r.stats.wall_seconds};
+        std::vector<double> primitive_seconds = {r.stats.primitives.total_seconds()};
+        double spent = r.stats.wall_seconds;
+        while (static_cast<int>(seconds.size()) < o.repeats && spent < o.repeat_budget_seconds) {
+          const PlanResult again = (*planner)->Plan(problem, plan_options, **backend);
+          // A seeded search repeats itself; a time limit hit only on some
+          // runs (a slow machine) would make the runs disagree: keep the first.
+          if (again.status.code() != r.status.code() ||
+              again.stats.primitives.total_calls() != r.stats.primitives.total_calls()) {
+            result.notes.push_back(absl::StrFormat(
+                "%s %s: run %d ended differently (%s) from the first; timed the runs before it",
+                mbm.name, m.label, seconds.size() + 1, again.status.ToString()));
+            break;
+          }
+          seconds.push_back(again.stats.wall_seconds);
+          primitive_seconds.push_back(again.stats.primitives.total_seconds());
+          spent += again.stats.wall_seconds;
+        }
         MbmTrial t;
         t.family = family;
         t.problem = mbm.name;
         t.method = m.label;
         t.solved = r.solved();
         t.status = r.solved() ? "OK" : std::string(r.status.message());
-        t.seconds = r.stats.wall_seconds;
-        t.primitive_seconds = r.stats.primitives.total_seconds();
+        t.seconds = Median(seconds);
+        t.primitive_seconds = Median(primitive_seconds);
+        t.runs = static_cast<int>(seconds.size());
         t.validity_checks = r.stats.primitives.total_calls();
         t.path_timesteps = r.solved() ? r.paths[0].size() : 0;
         if (r.solved() && o.check_solutions) {
@@ -152,9 +179,10 @@ PlannerBenchmarkResult ToPlannerBenchmarkResult(const MbmBenchmarkResult& r,
   // The run's identity, as the planner benchmark's sweeps carry one (OMPL's
   // log needs a value): the options as text and their fingerprint.
   out.sweep = absl::StrFormat("mbm_benchmark; families=%s; methods=%s; time_limit=%g; seed=%d; "
-                              "max_problems=%d; check=%d",
+                              "max_problems=%d; check=%d; repeats=%d; repeat_budget=%g",
                               absl::StrJoin(o.families, ","), absl::StrJoin(o.methods, ","),
-                              o.time_limit_seconds, o.seed, o.max_problems, o.check_solutions);
+                              o.time_limit_seconds, o.seed, o.max_problems, o.check_solutions,
+                              o.repeats, o.repeat_budget_seconds);
   out.sweep_id = FingerprintHex(out.sweep);
   out.notes = r.notes;
   out.wall_seconds = r.wall_seconds;

@@ -34,6 +34,12 @@ struct MbmBenchmarkOptions {
   uint64_t seed = 1;
   // 0 = every problem; otherwise the first N of each family.
   int max_problems = 0;
+  // Each trial is planned up to `repeats` times with the same seed (the same
+  // search, so the same answer) and its time is the median of the runs;
+  // repeating stops once the runs took `repeat_budget_seconds` together, so
+  // the fast methods are measured many times and the slow ones once.
+  int repeats = 1;
+  double repeat_budget_seconds = 1.0;
   // Re-check every solution with the independent checker (outside timing),
   // on the method's collision model: spheres ("ss") or meshes ("fcl").
   bool check_solutions = true;
@@ -43,7 +49,8 @@ struct MbmTrial {
   std::string family, problem, method;
   bool solved = false;
   std::string status;  // "OK" or the reason
-  double seconds = 0, primitive_seconds = 0;
+  double seconds = 0, primitive_seconds = 0;  // medians over the runs
+  int runs = 0;
   uint64_t validity_checks = 0;  // backend calls: states and motions
   std::size_t path_timesteps = 0;
   bool checked = false;

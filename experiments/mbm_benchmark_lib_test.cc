@@ -19,6 +19,7 @@ TEST(MbmBenchmarkTest, RunsEveryMethodOnEveryProblemAndChecksTheSolutions) {
   o.reference = "rrt_connect/ss";
   o.max_problems = 3;
   o.time_limit_seconds = 20;
+  o.repeats = 3;
   absl::StatusOr<MbmBenchmarkResult> r = RunMbmBenchmark(o, nullptr);
   ASSERT_TRUE(r.ok()) << r.status();
   ASSERT_EQ(r->trials.size(), 2u * 3u * 3u);
@@ -29,6 +30,10 @@ TEST(MbmBenchmarkTest, RunsEveryMethodOnEveryProblemAndChecksTheSolutions) {
       EXPECT_TRUE(t.checked) << t.problem << " " << t.method;
       EXPECT_GT(t.validity_checks, 0u);
     }
+    // Fast trials run three times, none more (the budget stops slow ones).
+    EXPECT_GE(t.runs, 1) << t.problem << " " << t.method;
+    EXPECT_LE(t.runs, 3);
+    if (t.method == "rrt_connect/vamrmp" && t.seconds < 0.1) EXPECT_EQ(t.runs, 3);
   }
   EXPECT_GT(solved, 0);
   // vamrmp and ss share the sphere model: the same seed solves the same
@@ -72,6 +77,12 @@ TEST(MbmBenchmarkTest, RejectsBadMethodsAndFamilies) {
   o.families = {"third_party/mbm_panda/box_panda"};
   o.time_limit_seconds = 0;
   EXPECT_THAT(RunMbmBenchmark(o, nullptr).status().message(), HasSubstr("not positive"));
+  o.time_limit_seconds = 1;
+  o.repeats = 0;
+  EXPECT_THAT(RunMbmBenchmark(o, nullptr).status().message(), HasSubstr("repeats 0"));
+  o.repeats = 1;
+  o.repeat_budget_seconds = -1;
+  EXPECT_THAT(RunMbmBenchmark(o, nullptr).status().message(), HasSubstr("repeat budget"));
 }
 
 }  // namespace

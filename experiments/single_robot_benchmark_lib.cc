@@ -1,0 +1,132 @@
+#include "experiments/single_robot_benchmark_lib.h"
+
+#include <time.h>
+
+#include <algorithm>
+#include <random>
+
+#include "absl/strings/str_format.h"
+#include "experiments/scenarios.h"
+#include "experiments/summary_stats.h"
+#include "experiments/timing.h"
+#include "geometry/scene_layouts.h"
+#include "primitives/backends.h"
+#include "robots/panda.h"
+
+namespace vamrmp {
+
+double ThreadCpuSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+absl::StatusOr<SingleRobotQueries> CageQueries(int count, uint64_t seed, int motions_per_query) {
+  if (count < 1) return absl::InvalidArgumentError(absl::StrFormat("%d queries", count));
+  if (motions_per_query < 0) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("%d motions per query is negative", motions_per_query));
+  }
+  // The cage scenario's sampler, on a team of its first Panda alone.
+  absl::StatusOr<Scenario> cage = MakeScenario({"cage", 4, /*obstacles=*/true});
+  if (!cage.ok()) return cage.status();
+  absl::StatusOr<std::shared_ptr<const Team>> team =
+      Team::Create({{PandaModel(), cage->team->mount(0)}}, CageObstacles());
+  if (!team.ok()) return team.status();
+  Scenario one = *cage;
+  one.spec.size = 1;
+  one.label = "cage-1";
+  one.team = *team;
+  SingleRobotQueries out;
+  out.team = *team;
+  // Every query and motion from its own seed, all drawn from `seed`.
+  std::mt19937_64 seeds(seed);
+  for (int k = 0; k < count; ++k) {
+    absl::StatusOr<Task> task = SampleTask(one, seeds());
+    if (!task.ok()) return task.status();
+    out.problems.push_back({*team, task->start, task->goal});
+  }
+  for (int k = 0; k < count * motions_per_query; ++k) {
+    absl::StatusOr<Task> ends = SampleTask(one, seeds());
+    if (!ends.ok()) return ends.status();
+    out.motions.emplace_back(ends->start[0], ends->goal[0]);
+  }
+  return out;
+}
+
+absl::StatusOr<std::vector<QueryTiming>> TimeRrtConnect(
+    const std::vector<PlanningProblem>& problems, const RrtConnectParams& params,
+    const PlannerOptions& options, const std::string& backend_name, int repeats) {
+  if (repeats < 1) return absl::InvalidArgumentError(absl::StrFormat("%d repeats", repeats));
+  if (absl::Status s = CheckRrtConnectParams(params); !s.ok()) return s;
+  RrtConnectPlanner planner(params);
+  std::vector<QueryTiming> out;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const PlanningProblem& p = problems[k];
+    absl::StatusOr<std::unique_ptr<ValidationBackend>> backend =
+        MakeValidationBackend(backend_name, p.team);
+    if (!backend.ok()) return backend.status();
+    QueryTiming q;
+    std::vector<double> seconds, cpu_seconds;
+    for (int run = 0; run < repeats; ++run) {
+      const double cpu_start = ThreadCpuSeconds();
+      PlanResult r = planner.Plan(p, options, **backend);
+      cpu_seconds.push_back(ThreadCpuSeconds() - cpu_start);
+      seconds.push_back(r.stats.wall_seconds);
+      if (run == 0) {
+        q.solved = r.solved();
+        q.status = r.solved() ? "OK" : std::string(r.status.message());
+        q.primitive_seconds = r.stats.primitives.total_seconds();
+        q.validity_checks = r.stats.primitives.total_calls();
+        q.states_checked = r.stats.primitives.effort.executed;
+        q.path_timesteps = r.solved() ? r.paths[0].size() : 0;
+        q.paths = std::move(r.paths);
+      } else if (r.solved() != q.solved ||
+                 r.stats.primitives.total_calls() != q.validity_checks) {
+        return absl::InternalError(absl::StrFormat(
+            "query %d: run %d ended differently (%s, %d checks) from the first (%s, %d checks)",
+            k, run, r.status.ToString(), r.stats.primitives.total_calls(), q.status,
+            q.validity_checks));
+      }
+    }
+    q.seconds = Median(seconds);
+    q.cpu_seconds = Median(cpu_seconds);
+    out.push_back(std::move(q));
+  }
+  return out;
+}
+
+absl::StatusOr<MotionTiming> TimeMotions(
+    const std::shared_ptr<const Team>& team,
+    const std::vector<std::pair<std::vector<float>, std::vector<float>>>& motions,
+    const std::string& backend_name, int repeats) {
+  if (repeats < 1) return absl::InvalidArgumentError(absl::StrFormat("%d repeats", repeats));
+  if (motions.empty()) return absl::InvalidArgumentError("no motions");
+  absl::StatusOr<std::unique_ptr<ValidationBackend>> backend =
+      MakeValidationBackend(backend_name, team);
+  if (!backend.ok()) return backend.status();
+  MotionTiming out;
+  std::vector<double> passes, cpu_passes;
+  for (int pass = 0; pass <= repeats; ++pass) {  // pass 0 warms up and counts
+    int valid = 0;
+    const double cpu_start = ThreadCpuSeconds();
+    const Clock::time_point start = Clock::now();
+    for (const auto& [a, b] : motions) {
+      absl::StatusOr<bool> ok = (*backend)->RobotMotionValid(0, a, b);
+      if (!ok.ok()) return ok.status();
+      valid += *ok;
+    }
+    const double s = SecondsSince(start);
+    if (pass == 0) {
+      out.valid = valid;
+    } else {
+      passes.push_back(s);
+      cpu_passes.push_back(ThreadCpuSeconds() - cpu_start);
+    }
+  }
+  out.mean_seconds = Median(passes) / static_cast<double>(motions.size());
+  out.mean_cpu_seconds = Median(cpu_passes) / static_cast<double>(motions.size());
+  return out;
+}
+
+}  // namespace vamrmp
