@@ -33,7 +33,9 @@ TEST(MbmBenchmarkTest, RunsEveryMethodOnEveryProblemAndChecksTheSolutions) {
     // Fast trials run three times, none more (the budget stops slow ones).
     EXPECT_GE(t.runs, 1) << t.problem << " " << t.method;
     EXPECT_LE(t.runs, 3);
-    if (t.method == "rrt_connect/vamrmp" && t.seconds < 0.1) EXPECT_EQ(t.runs, 3);
+    if (t.method == "rrt_connect/vamrmp" && t.seconds < 0.1) {
+      EXPECT_EQ(t.runs, 3);
+    }
   }
   EXPECT_GT(solved, 0);
   // vamrmp and ss share the sphere model: the same seed solves the same

@@ -45,6 +45,9 @@
 ABSL_FLAG(int, queries, 50, "random valid cage queries (0: none)");
 ABSL_FLAG(uint64_t, query_seed, 1, "seed of the query and motion set");
 ABSL_FLAG(int, motions_per_query, 20, "random straight motions per query");
+ABSL_FLAG(std::string, endpoints, "tcp_in_cage",
+          "how cage query endpoints are drawn: tcp_in_cage (the scenario's rule: tool centre "
+          "point inside the cage) or any_valid (any configuration free of the cage and itself)");
 ABSL_FLAG(uint64_t, seed, 1, "planner seed");
 ABSL_FLAG(int, repeats, 11, "runs per query (median) and passes over the motions");
 ABSL_FLAG(std::string, backends, "vamrmp,ss", "backends, comma-separated; the last is the baseline");
@@ -175,8 +178,11 @@ int Main() {
   std::vector<std::string> notes;
   std::string motion_report;
   if (queries > 0) {
-    absl::StatusOr<SingleRobotQueries> q = CageQueries(
-        queries, absl::GetFlag(FLAGS_query_seed), absl::GetFlag(FLAGS_motions_per_query));
+    absl::StatusOr<CageEndpoints> endpoints = ParseCageEndpoints(absl::GetFlag(FLAGS_endpoints));
+    if (!endpoints.ok()) return Fail("--endpoints: " + std::string(endpoints.status().message()));
+    absl::StatusOr<SingleRobotQueries> q =
+        CageQueries(queries, absl::GetFlag(FLAGS_query_seed),
+                    absl::GetFlag(FLAGS_motions_per_query), *endpoints);
     if (!q.ok()) return Fail(std::string(q.status().message()));
     if (absl::Status st = PlanAll("cage", q->problems, s, &plans, &notes); !st.ok()) {
       return Fail(std::string(st.message()));
@@ -240,9 +246,9 @@ int Main() {
                    "# Single-robot benchmark (one Panda)\n\nRRT-Connect, planner seed %d, "
                    "time limit %g s; time of a problem = median of %d runs of the whole Plan() "
                    "call; the speedup is the median over problems both solved. Cage queries: "
-                   "%d from seed %d. Every solution re-checked by the exhaustive scalar checker.\n\n",
+                   "%d from seed %d, endpoints %s. Every solution re-checked by the exhaustive scalar checker.\n\n",
                    s.options.seed, s.options.time_limit_seconds, s.repeats, queries,
-                   absl::GetFlag(FLAGS_query_seed))
+                   absl::GetFlag(FLAGS_query_seed), absl::GetFlag(FLAGS_endpoints))
             << plans.ToString() << motion_report;
   for (const std::string& n : notes) std::cout << "\nNote: " << n;
   std::cout << "\n";

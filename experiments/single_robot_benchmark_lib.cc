@@ -11,6 +11,7 @@
 #include "experiments/timing.h"
 #include "geometry/scene_layouts.h"
 #include "primitives/backends.h"
+#include "primitives/motion_validation.h"
 #include "robots/panda.h"
 
 namespace vamrmp {
@@ -21,7 +22,34 @@ double ThreadCpuSeconds() {
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
-absl::StatusOr<SingleRobotQueries> CageQueries(int count, uint64_t seed, int motions_per_query) {
+absl::StatusOr<CageEndpoints> ParseCageEndpoints(const std::string& name) {
+  if (name == "tcp_in_cage") return CageEndpoints::kTcpInCage;
+  if (name == "any_valid") return CageEndpoints::kAnyValid;
+  return absl::InvalidArgumentError(absl::StrFormat(
+      "unknown endpoint rule '%s' (known: tcp_in_cage, any_valid)", name));
+}
+
+namespace {
+
+// A uniform configuration of robot 0 that `checker` finds valid.
+absl::StatusOr<std::vector<float>> AnyValid(ValidationBackend& checker, std::mt19937_64& rng) {
+  const RobotDescription& d = checker.team().model(0).description();
+  std::vector<float> q(d.lower.size());
+  for (int attempt = 0; attempt < 100000; ++attempt) {
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      q[j] = std::uniform_real_distribution<float>(d.lower[j], d.upper[j])(rng);
+    }
+    absl::StatusOr<bool> free = checker.StateValid(0, q);
+    if (!free.ok()) return free.status();
+    if (*free) return q;
+  }
+  return absl::ResourceExhaustedError("no valid configuration in 100000 samples");
+}
+
+}  // namespace
+
+absl::StatusOr<SingleRobotQueries> CageQueries(int count, uint64_t seed, int motions_per_query,
+                                               CageEndpoints endpoints) {
   if (count < 1) return absl::InvalidArgumentError(absl::StrFormat("%d queries", count));
   if (motions_per_query < 0) {
     return absl::InvalidArgumentError(
@@ -37,17 +65,29 @@ absl::StatusOr<SingleRobotQueries> CageQueries(int count, uint64_t seed, int mot
   one.spec.size = 1;
   one.label = "cage-1";
   one.team = *team;
+  std::unique_ptr<ValidationBackend> checker = MakeVamrmpBackend(*team);
+  // Every endpoint from its own seed, all drawn from `seed`.
+  std::mt19937_64 seeds(seed);
+  auto pair = [&]() -> absl::StatusOr<Task> {
+    if (endpoints == CageEndpoints::kTcpInCage) return SampleTask(one, seeds());
+    std::mt19937_64 rng(seeds());
+    Task t;
+    for (std::vector<std::vector<float>>* q : {&t.start, &t.goal}) {
+      absl::StatusOr<std::vector<float>> c = AnyValid(*checker, rng);
+      if (!c.ok()) return c.status();
+      q->push_back(*std::move(c));
+    }
+    return t;
+  };
   SingleRobotQueries out;
   out.team = *team;
-  // Every query and motion from its own seed, all drawn from `seed`.
-  std::mt19937_64 seeds(seed);
   for (int k = 0; k < count; ++k) {
-    absl::StatusOr<Task> task = SampleTask(one, seeds());
+    absl::StatusOr<Task> task = pair();
     if (!task.ok()) return task.status();
     out.problems.push_back({*team, task->start, task->goal});
   }
   for (int k = 0; k < count * motions_per_query; ++k) {
-    absl::StatusOr<Task> ends = SampleTask(one, seeds());
+    absl::StatusOr<Task> ends = pair();
     if (!ends.ok()) return ends.status();
     out.motions.emplace_back(ends->start[0], ends->goal[0]);
   }

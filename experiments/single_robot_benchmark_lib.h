@@ -24,11 +24,19 @@
 
 namespace vamrmp {
 
+// How query endpoints are drawn; both are uniform joint configurations
+// rejection-sampled until free of the cage and of the arm itself.
+enum class CageEndpoints {
+  kTcpInCage,  // and with the tool centre point inside the cage (the scenario's rule)
+  kAnyValid,   // nothing more (the arm may stay outside the cage)
+};
+
+// "tcp_in_cage" or "any_valid"; kInvalidArgument naming anything else.
+absl::StatusOr<CageEndpoints> ParseCageEndpoints(const std::string& name);
+
 struct SingleRobotQueries {
   std::shared_ptr<const Team> team;  // one Panda and the cage
-  // Query k: start and goal drawn as the cage scenario draws them (random
-  // joint configurations with the tool centre point inside the cage, free
-  // of the cage and of the arm itself), from seed + k.
+  // Query k: a start and a goal, each drawn from its own seed.
   std::vector<PlanningProblem> problems;
   // Straight motions a -> b between valid states drawn the same way
   // (`motions_per_query` per query, from their own seeds).
@@ -36,8 +44,9 @@ struct SingleRobotQueries {
 };
 
 // kInvalidArgument for a count < 1 or a negative motions_per_query.
-absl::StatusOr<SingleRobotQueries> CageQueries(int count, uint64_t seed,
-                                               int motions_per_query = 20);
+absl::StatusOr<SingleRobotQueries> CageQueries(
+    int count, uint64_t seed, int motions_per_query = 20,
+    CageEndpoints endpoints = CageEndpoints::kTcpInCage);
 
 struct QueryTiming {
   bool solved = false;

@@ -33,6 +33,19 @@ TEST(CageQueriesTest, AreFixedBySeedAndValid) {
   EXPECT_EQ(a->motions, b->motions);
 }
 
+TEST(CageQueriesTest, AnyValidEndpointsAreValidAndDifferFromTheScenarioRule) {
+  const SingleRobotQueries any = *CageQueries(3, 7, 2, CageEndpoints::kAnyValid);
+  const SingleRobotQueries tcp = *CageQueries(3, 7, 2, CageEndpoints::kTcpInCage);
+  std::unique_ptr<ValidationBackend> ss = *MakeValidationBackend("ss", any.team);
+  for (std::size_t k = 0; k < any.problems.size(); ++k) {
+    EXPECT_TRUE(ValidateProblem(any.problems[k], *ss).ok()) << k;
+    EXPECT_NE(any.problems[k].start, tcp.problems[k].start);
+  }
+  EXPECT_EQ(any.motions.size(), 6u);
+  EXPECT_EQ(*ParseCageEndpoints("any_valid"), CageEndpoints::kAnyValid);
+  EXPECT_EQ(ParseCageEndpoints("inside").status().code(), absl::StatusCode::kInvalidArgument);
+}
+
 TEST(CageQueriesTest, RejectsBadCounts) {
   EXPECT_EQ(CageQueries(0, 1).status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(CageQueries(1, 1, -1).status().code(), absl::StatusCode::kInvalidArgument);

@@ -22,6 +22,7 @@ absl::Status CheckConfigurationFree(const char* which, const CompositeConfig& q,
                           which, i, team.model(i).name(), absl::StrJoin(q[i], ", ")));
     }
   }
+  if (team.size() < 2) return absl::OkStatus();  // no pair to collide
   PathSet states;
   states.reserve(team.size());
   for (std::size_t i = 0; i < team.size(); ++i) {

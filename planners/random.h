@@ -9,9 +9,44 @@
 #define VAMRMP_PLANNERS_RANDOM_H_
 
 #include <cstdint>
-#include <random>
 
 namespace vamrmp {
+
+// xoshiro256** (Blackman and Vigna), its state filled from the seed by
+// SplitMix64: a 64-bit generator whose seeding costs four steps, where
+// std::mt19937_64 fills 312 words (microseconds per Plan() call, more than
+// a fast single-robot query's whole search). A UniformRandomBitGenerator,
+// so std::shuffle takes it.
+class Xoshiro256 {
+ public:
+  using result_type = uint64_t;
+  explicit Xoshiro256(uint64_t seed) {
+    for (uint64_t& w : s_) {
+      seed += 0x9e3779b97f4a7c15ull;
+      uint64_t z = seed;
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+      w = z ^ (z >> 31);
+    }
+  }
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return ~result_type{0}; }
+  result_type operator()() {
+    const uint64_t result = Rotl(s_[1] * 5, 7) * 9;
+    const uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = Rotl(s_[3], 45);
+    return result;
+  }
+
+ private:
+  static uint64_t Rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  uint64_t s_[4];
+};
 
 class Rng {
  public:
@@ -30,10 +65,10 @@ class Rng {
     return lo + static_cast<int64_t>(engine_() % span);
   }
 
-  std::mt19937_64& engine() { return engine_; }
+  Xoshiro256& engine() { return engine_; }
 
  private:
-  std::mt19937_64 engine_;
+  Xoshiro256 engine_;
 };
 
 }  // namespace vamrmp

@@ -43,8 +43,10 @@ absl::Status RunRrtConnect(const SearchContext& ctx, const ConfigurationSampler&
     return absl::OkStatus();
   }
 
-  // Reserve for the common case; larger trees grow by amortised doubling.
-  const std::size_t reserve = std::min<std::size_t>(ctx.options().max_nodes, 1 << 14);
+  // Reserve for the common case (most queries end with trees of tens of
+  // nodes; reserving thousands costs page faults on every call); larger
+  // trees grow by amortised doubling.
+  const std::size_t reserve = std::min<std::size_t>(ctx.options().max_nodes, 256);
   NodeStore trees[2] = {NodeStore(dim, reserve), NodeStore(dim, reserve)};
   trees[0].Add(start, -1);
   trees[1].Add(goal, -1);
