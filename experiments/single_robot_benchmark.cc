@@ -1,12 +1,15 @@
 // Single-robot speed, where the field's best SIMD planner sets the bar: our
 // RRT-Connect on a fixed set of random valid queries in the Panda Cage (one
-// Panda at the +x floor mount, the cage's cylinders) and random straight
-// motions between valid states validated from their endpoints, on each
+// Panda at the +x floor mount, the cage's cylinders; endpoints uniform
+// configurations free of the cage and the arm, or with --endpoints=tcp_in_cage
+// also with the tool centre point inside the cage as the cage scenario draws
+// them) and random straight motions between valid states validated from
+// their endpoints, on each
 // backend in one run; optionally the same planner on MotionBenchMaker
 // families (the focused form of //experiments:mbm_benchmark: our planner
 // only, every problem timed as the median of repeats).
 //
-//   bazel run //experiments:single_robot_benchmark                  # 50 queries, seed 1
+//   bazel run //experiments:single_robot_benchmark                  # 50 queries, 1000 motions
 //   bazel run //experiments:single_robot_benchmark -- --ranges=1,1.5,2,3   # range sweep
 //   bazel run //experiments:single_robot_benchmark -- \
 //       --families=third_party/mbm_panda/box_panda --backends=vamrmp
@@ -45,9 +48,9 @@
 ABSL_FLAG(int, queries, 50, "random valid cage queries (0: none)");
 ABSL_FLAG(uint64_t, query_seed, 1, "seed of the query and motion set");
 ABSL_FLAG(int, motions_per_query, 20, "random straight motions per query");
-ABSL_FLAG(std::string, endpoints, "tcp_in_cage",
-          "how cage query endpoints are drawn: tcp_in_cage (the scenario's rule: tool centre "
-          "point inside the cage) or any_valid (any configuration free of the cage and itself)");
+ABSL_FLAG(std::string, endpoints, "any_valid",
+          "how cage query endpoints are drawn: any_valid (any configuration free of the cage and "
+          "itself) or tcp_in_cage (the scenario's rule: tool centre point inside the cage too)");
 ABSL_FLAG(uint64_t, seed, 1, "planner seed");
 ABSL_FLAG(int, repeats, 11, "runs per query (median) and passes over the motions");
 ABSL_FLAG(std::string, backends, "vamrmp,ss", "backends, comma-separated; the last is the baseline");
@@ -132,7 +135,7 @@ absl::Status PlanAll(const std::string& label, const std::vector<PlanningProblem
         checks.push_back(double(q.validity_checks));
         states.push_back(double(q.states_checked));
         timesteps.push_back(double(q.path_timesteps));
-        shares.push_back(q.primitive_seconds / std::max(q.seconds, 1e-12));
+        shares.push_back(q.primitive_share);
         if (base[k].solved && b != s.backends.back()) ratios.push_back(base[k].seconds / q.seconds);
       }
       double mean = 0;

@@ -107,16 +107,16 @@ absl::StatusOr<std::vector<QueryTiming>> TimeRrtConnect(
         MakeValidationBackend(backend_name, p.team);
     if (!backend.ok()) return backend.status();
     QueryTiming q;
-    std::vector<double> seconds, cpu_seconds;
+    std::vector<double> seconds, cpu_seconds, shares;
     for (int run = 0; run < repeats; ++run) {
       const double cpu_start = ThreadCpuSeconds();
       PlanResult r = planner.Plan(p, options, **backend);
       cpu_seconds.push_back(ThreadCpuSeconds() - cpu_start);
       seconds.push_back(r.stats.wall_seconds);
+      shares.push_back(r.stats.primitives.total_seconds() / r.stats.wall_seconds);
       if (run == 0) {
         q.solved = r.solved();
         q.status = r.solved() ? "OK" : std::string(r.status.message());
-        q.primitive_seconds = r.stats.primitives.total_seconds();
         q.validity_checks = r.stats.primitives.total_calls();
         q.states_checked = r.stats.primitives.effort.executed;
         q.path_timesteps = r.solved() ? r.paths[0].size() : 0;
@@ -131,6 +131,7 @@ absl::StatusOr<std::vector<QueryTiming>> TimeRrtConnect(
     }
     q.seconds = Median(seconds);
     q.cpu_seconds = Median(cpu_seconds);
+    q.primitive_share = Median(shares);
     out.push_back(std::move(q));
   }
   return out;

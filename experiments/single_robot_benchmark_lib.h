@@ -46,7 +46,7 @@ struct SingleRobotQueries {
 // kInvalidArgument for a count < 1 or a negative motions_per_query.
 absl::StatusOr<SingleRobotQueries> CageQueries(
     int count, uint64_t seed, int motions_per_query = 20,
-    CageEndpoints endpoints = CageEndpoints::kTcpInCage);
+    CageEndpoints endpoints = CageEndpoints::kAnyValid);
 
 struct QueryTiming {
   bool solved = false;
@@ -55,7 +55,7 @@ struct QueryTiming {
   // The same in this thread's CPU time, which a loaded machine's waits for
   // a core do not inflate (what to compare between runs on a shared machine).
   double cpu_seconds = 0;
-  double primitive_seconds = 0;  // the same run's time inside the backend
+  double primitive_share = 0;    // median over the runs of the share of time in the backend
   uint64_t validity_checks = 0;  // backend calls of one run
   uint64_t states_checked = 0;   // states the backend checked in one run (its effort)
   std::size_t path_timesteps = 0;

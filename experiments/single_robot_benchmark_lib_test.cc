@@ -10,9 +10,10 @@ namespace vamrmp {
 namespace {
 
 TEST(CageQueriesTest, AreFixedBySeedAndValid) {
-  absl::StatusOr<SingleRobotQueries> a = CageQueries(4, 7, /*motions_per_query=*/3);
-  absl::StatusOr<SingleRobotQueries> b = CageQueries(4, 7, 3);
-  absl::StatusOr<SingleRobotQueries> c = CageQueries(4, 8, 3);
+  absl::StatusOr<SingleRobotQueries> a =
+      CageQueries(4, 7, /*motions_per_query=*/3, CageEndpoints::kTcpInCage);
+  absl::StatusOr<SingleRobotQueries> b = CageQueries(4, 7, 3, CageEndpoints::kTcpInCage);
+  absl::StatusOr<SingleRobotQueries> c = CageQueries(4, 8, 3, CageEndpoints::kTcpInCage);
   ASSERT_TRUE(a.ok() && b.ok() && c.ok()) << a.status();
   ASSERT_EQ(a->problems.size(), 4u);
   ASSERT_EQ(a->motions.size(), 12u);
@@ -71,7 +72,9 @@ TEST(TimeRrtConnectTest, SolvesTheQueriesAlikeOnBothSphereBackends) {
     EXPECT_TRUE(CheckSolution(q.problems[k], t.paths, *checker).ok());
     const absl::Span<const float> x = t.paths[0].states(), y = (*s)[k].paths[0].states();
     EXPECT_TRUE(x.size() == y.size() && std::equal(x.begin(), x.end(), y.begin())) << k;
-    EXPECT_EQ(t.states_checked, (*s)[k].states_checked);
+    // The same decisions (the states each backend checks differ: "ss" stops
+    // at a collision state by state, "vamrmp" batch by batch).
+    EXPECT_EQ(t.validity_checks, (*s)[k].validity_checks);
   }
 }
 

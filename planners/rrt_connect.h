@@ -25,7 +25,13 @@ namespace vamrmp {
 
 struct RrtConnectParams {
   // Longest tree edge, in C-space units (radians for the Panda, metres for
-  // the point robots).
+  // the point robots). Measured on one Panda (//experiments:single_robot_benchmark
+  // --ranges=1,1.5,2,2.5,3 on 50 cage queries and the three vendored
+  // MotionBenchMaker families, seeds 1-4; the search's cost is the states it
+  // checks, 90-95% of its time): 1.5 checks 5-8% fewer states than 2;
+  // 1, 2.5 and 3 each win on some sets and lose 15-40% on others (1 in the
+  // cage, 2.5 and 3 on bookshelf_small and table_pick). 2 stays the default:
+  // the differences are of the size the seed alone makes.
   double range = 2.0;
 };
 
