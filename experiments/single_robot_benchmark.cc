@@ -73,15 +73,6 @@ std::vector<std::string> List(const std::string& s) {
   return out;
 }
 
-bool SamePaths(const PathSet& a, const PathSet& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const absl::Span<const float> x = a[i].states(), y = b[i].states();
-    if (x.size() != y.size() || !std::equal(x.begin(), x.end(), y.begin())) return false;
-  }
-  return true;
-}
-
 struct Settings {
   std::vector<std::string> backends;
   std::vector<double> ranges;
@@ -118,7 +109,7 @@ absl::Status PlanAll(const std::string& label, const std::vector<PlanningProblem
       for (const std::string& b : s.backends) {
         const QueryTiming& o = timings[b][k];
         // A backend that ran out of time has no path to compare.
-        if (o.solved && !SamePaths(first[k].paths, o.paths)) ++differing;
+        if (o.solved && !IdenticalPaths(first[k].paths, o.paths)) ++differing;
       }
     }
     if (differing > 0) {

@@ -70,8 +70,7 @@ TEST(TimeRrtConnectTest, SolvesTheQueriesAlikeOnBothSphereBackends) {
     EXPECT_EQ(t.path_timesteps, t.paths[0].size());
     std::unique_ptr<ValidationBackend> checker = *MakeValidationBackend("ss", q.team);
     EXPECT_TRUE(CheckSolution(q.problems[k], t.paths, *checker).ok());
-    const absl::Span<const float> x = t.paths[0].states(), y = (*s)[k].paths[0].states();
-    EXPECT_TRUE(x.size() == y.size() && std::equal(x.begin(), x.end(), y.begin())) << k;
+    EXPECT_TRUE(IdenticalPaths(t.paths, (*s)[k].paths)) << k;
     // The same decisions (the states each backend checks differ: "ss" stops
     // at a collision state by state, "vamrmp" batch by batch).
     EXPECT_EQ(t.validity_checks, (*s)[k].validity_checks);

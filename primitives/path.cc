@@ -111,6 +111,18 @@ std::size_t MaxTimesteps(const PathSet& paths) {
   return t_max;
 }
 
+bool IdenticalPaths(const PathSet& a, const PathSet& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const absl::Span<const float> x = a[i].states(), y = b[i].states();
+    if (a[i].dimension() != b[i].dimension() || x.size() != y.size() ||
+        !std::equal(x.begin(), x.end(), y.begin())) {
+      return false;
+    }
+  }
+  return true;
+}
+
 absl::Status ValidatePathSet(const PathSet& paths, absl::Span<const int> dimensions) {
   if (paths.empty()) return absl::InvalidArgumentError("no paths: the team is empty");
   if (paths.size() != dimensions.size()) {

@@ -97,6 +97,10 @@ absl::StatusOr<PathSet> DiscretiseCompositeMotion(const std::vector<std::vector<
 // The longest path's size; 0 for an empty set.
 std::size_t MaxTimesteps(const PathSet& paths);
 
+// The same robots' paths, state for state, bit for bit (what a seeded
+// search must return on every backend that shares a model).
+bool IdenticalPaths(const PathSet& a, const PathSet& b);
+
 // Checks a path set given to a primitive: non-empty, no empty path, each
 // path's dimension equal to `dimensions[i]` (one entry per robot).
 absl::Status ValidatePathSet(const PathSet& paths, absl::Span<const int> dimensions);

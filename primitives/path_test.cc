@@ -202,3 +202,31 @@ TEST(ValidatePathSetTest, NamesTheOffendingRobot) {
 
 }  // namespace
 }  // namespace vamrmp
+
+namespace vamrmp {
+namespace {
+
+TEST(IdenticalPathsTest, ComparesEveryStateBitForBit) {
+  const PathSet a = *DiscretiseCompositeMotion({{0, 0}, {1, 1, 1}}, {{0.1f, 0}, {1, 1.2f, 1}});
+  PathSet b = a;
+  EXPECT_TRUE(IdenticalPaths(a, b));
+  b[1].Append(b[1].StateAt(b[1].size() - 1));  // one state longer
+  EXPECT_FALSE(IdenticalPaths(a, b));
+  b = a;
+  b.pop_back();
+  EXPECT_FALSE(IdenticalPaths(a, b));
+  // The smallest change of one coordinate.
+  std::vector<float> states(a[0].states().begin(), a[0].states().end());
+  states[3] = std::nextafter(states[3], 1.0f);
+  absl::StatusOr<RobotPath> changed = RobotPath::FromStates(2, states);
+  ASSERT_TRUE(changed.ok()) << changed.status();
+  b = a;
+  b[0] = *changed;
+  EXPECT_FALSE(IdenticalPaths(a, b));
+  // The same floats read with another dimension are another path.
+  b[0] = *RobotPath::FromStates(1, states);
+  EXPECT_FALSE(IdenticalPaths(a, b));
+}
+
+}  // namespace
+}  // namespace vamrmp
