@@ -105,7 +105,9 @@ int Main() {
                    "whole Plan() call (checks of start and goal included), the median of up to %d "
                    "runs per trial within %g s; validity checks count "
                    "every backend call (states and motions); the speedup is the median over "
-                   "problems both solved of %s's time over the method's. Every solution was %s.",
+                   "problems both solved of %s's time over the method's, in wall time and in the "
+                   "planning thread's CPU time (which a loaded machine inflates less). Every "
+                   "solution was %s.",
                    absl::StrJoin(o.families, ", "), o.time_limit_seconds, o.seed, o.repeats,
                    o.repeat_budget_seconds, o.reference,
                    o.check_solutions ? "re-checked by the independent checker on its method's model (spheres: ss; meshes: fcl)" : "not checked")

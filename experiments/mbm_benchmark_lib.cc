@@ -15,6 +15,7 @@
 #include "absl/strings/str_split.h"
 #include "experiments/report_writer.h"
 #include "experiments/summary_stats.h"
+#include "experiments/timing.h"
 #include "planners/planner_registry.h"
 #include "planners/solution_checker.h"
 #include "primitives/backends.h"
@@ -105,12 +106,16 @@ absl::StatusOr<MbmBenchmarkResult> RunMbmBenchmark(const MbmBenchmarkOptions& o,
         if (!backend.ok()) return backend.status();
         const PlannerOptions plan_options{.seed = o.seed,
                                           .time_limit_seconds = o.time_limit_seconds};
+        double cpu_start = ThreadCpuSeconds();
         const PlanResult r = (*planner)->Plan(problem, plan_options, **backend);
+        std::vector<double> cpu_seconds = {ThreadCpuSeconds() - cpu_start};
         std::vector<double> seconds = {r.stats.wall_seconds};
         std::vector<double> primitive_seconds = {r.stats.primitives.total_seconds()};
         double spent = r.stats.wall_seconds;
         while (static_cast<int>(seconds.size()) < o.repeats && spent < o.repeat_budget_seconds) {
+          cpu_start = ThreadCpuSeconds();
           const PlanResult again = (*planner)->Plan(problem, plan_options, **backend);
+          const double cpu = ThreadCpuSeconds() - cpu_start;
           // A seeded search repeats itself; a time limit hit only on some
           // runs (a slow machine) would make the runs disagree: keep the first.
           if (again.status.code() != r.status.code() ||
@@ -121,6 +126,7 @@ absl::StatusOr<MbmBenchmarkResult> RunMbmBenchmark(const MbmBenchmarkOptions& o,
             break;
           }
           seconds.push_back(again.stats.wall_seconds);
+          cpu_seconds.push_back(cpu);
           primitive_seconds.push_back(again.stats.primitives.total_seconds());
           spent += again.stats.wall_seconds;
         }
@@ -131,6 +137,7 @@ absl::StatusOr<MbmBenchmarkResult> RunMbmBenchmark(const MbmBenchmarkOptions& o,
         t.solved = r.solved();
         t.status = r.solved() ? "OK" : std::string(r.status.message());
         t.seconds = Median(seconds);
+        t.cpu_seconds = Median(cpu_seconds);
         t.primitive_seconds = Median(primitive_seconds);
         t.runs = static_cast<int>(seconds.size());
         t.validity_checks = r.stats.primitives.total_calls();
@@ -211,8 +218,8 @@ PlannerBenchmarkResult ToPlannerBenchmarkResult(const MbmBenchmarkResult& r,
 }
 
 MarkdownTable MbmSummaryTable(const MbmBenchmarkResult& r, const std::string& reference) {
-  MarkdownTable table({"family", "method", "solved", "< 1 s", "median", "p95", "median checks",
-                       absl::StrFormat("vs %s (pairs)", reference)});
+  MarkdownTable table({"family", "method", "solved", "< 1 s", "median", "p95", "median CPU",
+                       "median checks", absl::StrFormat("vs %s (pairs)", reference), "in CPU time"});
   std::vector<std::pair<std::string, std::string>> order;  // family, method
   std::map<std::pair<std::string, std::string>, std::vector<const MbmTrial*>> groups;
   std::map<std::pair<std::string, std::string>, const MbmTrial*> by_problem;  // problem, method
@@ -224,25 +231,28 @@ MarkdownTable MbmSummaryTable(const MbmBenchmarkResult& r, const std::string& re
   }
   for (const auto& key : order) {
     const std::vector<const MbmTrial*>& trials = groups[key];
-    std::vector<double> times, checks, ratios;
+    std::vector<double> times, cpu_times, checks, ratios, cpu_ratios;
     int solved = 0, fast = 0;
     for (const MbmTrial* t : trials) {
       if (!t->solved) continue;
       ++solved;
       fast += t->seconds < 1.0;
       times.push_back(t->seconds);
+      cpu_times.push_back(t->cpu_seconds);
       checks.push_back(double(t->validity_checks));
       const auto ref = by_problem.find({t->problem, reference});
       if (ref != by_problem.end() && ref->second->solved && key.second != reference) {
         ratios.push_back(ref->second->seconds / t->seconds);
+        cpu_ratios.push_back(ref->second->cpu_seconds / t->cpu_seconds);
       }
     }
     const std::string speedup =
         ratios.empty() ? "-" : absl::StrFormat("%.0fx (%d)", Median(ratios), ratios.size());
     table.AddRow({key.first, key.second, absl::StrFormat("%d/%d", solved, trials.size()),
                   absl::StrFormat("%d", fast), FormatSeconds(Median(times)),
-                  FormatSeconds(Percentile(times, 95)),
-                  checks.empty() ? "-" : absl::StrFormat("%.0f", Median(checks)), speedup});
+                  FormatSeconds(Percentile(times, 95)), FormatSeconds(Median(cpu_times)),
+                  checks.empty() ? "-" : absl::StrFormat("%.0f", Median(checks)), speedup,
+                  cpu_ratios.empty() ? "-" : absl::StrFormat("%.0fx", Median(cpu_ratios))});
   }
   return table;
 }

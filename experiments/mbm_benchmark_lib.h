@@ -50,6 +50,7 @@ struct MbmTrial {
   bool solved = false;
   std::string status;  // "OK" or the reason
   double seconds = 0, primitive_seconds = 0;  // medians over the runs
+  double cpu_seconds = 0;  // the same run's thread CPU time (not inflated by a loaded machine)
   int runs = 0;
   uint64_t validity_checks = 0;  // backend calls: states and motions
   std::size_t path_timesteps = 0;
@@ -67,9 +68,9 @@ absl::StatusOr<MbmBenchmarkResult> RunMbmBenchmark(const MbmBenchmarkOptions& op
                                                    std::ostream* progress);
 
 // One row per family x method: solved k/N, solved within 1 s, median and
-// 95th-percentile time of solved problems, median validity checks, and the
-// median over problems both solved of the reference's time over this
-// method's (with the pair count).
+// 95th-percentile time of solved problems, median CPU time, median validity
+// checks, and the median over problems both solved of the reference's time
+// over this method's, in wall time (with the pair count) and in CPU time.
 MarkdownTable MbmSummaryTable(const MbmBenchmarkResult& result, const std::string& reference);
 
 // The trials in the planner benchmark's form, for its CSV/JSON writers and

@@ -29,6 +29,7 @@ TEST(MbmBenchmarkTest, RunsEveryMethodOnEveryProblemAndChecksTheSolutions) {
       ++solved;
       EXPECT_TRUE(t.checked) << t.problem << " " << t.method;
       EXPECT_GT(t.validity_checks, 0u);
+      EXPECT_GT(t.cpu_seconds, 0);
     }
     // Fast trials run three times, none more (the budget stops slow ones).
     EXPECT_GE(t.runs, 1) << t.problem << " " << t.method;
@@ -61,6 +62,7 @@ TEST(MbmBenchmarkTest, RunsEveryMethodOnEveryProblemAndChecksTheSolutions) {
   EXPECT_NE(log.find("rrt_connect [ss]"), std::string::npos) << log.substr(0, 2000);
   const MarkdownTable table = MbmSummaryTable(*r, o.reference);
   EXPECT_EQ(table.rows(), 2u * 3u);
+  EXPECT_EQ(table.cells()[0].size(), 10u);  // ... median CPU, checks, speedups (wall, CPU)
   EXPECT_EQ(table.cells()[0][0], "box_panda");
 }
 

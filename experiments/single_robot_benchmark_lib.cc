@@ -1,7 +1,5 @@
 #include "experiments/single_robot_benchmark_lib.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <random>
 
@@ -15,12 +13,6 @@
 #include "robots/panda.h"
 
 namespace vamrmp {
-
-double ThreadCpuSeconds() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 absl::StatusOr<CageEndpoints> ParseCageEndpoints(const std::string& name) {
   if (name == "tcp_in_cage") return CageEndpoints::kTcpInCage;

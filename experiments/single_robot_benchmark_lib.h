@@ -77,8 +77,6 @@ struct MotionTiming {
   double mean_cpu_seconds = 0;  // the same in thread CPU time
 };
 
-// This thread's CPU time in seconds (CLOCK_THREAD_CPUTIME_ID).
-double ThreadCpuSeconds();
 
 // Validates every motion (RobotMotionValid from the endpoints, robot 0),
 // the whole set `repeats` times; the time of a motion is the median pass over

@@ -6,6 +6,8 @@
 #ifndef VAMRMP_EXPERIMENTS_TIMING_H_
 #define VAMRMP_EXPERIMENTS_TIMING_H_
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
@@ -17,6 +19,15 @@ using Clock = std::chrono::steady_clock;  // monotonic, unaffected by clock chan
 
 inline double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// This thread's CPU time in seconds: what a loaded machine's waits for a core
+// do not inflate (a long run is preempted more often than a short one, so
+// wall-time ratios between them grow with the load).
+inline double ThreadCpuSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 struct TimingOptions {
