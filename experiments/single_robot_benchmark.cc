@@ -15,14 +15,16 @@
 //       --families=third_party/mbm_panda/box_panda --backends=vamrmp
 //
 // Markdown tables on stdout: per range and backend, solved, median, p95 and
-// mean planning time (the whole Plan() call; also the median in thread CPU
-// time, which waits for a core on a loaded machine do not inflate), the medians of validity
-// checks (backend calls), states checked and solution timesteps, the median
-// share of time in the backend, and the median paired speedup over the last
-// backend listed; per backend the mean time of one motion. Every solution is
-// re-checked by the independent checker (exhaustive scalar spheres), and the
-// paths of every backend are compared with the first one's (a seed must give
-// the same path on every sphere backend).
+// mean planning time (the whole Plan() call), the median in thread CPU time
+// (which waits for a core on a loaded machine do not inflate), the medians of
+// validity checks (backend calls), states checked and solution timesteps, the
+// median share of time in the backend, and the median paired speedup over the
+// last backend listed, in CPU time (a loaded machine preempts the long
+// baseline runs more, inflating wall-time ratios); per backend the mean time
+// of one motion. Every solution is re-checked by the independent checker
+// (exhaustive scalar spheres), and the paths of every backend are compared
+// with the first one's (a seed must give the same path on every sphere
+// backend).
 #include <algorithm>
 #include <iostream>
 #include <map>
@@ -127,7 +129,9 @@ absl::Status PlanAll(const std::string& label, const std::vector<PlanningProblem
         states.push_back(double(q.states_checked));
         timesteps.push_back(double(q.path_timesteps));
         shares.push_back(q.primitive_share);
-        if (base[k].solved && b != s.backends.back()) ratios.push_back(base[k].seconds / q.seconds);
+        if (base[k].solved && b != s.backends.back()) {
+          ratios.push_back(base[k].cpu_seconds / q.cpu_seconds);
+        }
       }
       double mean = 0;
       for (double t : times) mean += t / double(times.size());
@@ -168,7 +172,7 @@ int Main() {
   MarkdownTable plans({"problems", "range", "backend", "solved", "median", "p95", "mean",
                        "median CPU",
                        "median checks", "states checked", "path timesteps", "in backend",
-                       absl::StrFormat("vs %s", s.backends.back())});
+                       absl::StrFormat("vs %s (CPU)", s.backends.back())});
   std::vector<std::string> notes;
   std::string motion_report;
   if (queries > 0) {
@@ -183,7 +187,7 @@ int Main() {
     }
     if (!q->motions.empty()) {
       MarkdownTable motions({"backend", "valid", "mean per motion", "mean CPU",
-                             absl::StrFormat("vs %s", s.backends.back())});
+                             absl::StrFormat("vs %s (CPU)", s.backends.back())});
       std::vector<MotionTiming> m;
       for (const std::string& b : s.backends) {
         absl::StatusOr<MotionTiming> t = TimeMotions(q->team, q->motions, b, s.repeats);
@@ -197,7 +201,7 @@ int Main() {
         }
         motions.AddRow({s.backends[i], absl::StrFormat("%d/%d", m[i].valid, q->motions.size()),
                         FormatSeconds(m[i].mean_seconds), FormatSeconds(m[i].mean_cpu_seconds),
-                        absl::StrFormat("%.1fx", m.back().mean_seconds / m[i].mean_seconds)});
+                        absl::StrFormat("%.1fx", m.back().mean_cpu_seconds / m[i].mean_cpu_seconds)});
       }
       motion_report = absl::StrFormat(
           "\n## Random straight motions in the cage (%d, between valid states drawn as the "
@@ -239,7 +243,7 @@ int Main() {
   std::cout << absl::StrFormat(
                    "# Single-robot benchmark (one Panda)\n\nRRT-Connect, planner seed %d, "
                    "time limit %g s; time of a problem = median of %d runs of the whole Plan() "
-                   "call; the speedup is the median over problems both solved. Cage queries: "
+                   "call; the speedup is the median over problems both solved, in CPU time. Cage queries: "
                    "%d from seed %d, endpoints %s. Every solution re-checked by the exhaustive scalar checker.\n\n",
                    s.options.seed, s.options.time_limit_seconds, s.repeats, queries,
                    absl::GetFlag(FLAGS_query_seed), absl::GetFlag(FLAGS_endpoints))
