@@ -34,6 +34,12 @@ struct MbmBenchmarkOptions {
   uint64_t seed = 1;
   // 0 = every problem; otherwise the first N of each family.
   int max_problems = 0;
+  // Each trial is planned up to `repeats` times with the same seed (the same
+  // search, so the same answer) and its time is the median of the runs;
+  // repeating stops once the runs took `repeat_budget_seconds` together, so
+  // the fast methods are measured many times and the slow ones once.
+  int repeats = 1;
+  double repeat_budget_seconds = 1.0;
   // Re-check every solution with the independent checker (outside timing),
   // on the method's collision model: spheres ("ss") or meshes ("fcl").
   bool check_solutions = true;
@@ -43,7 +49,9 @@ struct MbmTrial {
   std::string family, problem, method;
   bool solved = false;
   std::string status;  // "OK" or the reason
-  double seconds = 0, primitive_seconds = 0;
+  double seconds = 0, primitive_seconds = 0;  // medians over the runs
+  double cpu_seconds = 0;  // the same run's thread CPU time (not inflated by a loaded machine)
+  int runs = 0;
   uint64_t validity_checks = 0;  // backend calls: states and motions
   std::size_t path_timesteps = 0;
   bool checked = false;
@@ -60,9 +68,9 @@ absl::StatusOr<MbmBenchmarkResult> RunMbmBenchmark(const MbmBenchmarkOptions& op
                                                    std::ostream* progress);
 
 // One row per family x method: solved k/N, solved within 1 s, median and
-// 95th-percentile time of solved problems, median validity checks, and the
-// median over problems both solved of the reference's time over this
-// method's (with the pair count).
+// 95th-percentile time of solved problems, median CPU time, median validity
+// checks, and the median over problems both solved of the reference's time
+// over this method's, in wall time (with the pair count) and in CPU time.
 MarkdownTable MbmSummaryTable(const MbmBenchmarkResult& result, const std::string& reference);
 
 // The trials in the planner benchmark's form, for its CSV/JSON writers and
