@@ -12,6 +12,7 @@
 #include "gtest/gtest.h"
 #include "planners/planner_registry.h"
 #include "planners/solution_checker.h"
+#include "primitives/path.h"
 
 namespace vamrmp {
 namespace {
@@ -21,15 +22,6 @@ constexpr int kTrials = 1;
 #else
 constexpr int kTrials = 3;
 #endif
-
-bool SamePaths(const PathSet& a, const PathSet& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const absl::Span<const float> x = a[i].states(), y = b[i].states();
-    if (x.size() != y.size() || !std::equal(x.begin(), x.end(), y.begin())) return false;
-  }
-  return true;
-}
 
 // The default benchmark planners on the 4-Panda cage: solved, checked,
 // and identical with both sphere backends.
@@ -54,7 +46,7 @@ TEST(PlannerScenarioTest, CageFourIsSolvedIdenticallyByBothSphereBackends) {
       EXPECT_EQ(a.status, b.status) << name << " task " << k;
       EXPECT_EQ(a.stats.iterations, b.stats.iterations);
       if (!a.solved()) continue;
-      EXPECT_TRUE(SamePaths(a.paths, b.paths)) << name << " task " << k;
+      EXPECT_TRUE(IdenticalPaths(a.paths, b.paths)) << name << " task " << k;
       const absl::Status check = CheckSolution(problem, a.paths, *ss);
       EXPECT_TRUE(check.ok()) << name << " task " << k << ": " << check;
     }

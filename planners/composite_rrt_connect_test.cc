@@ -10,7 +10,6 @@ namespace {
 using planners_testing::DiscSwap;
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
-using planners_testing::SamePaths;
 
 PlannerOptions Options(uint64_t seed) {
   return planners_testing::CappedOptions(seed, 100000);
@@ -56,7 +55,7 @@ TEST(CompositeRrtConnectTest, TriesTheDirectEdgeFirst) {
   ASSERT_TRUE(r.solved()) << r.status;
   EXPECT_EQ(r.stats.primitives.mv_calls, 1u);
   EXPECT_EQ(r.paths[0].size(), 129u);  // |(-1, 0)| = 1 unit = 128 timesteps
-  EXPECT_TRUE(SamePaths(r.paths, *DiscretiseCompositeMotion(p.start, p.goal)));
+  EXPECT_TRUE(IdenticalPaths(r.paths, *DiscretiseCompositeMotion(p.start, p.goal)));
 }
 
 TEST(CompositeRrtConnectTest, HonoursTheTimeLimit) {

@@ -15,7 +15,6 @@ namespace {
 using planners_testing::DiscSwap;
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
-using planners_testing::SamePaths;
 using planners_testing::SphereBackends;
 
 // What BuildRoadmap needs outside a Plan() call: a context on `backend`.
@@ -190,7 +189,7 @@ TEST(MrDrrtCompositeEdgeTest, MovesEachRobotOnItsOwnGridAndWaits) {
   EXPECT_EQ(paths[1].size(), 65u);
   // Robot 1's states are exactly its roadmap edge's (what RobotMotionValid saw).
   const RobotPath own = (*DiscretiseCompositeMotion({{0, 2}}, {{0, 2.5f}}))[0];
-  EXPECT_TRUE(SamePaths({paths[1]}, {own}));
+  EXPECT_TRUE(IdenticalPaths({paths[1]}, {own}));
   // Padded past its arrival: it waits at its vertex.
   EXPECT_EQ(paths[1].StateAt(200)[1], 2.5f);
 }
@@ -234,7 +233,7 @@ TEST(MrDrrtTest, TheSeedMatters) {
   const PlanResult a = planner.Plan(p, Options(1), *mv);
   const PlanResult b = planner.Plan(p, Options(2), *mv);
   ASSERT_TRUE(a.solved() && b.solved()) << a.status << b.status;
-  EXPECT_FALSE(SamePaths(a.paths, b.paths));
+  EXPECT_FALSE(IdenticalPaths(a.paths, b.paths));
 }
 
 TEST(MrDrrtTest, HonoursTheTimeLimitInTheSearch) {

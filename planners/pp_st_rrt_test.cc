@@ -11,7 +11,6 @@ namespace {
 using planners_testing::DiscSwap;
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
-using planners_testing::SamePaths;
 
 PlannerOptions Options(uint64_t seed) {
   return planners_testing::CappedOptions(seed, 200000);

@@ -9,7 +9,6 @@ namespace {
 
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
-using planners_testing::SamePaths;
 
 TEST(RrtConnectTest, SolvesSinglePandaQueriesDeterministically) {
   const int queries = planners_testing::kSanitizer ? 3 : 20;
@@ -28,10 +27,10 @@ TEST(RrtConnectTest, SolvesSinglePandaQueriesDeterministically) {
     const absl::Status check = CheckSolution(p, a.paths, *ss);
     EXPECT_TRUE(check.ok()) << check;
     const PlanResult again = planner.Plan(p, o, *vamrmp);
-    EXPECT_TRUE(SamePaths(a.paths, again.paths));
+    EXPECT_TRUE(IdenticalPaths(a.paths, again.paths));
     const PlanResult b = planner.Plan(p, o, *ss);
     ASSERT_TRUE(b.solved()) << b.status;
-    EXPECT_TRUE(SamePaths(a.paths, b.paths)) << "query " << q;
+    EXPECT_TRUE(IdenticalPaths(a.paths, b.paths)) << "query " << q;
     EXPECT_EQ(a.stats.iterations, b.stats.iterations);
     EXPECT_GT(a.stats.primitives.robot_motion_calls, 0u);
   }

@@ -17,7 +17,6 @@ using planners_testing::CheckWithSs;
 using planners_testing::DiscSwap;
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
-using planners_testing::SamePaths;
 
 PlannerOptions Options(uint64_t seed) {
   return planners_testing::CappedOptions(seed, 400000);
@@ -180,14 +179,14 @@ TEST(StCbsTest, DeterministicPerSeed) {
     const uint64_t expanded = planner.last_run().ct_nodes_expanded;
     const PlanResult b = planner.Plan(p, Options(seed), *mv);
     ASSERT_TRUE(a.solved() && b.solved()) << a.status << b.status;
-    EXPECT_TRUE(SamePaths(a.paths, b.paths));
+    EXPECT_TRUE(IdenticalPaths(a.paths, b.paths));
     EXPECT_EQ(a.stats.iterations, b.stats.iterations);
     EXPECT_EQ(planner.last_run().ct_nodes_expanded, expanded);
     results.push_back(a.paths);
   }
   // The seed is used: not every seed gives the same paths.
   bool differ = false;
-  for (const PathSet& r : results) differ |= !SamePaths(r, results[0]);
+  for (const PathSet& r : results) differ |= !IdenticalPaths(r, results[0]);
   EXPECT_TRUE(differ);
 }
 

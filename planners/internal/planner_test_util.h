@@ -22,6 +22,7 @@
 #include "planners/sampler.h"
 #include "planners/solution_checker.h"
 #include "primitives/backends.h"
+#include "primitives/path.h"
 #include "robots/panda.h"
 #include "robots/point_robots.h"
 
@@ -126,16 +127,6 @@ inline PlanningProblem RandomProblem(std::shared_ptr<const Team> team, uint64_t 
   return p;
 }
 
-inline bool SamePaths(const PathSet& a, const PathSet& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].dimension() != b[i].dimension() || a[i].size() != b[i].size()) return false;
-    const absl::Span<const float> x = a[i].states(), y = b[i].states();
-    if (!std::equal(x.begin(), x.end(), y.begin())) return false;
-  }
-  return true;
-}
-
 // Plans p with `planner` on `first` twice and on `second` once: the result
 // is solved, passes CheckSolution on `second` (pass the scalar "ss" there),
 // is reproducible, and is identical on both backends (same paths, same
@@ -150,10 +141,10 @@ inline PlanResult ExpectSolvedIdentically(Planner& planner, const PlanningProble
   const absl::Status check = CheckSolution(p, a.paths, second);
   EXPECT_TRUE(check.ok()) << check;
   const PlanResult again = planner.Plan(p, options, first);
-  EXPECT_TRUE(SamePaths(a.paths, again.paths));
+  EXPECT_TRUE(IdenticalPaths(a.paths, again.paths));
   const PlanResult b = planner.Plan(p, options, second);
   EXPECT_TRUE(b.solved()) << b.status;
-  EXPECT_TRUE(SamePaths(a.paths, b.paths)) << "seed " << options.seed;
+  EXPECT_TRUE(IdenticalPaths(a.paths, b.paths)) << "seed " << options.seed;
   EXPECT_EQ(a.stats.iterations, b.stats.iterations);
   EXPECT_EQ(a.stats.primitives.total_calls(), b.stats.primitives.total_calls());
   return a;

@@ -16,7 +16,6 @@ using planners_testing::CheckWithSs;
 using planners_testing::DiscSwap;
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
-using planners_testing::SamePaths;
 using planners_testing::WalledDiscSwap;
 
 TEST(OmplPlannerTest, EveryAlgorithmSolvesASinglePandaProblemThatPassesTheChecker) {
@@ -45,7 +44,7 @@ TEST(OmplPlannerTest, RrtConnectIsReproducibleAndIdenticalOnBothSphereBackends) 
   EXPECT_TRUE(CheckWithSs(p, a.paths).ok()) << CheckWithSs(p, a.paths);
   const PlanResult b = planner.Plan(p, o, *ss);
   ASSERT_TRUE(b.solved()) << b.status;
-  EXPECT_TRUE(SamePaths(a.paths, b.paths));
+  EXPECT_TRUE(IdenticalPaths(a.paths, b.paths));
   EXPECT_EQ(a.stats.primitives.total_calls(), b.stats.primitives.total_calls());
 }
 
