@@ -56,12 +56,91 @@ HWY_INLINE MB Apart(const FB& ax, const FB& ay, const FB& az, const FB& bx, cons
   return MulAdd(dx, dx, MulAdd(dy, dy, dz * dz)) > rr * rr;
 }
 
-HWY_INLINE SphereSetLanes GroupSpheres(const RobotLayout& L, const SphereBatch& s, std::size_t g) {
-  return s.Spheres(L, L.group_begin[g], L.group_begin[g + 1]);
-}
-
 HWY_INLINE bool Done(const MB& hit, bool early_exit) {
   return early_exit ? hit.AnyTrue() : hit.AllTrue();
+}
+
+// Groups this small are tested sphere by sphere at once: filtering their
+// spheres against the other bound first costs more than it saves
+// (robots_benchmark, BM_PandaSelfOnly_Simd).
+inline constexpr uint32_t kFilterMinPairs = 8;
+
+// Margin of the box tests against obstacles: the group bounds' margin
+// covers the spheres; this covers the rounding of the boxes themselves
+// (coordinates of a few metres).
+inline constexpr float kBoxPad = 1e-5f;
+// A sphere's radius in the cheap test before the exact one: far above the
+// rounding of either (~1e-7 m), so "apart" there is "apart" in the exact
+// test and in the scalar reference.
+inline constexpr float kSphereCullPad = 1e-4f;
+
+// Lanes where some sphere of group ga (of batch a) overlaps or touches some
+// sphere of group gb (of batch b). Exact (the sphere tests are
+// geometry's); the culling inside only skips spheres that are apart from
+// the other group's bound in every lane: first the spheres of each group
+// near the other's bound, then only those rows against those columns.
+// early_exit: as SphereSetsOverlap.
+HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std::size_t ga,
+                               const RobotLayout& Lb, const SphereBatch& b, std::size_t gb,
+                               bool early_exit) {
+  const uint32_t a0 = La.group_begin[ga], a1 = La.group_begin[ga + 1];
+  const uint32_t b0 = Lb.group_begin[gb], b1 = Lb.group_begin[gb + 1];
+  const uint32_t na = a1 - a0, nb = b1 - b0;
+  if (na * nb < kFilterMinPairs) {
+    return SphereSetsOverlap(a.Spheres(La, a0, a1), b.Spheres(Lb, b0, b1), early_exit);
+  }
+  // Sphere indices near the other bound; a group holds at most kMaxNear
+  // spheres worth filtering this way (larger ones are tested whole).
+  constexpr uint32_t kMaxNear = 64;
+  if (na > kMaxNear || nb > kMaxNear) {
+    return SphereSetsOverlap(a.Spheres(La, a0, a1), b.Spheres(Lb, b0, b1), early_exit);
+  }
+  uint32_t rows[kMaxNear], cols[kMaxNear];
+  uint32_t nr = 0, nc = 0;
+  {
+    const std::size_t og = gb * kBatchWidth;
+    const FB cx = FB::Load(b.gx() + og), cy = FB::Load(b.gy() + og), cz = FB::Load(b.gz() + og);
+    for (uint32_t i = a0; i < a1; ++i) {
+      const std::size_t o = i * kBatchWidth;
+      rows[nr] = i;
+      nr += Apart(FB::Load(a.x() + o), FB::Load(a.y() + o), FB::Load(a.z() + o), cx, cy, cz,
+                  FB::Broadcast(La.sphere_radius[i] + Lb.group_radius[gb]))
+                    .AllTrue()
+                ? 0
+                : 1;
+    }
+  }
+  if (nr == 0) return MB::None();
+  {
+    const std::size_t og = ga * kBatchWidth;
+    const FB cx = FB::Load(a.gx() + og), cy = FB::Load(a.gy() + og), cz = FB::Load(a.gz() + og);
+    for (uint32_t j = b0; j < b1; ++j) {
+      const std::size_t o = j * kBatchWidth;
+      cols[nc] = j;
+      nc += Apart(FB::Load(b.x() + o), FB::Load(b.y() + o), FB::Load(b.z() + o), cx, cy, cz,
+                  FB::Broadcast(Lb.sphere_radius[j] + La.group_radius[ga]))
+                    .AllTrue()
+                ? 0
+                : 1;
+    }
+  }
+  // The same tests, in the same order, as SphereSetsOverlap on the kept
+  // spheres (the others are apart from every sphere of the other group).
+  MB apart = MB::All();
+  for (uint32_t r = 0; r < nr; ++r) {
+    const std::size_t oi = rows[r] * kBatchWidth;
+    const FB ax = FB::Load(a.x() + oi), ay = FB::Load(a.y() + oi), az = FB::Load(a.z() + oi);
+    const float ra = La.sphere_radius[rows[r]];
+    for (uint32_t c = 0; c < nc; ++c) {
+      const std::size_t oj = cols[c] * kBatchWidth;
+      const float rr = ra + Lb.sphere_radius[cols[c]];
+      const FB d2 = collision_internal::SquaredNorm3(
+          ax - FB::Load(b.x() + oj), ay - FB::Load(b.y() + oj), az - FB::Load(b.z() + oj));
+      apart &= d2 > FB::Broadcast(rr * rr);
+    }
+    if (early_exit ? !apart.AllTrue() : apart.NoneTrue()) break;
+  }
+  return ~apart;
 }
 
 }  // namespace robots_collision_internal
@@ -72,15 +151,17 @@ HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, cons
   namespace rci = robots_collision_internal;
   using FB = rci::FB;
   rci::MB hit = rci::MB::None();
+  const float* gx = s.gx();
+  const float* gy = s.gy();
+  const float* gz = s.gz();
   for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
     const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
     const std::size_t oa = a * kBatchWidth, ob = b * kBatchWidth;
-    const rci::MB apart =
-        rci::Apart(FB::Load(s.gx() + oa), FB::Load(s.gy() + oa), FB::Load(s.gz() + oa),
-                   FB::Load(s.gx() + ob), FB::Load(s.gy() + ob), FB::Load(s.gz() + ob),
-                   FB::Broadcast(L.group_radius[a] + L.group_radius[b]));
+    const rci::MB apart = rci::Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa),
+                                     FB::Load(gx + ob), FB::Load(gy + ob), FB::Load(gz + ob),
+                                     FB::Broadcast(L.group_radius[a] + L.group_radius[b]));
     if (apart.AllTrue()) continue;
-    hit |= SphereSetsOverlap(rci::GroupSpheres(L, s, a), rci::GroupSpheres(L, s, b), early_exit);
+    hit |= rci::GroupPairOverlap(L, s, a, L, s, b, early_exit);
     if (rci::Done(hit, early_exit)) return hit;
   }
   return hit;
@@ -88,71 +169,172 @@ HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, cons
 
 namespace robots_collision_internal {
 
-// One obstacle of a type, as a view of count 1 (pointers offset to it), so
-// geometry's typed kernels test a group's spheres against just the
-// obstacles its bound touches.
-HWY_INLINE SphereObstacles One(const SphereObstacles& o, std::size_t i) {
-  return {o.cx + i, o.cy + i, o.cz + i, o.radius + i, 1};
+// Culling against obstacle i of a type: lanes where a bound (centre x, y,
+// z; radius R, the same in every lane) is provably apart from it. No square
+// root: a cylinder is apart if the bound lies beyond a cap plane or outside
+// the cylinder's side grown by R; sharper tests are not worth their cost
+// at this level. The bound's margin absorbs rounding.
+HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const SphereObstacles& o,
+                        std::size_t i) {
+  return collision_internal::ApartFromSphere(x, y, z, R, o, i);
 }
-HWY_INLINE CapsuleObstacles One(const CapsuleObstacles& o, std::size_t i) {
-  return {o.p0x + i, o.p0y + i,         o.p0z + i,    o.dx + i, o.dy + i,
-          o.dz + i,  o.inv_length2 + i, o.radius + i, 1};
+HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const CapsuleObstacles& o,
+                        std::size_t i) {
+  return collision_internal::ApartFromCapsule(x, y, z, R, o, i);
 }
-HWY_INLINE CylinderObstacles One(const CylinderObstacles& o, std::size_t i) {
-  return {o.cx + i, o.cy + i,          o.cz + i,     o.ux + i, o.uy + i,
-          o.uz + i, o.half_length + i, o.radius + i, 1};
+HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R,
+                        const CylinderObstacles& o, std::size_t i) {
+  const FB vx = x - FB::Broadcast(o.cx[i]);
+  const FB vy = y - FB::Broadcast(o.cy[i]);
+  const FB vz = z - FB::Broadcast(o.cz[i]);
+  const FB ux = FB::Broadcast(o.ux[i]), uy = FB::Broadcast(o.uy[i]), uz = FB::Broadcast(o.uz[i]);
+  const FB h = MulAdd(vx, ux, MulAdd(vy, uy, vz * uz));
+  const FB wx = vx - h * ux, wy = vy - h * uy, wz = vz - h * uz;
+  const float rr = o.radius[i] + R;
+  return (Abs(h) > FB::Broadcast(o.half_length[i] + R)) |
+         (MulAdd(wx, wx, MulAdd(wy, wy, wz * wz)) > FB::Broadcast(rr * rr));
 }
-HWY_INLINE CuboidObstacles One(const CuboidObstacles& o, std::size_t i) {
-  CuboidObstacles r;
-  for (int k = 0; k < 9; ++k) r.rot[k] = o.rot[k] + i;
-  r.tx = o.tx + i;
-  r.ty = o.ty + i;
-  r.tz = o.tz + i;
-  r.hx = o.hx + i;
-  r.hy = o.hy + i;
-  r.hz = o.hz + i;
-  r.count = 1;
-  return r;
-}
-
-HWY_INLINE MB Overlaps(const FB& x, const FB& y, const FB& z, float r, const SphereObstacles& o) {
-  return SphereVsSpheres(x, y, z, r, o);
-}
-HWY_INLINE MB Overlaps(const FB& x, const FB& y, const FB& z, float r, const CapsuleObstacles& o) {
-  return SphereVsCapsules(x, y, z, r, o);
-}
-HWY_INLINE MB Overlaps(const FB& x, const FB& y, const FB& z, float r, const CylinderObstacles& o) {
-  return SphereVsCylinders(x, y, z, r, o);
-}
-HWY_INLINE MB Overlaps(const FB& x, const FB& y, const FB& z, float r, const CuboidObstacles& o) {
-  return SphereVsCuboids(x, y, z, r, o);
+HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const CuboidObstacles& o,
+                        std::size_t i) {
+  return collision_internal::ApartFromCuboid(x, y, z, FB::Broadcast(R * R), o, i);
 }
 
-// Obstacle by obstacle: skipped if no lane's whole-robot bound (centre c,
-// radius the largest of the lanes') touches it; else every group bound
-// against it, and the members of the groups whose bound some lane touches.
-// Returns true when done.
+// The exact sphere test of geometry/collision-inl.h (the scalar reference's bits).
+HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const SphereObstacles& o,
+                         std::size_t i) {
+  return collision_internal::ApartFromSphere(x, y, z, r, o, i);
+}
+HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r,
+                         const CapsuleObstacles& o, std::size_t i) {
+  return collision_internal::ApartFromCapsule(x, y, z, r, o, i);
+}
+HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r,
+                         const CylinderObstacles& o, std::size_t i) {
+  return collision_internal::ApartFromCylinder(x, y, z, FB::Broadcast(r * r), o, i);
+}
+HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const CuboidObstacles& o,
+                         std::size_t i) {
+  return collision_internal::ApartFromCuboid(x, y, z, FB::Broadcast(r * r), o, i);
+}
+
+// An axis-aligned box holding obstacle i: centre m, half extents e. A
+// cylinder's is hl |u_k| + r along axis k (r sqrt(1 - u_k^2) <= r: no root).
+HWY_INLINE void ObstacleBox(const SphereObstacles& o, std::size_t i, float* m, float* e) {
+  m[0] = o.cx[i];
+  m[1] = o.cy[i];
+  m[2] = o.cz[i];
+  e[0] = e[1] = e[2] = o.radius[i];
+}
+HWY_INLINE void ObstacleBox(const CapsuleObstacles& o, std::size_t i, float* m, float* e) {
+  const float d[3] = {o.dx[i], o.dy[i], o.dz[i]};
+  const float p[3] = {o.p0x[i], o.p0y[i], o.p0z[i]};
+  for (int k = 0; k < 3; ++k) {
+    m[k] = p[k] + 0.5f * d[k];
+    e[k] = 0.5f * (d[k] < 0 ? -d[k] : d[k]) + o.radius[i];
+  }
+}
+HWY_INLINE void ObstacleBox(const CylinderObstacles& o, std::size_t i, float* m, float* e) {
+  const float u[3] = {o.ux[i], o.uy[i], o.uz[i]};
+  m[0] = o.cx[i];
+  m[1] = o.cy[i];
+  m[2] = o.cz[i];
+  for (int k = 0; k < 3; ++k) e[k] = o.half_length[i] * (u[k] < 0 ? -u[k] : u[k]) + o.radius[i];
+}
+HWY_INLINE void ObstacleBox(const CuboidObstacles& o, std::size_t i, float* m, float* e) {
+  m[0] = o.tx[i];
+  m[1] = o.ty[i];
+  m[2] = o.tz[i];
+  const float h[3] = {o.hx[i], o.hy[i], o.hz[i]};
+  for (int k = 0; k < 3; ++k) {
+    e[k] = 0.0f;
+    for (int j = 0; j < 3; ++j) {
+      const float r = o.rot[3 * k + j][i];
+      e[k] += (r < 0 ? -r : r) * h[j];
+    }
+  }
+}
+
+// Lanes whose box [lo, hi] misses the box (m, e), widened by a margin for
+// the rounding of both.
+HWY_INLINE MB BoxesApart(const FB* lo, const FB* hi, const float* m, const float* e) {
+  MB apart = MB::None();
+  for (int k = 0; k < 3; ++k) {
+    const float w = e[k] + kBoxPad;
+    apart |= (lo[k] > FB::Broadcast(m[k] + w)) | (hi[k] < FB::Broadcast(m[k] - w));
+  }
+  return apart;
+}
+
+// Obstacle by obstacle: skipped if its box misses every lane's box of the
+// group bounds (lo, hi); else every group bound against it, and the members
+// of the groups whose bound some lane touches against it alone, first by
+// the cheap test (radius widened by the bound margin, so a sphere it calls
+// apart is apart in the exact test too), then exactly. Returns true when
+// done.
+// Per-lane boxes: [0] the whole robot's, [1 + k] box group k's.
+struct LaneBoxes {
+  FB lo[1 + kMaxBoxGroups][3], hi[1 + kMaxBoxGroups][3];
+};
+
+HWY_INLINE void ComputeLaneBoxes(const RobotLayout& L, const SphereBatch& s, LaneBoxes* b) {
+  const float* g[3] = {s.gx(), s.gy(), s.gz()};
+  for (std::size_t k = 0; k < L.num_box_groups; ++k) {
+    FB* lo = b->lo[1 + k];
+    FB* hi = b->hi[1 + k];
+    for (uint32_t i = L.box_begin[k]; i < L.box_begin[k + 1]; ++i) {
+      const FB r = FB::Broadcast(L.group_radius[i]);
+      for (int c = 0; c < 3; ++c) {
+        const FB v = FB::Load(g[c] + i * kBatchWidth);
+        lo[c] = i == L.box_begin[k] ? v - r : Min(lo[c], v - r);
+        hi[c] = i == L.box_begin[k] ? v + r : Max(hi[c], v + r);
+      }
+    }
+    for (int c = 0; c < 3; ++c) {
+      b->lo[0][c] = k == 0 ? lo[c] : Min(b->lo[0][c], lo[c]);
+      b->hi[0][c] = k == 0 ? hi[c] : Max(b->hi[0][c], hi[c]);
+    }
+  }
+}
+
 template <class Obstacles>
-HWY_INLINE bool AccumulateObstacles(const RobotLayout& L, const SphereBatch& s, const FB* c,
-                                    float bound_radius, const Obstacles& all, bool early_exit,
+HWY_INLINE bool AccumulateObstacles(const RobotLayout& L, const SphereBatch& s,
+                                    const LaneBoxes& boxes, const Obstacles& all, bool early_exit,
                                     MB& hit) {
+  const float* gx = s.gx();
+  const float* gy = s.gy();
+  const float* gz = s.gz();
   for (std::size_t i = 0; i < all.count; ++i) {
-    const Obstacles one = One(all, i);
-    if (Overlaps(c[0], c[1], c[2], bound_radius, one).NoneTrue()) continue;
-    for (std::size_t g = 0; g < L.num_groups; ++g) {
+    float m[3], e[3];
+    ObstacleBox(all, i, m, e);
+    if (BoxesApart(boxes.lo[0], boxes.hi[0], m, e).AllTrue()) continue;
+    for (std::size_t bg = 0; bg < L.num_box_groups; ++bg) {
+    if (L.num_box_groups > 1 && BoxesApart(boxes.lo[1 + bg], boxes.hi[1 + bg], m, e).AllTrue()) {
+      continue;
+    }
+    for (std::size_t g = L.box_begin[bg]; g < L.box_begin[bg + 1]; ++g) {
       const std::size_t o = g * kBatchWidth;
-      if (Overlaps(FB::Load(s.gx() + o), FB::Load(s.gy() + o), FB::Load(s.gz() + o),
-                   L.group_radius[g], one)
-              .NoneTrue()) {
+      if (CullApart(FB::Load(gx + o), FB::Load(gy + o), FB::Load(gz + o), L.group_radius[g], all,
+                    i)
+              .AllTrue()) {
         continue;
       }
-      for (uint32_t k = L.group_begin[g]; k < L.group_begin[g + 1]; ++k) {
+      const uint32_t k0 = L.group_begin[g], k1 = L.group_begin[g + 1];
+      MB culled = MB::All();
+      for (uint32_t k = k0; k < k1; ++k) {
         const std::size_t ok = k * kBatchWidth;
-        hit |= Overlaps(FB::Load(s.x() + ok), FB::Load(s.y() + ok), FB::Load(s.z() + ok),
-                        L.sphere_radius[k], one);
-        if (early_exit && hit.AnyTrue()) return true;
+        culled &= CullApart(FB::Load(s.x() + ok), FB::Load(s.y() + ok), FB::Load(s.z() + ok),
+                            L.sphere_radius[k] + kSphereCullPad, all, i);
       }
-      if (hit.AllTrue()) return true;
+      if (culled.AllTrue()) continue;
+      MB apart = MB::All();
+      for (uint32_t k = k0; k < k1; ++k) {
+        const std::size_t ok = k * kBatchWidth;
+        apart &= ExactApart(FB::Load(s.x() + ok), FB::Load(s.y() + ok), FB::Load(s.z() + ok),
+                            L.sphere_radius[k], all, i);
+      }
+      hit |= ~apart;
+      if (Done(hit, early_exit)) return true;
+    }
     }
   }
   return false;
@@ -170,22 +352,14 @@ HWY_INLINE MaskBatch<kBatchWidth> EnvironmentCollisionKernel(const RobotLayout& 
   namespace rci = robots_collision_internal;
   rci::MB hit = rci::MB::None();
   if (env.empty()) return hit;
-  rci::FB c[3], r;
-  if (L.num_groups > 1) {
-    LaneBound(L, s.gx(), s.gy(), s.gz(), c, &r);
-  } else {  // the group bound is the lane bound
-    c[0] = rci::FB::Load(s.gx());
-    c[1] = rci::FB::Load(s.gy());
-    c[2] = rci::FB::Load(s.gz());
-    r = rci::FB::Broadcast(L.group_radius[0]);
-  }
-  const float rmax = ReduceMax(r);
-  if (rci::AccumulateObstacles(L, s, c, rmax, env.spheres, early_exit, hit) ||
-      rci::AccumulateObstacles(L, s, c, rmax, env.capsules, early_exit, hit) ||
-      rci::AccumulateObstacles(L, s, c, rmax, env.cylinders, early_exit, hit)) {
+  rci::LaneBoxes boxes;  // per lane, no roots (unlike LaneBound)
+  rci::ComputeLaneBoxes(L, s, &boxes);
+  if (rci::AccumulateObstacles(L, s, boxes, env.spheres, early_exit, hit) ||
+      rci::AccumulateObstacles(L, s, boxes, env.capsules, early_exit, hit) ||
+      rci::AccumulateObstacles(L, s, boxes, env.cylinders, early_exit, hit)) {
     return hit;
   }
-  rci::AccumulateObstacles(L, s, c, rmax, env.cuboids, early_exit, hit);
+  rci::AccumulateObstacles(L, s, boxes, env.cuboids, early_exit, hit);
   return hit;
 }
 
@@ -217,8 +391,7 @@ HWY_INLINE MaskBatch<kBatchWidth> RobotRobotCollisionKernel(const RobotLayout& L
               .AllTrue()) {
         continue;
       }
-      hit |=
-          SphereSetsOverlap(rci::GroupSpheres(La, a, ga), rci::GroupSpheres(Lb, b, gb), early_exit);
+      hit |= rci::GroupPairOverlap(La, a, ga, Lb, b, gb, early_exit);
       if (rci::Done(hit, early_exit)) return hit;
     }
   }

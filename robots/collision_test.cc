@@ -153,6 +153,19 @@ void TestPandaNearTouchingObstacles() {
     const Vector3 e = s.sphere(i, lane) + NearlyTouching(panda.layout().sphere_radius[i] + r, rng) *
                                               RandomDirection(rng);
     ASSERT_TRUE(env_B.AddCapsule({e, e + Vector3{0.0f, 0.0f, 0.1f}, r}).ok());
+    // A cylinder whose side grazes it (the culling's cap and side tests),
+    // and a box whose face does (the obstacle boxes).
+    const Vector3 u = RandomDirection(rng);
+    Vector3 side = RandomDirection(rng);
+    side = side - side.Dot(u) * u;
+    side = (1.0f / side.Norm()) * side;
+    const Vector3 a =
+        s.sphere(i, lane) + NearlyTouching(panda.layout().sphere_radius[i] + r, rng) * side;
+    ASSERT_TRUE(env_B.AddCylinder({a - 0.2f * u, a + 0.2f * u, r}).ok());
+    const float h = 0.05f;
+    const Vector3 f = s.sphere(i, lane) +
+                      NearlyTouching(panda.layout().sphere_radius[i] + h, rng) * Vector3{0, 0, 1};
+    ASSERT_TRUE(env_B.AddCuboid({Pose::FromTranslation(f), {h, h, h}}).ok());
     const EnvironmentView env = env_B.view();
     ExpectMasks(
         reference::EnvironmentCollisionBruteForce(panda, s, env),
@@ -164,6 +177,7 @@ void TestPandaNearTouchingObstacles() {
 
 void TestArmPairsMatchReference() {
   const RobotModel panda = PandaModel(), ur5 = Ur5Model();
+  const RobotModel split = test_models::OrDie(LoadPanda(PandaSpheres::kVamp59, 2));
   std::mt19937 rng(23);
   // Facing across the cage, side by side on a level, floor vs ceiling, and
   // close enough to collide often.
@@ -172,7 +186,7 @@ void TestArmPairsMatchReference() {
                           Mount::Floor({0.0f, 0.0f, 0.0f}, 0.0f)};
   const Mount mount_a = test_scenes::CageMount(0, false);
   const std::pair<const RobotModel*, const RobotModel*> teams[] = {
-      {&panda, &panda}, {&panda, &ur5}, {&ur5, &ur5}};
+      {&panda, &panda}, {&panda, &ur5}, {&ur5, &ur5}, {&split, &panda}};
   for (const auto& [ma, mb] : teams) {
     SphereBatch a_B(*ma), b_B(*mb), a_W(*ma), b_W(*mb);
     std::vector<float> qa(ma->dof() * kW), qb(mb->dof() * kW);

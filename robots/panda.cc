@@ -15,8 +15,9 @@ int TcpLink() {
 }
 }  // namespace
 
-absl::StatusOr<RobotModel> LoadPanda(PandaSpheres spheres) {
+absl::StatusOr<RobotModel> LoadPanda(PandaSpheres spheres, int max_group_spheres) {
   RobotFiles f;
+  f.max_group_spheres = max_group_spheres;
   f.urdf = "panda/panda.urdf";
   f.srdf = "panda/panda.srdf";
   f.spheres_urdf =

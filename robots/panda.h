@@ -17,6 +17,7 @@
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
 #include "geometry/pose.h"
+#include "robots/robot_loader.h"
 #include "robots/robot_model.h"
 
 namespace vamrmp {
@@ -25,7 +26,9 @@ inline constexpr std::size_t kPandaDof = 7;
 
 enum class PandaSpheres { kVamp59, kOwn50 };
 
-absl::StatusOr<RobotModel> LoadPanda(PandaSpheres spheres = PandaSpheres::kVamp59);
+// max_group_spheres: see RobotFiles (robots/robot_loader.h).
+absl::StatusOr<RobotModel> LoadPanda(PandaSpheres spheres = PandaSpheres::kVamp59,
+                                     int max_group_spheres = kDefaultMaxGroupSpheres);
 
 // LoadPanda() with the default spheres, loaded once. A missing or broken
 // data file is a broken installation: it stops the program with the

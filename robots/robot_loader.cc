@@ -224,6 +224,39 @@ SphereGroup BoundSpheres(const std::vector<LinkSphere>& s, uint32_t begin, uint3
   return g;
 }
 
+// A link's spheres in groups of at most max_spheres (0: one group), by
+// recursive halving along the axis in which their centres spread most: near
+// spheres share a group, so a group bound far from the other body culls all
+// of its members. Deterministic (stable sorts of the file's order).
+std::vector<std::vector<LinkSphere>> SplitSpheres(std::vector<LinkSphere> s, int max_spheres) {
+  if (max_spheres <= 0 || static_cast<int>(s.size()) <= max_spheres) return {std::move(s)};
+  float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
+  auto coord = [](const LinkSphere& x, int k) { return k == 0 ? x.p_F.x : k == 1 ? x.p_F.y : x.p_F.z; };
+  for (const LinkSphere& x : s) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], coord(x, k));
+      hi[k] = std::max(hi[k], coord(x, k));
+    }
+  }
+  int axis = 0;
+  for (int k = 1; k < 3; ++k) axis = hi[k] - lo[k] > hi[axis] - lo[axis] ? k : axis;
+  std::stable_sort(s.begin(), s.end(), [&](const LinkSphere& a, const LinkSphere& b) {
+    return coord(a, axis) < coord(b, axis);
+  });
+  // Halves whose sizes are multiples of max_spheres where possible, so 12
+  // spheres in groups of 4 make 4 + 8 -> 4 + 4 + 4, not 6 + 6 -> 3 x 4.
+  const std::size_t n = s.size(), m = static_cast<std::size_t>(max_spheres);
+  const std::size_t parts = (n + m - 1) / m;
+  const std::size_t left = std::min(n - 1, (parts / 2) * m);
+  std::vector<std::vector<LinkSphere>> out =
+      SplitSpheres(std::vector<LinkSphere>(s.begin(), s.begin() + left), max_spheres);
+  for (std::vector<LinkSphere>& p :
+       SplitSpheres(std::vector<LinkSphere>(s.begin() + left, s.end()), max_spheres)) {
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
 }  // namespace
 
 absl::StatusOr<RobotModel> LoadRobotModel(const RobotFiles& files) {
@@ -494,17 +527,29 @@ absl::StatusOr<RobotModel> LoadRobotModel(const RobotFiles& files) {
       ++k;
     }
   }
-  std::vector<int> group_of(links.size(), -1);
-  for (std::size_t i = 0; i < links.size(); ++i) {
-    if (per_link[i].empty()) continue;
-    const uint32_t begin = static_cast<uint32_t>(d.spheres.size());
-    d.spheres.insert(d.spheres.end(), per_link[i].begin(), per_link[i].end());
-    SphereGroup g = BoundSpheres(d.spheres, begin, static_cast<uint32_t>(d.spheres.size()));
-    g.name = d.links[i].name;
-    g.frame = static_cast<int>(i);
-    group_of[i] = static_cast<int>(d.groups.size());
-    d.groups.push_back(g);
+  if (files.max_group_spheres < 0) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        path, ": max_group_spheres is ", files.max_group_spheres, "; give 0 (one group per link) "
+        "or a positive count"));
   }
+  // Groups of each link: [link_groups[i], link_groups[i + 1]).
+  std::vector<int> link_groups(links.size() + 1, 0);
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    link_groups[i] = static_cast<int>(d.groups.size());
+    if (per_link[i].empty()) continue;
+    const std::vector<std::vector<LinkSphere>> parts =
+        SplitSpheres(per_link[i], files.max_group_spheres);
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      const uint32_t begin = static_cast<uint32_t>(d.spheres.size());
+      d.spheres.insert(d.spheres.end(), parts[k].begin(), parts[k].end());
+      SphereGroup g = BoundSpheres(d.spheres, begin, static_cast<uint32_t>(d.spheres.size()));
+      g.name = parts.size() == 1 ? d.links[i].name : absl::StrCat(d.links[i].name, "#", k);
+      g.frame = static_cast<int>(i);
+      d.groups.push_back(g);
+    }
+  }
+  link_groups[links.size()] = static_cast<int>(d.groups.size());
+  auto has_group = [&](std::size_t i) { return link_groups[i + 1] > link_groups[i]; };
   if (d.spheres.empty()) {
     return absl::InvalidArgumentError(
         absl::StrCat(spheres_path, ": no <collision><sphere> below link '", base, "'"));
@@ -522,7 +567,7 @@ absl::StatusOr<RobotModel> LoadRobotModel(const RobotFiles& files) {
     }
     const bool moves = l.joint_type != JointType::kFixed && l.dof >= 0;
     body[i] = moves ? static_cast<int>(i) : body[l.parent];
-    near[i] = group_of[l.parent] >= 0 ? l.parent : near[l.parent];
+    near[i] = has_group(l.parent) ? l.parent : near[l.parent];
   }
   // The body across the joint that moves each body (-1 for the base's).
   std::vector<int> parent_body(links.size(), -1);
@@ -531,14 +576,17 @@ absl::StatusOr<RobotModel> LoadRobotModel(const RobotFiles& files) {
   }
   for (std::size_t a = 0; a < links.size(); ++a) {
     for (std::size_t b = a + 1; b < links.size(); ++b) {
-      if (group_of[a] < 0 || group_of[b] < 0) continue;
+      if (!has_group(a) || !has_group(b)) continue;
       if (body[a] == body[b]) continue;
       if (near[b] == static_cast<int>(a) || near[a] == static_cast<int>(b)) continue;
       if (parent_body[body[a]] == body[b] || parent_body[body[b]] == body[a]) continue;
       const std::string &na = d.links[a].name, &nb = d.links[b].name;
       if (srdf.disabled.count({std::min(na, nb), std::max(na, nb)}) != 0) continue;
-      d.self_collision_pairs.push_back(
-          {static_cast<uint32_t>(group_of[a]), static_cast<uint32_t>(group_of[b])});
+      for (int ga = link_groups[a]; ga < link_groups[a + 1]; ++ga) {
+        for (int gb = link_groups[b]; gb < link_groups[b + 1]; ++gb) {
+          d.self_collision_pairs.push_back({static_cast<uint32_t>(ga), static_cast<uint32_t>(gb)});
+        }
+      }
     }
   }
   std::sort(d.self_collision_pairs.begin(), d.self_collision_pairs.end());

@@ -20,9 +20,10 @@
 //    limit if 0 is outside their limits). Fixed joints are folded into
 //    constants.
 //  * Spheres: every `<collision><sphere>` of the spheres file (non-sphere
-//    collision elements there are ignored), one group per link that has
-//    spheres, with a bounding sphere computed here (kGroupBoundPad).
-//  * Self-collision pairs: every pair of links with spheres that are not
+//    collision elements there are ignored), in groups of near spheres on
+//    one link (at most RobotFiles::max_group_spheres each), each with a
+//    bounding sphere computed here (kGroupBoundPad).
+//  * Self-collision pairs: every group pair of every pair of links with spheres that are not
 //    adjacent, not on one rigid body and not disabled by the SRDF; never
 //    pruned by how often a sphere model's spheres overlap. A rigid body is
 //    a set of links joined by joints that do not move (they never move
@@ -48,6 +49,8 @@ namespace vamrmp {
 // call a touching pair apart: ~1000x the float rounding at 1 m.
 inline constexpr float kGroupBoundPad = 1e-4f;
 
+inline constexpr int kDefaultMaxGroupSpheres = 0;
+
 struct RobotFiles {
   std::string urdf;          // kinematics, limits, collision meshes
   std::string spheres_urdf;  // collision spheres; empty: the spheres of `urdf`
@@ -57,6 +60,11 @@ struct RobotFiles {
   std::string base_link, tip_link;
   std::string group;
   std::string name;  // the model's name; empty: the URDF's robot name
+  // Spheres per culling group: a link with more spheres is split into
+  // groups of at most this many near spheres, each with its own bound (0:
+  // one group per link). The default was chosen by measurement
+  // (robots_benchmark, BM_PandaGroups; see README "Kernels").
+  int max_group_spheres = kDefaultMaxGroupSpheres;
 };
 
 absl::StatusOr<RobotModel> LoadRobotModel(const RobotFiles& files);

@@ -87,6 +87,19 @@ void RobotModel::BuildLayout() {
     group_begin_.push_back(g.begin);
   }
   group_begin_.push_back(static_cast<uint32_t>(desc_.spheres.size()));
+  // Box groups: runs of consecutive groups (links in tree order, so near
+  // links) holding at least kBoxGroupSpheres spheres, at most kMaxBoxGroups.
+  box_begin_.clear();
+  const std::size_t min_spheres =
+      std::max<std::size_t>(kBoxGroupSpheres, (desc_.spheres.size() + kMaxBoxGroups - 1) /
+                                                  kMaxBoxGroups);
+  std::size_t run = 0;
+  for (std::size_t g = 0; g < desc_.groups.size(); ++g) {
+    if (run == 0) box_begin_.push_back(static_cast<uint32_t>(g));
+    run += desc_.groups[g].end - desc_.groups[g].begin;
+    if (run >= min_spheres) run = 0;
+  }
+  box_begin_.push_back(static_cast<uint32_t>(desc_.groups.size()));
   for (const auto& [a, b] : desc_.self_collision_pairs) {
     self_pairs_.push_back(a);
     self_pairs_.push_back(b);
@@ -101,6 +114,8 @@ void RobotModel::BuildLayout() {
   layout_.group_radius = group_radius_.data();
   layout_.group_begin = group_begin_.data();
   layout_.self_pairs = self_pairs_.data();
+  layout_.num_box_groups = box_begin_.size() - 1;
+  layout_.box_begin = box_begin_.data();
 }
 
 absl::Status RobotModel::Validate(const RobotDescription& d) {

@@ -144,7 +144,18 @@ struct RobotLayout {
   const float* group_radius = nullptr;    // [num_groups]
   const uint32_t* group_begin = nullptr;  // [num_groups + 1]; group g is [begin[g], begin[g+1])
   const uint32_t* self_pairs = nullptr;   // [2 * num_self_pairs]: a0, b0, a1, b1, ...
+  // Runs of consecutive groups whose per-lane box (of their group bounds)
+  // the environment check tests before the groups: box group k is groups
+  // [box_begin[k], box_begin[k + 1]).
+  std::size_t num_box_groups = 0;
+  const uint32_t* box_begin = nullptr;  // [num_box_groups + 1]
 };
+
+// Box groups gather consecutive groups until they hold this many spheres
+// (robots_benchmark, BM_PandaCageOnly_Simd: see README "Kernels"), and are
+// at most kMaxBoxGroups.
+inline constexpr std::size_t kBoxGroupSpheres = 12;
+inline constexpr std::size_t kMaxBoxGroups = 16;
 
 class RobotModel {
  public:
@@ -194,7 +205,7 @@ class RobotModel {
   RobotDescription desc_;
   std::shared_ptr<const robots_internal::ChainProgram> chain_;
   std::vector<float> sphere_radius_, group_radius_;
-  std::vector<uint32_t> group_begin_, self_pairs_;
+  std::vector<uint32_t> group_begin_, self_pairs_, box_begin_;
   RobotLayout layout_;
 };
 

@@ -163,6 +163,32 @@ void BM_PandaFkSelfCage_Simd(benchmark::State& state, int64_t target) {
   hwy::SetSupportedTargetsForTest(0);
 }
 
+// FK + self + cage of the default Panda with its spheres in groups of at
+// most kMax per link (0: one group per link): how the default
+// max_group_spheres (robots/robot_loader.h) was chosen. Same pool as above.
+template <int kMax>
+void BM_PandaGroups_Simd(benchmark::State& state, int64_t target) {
+  static const RobotModel* const m =
+      new RobotModel(test_models::OrDie(LoadPanda(PandaSpheres::kVamp59, kMax)));
+  hwy::SetSupportedTargetsForTest(target);
+  SphereBatch s(*m);
+  const EnvironmentView env = CageInBaseFrame().view();
+  for (std::size_t b = 0; b < kPoolBatches; ++b) {
+    if (StateCollisionMask(*m, FreePool()[b].data(), env, false, &s) != 0) {
+      state.SkipWithError("a collision-free state was reported colliding");
+    }
+  }
+  std::size_t b = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(StateCollisionMask(*m, FreePool()[b].data(), env, true, &s));
+    b = (b + 1) % kPoolBatches;
+  }
+  state.counters["groups"] = static_cast<double>(m->num_groups());
+  state.counters["self_pairs"] = static_cast<double>(m->layout().num_self_pairs);
+  state.SetItemsProcessed(state.iterations() * kW);
+  hwy::SetSupportedTargetsForTest(0);
+}
+
 // Two Pandas facing each other across the cage, both sides FK'd beforehand;
 // per timestep: both world transforms and the pair check. Robot A's lanes
 // use pool batch b, robot B's batch b + 1.
@@ -247,6 +273,12 @@ void RegisterPerTarget() {
   RegisterPerSimdTarget("BM_Fk_Simd<1>", BM_Fk_Simd<1>);
   RegisterPerSimdTarget("BM_Fk_Simd<2>", BM_Fk_Simd<2>);
   RegisterPerSimdTarget("BM_PandaFkSelfCage_Simd", BM_PandaFkSelfCage_Simd);
+  RegisterPerSimdTarget("BM_PandaGroups_Simd<0>", BM_PandaGroups_Simd<0>);
+  RegisterPerSimdTarget("BM_PandaGroups_Simd<2>", BM_PandaGroups_Simd<2>);
+  RegisterPerSimdTarget("BM_PandaGroups_Simd<3>", BM_PandaGroups_Simd<3>);
+  RegisterPerSimdTarget("BM_PandaGroups_Simd<4>", BM_PandaGroups_Simd<4>);
+  RegisterPerSimdTarget("BM_PandaGroups_Simd<6>", BM_PandaGroups_Simd<6>);
+  RegisterPerSimdTarget("BM_PandaGroups_Simd<8>", BM_PandaGroups_Simd<8>);
   RegisterPerSimdTarget("BM_PandaPair_Simd", BM_PandaPair_Simd);
   RegisterPerSimdTarget("BM_PandaSelfOnly_Simd", BM_PandaSelfOnly_Simd);
   RegisterPerSimdTarget("BM_PandaCageOnly_Simd", BM_PandaCageOnly_Simd);

@@ -38,8 +38,12 @@ inline RobotModel TestArm() {
   return OrDie(LoadRobotModel(f));
 }
 
+// The default Panda with its links' spheres in groups of at most 2 and 6
+// (RobotFiles::max_group_spheres): several groups per link, for the culling
+// tests.
 inline std::vector<RobotModel> Arms() {
-  return {PandaModel(), OrDie(LoadPanda(PandaSpheres::kOwn50)), Ur5Model(), TestArm()};
+  return {PandaModel(), OrDie(LoadPanda(PandaSpheres::kOwn50)), Ur5Model(), TestArm(),
+          OrDie(LoadPanda(PandaSpheres::kVamp59, 2)), OrDie(LoadPanda(PandaSpheres::kVamp59, 6))};
 }
 
 inline std::vector<RobotModel> PointRobots() {
