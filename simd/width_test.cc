@@ -7,7 +7,10 @@
 namespace vamrmp {
 namespace {
 
-TEST(WidthTest, PaperWidth) { EXPECT_EQ(kBatchWidth, 8u); }
+// The paper's W = 8, except in the 16-lane AVX-512 build.
+TEST(WidthTest, PaperWidth) {
+  EXPECT_EQ(kBatchWidth, SimdBuildConfig() == "avx512_w16" ? 16u : 8u);
+}
 
 TEST(WidthTest, ActiveTargetIsTheBestAvailable) {
   const std::vector<std::string> names = AvailableSimdTargetNames();
@@ -22,6 +25,8 @@ TEST(WidthTest, ActiveTargetIsTheBestAvailable) {
         std::find(names.begin(), names.end(), "EMU128") != names.end() ||
         std::find(names.begin(), names.end(), "SCALAR") != names.end();
     EXPECT_TRUE(has_fallback) << "the default build must carry the portable fallback";
+    // AVX-512 is left out of the default dispatch (tools/vamrmp.bzl).
+    EXPECT_EQ(std::find(names.begin(), names.end(), "AVX3"), names.end());
   } else {
     EXPECT_EQ(names.size(), 1u) << config << " builds one target";
     if (config == "portable") {
@@ -30,7 +35,7 @@ TEST(WidthTest, ActiveTargetIsTheBestAvailable) {
     if (config == "avx2") {
       EXPECT_EQ(names.front(), "AVX2");
     }
-    if (config == "avx512") {
+    if (config == "avx512" || config == "avx512_w16") {
       EXPECT_EQ(names.front(), "AVX3");
     }
   }

@@ -5,13 +5,21 @@ by `--config` (see .bazelrc and //tools:BUILD.bazel):
 
 | config     | kernel copts                         | Highway targets             |
 |------------|--------------------------------------|-----------------------------|
-| (default)  | none                                 | AVX-512, AVX2, SSE4, and the|
-|            |                                      | portable fallback           |
-|            |                                      | chosen at run time          |
+| (default)  | none                                 | AVX2, SSE4, and the portable|
+|            |                                      | fallback, chosen at run time|
+|            |                                      | (not AVX-512: see below)    |
 | avx2       | -march=x86-64-v3 -maes -mpclmul      | AVX2 only (static)          |
 | avx512     | -march=x86-64-v4 -maes -mpclmul      | AVX-512 only (static)       |
+| avx512_w16 | -march=x86-64-v4 -maes -mpclmul      | AVX-512 only (static), and  |
+|            |                                      | kBatchWidth = 16            |
 | portable   | none                                 | portable only (static):     |
 |            |                                      | EMU128, or SCALAR on GCC<12.3|
+
+The default build leaves AVX-512 out of the dispatch: with 8 configurations
+per batch a kernel fills one AVX2 register, and the AVX-512 target ran
+FK + self + cage no faster than AVX2 on an AVX-512 Xeon (robots_benchmark,
+README "Kernels"), so dispatching to it only risked a slower target. The
+AVX-512 width pays with 16 configurations per batch: `--config=avx512_w16`.
 
 ISA flags go only on targets declared with `simd = True`, never globally:
 Debian builds FCL and OMPL for baseline x86-64, and Eigen types crossing into
@@ -34,18 +42,24 @@ def vamrmp_simd_copts():
     return select({
         str(Label("//tools:simd_avx2")): ["-march=x86-64-v3", "-maes", "-mpclmul"],
         str(Label("//tools:simd_avx512")): ["-march=x86-64-v4", "-maes", "-mpclmul"],
+        str(Label("//tools:simd_avx512_w16")): ["-march=x86-64-v4", "-maes", "-mpclmul"],
         "//conditions:default": [],
     })
 
 def vamrmp_hwy_defines():
-    """Highway's target policy; propagated to every user of //simd:batch."""
+    """Highway's target policy and the batch width; propagated to every user of //simd:width."""
     return select({
         str(Label("//tools:simd_avx2")): ["HWY_COMPILE_ONLY_STATIC=1"],
         str(Label("//tools:simd_avx512")): ["HWY_COMPILE_ONLY_STATIC=1"],
+        str(Label("//tools:simd_avx512_w16")): [
+            "HWY_COMPILE_ONLY_STATIC=1",
+            "VAMRMP_BATCH_WIDTH=16",
+        ],
         str(Label("//tools:simd_portable")): ["HWY_COMPILE_ONLY_EMU128=1"],
         # SSSE3 adds compile time and nothing SSE4 lacks for float kernels;
-        # a CPU without SSE4 still gets the EMU128 fallback.
-        "//conditions:default": ["HWY_DISABLED_TARGETS=HWY_SSSE3"],
+        # a CPU without SSE4 still gets the EMU128 fallback. AVX-512 at 8
+        # lanes is no faster than AVX2 (see the module comment).
+        "//conditions:default": ["HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3|HWY_AVX3_DL)"],
     })
 
 def vamrmp_cc_library(name, simd = False, copts = [], **kwargs):
