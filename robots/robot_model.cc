@@ -76,6 +76,13 @@ RobotModel& RobotModel::operator=(const RobotModel& other) {
   return *this;
 }
 
+namespace {
+// Box groups gather consecutive groups until they hold this many spheres:
+// chosen by measurement (robots_benchmark BM_PandaCageOnly_Simd, README
+// "Kernels").
+constexpr std::size_t kBoxGroupSpheres = 12;
+}  // namespace
+
 void RobotModel::BuildLayout() {
   sphere_radius_.clear();
   group_radius_.clear();

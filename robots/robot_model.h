@@ -151,10 +151,7 @@ struct RobotLayout {
   const uint32_t* box_begin = nullptr;  // [num_box_groups + 1]
 };
 
-// Box groups gather consecutive groups until they hold this many spheres
-// (robots_benchmark, BM_PandaCageOnly_Simd: see README "Kernels"), and are
-// at most kMaxBoxGroups.
-inline constexpr std::size_t kBoxGroupSpheres = 12;
+// At most this many box groups (robot_model.cc says how they are chosen).
 inline constexpr std::size_t kMaxBoxGroups = 16;
 
 class RobotModel {
