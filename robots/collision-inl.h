@@ -111,7 +111,12 @@ HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std:
     }
   }
   if (nr == 0) return MB::None();
-  {
+  // Filtering the columns costs nb tests and saves nr per column dropped:
+  // with one or two rows left, testing them against every column is cheaper
+  // (a Panda's forearm row against its hand's 18 spheres, the common case).
+  if (nr <= 2) {
+    for (uint32_t j = b0; j < b1; ++j) cols[nc++] = j;
+  } else {
     const std::size_t og = ga * kBatchWidth;
     const FB cx = FB::Load(a.gx() + og), cy = FB::Load(a.gy() + og), cz = FB::Load(a.gz() + og);
     for (uint32_t j = b0; j < b1; ++j) {
