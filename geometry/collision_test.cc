@@ -356,15 +356,22 @@ void TestExactlyTouching() {
   ASSERT_TRUE(env.AddCuboid({Pose::FromTranslation({12, 0, 0}), {0.5f, 0.25f, 0.25f}}).ok());
   // Query radius 5/16; offsets from the surfaces are (3, 4)/16 or 5/16.
   const float r = 0.3125f;
-  const Lanes q{// sphere, capsule side, cylinder side, cylinder rim, cuboid face,
-                // cuboid edge, capsule end, cuboid y face
-                {0.8125f, 4.8125f, 8.0f, 8.6875f, 12.8125f, 12.6875f, 4.0f, 12.0f},
-                {0, 0, 0.8125f, 0, 0, 0, 0, 0.5625f},
-                {0, 0.5f, 0, 1.25f, 0, 0.5f, 1.8125f, 0}};
+  // sphere, capsule side, cylinder side, cylinder rim, cuboid face, cuboid
+  // edge, capsule end, cuboid y face; repeated over wider batches.
+  const float cx[8] = {0.8125f, 4.8125f, 8.0f, 8.6875f, 12.8125f, 12.6875f, 4.0f, 12.0f};
+  const float cy[8] = {0, 0, 0.8125f, 0, 0, 0, 0, 0.5625f};
+  const float cz[8] = {0, 0.5f, 0, 1.25f, 0, 0.5f, 1.8125f, 0};
+  Lanes q;
+  for (std::size_t i = 0; i < kW; ++i) {
+    q.x[i] = cx[i % 8];
+    q.y[i] = cy[i % 8];
+    q.z[i] = cz[i % 8];
+  }
+  const uint32_t all = (1u << kW) - 1u;  // every lane
   const EnvironmentView v = env.view();
-  EXPECT_EQ(SphereLanesVsEnvironmentBitsScalar(q.x, q.y, q.z, r, v), 0xFFu);
-  EXPECT_EQ(SphereLanesVsEnvironmentBits(q.x, q.y, q.z, r, v), 0xFFu);
-  EXPECT_EQ(SphereVsEnvironment(FB::Load(q.x), FB::Load(q.y), FB::Load(q.z), r, v).Bits(), 0xFFu);
+  EXPECT_EQ(SphereLanesVsEnvironmentBitsScalar(q.x, q.y, q.z, r, v), all);
+  EXPECT_EQ(SphereLanesVsEnvironmentBits(q.x, q.y, q.z, r, v), all);
+  EXPECT_EQ(SphereVsEnvironment(FB::Load(q.x), FB::Load(q.y), FB::Load(q.z), r, v).Bits(), all);
   // A hair smaller, nothing touches.
   const float r_less = r - 1e-6f;
   EXPECT_EQ(SphereLanesVsEnvironmentBitsScalar(q.x, q.y, q.z, r_less, v), 0u);

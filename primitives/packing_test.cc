@@ -40,19 +40,25 @@ TEST(PackingTest, EveryTimestepOnceForManyLengths) {
 }
 
 TEST(PackingTest, RakeMatchesThePaper) {
-  // t_max = 20: num_batches = 3; batch 1 holds 1, 4, 7, ..., 19, then pads.
+  // t_max = 20 at the paper's W = 8: num_batches = 3; batch 1 holds 1, 4, 7,
+  // ..., 19, then pads (at W = 16: 2 batches, batch 1 holds 1, 3, ..., 19).
+  const std::size_t nb = NumBatches(20);
+  ASSERT_EQ(nb, (20 + kW - 1) / kW);
   const BatchTimesteps bt = PackTimesteps(Packing::kRake, 1, 20);
-  const std::size_t expected[] = {1, 4, 7, 10, 13, 16, 19};
-  for (std::size_t lane = 0; lane < 7; ++lane) EXPECT_EQ(bt.t[lane], expected[lane]);
-  EXPECT_EQ(bt.real_lanes, 7u);
-  EXPECT_EQ(bt.t[7], 1u);
+  std::size_t lane = 0;
+  for (std::size_t t = 1; t < 20; t += nb, ++lane) EXPECT_EQ(bt.t[lane], t) << "lane " << lane;
+  EXPECT_EQ(bt.real_lanes, lane);
+  if (kW == 8) EXPECT_EQ(bt.real_lanes, 7u);
+  for (; lane < kW; ++lane) EXPECT_EQ(bt.t[lane], 1u);
 }
 
 TEST(PackingTest, LinearIsConsecutive) {
-  const BatchTimesteps bt = PackTimesteps(Packing::kLinear, 2, 20);
-  for (std::size_t lane = 0; lane < 4; ++lane) EXPECT_EQ(bt.t[lane], 16 + lane);
-  EXPECT_EQ(bt.real_lanes, 4u);
-  for (std::size_t lane = 4; lane < kW; ++lane) EXPECT_EQ(bt.t[lane], 19u);
+  // The last batch of 20 timesteps: 16..19 at W = 8 (batch 2) and W = 16 (batch 1).
+  const std::size_t last = NumBatches(20) - 1, start = last * kW;
+  const BatchTimesteps bt = PackTimesteps(Packing::kLinear, last, 20);
+  for (std::size_t lane = 0; lane < 20 - start; ++lane) EXPECT_EQ(bt.t[lane], start + lane);
+  EXPECT_EQ(bt.real_lanes, 20 - start);
+  for (std::size_t lane = 20 - start; lane < kW; ++lane) EXPECT_EQ(bt.t[lane], 19u);
 }
 
 TEST(PackingTest, GathersStructureOfArrays) {

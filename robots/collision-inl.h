@@ -74,6 +74,26 @@ inline constexpr float kBoxPad = 1e-5f;
 // test and in the scalar reference.
 inline constexpr float kSphereCullPad = 1e-4f;
 
+// The spheres [begin, end) of batch s that some lane has touching the bound
+// of group g of batch o, into idx; returns how many.
+HWY_INLINE uint32_t NearBound(const RobotLayout& Ls, const SphereBatch& s, uint32_t begin,
+                              uint32_t end, const RobotLayout& Lo, const SphereBatch& o,
+                              std::size_t g, uint32_t* idx) {
+  const std::size_t og = g * kBatchWidth;
+  const FB cx = FB::Load(o.gx() + og), cy = FB::Load(o.gy() + og), cz = FB::Load(o.gz() + og);
+  uint32_t n = 0;
+  for (uint32_t i = begin; i < end; ++i) {
+    const std::size_t os = i * kBatchWidth;
+    idx[n] = i;  // kept iff not apart in every lane (no branch)
+    n += Apart(FB::Load(s.x() + os), FB::Load(s.y() + os), FB::Load(s.z() + os), cx, cy, cz,
+               FB::Broadcast(Ls.sphere_radius[i] + Lo.group_radius[g]))
+                 .AllTrue()
+             ? 0
+             : 1;
+  }
+  return n;
+}
+
 // Lanes where some sphere of group ga (of batch a) overlaps or touches some
 // sphere of group gb (of batch b). Exact (the sphere tests are
 // geometry's); the culling inside only skips spheres that are apart from
@@ -86,48 +106,23 @@ HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std:
   const uint32_t a0 = La.group_begin[ga], a1 = La.group_begin[ga + 1];
   const uint32_t b0 = Lb.group_begin[gb], b1 = Lb.group_begin[gb + 1];
   const uint32_t na = a1 - a0, nb = b1 - b0;
-  if (na * nb < kFilterMinPairs) {
-    return SphereSetsOverlap(a.Spheres(La, a0, a1), b.Spheres(Lb, b0, b1), early_exit);
-  }
-  // Sphere indices near the other bound; a group holds at most kMaxNear
-  // spheres worth filtering this way (larger ones are tested whole).
+  // Small pairs are tested whole, and so are groups of more than kMaxNear
+  // spheres (the index lists below live on the stack).
   constexpr uint32_t kMaxNear = 64;
-  if (na > kMaxNear || nb > kMaxNear) {
+  if (na * nb < kFilterMinPairs || na > kMaxNear || nb > kMaxNear) {
     return SphereSetsOverlap(a.Spheres(La, a0, a1), b.Spheres(Lb, b0, b1), early_exit);
   }
   uint32_t rows[kMaxNear], cols[kMaxNear];
-  uint32_t nr = 0, nc = 0;
-  {
-    const std::size_t og = gb * kBatchWidth;
-    const FB cx = FB::Load(b.gx() + og), cy = FB::Load(b.gy() + og), cz = FB::Load(b.gz() + og);
-    for (uint32_t i = a0; i < a1; ++i) {
-      const std::size_t o = i * kBatchWidth;
-      rows[nr] = i;
-      nr += Apart(FB::Load(a.x() + o), FB::Load(a.y() + o), FB::Load(a.z() + o), cx, cy, cz,
-                  FB::Broadcast(La.sphere_radius[i] + Lb.group_radius[gb]))
-                    .AllTrue()
-                ? 0
-                : 1;
-    }
-  }
+  const uint32_t nr = NearBound(La, a, a0, a1, Lb, b, gb, rows);
   if (nr == 0) return MB::None();
   // Filtering the columns costs nb tests and saves nr per column dropped:
   // with one or two rows left, testing them against every column is cheaper
   // (a Panda's forearm row against its hand's 18 spheres, the common case).
+  uint32_t nc = 0;
   if (nr <= 2) {
     for (uint32_t j = b0; j < b1; ++j) cols[nc++] = j;
   } else {
-    const std::size_t og = ga * kBatchWidth;
-    const FB cx = FB::Load(a.gx() + og), cy = FB::Load(a.gy() + og), cz = FB::Load(a.gz() + og);
-    for (uint32_t j = b0; j < b1; ++j) {
-      const std::size_t o = j * kBatchWidth;
-      cols[nc] = j;
-      nc += Apart(FB::Load(b.x() + o), FB::Load(b.y() + o), FB::Load(b.z() + o), cx, cy, cz,
-                  FB::Broadcast(Lb.sphere_radius[j] + La.group_radius[ga]))
-                    .AllTrue()
-                ? 0
-                : 1;
-    }
+    nc = NearBound(Lb, b, b0, b1, La, a, ga, cols);
   }
   // The same tests, in the same order, as SphereSetsOverlap on the kept
   // spheres (the others are apart from every sphere of the other group).

@@ -57,7 +57,8 @@ TEST(RobotModelTest, ConfigurationChecksNameTheValue) {
   EXPECT_TRUE(Contains(s, "lane 3")) << s;
   EXPECT_TRUE(Contains(s, "-9")) << s;
   batch.pop_back();
-  EXPECT_TRUE(Contains(disc.CheckBatch(batch), "expected 2 x 8")) << disc.CheckBatch(batch);
+  EXPECT_TRUE(Contains(disc.CheckBatch(batch), "expected 2 x " + std::to_string(kBatchWidth)))
+      << disc.CheckBatch(batch);
 }
 
 TEST(RobotModelTest, CheckedKinematicsRejectBadInput) {
