@@ -1,7 +1,9 @@
-// Per-target robot collision kernels with hierarchical culling: whole-robot
-// bounding sphere per lane (robot pairs, and per obstacle for the
-// environment), then group bounding spheres, then
-// the group's spheres (geometry/collision-inl.h does the sphere tests).
+// Per-target robot collision kernels with hierarchical culling. Self and
+// robot pairs: whole-robot bounds per lane (robot pairs), group bounds, then
+// each group's spheres near the other group's bound (GroupPairOverlap).
+// Environment: per-lane boxes of the robot and of its box groups against
+// each obstacle's box, then group bounds and spheres by square-root-free
+// tests, then the exact sphere tests (geometry/collision-inl.h).
 //
 // Include inside a Highway per-target section; dispatched entry points are
 // in robots/collision.h.
@@ -9,8 +11,10 @@
 //   const MaskBatch<> hit = hn::RobotVsEnvironmentKernel(layout, spheres_B, env_B, false);
 //
 // Culling never changes an answer: every sphere lies inside its group bound
-// with a margin (kGroupBoundPad of robots/robot_loader.h), and every group
-// bound inside the lane bound, so a lane whose bounds are apart has no overlapping spheres there.
+// with a margin (kGroupBoundPad of robots/robot_loader.h), every group bound
+// inside the lane bound and the lane boxes, and every cheap test errs
+// towards "touching" by far more than float rounding, so a lane called
+// apart has no overlapping spheres there.
 // The masks are therefore those of the brute-force tests, bit for bit
 // (collision_test.cc checks this against the scalar brute force on every
 // target). Centres must be finite (the API boundary checks configurations).
@@ -265,12 +269,36 @@ HWY_INLINE MB BoxesApart(const FB* lo, const FB* hi, const float* m, const float
   return apart;
 }
 
-// Obstacle by obstacle: skipped if its box misses every lane's box of the
-// group bounds (lo, hi); else every group bound against it, and the members
-// of the groups whose bound some lane touches against it alone, first by
-// the cheap test (radius widened by the bound margin, so a sphere it calls
-// apart is apart in the exact test too), then exactly. Returns true when
-// done.
+// Lanes where a sphere of group g touches obstacle i: the group bound by the
+// cheap test, then its spheres by the cheap test (radius widened by a
+// margin, so a sphere it calls apart is apart in the exact test too), then
+// exactly.
+template <class Obstacles>
+HWY_INLINE MB GroupVsObstacle(const RobotLayout& L, const SphereBatch& s, std::size_t g,
+                              const Obstacles& all, std::size_t i) {
+  const std::size_t o = g * kBatchWidth;
+  if (CullApart(FB::Load(s.gx() + o), FB::Load(s.gy() + o), FB::Load(s.gz() + o),
+                L.group_radius[g], all, i)
+          .AllTrue()) {
+    return MB::None();
+  }
+  const uint32_t k0 = L.group_begin[g], k1 = L.group_begin[g + 1];
+  MB culled = MB::All();
+  for (uint32_t k = k0; k < k1; ++k) {
+    const std::size_t ok = k * kBatchWidth;
+    culled &= CullApart(FB::Load(s.x() + ok), FB::Load(s.y() + ok), FB::Load(s.z() + ok),
+                        L.sphere_radius[k] + kSphereCullPad, all, i);
+  }
+  if (culled.AllTrue()) return MB::None();
+  MB apart = MB::All();
+  for (uint32_t k = k0; k < k1; ++k) {
+    const std::size_t ok = k * kBatchWidth;
+    apart &= ExactApart(FB::Load(s.x() + ok), FB::Load(s.y() + ok), FB::Load(s.z() + ok),
+                        L.sphere_radius[k], all, i);
+  }
+  return ~apart;
+}
+
 // Per-lane boxes: [0] the whole robot's, [1 + k] box group k's.
 struct LaneBoxes {
   FB lo[1 + kMaxBoxGroups][3], hi[1 + kMaxBoxGroups][3];
@@ -296,45 +324,26 @@ HWY_INLINE void ComputeLaneBoxes(const RobotLayout& L, const SphereBatch& s, Lan
   }
 }
 
+// Obstacle by obstacle: skipped if its box misses every lane's box of the
+// robot; else box group by box group (skipped likewise), and their groups
+// (GroupVsObstacle). Returns true when done.
 template <class Obstacles>
 HWY_INLINE bool AccumulateObstacles(const RobotLayout& L, const SphereBatch& s,
                                     const LaneBoxes& boxes, const Obstacles& all, bool early_exit,
                                     MB& hit) {
-  const float* gx = s.gx();
-  const float* gy = s.gy();
-  const float* gz = s.gz();
   for (std::size_t i = 0; i < all.count; ++i) {
     float m[3], e[3];
     ObstacleBox(all, i, m, e);
     if (BoxesApart(boxes.lo[0], boxes.hi[0], m, e).AllTrue()) continue;
     for (std::size_t bg = 0; bg < L.num_box_groups; ++bg) {
-    if (L.num_box_groups > 1 && BoxesApart(boxes.lo[1 + bg], boxes.hi[1 + bg], m, e).AllTrue()) {
-      continue;
-    }
-    for (std::size_t g = L.box_begin[bg]; g < L.box_begin[bg + 1]; ++g) {
-      const std::size_t o = g * kBatchWidth;
-      if (CullApart(FB::Load(gx + o), FB::Load(gy + o), FB::Load(gz + o), L.group_radius[g], all,
-                    i)
-              .AllTrue()) {
+      if (L.num_box_groups > 1 &&
+          BoxesApart(boxes.lo[1 + bg], boxes.hi[1 + bg], m, e).AllTrue()) {
         continue;
       }
-      const uint32_t k0 = L.group_begin[g], k1 = L.group_begin[g + 1];
-      MB culled = MB::All();
-      for (uint32_t k = k0; k < k1; ++k) {
-        const std::size_t ok = k * kBatchWidth;
-        culled &= CullApart(FB::Load(s.x() + ok), FB::Load(s.y() + ok), FB::Load(s.z() + ok),
-                            L.sphere_radius[k] + kSphereCullPad, all, i);
+      for (std::size_t g = L.box_begin[bg]; g < L.box_begin[bg + 1]; ++g) {
+        hit |= GroupVsObstacle(L, s, g, all, i);
+        if (Done(hit, early_exit)) return true;
       }
-      if (culled.AllTrue()) continue;
-      MB apart = MB::All();
-      for (uint32_t k = k0; k < k1; ++k) {
-        const std::size_t ok = k * kBatchWidth;
-        apart &= ExactApart(FB::Load(s.x() + ok), FB::Load(s.y() + ok), FB::Load(s.z() + ok),
-                            L.sphere_radius[k], all, i);
-      }
-      hit |= ~apart;
-      if (Done(hit, early_exit)) return true;
-    }
     }
   }
   return false;

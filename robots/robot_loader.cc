@@ -231,7 +231,9 @@ SphereGroup BoundSpheres(const std::vector<LinkSphere>& s, uint32_t begin, uint3
 std::vector<std::vector<LinkSphere>> SplitSpheres(std::vector<LinkSphere> s, int max_spheres) {
   if (max_spheres <= 0 || static_cast<int>(s.size()) <= max_spheres) return {std::move(s)};
   float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
-  auto coord = [](const LinkSphere& x, int k) { return k == 0 ? x.p_F.x : k == 1 ? x.p_F.y : x.p_F.z; };
+  auto coord = [](const LinkSphere& x, int k) {
+    return k == 0 ? x.p_F.x : k == 1 ? x.p_F.y : x.p_F.z;
+  };
   for (const LinkSphere& x : s) {
     for (int k = 0; k < 3; ++k) {
       lo[k] = std::min(lo[k], coord(x, k));

@@ -23,9 +23,10 @@
 //    collision elements there are ignored), in groups of near spheres on
 //    one link (at most RobotFiles::max_group_spheres each), each with a
 //    bounding sphere computed here (kGroupBoundPad).
-//  * Self-collision pairs: every group pair of every pair of links with spheres that are not
-//    adjacent, not on one rigid body and not disabled by the SRDF; never
-//    pruned by how often a sphere model's spheres overlap. A rigid body is
+//  * Self-collision pairs: the group pairs of every pair of links with
+//    spheres that are not adjacent, not on one rigid body and not disabled
+//    by the SRDF; never pruned by how often a sphere model's spheres
+//    overlap. A rigid body is
 //    a set of links joined by joints that do not move (they never move
 //    relative to each other); two links are adjacent when one joint joins
 //    their bodies, or when one is the other's nearest ancestor with spheres.
