@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <utility>
 
 #include "absl/strings/str_format.h"
@@ -10,7 +12,52 @@ namespace vamrmp {
 
 RobotPath::RobotPath(int dimension) : dimension_(dimension) {}
 
-absl::StatusOr<RobotPath> RobotPath::FromStates(int dimension, std::vector<float> states) {
+RobotPath::RobotPath(const RobotPath& other)
+    : dimension_(other.dimension_), states_(other.states_), view_(other.view_) {
+  if (view_) {
+    data_ = other.data_;
+    count_ = other.count_;
+  } else {
+    Sync();
+  }
+}
+
+RobotPath::RobotPath(RobotPath&& other) noexcept
+    : dimension_(other.dimension_), states_(std::move(other.states_)), view_(other.view_) {
+  if (view_) {
+    data_ = other.data_;
+    count_ = other.count_;
+  } else {
+    Sync();
+  }
+  other.states_.clear();
+  other.view_ = false;
+  other.Sync();
+}
+
+RobotPath& RobotPath::operator=(const RobotPath& other) {
+  if (this != &other) *this = RobotPath(other);
+  return *this;
+}
+
+RobotPath& RobotPath::operator=(RobotPath&& other) noexcept {
+  if (this == &other) return *this;
+  dimension_ = other.dimension_;
+  states_ = std::move(other.states_);
+  view_ = other.view_;
+  if (view_) {
+    data_ = other.data_;
+    count_ = other.count_;
+  } else {
+    Sync();
+  }
+  other.states_.clear();
+  other.view_ = false;
+  other.Sync();
+  return *this;
+}
+
+absl::Status RobotPath::CheckStates(int dimension, absl::Span<const float> states) {
   if (dimension <= 0) {
     return absl::InvalidArgumentError(absl::StrFormat("path dimension must be positive, got %d",
                                                       dimension));
@@ -27,14 +74,46 @@ absl::StatusOr<RobotPath> RobotPath::FromStates(int dimension, std::vector<float
           "path state %d, coordinate %d is %f", k / dimension, k % dimension, states[k]));
     }
   }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<RobotPath> RobotPath::FromStates(int dimension, std::vector<float> states) {
+  if (absl::Status s = CheckStates(dimension, states); !s.ok()) return s;
   RobotPath path(dimension);
   path.states_ = std::move(states);
+  path.Sync();
   return path;
 }
 
-void RobotPath::Append(const float* q) { states_.insert(states_.end(), q, q + dimension_); }
+RobotPath RobotPath::View(int dimension, absl::Span<const float> states) {
+  // An internal invariant, not user input: the caller checked the shape.
+  if (dimension <= 0 || states.size() % static_cast<std::size_t>(dimension) != 0) {
+    std::fprintf(stderr, "RobotPath::View: %zu values do not make states of dimension %d\n",
+                 states.size(), dimension);
+    std::abort();
+  }
+  RobotPath path(dimension);
+  path.view_ = true;
+  path.data_ = states.data();
+  path.count_ = states.size();
+  return path;
+}
+
+void RobotPath::Own() {
+  if (!view_) return;
+  states_.assign(data_, data_ + count_);
+  view_ = false;
+  Sync();
+}
+
+void RobotPath::Append(const float* q) {
+  Own();
+  states_.insert(states_.end(), q, q + dimension_);
+  Sync();
+}
 
 void RobotPath::AppendMotion(const float* q_b, int timesteps) {
+  Own();
   const std::size_t first = states_.size();
   states_.resize(first + static_cast<std::size_t>(timesteps) * dimension_);
   const float* a = states_.data() + first - dimension_;
@@ -46,9 +125,11 @@ void RobotPath::AppendMotion(const float* q_b, int timesteps) {
   }
   // The last state is q_b exactly, not q_a + 1.0 * (q_b - q_a).
   std::copy(q_b, q_b + dimension_, out);
+  Sync();
 }
 
 void RobotPath::AssignMotion(const float* q_a, const float* q_b, int timesteps) {
+  view_ = false;  // the view's states are dropped, not copied
   states_.clear();
   states_.reserve(static_cast<std::size_t>(timesteps + 1) * dimension_);
   states_.insert(states_.end(), q_a, q_a + dimension_);
@@ -57,7 +138,27 @@ void RobotPath::AssignMotion(const float* q_a, const float* q_b, int timesteps) 
 
 void RobotPath::AppendPath(const RobotPath& other, std::size_t first) {
   if (first >= other.size()) return;
-  states_.insert(states_.end(), other.states_.begin() + first * dimension_, other.states_.end());
+  Own();
+  states_.insert(states_.end(), other.data_ + first * dimension_, other.data_ + other.count_);
+  Sync();
+}
+
+void RobotPath::Clear() {
+  view_ = false;
+  states_.clear();
+  Sync();
+}
+
+void RobotPath::Reserve(std::size_t timesteps) {
+  Own();
+  states_.reserve(timesteps * dimension_);
+  Sync();
+}
+
+void RobotPath::Resize(std::size_t timesteps) {
+  Own();
+  states_.resize(timesteps * dimension_);
+  Sync();
 }
 
 int MotionTimesteps(absl::Span<const float> q_a, absl::Span<const float> q_b) {

@@ -35,19 +35,38 @@ class RobotPath {
   // Fails on a non-positive dimension, a size that is not a multiple of it,
   // no states at all, or a non-finite value (naming where it is).
   static absl::StatusOr<RobotPath> FromStates(int dimension, std::vector<float> states);
+  // The checks of FromStates, on states that stay where they are.
+  static absl::Status CheckStates(int dimension, absl::Span<const float> states);
+
+  // A path that reads `states` (timestep-major, as FromStates) in place,
+  // neither copied nor checked: for callers that already hold the states in
+  // an array of their own (the Python module validates numpy arrays without
+  // copying them). The caller keeps the states alive and unchanged while the
+  // path, or any copy of it, is in use, and checks them first (CheckStates,
+  // or bounds checks that also reject non-finite values). Requires
+  // dimension > 0 and states.size() a multiple of it. A mutating call on a
+  // view first copies its states into storage of its own.
+  static RobotPath View(int dimension, absl::Span<const float> states);
+
+  RobotPath(const RobotPath& other);
+  RobotPath(RobotPath&& other) noexcept;
+  RobotPath& operator=(const RobotPath& other);
+  RobotPath& operator=(RobotPath&& other) noexcept;
 
   int dimension() const { return dimension_; }
   // Number of timesteps (states).
-  std::size_t size() const { return states_.size() / dimension_; }
-  bool empty() const { return states_.empty(); }
+  std::size_t size() const { return count_ / dimension_; }
+  bool empty() const { return count_ == 0; }
+  // True iff the states are someone else's (View).
+  bool is_view() const { return view_; }
 
   // The state at timestep t, padded: t >= size() gives the last state.
   // Requires !empty().
   const float* StateAt(std::size_t t) const {
     const std::size_t n = size();
-    return states_.data() + (t < n ? t : n - 1) * dimension_;
+    return data_ + (t < n ? t : n - 1) * dimension_;
   }
-  absl::Span<const float> states() const { return states_; }
+  absl::Span<const float> states() const { return absl::MakeConstSpan(data_, count_); }
 
   // Appends one state (dimension() floats). Not validated: used by planners
   // on states they produced; use FromStates for user input.
@@ -67,18 +86,34 @@ class RobotPath {
   void AppendPath(const RobotPath& other, std::size_t first = 0);
 
   // Removes every state (keeps the capacity and the dimension).
-  void Clear() { states_.clear(); }
+  void Clear();
   // Room for `timesteps` states without reallocating.
-  void Reserve(std::size_t timesteps) { states_.reserve(timesteps * dimension_); }
+  void Reserve(std::size_t timesteps);
   // Exactly `timesteps` states: extra ones dropped, new ones zero (to be
   // written through MutableStateAt). One allocation at most.
-  void Resize(std::size_t timesteps) { states_.resize(timesteps * dimension_); }
+  void Resize(std::size_t timesteps);
   // Writable state t < size() (not padded).
-  float* MutableStateAt(std::size_t t) { return states_.data() + t * dimension_; }
+  float* MutableStateAt(std::size_t t) {
+    if (view_) Own();
+    return states_.data() + t * dimension_;
+  }
 
  private:
+  // A view's states copied into states_ (no-op for an owning path).
+  void Own();
+  // data_ and count_ after states_ changed.
+  void Sync() {
+    data_ = states_.data();
+    count_ = states_.size();
+  }
+
   int dimension_;
-  std::vector<float> states_;
+  std::vector<float> states_;  // unused by a view
+  // The states read: states_'s, or a view's. Kept in step with states_ so
+  // the accessors have no branch.
+  const float* data_ = nullptr;
+  std::size_t count_ = 0;
+  bool view_ = false;
 };
 
 // One path per robot, in team order.

@@ -79,6 +79,73 @@ TEST(RobotPathTest, PadsWithTheLastState) {
   EXPECT_EQ(p->StateAt(100)[1], 4) << "a robot that arrived stays";
 }
 
+TEST(RobotPathTest, AViewReadsTheStatesInPlace) {
+  std::vector<float> states = {1, 2, 3, 4, 5, 6};
+  const RobotPath view = RobotPath::View(2, states);
+  EXPECT_TRUE(view.is_view());
+  EXPECT_EQ(view.size(), 3u);
+  EXPECT_EQ(view.states().data(), states.data()) << "not copied";
+  EXPECT_EQ(view.StateAt(1), states.data() + 2);
+  EXPECT_EQ(view.StateAt(9)[1], 6) << "padded like an owning path";
+  states[5] = 60;  // the caller's storage is what the view reads
+  EXPECT_EQ(view.StateAt(2)[1], 60);
+
+  RobotPath copy = view;
+  EXPECT_TRUE(copy.is_view());
+  EXPECT_EQ(copy.states().data(), states.data());
+  RobotPath moved = std::move(copy);
+  EXPECT_EQ(moved.states().data(), states.data());
+  EXPECT_TRUE(copy.empty()) << "a moved-from path is empty";  // NOLINT(bugprone-use-after-move)
+}
+
+TEST(RobotPathTest, MutatingAViewCopiesItFirst) {
+  const std::vector<float> states = {1, 2, 3, 4};
+  const std::vector<float> q = {7, 8};
+  RobotPath p = RobotPath::View(2, states);
+  p.Append(q.data());
+  EXPECT_FALSE(p.is_view());
+  EXPECT_EQ(std::vector<float>(p.states().begin(), p.states().end()),
+            (std::vector<float>{1, 2, 3, 4, 7, 8}));
+  EXPECT_EQ(states, (std::vector<float>{1, 2, 3, 4})) << "the viewed states are untouched";
+
+  RobotPath w = RobotPath::View(2, states);
+  w.MutableStateAt(0)[0] = -1;
+  EXPECT_EQ(w.StateAt(0)[0], -1);
+  EXPECT_EQ(w.StateAt(1)[1], 4);
+  EXPECT_EQ(states[0], 1);
+
+  RobotPath r = RobotPath::View(2, states);
+  r.Resize(1);
+  EXPECT_EQ(r.size(), 1u);
+  EXPECT_EQ(r.StateAt(0)[1], 2);
+  RobotPath c = RobotPath::View(2, states);
+  c.Clear();
+  EXPECT_TRUE(c.empty());
+  EXPECT_FALSE(c.is_view());
+}
+
+TEST(RobotPathTest, OwningCopiesAreIndependent) {
+  absl::StatusOr<RobotPath> p = RobotPath::FromStates(1, {1, 2});
+  ASSERT_TRUE(p.ok());
+  RobotPath copy = *p;
+  copy.MutableStateAt(0)[0] = 5;
+  EXPECT_EQ(p->StateAt(0)[0], 1);
+  EXPECT_NE(copy.states().data(), p->states().data());
+  RobotPath assigned(1);
+  assigned = copy;
+  EXPECT_EQ(assigned.StateAt(0)[0], 5);
+  EXPECT_FALSE(assigned.is_view());
+}
+
+TEST(RobotPathTest, CheckStatesIsFromStatesWithoutTheCopy) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const std::vector<float> bad = {1, 2, 3, nan};
+  EXPECT_EQ(RobotPath::CheckStates(2, bad).message(),
+            RobotPath::FromStates(2, bad).status().message());
+  EXPECT_THAT(RobotPath::CheckStates(2, bad).message(), HasSubstr("state 1, coordinate 1"));
+  EXPECT_TRUE(RobotPath::CheckStates(2, std::vector<float>{1, 2}).ok());
+}
+
 TEST(RobotPathTest, RejectsBadInput) {
   EXPECT_THAT(RobotPath::FromStates(0, {1}).status().message(), HasSubstr("dimension"));
   EXPECT_THAT(RobotPath::FromStates(2, {}).status().message(), HasSubstr("no states"));

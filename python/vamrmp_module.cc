@@ -19,6 +19,9 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -208,16 +211,69 @@ py::tuple PoseToTuple(const Pose& X) {
   return py::make_tuple(ToArray(R, {3, 3}), ToArray({t.x, t.y, t.z}, {3}));
 }
 
+// Joint bounds laid out for a branch-free check of a whole path: the
+// states' values are read in blocks of kBlock floats (one GCC vector)
+// against the bounds of their joints, repeated over kBlock * dof values (a
+// whole number of states). Infinite bounds become +-FLT_MAX, so the same
+// comparisons reject infinities; NaN fails them all. The check reads every
+// value a caller passes, so its speed is the Python overhead on a motion
+// that fails early: it is vectorised by hand and compiled for AVX-512, AVX2
+// and baseline x86-64, chosen when the module loads (target_clones).
+constexpr std::size_t kBlock = 8;
+typedef float FloatBlock __attribute__((vector_size(kBlock * sizeof(float))));
+typedef std::int32_t MaskBlock __attribute__((vector_size(kBlock * sizeof(float))));
+
+struct ChunkBounds {
+  std::size_t dof = 0;
+  std::vector<float> lo, hi;  // kBlock * dof values: joint k % dof at k
+};
+
+ChunkBounds MakeChunkBounds(const RobotDescription& d) {
+  ChunkBounds b;
+  b.dof = d.dof();
+  for (std::size_t k = 0; k < kBlock * b.dof; ++k) {
+    b.lo.push_back(std::max(d.lower[k % b.dof], -std::numeric_limits<float>::max()));
+    b.hi.push_back(std::min(d.upper[k % b.dof], std::numeric_limits<float>::max()));
+  }
+  return b;
+}
+
+// True iff each of the n values at x (whole states, from a state's first
+// joint) is finite and inside its joint's bounds.
+__attribute__((target_clones("arch=x86-64-v3", "default"))) bool StatesInside(
+    const ChunkBounds& b, const float* x, std::size_t n) {
+  const std::size_t period = b.lo.size();  // kBlock states
+  MaskBlock outside = {};
+  std::size_t k = 0;
+  for (; k + period <= n; k += period) {
+    for (std::size_t j = 0; j < period; j += kBlock) {
+      FloatBlock v, lo, hi;  // memcpy: the arrays are only float-aligned
+      std::memcpy(&v, x + k + j, sizeof v);
+      std::memcpy(&lo, b.lo.data() + j, sizeof lo);
+      std::memcpy(&hi, b.hi.data() + j, sizeof hi);
+      outside |= ~((v >= lo) & (v <= hi));
+    }
+  }
+  std::int32_t any = 0;
+  for (std::size_t l = 0; l < kBlock; ++l) any |= outside[l];
+  for (std::size_t p = 0; k < n; ++k, ++p) {  // fewer than kBlock states left
+    any |= !(x[k] >= b.lo[p] && x[k] <= b.hi[p]);
+  }
+  return any == 0;
+}
+
 // A team and its validation backends, made on first use by name and kept
 // (a backend's scratch buffers are reused across calls; the GIL serialises
 // the calls, as a backend is not thread-safe).
 struct PyTeam {
   std::shared_ptr<const Team> team;
   std::map<std::string, std::unique_ptr<ValidationBackend>> backends;
-  // The paths of the last validate_motion / first_conflict call, refilled
-  // in place by the next one (RobotPath::Resize keeps the capacity), so a
-  // call allocates nothing once the paths fit.
+  // The views of the current validate_motion / first_conflict call's
+  // arrays (ScopedPathViews: empty between calls), and the arrays numpy
+  // converted for it; kept here so a call allocates nothing once they fit.
   PathSet scratch;
+  std::vector<py::object> keep_alive;
+  std::vector<ChunkBounds> bounds;  // per robot, see Bounds()
 
   ValidationBackend& Backend(const std::string& name) {
     auto it = backends.find(name);
@@ -234,81 +290,117 @@ struct PyTeam {
     }
   }
 
-  // User paths, one T x dof array per robot. The common case (a float32
-  // array of the robot's dimension) is copied into the RobotPath in one pass
-  // that also checks every value against the joint bounds (NaN fails the
-  // comparison too); only on a failure is the C++ check that names it run
-  // (RobotPath::FromStates for non-finite values, CheckConfiguration for
-  // bounds). Anything else (wrong dimension, no states, a list) goes
-  // through FromStates and ValidatePathSet for their messages.
-  PathSet ReadPaths(const py::handle& obj) const {
-    PathSet paths;
-    ReadPathsInto(obj, &paths);
-    return paths;
+  // The joint bounds of robot i as ChunkBounds (made on first use).
+  const ChunkBounds& Bounds(std::size_t i) {
+    if (bounds.size() != team->size()) {
+      bounds.clear();
+      for (std::size_t r = 0; r < team->size(); ++r) {
+        bounds.push_back(MakeChunkBounds(team->model(r).description()));
+      }
+    }
+    return bounds[i];
   }
 
-  // ReadPaths into `paths`, reusing the storage of the paths it holds.
-  void ReadPathsInto(const py::handle& obj, PathSet* out) const {
-    if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj)) {
-      throw py::type_error("paths: expected a list with one T x dof array per robot");
+  // User paths, one T x dof array per robot, as RobotPath views of the
+  // arrays (RobotPath::View: nothing is copied), valid while `obj` lives,
+  // i.e. during the call. A C-contiguous float32 array of the robot's
+  // dimension is viewed as it is; anything else numpy converts (a list, a
+  // strided view) is converted once and the result kept in `keep_alive`.
+  // Every state is checked against the joint bounds in one vectorised pass
+  // (which also rejects NaN and infinities); only on a failure does the C++
+  // check that names the value run (RobotPath::CheckStates for non-finite
+  // values, CheckConfiguration for bounds); check_states = false skips
+  // this pass for states the caller knows are good. A wrong shape gets
+  // ValidatePathSet's message. The caller clears `out` before `obj` goes.
+  void ViewPaths(const py::handle& obj, PathSet* out, bool check_states = true) {
+    if (!py::isinstance<py::list>(obj) && !py::isinstance<py::tuple>(obj)) {
+      if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj)) {
+        throw py::type_error("paths: expected a list with one T x dof array per robot");
+      }
     }
     const py::sequence seq = py::reinterpret_borrow<py::sequence>(obj);
+    const py::detail::npy_api& api = py::detail::npy_api::get();
     PathSet& paths = *out;
-    std::size_t n = 0;  // paths filled so far
-    auto slot = [&](int dim) -> RobotPath& {
-      if (n == paths.size()) paths.emplace_back(dim);
-      if (paths[n].dimension() != dim) paths[n] = RobotPath(dim);
-      return paths[n++];
-    };
-    for (std::size_t i = 0; i < seq.size(); ++i) {
-      const std::string what = absl::StrCat("path of robot ", i);
-      FloatInput in = ReadFloats(seq[i], what);
-      if (in.shape.size() != 2 || in.shape[1] == 0) {
-        throw py::value_error(
-            absl::StrCat(what, ": expected shape (T, dof), got shape ", ShapeString(in.shape)));
+    paths.clear();
+    keep_alive.clear();
+    const std::size_t n = seq.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const py::object item = seq[i];
+      const float* data = nullptr;
+      std::size_t T = 0, dim = 0;
+      const bool known_robot = i < team->size();
+      if (api.PyArray_Check_(item.ptr())) {
+        const py::detail::PyArray_Proxy* a = py::detail::array_proxy(item.ptr());
+        const py::detail::PyArrayDescr_Proxy* d = py::detail::array_descriptor_proxy(a->descr);
+        constexpr int kFlags = py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_ |
+                               py::detail::npy_api::NPY_ARRAY_ALIGNED_;
+        if (a->nd == 2 && d->type_num == py::detail::npy_api::NPY_FLOAT_ &&
+            (d->byteorder == '=' || d->byteorder == '<') && (a->flags & kFlags) == kFlags &&
+            known_robot && a->dimensions[1] == team->dimensions()[i] && a->dimensions[0] > 0) {
+          data = reinterpret_cast<const float*>(a->data);
+          T = static_cast<std::size_t>(a->dimensions[0]);
+          dim = static_cast<std::size_t>(a->dimensions[1]);
+        }
       }
-      const int dim = static_cast<int>(in.shape[1]);
-      if (i < team->size() && dim == team->dimensions()[i] && in.shape[0] > 0) {
-        CopyCheckedPath(static_cast<int>(i), in, &slot(dim));
-        continue;
+      if (data == nullptr) {  // the general case, with every error message
+        const std::string what = absl::StrCat("path of robot ", i);
+        FloatInput in = ReadFloats(item, what);
+        if (in.shape.size() != 2 || in.shape[1] == 0) {
+          throw py::value_error(
+              absl::StrCat(what, ": expected shape (T, dof), got shape ", ShapeString(in.shape)));
+        }
+        dim = static_cast<std::size_t>(in.shape[1]);
+        T = static_cast<std::size_t>(in.shape[0]);
+        if (absl::Status s = RobotPath::CheckStates(static_cast<int>(dim),
+                                                    absl::MakeConstSpan(in.data, in.size));
+            !s.ok()) {
+          throw py::value_error(absl::StrCat(what, ": ", s.message()));
+        }
+        data = in.data;
+        keep_alive.push_back(std::move(in.array));
       }
-      absl::StatusOr<RobotPath> p = RobotPath::FromStates(dim, in.values());
-      if (!p.ok()) throw py::value_error(absl::StrCat(what, ": ", p.status().message()));
-      slot(dim) = *std::move(p);
+      paths.push_back(RobotPath::View(static_cast<int>(dim), absl::MakeConstSpan(data, T * dim)));
+      if (check_states && known_robot && static_cast<int>(dim) == team->dimensions()[i]) {
+        CheckBounds(static_cast<int>(i), data, T);
+      }
     }
-    paths.resize(n, RobotPath(1));  // shrinks only
     Check(ValidatePathSet(paths, team->dimensions()));
   }
 
-  void CopyCheckedPath(int robot, const FloatInput& in, RobotPath* out) const {
-    const RobotDescription& d = team->model(robot).description();
-    const std::size_t dof = d.dof(), T = in.shape[0];
-    const float* lo = d.lower.data();
-    const float* hi = d.upper.data();
-    RobotPath& path = *out;
-    path.Resize(T);
-    const float* src = in.data;
-    for (std::size_t t = 0; t < T; ++t, src += dof) {
-      float* dst = path.MutableStateAt(t);
-      bool inside = true;
-      for (std::size_t j = 0; j < dof; ++j) {
-        dst[j] = src[j];
-        inside &= (src[j] >= lo[j]) & (src[j] <= hi[j]);
-      }
-      if (inside) continue;
-      // Earlier states passed, so a non-finite value here is the path's
-      // first one: FromStates names it with its index in the whole path.
-      const absl::StatusOr<RobotPath> finite =
-          RobotPath::FromStates(static_cast<int>(dof), in.values());
-      if (!finite.ok()) {
+  // Raises ValueError naming the first bad value of robot `robot`'s T
+  // states at `data`, if any.
+  void CheckBounds(int robot, const float* data, std::size_t T) {
+    const ChunkBounds& b = Bounds(static_cast<std::size_t>(robot));
+    if (StatesInside(b, data, T * b.dof)) return;
+    const absl::Span<const float> all = absl::MakeConstSpan(data, T * b.dof);
+    if (absl::Status s = RobotPath::CheckStates(static_cast<int>(b.dof), all); !s.ok()) {
+      throw py::value_error(absl::StrCat("path of robot ", robot, ": ", s.message()));
+    }
+    for (std::size_t t = 0; t < T; ++t) {
+      const absl::Status s = team->model(robot).CheckConfiguration(all.subspan(t * b.dof, b.dof));
+      if (!s.ok()) {
         throw py::value_error(
-            absl::StrCat("path of robot ", robot, ": ", finite.status().message()));
+            absl::StrCat("path of robot ", robot, ", timestep ", t, ": ", s.message()));
       }
-      const absl::Status s = team->model(robot).CheckConfiguration(absl::MakeConstSpan(src, dof));
-      throw py::value_error(
-          absl::StrCat("path of robot ", robot, ", timestep ", t, ": ", s.message()));
     }
   }
+};
+
+// The views ViewPaths made, dropped when the call returns (or throws), so
+// no RobotPath outlives the arrays it reads.
+class ScopedPathViews {
+ public:
+  ScopedPathViews(PyTeam& team, const py::handle& obj, bool check_states = true) : team_(team) {
+    team_.ViewPaths(obj, &team_.scratch, check_states);
+  }
+  ~ScopedPathViews() {
+    team_.scratch.clear();
+    team_.keep_alive.clear();
+  }
+  const PathSet& paths() const { return team_.scratch; }
+
+ private:
+  PyTeam& team_;
 };
 
 MvOptions ReadMvOptions(const std::string& order, const std::string& packing,
@@ -704,35 +796,42 @@ void DefineModule(py::module_& m) {
           "validate_motion",
           [](PyTeam& t, const py::handle& paths_obj, const std::string& backend,
              const std::string& order, const std::string& packing, bool check_environment,
-             bool early_termination, bool return_effort) -> py::object {
+             bool early_termination, bool return_effort, bool check_states) -> py::object {
             const MvOptions options =
                 ReadMvOptions(order, packing, check_environment, early_termination);
             ValidationBackend& b = t.Backend(backend);
-            t.ReadPathsInto(paths_obj, &t.scratch);
+            const ScopedPathViews views(t, paths_obj, check_states);
             Effort effort;
-            const bool valid = Unwrap(b.MotionValidation(t.scratch, options, &effort));
+            const bool valid = Unwrap(b.MotionValidation(views.paths(), options, &effort));
             if (!return_effort) return py::bool_(valid);
             return py::make_tuple(valid, effort.executed, effort.available);
           },
           py::arg("paths"), py::arg("backend") = "vamrmp", py::arg("order") = "combined",
           py::arg("packing") = "rake", py::arg("check_environment") = true,
           py::arg("early_termination") = true, py::arg("return_effort") = false,
+          py::arg("check_states") = true,
           "MotionValidation (Alg. 1) of one float32 path of shape (T_i, dof_i) per robot on the "
           "1/128 time grid (shorter paths are padded with their last state). True iff no robot "
           "hits the environment or itself (if check_environment) and no two robots collide at any "
           "timestep. order: 'combined' | 'hierarchical'; packing: 'rake' | 'linear'. With "
-          "return_effort, returns (valid, checks executed, checks available).")
+          "return_effort, returns (valid, checks executed, checks available). The arrays are read "
+          "in place (C-contiguous float32 ones are not copied). check_states: every value is "
+          "first checked against the joint bounds (NaN and infinities raise ValueError too); "
+          "that pass reads all T x dof values, the main cost of a motion that fails early. "
+          "check_states=False skips it, for states known to be good (from plan(), discretise() "
+          "or checked before): a bad value then gives an unspecified answer.")
       .def(
           "first_conflict",
-          [](PyTeam& t, const py::handle& paths_obj, const std::string& backend) {
+          [](PyTeam& t, const py::handle& paths_obj, const std::string& backend,
+             bool check_states) {
             ValidationBackend& b = t.Backend(backend);
-            t.ReadPathsInto(paths_obj, &t.scratch);
-            return Unwrap(b.FindFirstConflict(t.scratch));
+            const ScopedPathViews views(t, paths_obj, check_states);
+            return Unwrap(b.FindFirstConflict(views.paths()));
           },
-          py::arg("paths"), py::arg("backend") = "vamrmp",
+          py::arg("paths"), py::arg("backend") = "vamrmp", py::arg("check_states") = true,
           "FindFirstConflict (Alg. 2): the earliest robot-robot collision of the paths as a "
           "Conflict(t, robot_i, robot_j), ties to the lowest (i, j), or None. Obstacles are not "
-          "checked.")
+          "checked. Paths and check_states as for validate_motion.")
       .def(
           "discretise",
           [](const PyTeam& t, const py::handle& a, const py::handle& b) {
@@ -840,8 +939,9 @@ void DefineModule(py::module_& m) {
   m.def(
       "check_solution",
       [](const PyProblem& problem, const py::handle& paths_obj, const std::string& backend) {
-        const PathSet paths = problem.team->ReadPaths(paths_obj);
-        Check(CheckSolution(problem.ToCpp(), paths, problem.team->Backend(backend)));
+        ValidationBackend& b = problem.team->Backend(backend);
+        const ScopedPathViews views(*problem.team, paths_obj);
+        Check(CheckSolution(problem.ToCpp(), views.paths(), b));
         return true;
       },
       py::arg("problem"), py::arg("paths"), py::arg("backend") = "ss",

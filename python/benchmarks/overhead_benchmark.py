@@ -6,7 +6,11 @@ with the same timing method (experiments/timing.h: median over samples of
 calls lasting >= 20 us each; the fastest of --plan_repeats runs of each
 identical planning search), and prints a Markdown table of the ratios
 Python / C++. "C++ copy+MV" also builds the PathSet from arrays
-(RobotPath::FromStates), as a C++ caller holding its own states must:
+(RobotPath::FromStates), as a C++ caller holding its own states must. Python
+reads the arrays in place; by default it checks every value against the
+joint bounds first (one vectorised pass over all T x dof values, which is
+most of the cost of a motion that fails in its first batch); the
+"check_states=False" column skips that pass, as C++ trusts a PathSet:
 
     bazel run -c opt //python:overhead_benchmark -- --tasks=5 --plan_seeds=3
 
@@ -104,28 +108,36 @@ def main():
                 valid = team.validate_motion(paths, early_termination=early)
                 s = median_seconds(lambda: team.validate_motion(paths, early_termination=early),
                                    args.samples)
+                trusted = median_seconds(
+                    lambda: team.validate_motion(paths, early_termination=early,
+                                                 check_states=False), args.samples)
                 rows.append(dict(task=task_seed, motion=name, early_termination=early,
-                                 timesteps=max(len(p) for p in paths), valid=valid, seconds=s))
+                                 timesteps=max(len(p) for p in paths), valid=valid, seconds=s,
+                                 trusted=trusted))
 
     # MV: pair each Python row with its C++ row.
     cpp_mv = {(c["task"], c["motion"], c["early_termination"]): c for c in cpp if c["kind"] == "mv"}
     print(f"## Python overhead ({args.scenario}, {args.tasks} tasks, -c opt, median of "
           f"{args.samples} samples)\n")
     print("| task | motion | mode | timesteps | valid | C++ MV (us) | C++ copy+MV (us) "
-          "| Python (us) | Python / C++ MV | Python / C++ copy+MV |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    mv_ratios = []
+          "| Python (us) | Python / C++ MV | Python / C++ copy+MV "
+          "| Python, check_states=False (us) | its / C++ MV |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    mv_ratios, trusted_ratios = [], []
     for row in rows:
         c = cpp_mv[(row["task"], row["motion"], row["early_termination"])]
         if c["timesteps"] != row["timesteps"] or c["valid"] != row["valid"]:
             sys.exit(f"overhead_benchmark: C++ and Python motions differ: {c} vs {row}")
         ratio, ratio_copy = row["seconds"] / c["seconds"], row["seconds"] / c["seconds_with_copy"]
+        ratio_trusted = row["trusted"] / c["seconds"]
         if row["timesteps"] >= 100:
             mv_ratios.append(ratio)
+            trusted_ratios.append(ratio_trusted)
         mode = "early" if row["early_termination"] else "exhaustive"
         print(f"| {row['task']} | {row['motion']} | {mode} | {row['timesteps']} | {row['valid']} "
               f"| {c['seconds'] * 1e6:.2f} | {c['seconds_with_copy'] * 1e6:.2f} "
-              f"| {row['seconds'] * 1e6:.2f} | {ratio:.2f}x | {ratio_copy:.2f}x |")
+              f"| {row['seconds'] * 1e6:.2f} | {ratio:.2f}x | {ratio_copy:.2f}x "
+              f"| {row['trusted'] * 1e6:.2f} | {ratio_trusted:.2f}x |")
 
     cpp_plan = {(c["task"], c["seed"]): c for c in cpp if c["kind"] == "plan"}
     same_search = all(cpp_plan[k]["iterations"] == r.stats["iterations"]
@@ -139,9 +151,10 @@ def main():
     print(f"|---|---|---|")
     print(f"| {cpp_med * 1e3:.3f} | {py_med * 1e3:.3f} | {py_med / cpp_med:.3f} |")
     print()
-    worst = max(mv_ratios) if mv_ratios else float("nan")
-    print(f"MV target (<= 2x, motions of >= 100 timesteps): worst {worst:.2f}x, median "
-          f"{statistics.median(mv_ratios):.2f}x -> {'met' if worst <= 2 else 'NOT met'}")
+    for label, ratios in (("checked", mv_ratios), ("check_states=False", trusted_ratios)):
+        worst = max(ratios) if ratios else float("nan")
+        print(f"MV target, {label} (<= 2x, motions of >= 100 timesteps): worst {worst:.2f}x, "
+              f"median {statistics.median(ratios):.2f}x -> {'met' if worst <= 2 else 'NOT met'}")
     plan_ok = abs(py_med / cpp_med - 1) <= 0.10
     print(f"Planning target (within 10%): {py_med / cpp_med - 1:+.1%} -> "
           f"{'met' if plan_ok else 'NOT met'}")

@@ -173,6 +173,60 @@ def fmt(v):
     return f"{float(v):g}"
 
 
+class PathInputTest(unittest.TestCase):
+    """Paths are read in place when they are C-contiguous float32 arrays and
+    converted otherwise: the answers must not depend on which, nor on
+    check_states; bad values anywhere raise, even past an early collision."""
+
+    def setUp(self):
+        self.rng = np.random.default_rng(RNG_SEED + 1)
+        self.cage = vamrmp.scenario("cage-4")
+        self.team = self.cage.team
+        self.anchors = [self.cage.task(seed).start for seed in range(1, 4)]
+
+    def test_every_layout_gives_the_answers_of_the_scalar_backend(self):
+        answers = set()
+        for paths in random_motions(self.rng, self.team, 40, 0.6, self.anchors):
+            ss = self.team.validate_motion(paths, backend="ss")
+            ffc = self.team.first_conflict(paths, backend="ss")
+            fortran = [np.asfortranarray(p) for p in paths]
+            strided = [np.repeat(p, 2, axis=1)[:, ::2] for p in paths]
+            lists = [p.tolist() for p in paths]
+            for layout in (paths, fortran, strided, lists):
+                self.assertEqual(self.team.validate_motion(layout), ss)
+                self.assertEqual(self.team.first_conflict(layout), ffc)
+            self.assertEqual(self.team.validate_motion(paths, check_states=False), ss)
+            self.assertEqual(self.team.first_conflict(paths, check_states=False), ffc)
+            answers.add(ss)
+        self.assertEqual(answers, {True, False})
+
+    def test_a_bad_value_after_an_early_collision_still_raises(self):
+        problem = self.cage.task(2)
+        paths = [p.copy() for p in self.team.discretise(problem.start, problem.goal)]
+        self.assertFalse(self.team.validate_motion(paths))
+        _, executed, available = self.team.validate_motion(paths, return_effort=True)
+        self.assertLess(executed, available // 10, "the motion should fail early")
+        paths[2][-1, 6] = np.inf
+        with self.assertRaises(ValueError) as cm:
+            self.team.validate_motion(paths)
+        self.assertEqual(str(cm.exception),
+                         f"path of robot 2: path state {len(paths[2]) - 1}, coordinate 6 is inf")
+        paths[2][-1, 6] = paths[2][-2, 6]
+        paths[0][-2, 0] = self.team.robot(0).upper[0] + np.float32(1e-3)
+        with self.assertRaises(ValueError) as cm:
+            self.team.first_conflict(paths)
+        self.assertIn(f"path of robot 0, timestep {len(paths[0]) - 2}: ", str(cm.exception))
+
+    def test_the_arrays_are_not_changed(self):
+        problem = self.cage.task(1)
+        paths = self.team.discretise(problem.start, problem.goal)
+        before = [p.copy() for p in paths]
+        self.team.validate_motion(paths)
+        self.team.first_conflict(paths)
+        for p, q in zip(paths, before):
+            np.testing.assert_array_equal(p, q)
+
+
 class BadInputTest(unittest.TestCase):
     def setUp(self):
         self.team = vamrmp.scenario("cage-4").team
