@@ -46,13 +46,12 @@
 #include "primitives/path.h"
 #include "primitives/team.h"
 #include "primitives/validation_backend.h"
-#include "robots/kinematics.h"
 #include "robots/mount.h"
 #include "robots/panda.h"
 #include "robots/point_robots.h"
 #include "robots/robot_model.h"
-#include "robots/sphere_batch.h"
-#include "simd/width.h"
+#include "viewer/solution_page.h"
+#include "viewer/world_spheres.h"
 
 namespace py = pybind11;
 
@@ -735,28 +734,8 @@ void DefineModule(py::module_& m) {
               }
             }
             const std::size_t S = model.num_spheres();
-            std::vector<float> centers(n * S * 3);
-            SphereBatch spheres_B(model), spheres_W(model);
-            std::vector<float> q_soa(dof * kBatchWidth);
-            for (std::size_t k0 = 0; k0 < n; k0 += kBatchWidth) {
-              for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
-                const std::size_t k = std::min(k0 + lane, n - 1);  // pad with the last one
-                for (std::size_t j = 0; j < dof; ++j) {
-                  q_soa[j * kBatchWidth + lane] = in.data[k * dof + j];
-                }
-              }
-              ComputeSpheres(model, q_soa.data(), &spheres_B);
-              SpheresToWorld(model, mount, spheres_B, &spheres_W);
-              for (std::size_t lane = 0; lane < kBatchWidth && k0 + lane < n; ++lane) {
-                float* out = centers.data() + (k0 + lane) * S * 3;
-                for (std::size_t s = 0; s < S; ++s) {
-                  const Vector3 p = spheres_W.sphere(s, lane);
-                  out[3 * s] = p.x;
-                  out[3 * s + 1] = p.y;
-                  out[3 * s + 2] = p.z;
-                }
-              }
-            }
+            const std::vector<float> centers =
+                WorldSphereCenters(model, mount, absl::MakeConstSpan(in.data, n * dof));
             std::vector<py::ssize_t> shape = {(py::ssize_t)n, (py::ssize_t)S, 3};
             if (single) shape.erase(shape.begin());
             return py::make_tuple(ToArray(centers, shape),
@@ -948,6 +927,37 @@ void DefineModule(py::module_& m) {
       "Independent check of a solution (CheckSolution): endpoints, the 1/128 speed rule, bounds "
       "and exhaustive collision checks with `backend` (default the scalar 'ss'). Returns True, "
       "or raises ValueError saying what is wrong, where.");
+  m.def(
+      "save_html",
+      [](const std::string& file, const py::object& team_or_problem, const py::handle& paths_obj,
+         const std::string& title, const std::string& description) {
+        std::shared_ptr<PyTeam> team;
+        if (py::isinstance<PyProblem>(team_or_problem)) {
+          team = team_or_problem.cast<const PyProblem&>().team;
+        } else if (py::isinstance<PyTeam>(team_or_problem)) {
+          team = team_or_problem.cast<std::shared_ptr<PyTeam>>();
+        } else {
+          throw py::type_error("save_html: expected a Team or a Problem as the second argument");
+        }
+        SolutionPageOptions options;
+        options.title = title;
+        options.description = description;
+        const ScopedPathViews views(*team, paths_obj);
+        Check(WriteSolutionPage(file, team->team, views.paths(), options));
+        return file;
+      },
+      py::arg("file"), py::arg("team"), py::arg("paths"), py::arg("title") = "VA-MRMP solution",
+      py::arg("description") = "",
+      "Writes a self-contained HTML page of the paths (one (T_i, dof_i) float32 array per robot, "
+      "as validate_motion takes them, e.g. PlanResult.paths) to `file` and returns `file`. team: "
+      "a Team or a Problem. The page inlines three.js and opens from file:// with no server or "
+      "network: every robot drawn as its collision spheres in its own colour, the obstacles, a "
+      "timeline slider with play/pause, #frame=N in the URL, and the first robot-robot conflict "
+      "(first_conflict) of an invalid path set named, marked on the timeline and drawn red. "
+      "A browser without WebGL shows a message saying so. Example:\n\n"
+      "    vamrmp.save_html('cage.html', problem, result.paths, title='cage-4, seed 1')\n\n"
+      "Bad paths raise ValueError as in validate_motion; a file that cannot be written raises "
+      "RuntimeError naming it.");
   m.def("validation_backends", &ValidationBackendNames,
         "The validation backends' names ('vamrmp', 'ss', 'fcl').");
 }

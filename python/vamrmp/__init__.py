@@ -28,6 +28,7 @@ from vamrmp._vamrmp import (  # noqa: F401  (the public API)
     plan,
     planner_parameters,
     planners,
+    save_html,
     scenario,
     validation_backends,
 )
@@ -49,6 +50,7 @@ __all__ = [
     "plan",
     "planner_parameters",
     "planners",
+    "save_html",
     "scenario",
     "validation_backends",
 ]

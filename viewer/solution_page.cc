@@ -1,0 +1,228 @@
+#include "viewer/solution_page.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <optional>
+#include <vector>
+
+#include "absl/strings/escaping.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
+#include "absl/strings/str_replace.h"
+#include "experiments/report_writer.h"
+#include "primitives/backends.h"
+#include "primitives/validation_backend.h"
+#include "viewer/page_assets.h"
+#include "viewer/world_spheres.h"
+
+namespace vamrmp {
+namespace {
+
+// One colour per robot, cycled: distinct hues, none of them red (the
+// conflict's colour).
+constexpr const char* kRobotColors[] = {"#1f77b4", "#2ca02c", "#ff9f1c", "#9467bd",
+                                        "#17becf", "#8c564b", "#e377c2", "#bcbd22",
+                                        "#3a5fcd", "#7f7f7f", "#00a087", "#f0c808"};
+
+// Largest stored magnitude of the 16-bit fixed-point centres (a margin
+// below 32767 keeps rounding inside the range).
+constexpr double kFixedPointMax = 32000.0;
+
+std::string Num(double v) { return absl::StrFormat("%.6g", v); }
+
+std::string Vec(const Vector3& v) { return absl::StrCat("[", Num(v.x), ",", Num(v.y), ",", Num(v.z), "]"); }
+
+std::string ObstaclesJson(const Environment& env) {
+  std::vector<std::string> boxes, cylinders, capsules, spheres;
+  for (const Cuboid& c : env.cuboids()) {
+    const Rotation3& R = c.X_WC.rotation();
+    std::vector<std::string> r;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) r.push_back(Num(R.r[i][j]));
+    }
+    boxes.push_back(absl::StrCat("{\"p\":", Vec(c.X_WC.translation()), ",\"R\":[",
+                                 absl::StrJoin(r, ","), "],\"h\":", Vec(c.half_extents), "}"));
+  }
+  for (const Cylinder& c : env.cylinders()) {
+    cylinders.push_back(
+        absl::StrCat("{\"p0\":", Vec(c.p0), ",\"p1\":", Vec(c.p1), ",\"r\":", Num(c.radius), "}"));
+  }
+  for (const Capsule& c : env.capsules()) {
+    capsules.push_back(
+        absl::StrCat("{\"p0\":", Vec(c.p0), ",\"p1\":", Vec(c.p1), ",\"r\":", Num(c.radius), "}"));
+  }
+  for (const Sphere& s : env.spheres()) {
+    spheres.push_back(absl::StrCat("{\"p\":", Vec(s.center), ",\"r\":", Num(s.radius), "}"));
+  }
+  return absl::StrCat("{\"boxes\":[", absl::StrJoin(boxes, ","), "],\"cylinders\":[",
+                      absl::StrJoin(cylinders, ","), "],\"capsules\":[",
+                      absl::StrJoin(capsules, ","), "],\"spheres\":[",
+                      absl::StrJoin(spheres, ","), "]}");
+}
+
+// The timesteps stored as frames: all of them, or every k-th (with the last
+// one and `keep`) when there are too many coordinates.
+std::vector<std::size_t> FrameTimesteps(std::size_t timesteps, std::size_t spheres,
+                                        std::size_t max_coordinates,
+                                        std::optional<std::size_t> keep) {
+  const std::size_t per_frame = std::max<std::size_t>(1, 3 * spheres);
+  const std::size_t budget = std::max<std::size_t>(2, max_coordinates / per_frame);
+  const std::size_t stride = timesteps <= budget ? 1 : (timesteps + budget - 2) / (budget - 1);
+  std::vector<std::size_t> out;
+  for (std::size_t t = 0; t < timesteps; t += stride) out.push_back(t);
+  if (out.back() != timesteps - 1) out.push_back(timesteps - 1);
+  if (keep && !std::binary_search(out.begin(), out.end(), *keep)) {
+    out.insert(std::upper_bound(out.begin(), out.end(), *keep), *keep);
+  }
+  return out;
+}
+
+// The spheres of the conflict's two robots that touch at its frame, from
+// the exact centres (the page's 16-bit ones can miss a contact of a few
+// micrometres): [[robot, sphere], ...]. If float rounding leaves no pair
+// touching here, the closest pair stands for the contact.
+std::string ContactsJson(const Team& team, const std::vector<std::vector<float>>& centers,
+                         std::size_t frame, const Conflict& c) {
+  const int robots[2] = {c.robot_i, c.robot_j};
+  const float* p[2];
+  const float* radius[2];
+  std::size_t n[2];
+  for (int k = 0; k < 2; ++k) {
+    const RobotModel& model = team.model(robots[k]);
+    n[k] = model.num_spheres();
+    p[k] = centers[robots[k]].data() + frame * n[k] * 3;
+    radius[k] = model.layout().sphere_radius;
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> touching;
+  std::pair<std::size_t, std::size_t> closest = {0, 0};
+  double closest_gap = std::numeric_limits<double>::infinity();
+  for (std::size_t a = 0; a < n[0]; ++a) {
+    for (std::size_t b = 0; b < n[1]; ++b) {
+      const double dx = p[0][3 * a] - p[1][3 * b], dy = p[0][3 * a + 1] - p[1][3 * b + 1],
+                   dz = p[0][3 * a + 2] - p[1][3 * b + 2];
+      const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - radius[0][a] - radius[1][b];
+      if (gap <= 0) touching.push_back({a, b});
+      if (gap < closest_gap) {
+        closest_gap = gap;
+        closest = {a, b};
+      }
+    }
+  }
+  if (touching.empty()) touching.push_back(closest);
+  std::vector<std::string> out;
+  std::vector<std::pair<int, std::size_t>> seen;
+  for (const auto& [a, b] : touching) {
+    for (const std::pair<int, std::size_t> rs : {std::pair<int, std::size_t>{robots[0], a},
+                                                 std::pair<int, std::size_t>{robots[1], b}}) {
+      if (std::find(seen.begin(), seen.end(), rs) != seen.end()) continue;
+      seen.push_back(rs);
+      out.push_back(absl::StrCat("[", rs.first, ",", rs.second, "]"));
+    }
+  }
+  return absl::StrCat("[", absl::StrJoin(out, ","), "]");
+}
+
+}  // namespace
+
+absl::StatusOr<std::string> SolutionPageHtml(const std::shared_ptr<const Team>& team,
+                                             const PathSet& paths,
+                                             const SolutionPageOptions& options) {
+  if (team == nullptr) return absl::InvalidArgumentError("solution page: no team");
+  if (absl::Status s = ValidatePathSet(paths, team->dimensions()); !s.ok()) return s;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (absl::Status s = RobotPath::CheckStates(paths[i].dimension(), paths[i].states()); !s.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat("path of robot ", i, ": ", s.message()));
+    }
+  }
+  // What the page says about the paths: MV's verdict and FFC's conflict.
+  absl::StatusOr<std::unique_ptr<ValidationBackend>> backend = MakeValidationBackend("vamrmp", team);
+  if (!backend.ok()) return backend.status();
+  absl::StatusOr<bool> valid = (*backend)->MotionValidation(paths);
+  if (!valid.ok()) return valid.status();
+  absl::StatusOr<std::optional<Conflict>> conflict = (*backend)->FindFirstConflict(paths);
+  if (!conflict.ok()) return conflict.status();
+
+  const std::size_t T = MaxTimesteps(paths);
+  std::size_t total_spheres = 0;
+  for (std::size_t i = 0; i < team->size(); ++i) total_spheres += team->model(i).num_spheres();
+  const std::vector<std::size_t> frames = FrameTimesteps(
+      T, total_spheres, options.max_stored_coordinates,
+      conflict->has_value() ? std::optional<std::size_t>((*conflict)->t) : std::nullopt);
+
+  // Centres of every robot at every stored frame, then fixed point.
+  std::vector<std::vector<float>> centers(team->size());
+  float max_abs = 1e-3f;
+  for (std::size_t i = 0; i < team->size(); ++i) {
+    const std::size_t dof = static_cast<std::size_t>(paths[i].dimension());
+    std::vector<float> states;
+    states.reserve(frames.size() * dof);
+    for (std::size_t t : frames) {
+      const float* q = paths[i].StateAt(t);  // padded past its end
+      states.insert(states.end(), q, q + dof);
+    }
+    centers[i] = WorldSphereCenters(team->model(i), team->mount(i), states);
+    for (float v : centers[i]) max_abs = std::max(max_abs, std::fabs(v));
+  }
+  const double scale = double(max_abs) / kFixedPointMax;
+  std::string fixed;
+  fixed.reserve(frames.size() * total_spheres * 3 * 2);
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    for (std::size_t i = 0; i < team->size(); ++i) {
+      const std::size_t n = team->model(i).num_spheres() * 3;
+      const float* c = centers[i].data() + f * n;
+      for (std::size_t k = 0; k < n; ++k) {
+        const auto q = static_cast<std::int16_t>(std::lround(double(c[k]) / scale));
+        const auto u = static_cast<std::uint16_t>(q);
+        fixed.push_back(static_cast<char>(u & 0xff));  // little-endian
+        fixed.push_back(static_cast<char>(u >> 8));
+      }
+    }
+  }
+
+  std::vector<std::string> robots;
+  for (std::size_t i = 0; i < team->size(); ++i) {
+    const RobotModel& model = team->model(i);
+    const float* radius = model.layout().sphere_radius;
+    std::vector<std::string> radii;
+    for (std::size_t s = 0; s < model.num_spheres(); ++s) radii.push_back(Num(radius[s]));
+    robots.push_back(absl::StrCat("{\"name\":", JsonString(model.name()), ",\"color\":\"",
+                                  kRobotColors[i % (sizeof kRobotColors / sizeof *kRobotColors)],
+                                  "\",\"radii\":[", absl::StrJoin(radii, ","), "]}"));
+  }
+  std::string conflict_json = "null";
+  if (conflict->has_value()) {
+    const Conflict& c = **conflict;
+    const std::size_t frame =
+        std::lower_bound(frames.begin(), frames.end(), c.t) - frames.begin();
+    conflict_json = absl::StrCat("{\"t\":", c.t, ",\"robot_i\":", c.robot_i,
+                                 ",\"robot_j\":", c.robot_j, ",\"frame\":", frame,
+                                 ",\"contacts\":", ContactsJson(*team, centers, frame, c), "}");
+  }
+  std::string data = absl::StrCat(
+      "{\"title\":", JsonString(options.title), ",\"description\":", JsonString(options.description),
+      ",\"valid\":", *valid ? "true" : "false", ",\"timesteps\":[", absl::StrJoin(frames, ","),
+      "],\"robots\":[", absl::StrJoin(robots, ","), "],\"obstacles\":", ObstaclesJson(team->world()),
+      ",\"conflict\":", conflict_json, ",\"scale\":", absl::StrFormat("%.9g", scale),
+      ",\"centers\":\"", absl::Base64Escape(fixed), "\"}");
+  // Inside <script>, "</" could end the element: JSON allows "\/" for "/".
+  data = absl::StrReplaceAll(data, {{"</", "<\\/"}});
+  // The title goes into <title> as text.
+  const std::string title =
+      absl::StrReplaceAll(options.title, {{"&", "&amp;"}, {"<", "&lt;"}, {">", "&gt;"}});
+  return absl::StrReplaceAll(viewer_internal::kPageTemplate, {{"@@VAMRMP_TITLE@@", title},
+                                                             {"@@VAMRMP_DATA@@", data},
+                                                             {"@@VAMRMP_THREE@@", viewer_internal::kThreeJs}});
+}
+
+absl::Status WriteSolutionPage(const std::string& file, const std::shared_ptr<const Team>& team,
+                               const PathSet& paths, const SolutionPageOptions& options) {
+  absl::StatusOr<std::string> html = SolutionPageHtml(team, paths, options);
+  if (!html.ok()) return html.status();
+  return WriteWholeFile(file, *html);
+}
+
+}  // namespace vamrmp
