@@ -29,6 +29,8 @@ PACKAGES=(
   liburdfdom-dev    # urdfdom: robot descriptions (URDF) loaded at run time
   libtinyxml2-dev   # TinyXML-2: SRDF files (disabled collision pairs, groups)
   python3-matplotlib  # experiments/plots.py: the paper's figures
+  chromium          # the viewer's browser tests (//viewer:browser_test): headless, software WebGL
+  python3-pil       # ... reading its screenshots
 )
 
 if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
