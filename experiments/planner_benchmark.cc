@@ -44,6 +44,7 @@
 #include "experiments/planner_benchmark_lib.h"
 #include "experiments/report_writer.h"
 #include "experiments/trial_log.h"
+#include "experiments/trial_pages.h"
 #include "problems/problem_file.h"
 
 ABSL_FLAG(std::string, planners, "composite_rrt_connect,pp_st_rrt",
@@ -92,6 +93,13 @@ ABSL_FLAG(std::string, json, "",
 ABSL_FLAG(std::string, ompl_log, "",
           "OMPL benchmark logs (FILE.log: one FILE.<scenario>.log per scenario, for "
           "ompl_benchmark_statistics and Planner Arena)");
+
+// Viewer pages (experiments/trial_pages.h).
+ABSL_FLAG(std::string, view, "",
+          "write a viewer page (self-contained HTML) of chosen trials into this directory");
+ABSL_FLAG(std::string, view_trials, "first",
+          "with --view: first (the first solved per planner x scenario), all (every solved), or "
+          "trial keys / key prefixes, comma-separated (planner/scenario/backend/task/seed)");
 
 namespace vamrmp {
 namespace {
@@ -339,6 +347,27 @@ int Main(const std::vector<std::string>& args) {
     hooks.on_trial = [&](const PlannerTrial& t) {
       if (absl::Status s = log->Add(t); !s.ok()) return s;
       if (absl::StartsWith(t.status, "CHECK FAILED")) return log->AddNote(CheckFailureNote(t));
+      return absl::OkStatus();
+    };
+  }
+
+  // --view: pages of the chosen trials, written as they finish.
+  const std::string view_dir = UserPath(absl::GetFlag(FLAGS_view));
+  absl::StatusOr<TrialSelection> view_selection =
+      TrialSelection::Parse(absl::GetFlag(FLAGS_view_trials));
+  if (!view_selection.ok()) {
+    return Fail("--view_trials: " + std::string(view_selection.status().message()));
+  }
+  if (!view_dir.empty()) {
+    if (absl::Status s = CheckWritableDirectory(view_dir); !s.ok()) {
+      return Fail("--view: " + std::string(s.message()));
+    }
+    hooks.on_paths = [&](const PlannerTrial& t, const PlanningProblem& problem,
+                         const PathSet& paths) -> absl::Status {
+      if (!view_selection->Take(t)) return absl::OkStatus();
+      absl::StatusOr<std::string> file = WriteTrialPage(view_dir, t, problem, paths, "");
+      if (!file.ok()) return file.status();
+      std::cerr << "[planner_benchmark] page " << *file << "\n";
       return absl::OkStatus();
     };
   }

@@ -168,8 +168,8 @@ double PathLength(const PathSet& paths) {
 // caller fills in scenario, backend and task.
 PlannerTrial RunOneTrial(Planner& planner, const PlanningProblem& problem,
                          const PlannerOptions& po, ValidationBackend& backend,
-                         ValidationBackend* checker) {
-  const PlanResult r = planner.Plan(problem, po, backend);
+                         ValidationBackend* checker, PathSet* paths = nullptr) {
+  PlanResult r = planner.Plan(problem, po, backend);
   PlannerTrial trial;
   trial.planner = planner.name();
   trial.seed = po.seed;
@@ -193,6 +193,7 @@ PlannerTrial RunOneTrial(Planner& planner, const PlanningProblem& problem,
       }
     }
   }
+  if (paths != nullptr && r.solved()) *paths = std::move(r.paths);
   return trial;
 }
 
@@ -331,8 +332,9 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
       po.seed = spec_trial->seed;
       po.time_limit_seconds = limit;
       Planner& planner = *planners[spec_trial->planner];
+      PathSet paths;
       PlannerTrial trial = RunOneTrial(planner, problem, po, *backends[spec_trial->backend],
-                                       checker.get());
+                                       checker.get(), hooks.on_paths ? &paths : nullptr);
       trial.scenario = scenario->label;
       trial.backend = spec_trial->backend;
       trial.task = t;
@@ -350,6 +352,9 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
       }
       if (hooks.on_trial) {
         if (absl::Status s = hooks.on_trial(trial); !s.ok()) return s;
+      }
+      if (hooks.on_paths) {
+        if (absl::Status s = hooks.on_paths(trial, problem, paths); !s.ok()) return s;
       }
       result.trials.push_back(std::move(trial));
     }

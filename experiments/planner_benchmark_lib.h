@@ -123,6 +123,10 @@ absl::StatusOr<TrialList> ListTrials(const PlannerBenchmarkOptions& options);
 struct PlannerBenchmarkHooks {
   const std::set<std::string>* skip = nullptr;
   std::function<absl::Status(const PlannerTrial&)> on_trial;
+  // After on_trial: the trial's problem and the planner's paths (empty if
+  // it found none; a solution that failed the check is passed too), e.g.
+  // for the viewer's pages (experiments/trial_pages.h).
+  std::function<absl::Status(const PlannerTrial&, const PlanningProblem&, const PathSet&)> on_paths;
 };
 
 // A problem given as a file (problems/problem_file.h) instead of a

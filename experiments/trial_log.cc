@@ -3,12 +3,14 @@
 #include <set>
 #include <utility>
 
+#include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "absl/strings/strip.h"
 
 namespace vamrmp {
 namespace {
@@ -189,6 +191,73 @@ absl::StatusOr<TrialLog> ReadTrialLog(const std::string& path) {
     return absl::InvalidArgumentError(absl::StrFormat("%s: empty, no sweep header", path));
   }
   return log;
+}
+
+absl::StatusOr<TrialLog> ReadPlannerTrialsJson(const std::string& path) {
+  absl::StatusOr<std::string> text = ReadWholeFile(path);
+  if (!text.ok()) return text.status();
+  TrialLog log;
+  log.path = path;
+  bool in_trials = false, have_sweep = false;
+  const std::vector<absl::string_view> lines = absl::StrSplit(*text, '\n');
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const std::string where = absl::StrFormat("%s line %d", path, k + 1);
+    absl::string_view line = absl::StripAsciiWhitespace(lines[k]);
+    absl::ConsumeSuffix(&line, ",");
+    if (in_trials) {
+      if (line == "]") {
+        in_trials = false;
+        continue;
+      }
+      absl::StatusOr<FlatJsonObject> o = ParseFlatJsonObject(line);
+      if (!o.ok()) {
+        return absl::InvalidArgumentError(absl::StrCat(where, ": ", o.status().message()));
+      }
+      PlannerTrial t;
+      if (absl::Status s = ParseTrial(*o, where, &t); !s.ok()) return s;
+      log.trials.push_back(std::move(t));
+    } else if (absl::StartsWith(line, "\"trials\": [")) {
+      in_trials = true;
+    } else if (absl::StartsWith(line, "\"sweep_id\":") || absl::StartsWith(line, "\"sweep\":")) {
+      absl::StatusOr<FlatJsonObject> o = ParseFlatJsonObject(absl::StrCat("{", line, "}"));
+      if (!o.ok()) {
+        return absl::InvalidArgumentError(absl::StrCat(where, ": ", o.status().message()));
+      }
+      const Fields f(*o, where);
+      if (o->count("sweep_id")) {
+        if (absl::Status s = f.String("sweep_id", &log.header.sweep_id); !s.ok()) return s;
+      } else {
+        if (absl::Status s = f.String("sweep", &log.header.sweep); !s.ok()) return s;
+        have_sweep = true;
+      }
+    } else if (absl::StartsWith(line, "\"time_limits\": {")) {
+      absl::string_view inner = line.substr(std::string("\"time_limits\": ").size());
+      absl::StatusOr<FlatJsonObject> o = ParseFlatJsonObject(inner);
+      if (!o.ok()) {
+        return absl::InvalidArgumentError(absl::StrCat(where, ": ", o.status().message()));
+      }
+      for (const auto& [label, value] : *o) {
+        double limit = 0;
+        if (value.type != FlatJsonValue::Type::kNumber || !absl::SimpleAtod(value.text, &limit)) {
+          return absl::InvalidArgumentError(
+              absl::StrFormat("%s: time limit of '%s' is not a number", where, label));
+        }
+        log.header.time_limits[label] = limit;
+      }
+    }
+  }
+  if (!have_sweep) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("%s: no \"sweep\" field: not a planner benchmark --json file", path));
+  }
+  return log;
+}
+
+absl::StatusOr<TrialLog> ReadResultFile(const std::string& path) {
+  if (absl::EndsWith(path, ".jsonl")) return ReadTrialLog(path);
+  if (absl::EndsWith(path, ".json")) return ReadPlannerTrialsJson(path);
+  return absl::InvalidArgumentError(absl::StrFormat(
+      "'%s': expected a trial log (.jsonl, --output) or a results file (.json, --json)", path));
 }
 
 absl::StatusOr<std::unique_ptr<TrialLogWriter>> TrialLogWriter::Open(const std::string& path,

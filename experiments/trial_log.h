@@ -52,6 +52,14 @@ struct TrialLog {
 // the file does not exist.
 absl::StatusOr<TrialLog> ReadTrialLog(const std::string& path);
 
+// Reads the --json file of a run (WritePlannerTrialsJson's layout: one
+// trial object per line) into the same form: header.sweep_id, sweep and
+// time_limits, the trials and notes. kInvalidArgument naming the file and
+// line for anything else. ReadResultFile picks by extension: .jsonl is a
+// trial log, .json this.
+absl::StatusOr<TrialLog> ReadPlannerTrialsJson(const std::string& path);
+absl::StatusOr<TrialLog> ReadResultFile(const std::string& path);
+
 class TrialLogWriter {
  public:
   // Starts the log at `path`. Without `resume` the file must not exist (a
