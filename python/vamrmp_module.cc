@@ -17,6 +17,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -799,6 +800,33 @@ void DefineModule(py::module_& m) {
           "that pass reads all T x dof values, the main cost of a motion that fails early. "
           "check_states=False skips it, for states known to be good (from plan(), discretise() "
           "or checked before): a bad value then gives an unspecified answer.")
+      .def(
+          "_cpp_motion_validation_seconds",
+          [](PyTeam& t, const py::handle& paths_obj, bool early_termination, int calls) {
+            if (calls < 1) throw py::value_error("calls must be positive");
+            MvOptions options;
+            options.early_termination = early_termination;
+            ValidationBackend& b = t.Backend("vamrmp");
+            PathSet paths;  // owned, as a C++ caller holds them
+            {
+              const ScopedPathViews views(t, paths_obj);
+              for (const RobotPath& v : views.paths()) {
+                paths.push_back(Unwrap(RobotPath::FromStates(
+                    v.dimension(), std::vector<float>(v.states().begin(), v.states().end()))));
+              }
+            }
+            Unwrap(b.MotionValidation(paths, options));  // warm-up
+            const auto start = std::chrono::steady_clock::now();
+            for (int k = 0; k < calls; ++k) Unwrap(b.MotionValidation(paths, options));
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                       .count() /
+                   calls;
+          },
+          py::arg("paths"), py::arg("early_termination") = true, py::arg("calls") = 1,
+          "Benchmark support (//python:overhead_benchmark): seconds per call of the C++ "
+          "MotionValidation ('vamrmp' backend, default options but early_termination) on these "
+          "paths, copied once into a PathSet, over `calls` calls in this process, so Python and "
+          "C++ are timed side by side under the same load.")
       .def(
           "first_conflict",
           [](PyTeam& t, const py::handle& paths_obj, const std::string& backend,

@@ -6,11 +6,16 @@ with the same timing method (experiments/timing.h: median over samples of
 calls lasting >= 20 us each; the fastest of --plan_repeats runs of each
 identical planning search), and prints a Markdown table of the ratios
 Python / C++. "C++ copy+MV" also builds the PathSet from arrays
-(RobotPath::FromStates), as a C++ caller holding its own states must. Python
-reads the arrays in place; by default it checks every value against the
-joint bounds first (one vectorised pass over all T x dof values, which is
-most of the cost of a motion that fails in its first batch); the
-"check_states=False" column skips that pass, as C++ trusts a PathSet:
+(RobotPath::FromStates), as a C++ caller holding its own states must. The
+"paired" columns time C++ (Team._cpp_motion_validation_seconds: the C++ call
+on a prebuilt PathSet, in this process) and Python alternately, sample by
+sample, and report the median of the per-sample ratios: on a loaded machine
+the separate-process columns can differ by several x, the pairs see the same
+load, so the targets are judged on them. Python reads the arrays in place;
+by default it checks every value against the joint bounds first (one
+vectorised pass over all T x dof values, most of the cost of a motion that
+fails in its first batch); check_states=False skips that pass, as C++ trusts
+a PathSet:
 
     bazel run -c opt //python:overhead_benchmark -- --tasks=5 --plan_seeds=3
 
@@ -54,6 +59,33 @@ def median_seconds(f, samples, min_sample_seconds=20e-6, max_calls=1 << 16):
             f()
         per_call.append((time.perf_counter() - t0) / calls)
     return sorted(per_call)[len(per_call) // 2]
+
+
+def paired(py_call, cpp_seconds, samples, min_sample_seconds=200e-6):
+    """Python and C++ timed alternately in this process: per sample, `calls`
+    calls in C++ (cpp_seconds(calls), seconds per call) then the same number
+    from Python. Returns the medians of C++ seconds, Python seconds and of the
+    per-sample ratios Python / C++ (pairs see the same machine load)."""
+    py_call()
+    calls = 1
+    while calls < (1 << 16):
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            py_call()
+        if time.perf_counter() - t0 >= min_sample_seconds:
+            break
+        calls *= 2
+    cpp, py, ratios = [], [], []
+    for _ in range(samples):
+        c = cpp_seconds(calls)
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            py_call()
+        p = (time.perf_counter() - t0) / calls
+        cpp.append(c)
+        py.append(p)
+        ratios.append(p / c)
+    return statistics.median(cpp), statistics.median(py), statistics.median(ratios)
 
 
 def reference_binary():
@@ -108,36 +140,41 @@ def main():
                 valid = team.validate_motion(paths, early_termination=early)
                 s = median_seconds(lambda: team.validate_motion(paths, early_termination=early),
                                    args.samples)
-                trusted = median_seconds(
+                cpp_calls = lambda calls: team._cpp_motion_validation_seconds(
+                    paths, early_termination=early, calls=calls)
+                pair = paired(lambda: team.validate_motion(paths, early_termination=early),
+                              cpp_calls, args.samples)
+                pair_trusted = paired(
                     lambda: team.validate_motion(paths, early_termination=early,
-                                                 check_states=False), args.samples)
+                                                 check_states=False), cpp_calls, args.samples)
                 rows.append(dict(task=task_seed, motion=name, early_termination=early,
                                  timesteps=max(len(p) for p in paths), valid=valid, seconds=s,
-                                 trusted=trusted))
+                                 pair=pair, pair_trusted=pair_trusted))
 
     # MV: pair each Python row with its C++ row.
     cpp_mv = {(c["task"], c["motion"], c["early_termination"]): c for c in cpp if c["kind"] == "mv"}
     print(f"## Python overhead ({args.scenario}, {args.tasks} tasks, -c opt, median of "
           f"{args.samples} samples)\n")
     print("| task | motion | mode | timesteps | valid | C++ MV (us) | C++ copy+MV (us) "
-          "| Python (us) | Python / C++ MV | Python / C++ copy+MV "
-          "| Python, check_states=False (us) | its / C++ MV |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| Python (us) | Python / C++ MV | paired: C++ (us) | Python (us) | ratio "
+          "| paired, check_states=False: Python (us) | ratio |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     mv_ratios, trusted_ratios = [], []
     for row in rows:
         c = cpp_mv[(row["task"], row["motion"], row["early_termination"])]
         if c["timesteps"] != row["timesteps"] or c["valid"] != row["valid"]:
             sys.exit(f"overhead_benchmark: C++ and Python motions differ: {c} vs {row}")
-        ratio, ratio_copy = row["seconds"] / c["seconds"], row["seconds"] / c["seconds_with_copy"]
-        ratio_trusted = row["trusted"] / c["seconds"]
+        ratio = row["seconds"] / c["seconds"]
+        pc, pp, pr = row["pair"]
+        _, tp, tr = row["pair_trusted"]
         if row["timesteps"] >= 100:
-            mv_ratios.append(ratio)
-            trusted_ratios.append(ratio_trusted)
+            mv_ratios.append(pr)
+            trusted_ratios.append(tr)
         mode = "early" if row["early_termination"] else "exhaustive"
         print(f"| {row['task']} | {row['motion']} | {mode} | {row['timesteps']} | {row['valid']} "
               f"| {c['seconds'] * 1e6:.2f} | {c['seconds_with_copy'] * 1e6:.2f} "
-              f"| {row['seconds'] * 1e6:.2f} | {ratio:.2f}x | {ratio_copy:.2f}x "
-              f"| {row['trusted'] * 1e6:.2f} | {ratio_trusted:.2f}x |")
+              f"| {row['seconds'] * 1e6:.2f} | {ratio:.2f}x | {pc * 1e6:.2f} | {pp * 1e6:.2f} "
+              f"| {pr:.2f}x | {tp * 1e6:.2f} | {tr:.2f}x |")
 
     cpp_plan = {(c["task"], c["seed"]): c for c in cpp if c["kind"] == "plan"}
     same_search = all(cpp_plan[k]["iterations"] == r.stats["iterations"]
@@ -153,7 +190,7 @@ def main():
     print()
     for label, ratios in (("checked", mv_ratios), ("check_states=False", trusted_ratios)):
         worst = max(ratios) if ratios else float("nan")
-        print(f"MV target, {label} (<= 2x, motions of >= 100 timesteps): worst {worst:.2f}x, "
+        print(f"MV target, paired, {label} (<= 2x, motions of >= 100 timesteps): worst {worst:.2f}x, "
               f"median {statistics.median(ratios):.2f}x -> {'met' if worst <= 2 else 'NOT met'}")
     plan_ok = abs(py_med / cpp_med - 1) <= 0.10
     print(f"Planning target (within 10%): {py_med / cpp_med - 1:+.1%} -> "

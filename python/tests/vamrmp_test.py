@@ -8,6 +8,8 @@ raises with the C++ message.
 """
 
 import math
+import os
+import tempfile
 import unittest
 
 import numpy as np
@@ -225,6 +227,57 @@ class PathInputTest(unittest.TestCase):
         self.team.first_conflict(paths)
         for p, q in zip(paths, before):
             np.testing.assert_array_equal(p, q)
+
+
+class SaveHtmlTest(unittest.TestCase):
+    """save_html writes the viewer page (its browser tests: //viewer:browser_test)."""
+
+    def setUp(self):
+        self.scenario = vamrmp.scenario("cage-4")
+        self.dir = tempfile.mkdtemp(dir=os.environ.get("TEST_TMPDIR"))
+
+    def read(self, path):
+        with open(path, encoding="utf-8") as f:
+            return f.read()
+
+    def test_a_page_of_a_colliding_motion_names_its_first_conflict(self):
+        for seed in range(1, 10):
+            problem = self.scenario.task(seed)
+            paths = problem.team.discretise(problem.start, problem.goal)
+            conflict = problem.team.first_conflict(paths, backend="ss")
+            if conflict is not None:
+                break
+        self.assertIsNotNone(conflict)
+        path = os.path.join(self.dir, "motion.html")
+        self.assertEqual(vamrmp.save_html(path, problem, paths, title="a <motion>"), path)
+        html = self.read(path)
+        self.assertIn("<title>a &lt;motion&gt;</title>", html)
+        self.assertIn(f'"conflict":{{"t":{conflict.t},"robot_i":{conflict.robot_i},'
+                      f'"robot_j":{conflict.robot_j},', html)
+        self.assertIn(f'"timesteps":[0,1,2,', html)
+        self.assertIn("var VAMRMP_THREE=", html)
+        # A Team works as well as a Problem; lists as well as arrays.
+        other = os.path.join(self.dir, "team.html")
+        vamrmp.save_html(other, problem.team, [p.tolist() for p in paths], title="a <motion>")
+        self.assertEqual(self.read(other), html)
+
+    def test_bad_input(self):
+        problem = self.scenario.task(1)
+        paths = problem.team.discretise(problem.start, problem.goal)
+        out = os.path.join(self.dir, "x.html")
+        with self.assertRaises(TypeError):
+            vamrmp.save_html(out, "cage-4", paths)
+        with self.assertRaises(ValueError) as cm:
+            vamrmp.save_html(out, problem, paths[:3])
+        self.assertEqual(str(cm.exception), "3 paths given for a team of 4 robots")
+        bad = [p.copy() for p in paths]
+        bad[0][3, 1] = np.nan
+        with self.assertRaises(ValueError):
+            vamrmp.save_html(out, problem, bad)
+        with self.assertRaises(RuntimeError) as cm:
+            vamrmp.save_html(os.path.join(self.dir, "missing", "dir", "x.html"), problem, paths)
+        self.assertIn("missing", str(cm.exception))
+        self.assertFalse(os.path.exists(out))
 
 
 class BadInputTest(unittest.TestCase):
