@@ -14,25 +14,13 @@ RobotPath::RobotPath(int dimension) : dimension_(dimension) {}
 
 RobotPath::RobotPath(const RobotPath& other)
     : dimension_(other.dimension_), states_(other.states_), view_(other.view_) {
-  if (view_) {
-    data_ = other.data_;
-    count_ = other.count_;
-  } else {
-    Sync();
-  }
+  ReadLike(other);
 }
 
 RobotPath::RobotPath(RobotPath&& other) noexcept
     : dimension_(other.dimension_), states_(std::move(other.states_)), view_(other.view_) {
-  if (view_) {
-    data_ = other.data_;
-    count_ = other.count_;
-  } else {
-    Sync();
-  }
-  other.states_.clear();
-  other.view_ = false;
-  other.Sync();
+  ReadLike(other);
+  other.Clear();
 }
 
 RobotPath& RobotPath::operator=(const RobotPath& other) {
@@ -45,16 +33,18 @@ RobotPath& RobotPath::operator=(RobotPath&& other) noexcept {
   dimension_ = other.dimension_;
   states_ = std::move(other.states_);
   view_ = other.view_;
+  ReadLike(other);
+  other.Clear();
+  return *this;
+}
+
+void RobotPath::ReadLike(const RobotPath& other) {
   if (view_) {
     data_ = other.data_;
     count_ = other.count_;
   } else {
     Sync();
   }
-  other.states_.clear();
-  other.view_ = false;
-  other.Sync();
-  return *this;
 }
 
 absl::Status RobotPath::CheckStates(int dimension, absl::Span<const float> states) {

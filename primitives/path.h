@@ -101,6 +101,8 @@ class RobotPath {
  private:
   // A view's states copied into states_ (no-op for an owning path).
   void Own();
+  // After states_ and view_ were taken from `other`: read what it read.
+  void ReadLike(const RobotPath& other);
   // data_ and count_ after states_ changed.
   void Sync() {
     data_ = states_.data();
