@@ -116,8 +116,8 @@ std::string ContactsJson(const Team& team, const std::vector<std::vector<float>>
   std::vector<std::string> out;
   std::vector<std::pair<int, std::size_t>> seen;
   for (const auto& [a, b] : touching) {
-    for (const std::pair<int, std::size_t> rs : {std::pair<int, std::size_t>{robots[0], a},
-                                                 std::pair<int, std::size_t>{robots[1], b}}) {
+    using RobotSphere = std::pair<int, std::size_t>;
+    for (const RobotSphere& rs : {RobotSphere{robots[0], a}, RobotSphere{robots[1], b}}) {
       if (std::find(seen.begin(), seen.end(), rs) != seen.end()) continue;
       seen.push_back(rs);
       out.push_back(absl::StrCat("[", rs.first, ",", rs.second, "]"));
