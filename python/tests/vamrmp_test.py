@@ -8,6 +8,8 @@ raises with the C++ message.
 """
 
 import math
+import os
+import tempfile
 import unittest
 
 import numpy as np
@@ -171,6 +173,111 @@ class FkTest(unittest.TestCase):
 def fmt(v):
     """A float as absl::StrCat prints it (6 significant digits)."""
     return f"{float(v):g}"
+
+
+class PathInputTest(unittest.TestCase):
+    """Paths are read in place when they are C-contiguous float32 arrays and
+    converted otherwise: the answers must not depend on which, nor on
+    check_states; bad values anywhere raise, even past an early collision."""
+
+    def setUp(self):
+        self.rng = np.random.default_rng(RNG_SEED + 1)
+        self.cage = vamrmp.scenario("cage-4")
+        self.team = self.cage.team
+        self.anchors = [self.cage.task(seed).start for seed in range(1, 4)]
+
+    def test_every_layout_gives_the_answers_of_the_scalar_backend(self):
+        answers = set()
+        for paths in random_motions(self.rng, self.team, 40, 0.6, self.anchors):
+            ss = self.team.validate_motion(paths, backend="ss")
+            ffc = self.team.first_conflict(paths, backend="ss")
+            fortran = [np.asfortranarray(p) for p in paths]
+            strided = [np.repeat(p, 2, axis=1)[:, ::2] for p in paths]
+            lists = [p.tolist() for p in paths]
+            for layout in (paths, fortran, strided, lists):
+                self.assertEqual(self.team.validate_motion(layout), ss)
+                self.assertEqual(self.team.first_conflict(layout), ffc)
+            self.assertEqual(self.team.validate_motion(paths, check_states=False), ss)
+            self.assertEqual(self.team.first_conflict(paths, check_states=False), ffc)
+            answers.add(ss)
+        self.assertEqual(answers, {True, False})
+
+    def test_a_bad_value_after_an_early_collision_still_raises(self):
+        problem = self.cage.task(2)
+        paths = [p.copy() for p in self.team.discretise(problem.start, problem.goal)]
+        self.assertFalse(self.team.validate_motion(paths))
+        _, executed, available = self.team.validate_motion(paths, return_effort=True)
+        self.assertLess(executed, available // 10, "the motion should fail early")
+        paths[2][-1, 6] = np.inf
+        with self.assertRaises(ValueError) as cm:
+            self.team.validate_motion(paths)
+        self.assertEqual(str(cm.exception),
+                         f"path of robot 2: path state {len(paths[2]) - 1}, coordinate 6 is inf")
+        paths[2][-1, 6] = paths[2][-2, 6]
+        paths[0][-2, 0] = self.team.robot(0).upper[0] + np.float32(1e-3)
+        with self.assertRaises(ValueError) as cm:
+            self.team.first_conflict(paths)
+        self.assertIn(f"path of robot 0, timestep {len(paths[0]) - 2}: ", str(cm.exception))
+
+    def test_the_arrays_are_not_changed(self):
+        problem = self.cage.task(1)
+        paths = self.team.discretise(problem.start, problem.goal)
+        before = [p.copy() for p in paths]
+        self.team.validate_motion(paths)
+        self.team.first_conflict(paths)
+        for p, q in zip(paths, before):
+            np.testing.assert_array_equal(p, q)
+
+
+class SaveHtmlTest(unittest.TestCase):
+    """save_html writes the viewer page (its browser tests: //viewer:browser_test)."""
+
+    def setUp(self):
+        self.scenario = vamrmp.scenario("cage-4")
+        self.dir = tempfile.mkdtemp(dir=os.environ.get("TEST_TMPDIR"))
+
+    def read(self, path):
+        with open(path, encoding="utf-8") as f:
+            return f.read()
+
+    def test_a_page_of_a_colliding_motion_names_its_first_conflict(self):
+        for seed in range(1, 10):
+            problem = self.scenario.task(seed)
+            paths = problem.team.discretise(problem.start, problem.goal)
+            conflict = problem.team.first_conflict(paths, backend="ss")
+            if conflict is not None:
+                break
+        self.assertIsNotNone(conflict)
+        path = os.path.join(self.dir, "motion.html")
+        self.assertEqual(vamrmp.save_html(path, problem, paths, title="a <motion>"), path)
+        html = self.read(path)
+        self.assertIn("<title>a &lt;motion&gt;</title>", html)
+        self.assertIn(f'"conflict":{{"t":{conflict.t},"robot_i":{conflict.robot_i},'
+                      f'"robot_j":{conflict.robot_j},', html)
+        self.assertIn(f'"timesteps":[0,1,2,', html)
+        self.assertIn("var VAMRMP_THREE=", html)
+        # A Team works as well as a Problem; lists as well as arrays.
+        other = os.path.join(self.dir, "team.html")
+        vamrmp.save_html(other, problem.team, [p.tolist() for p in paths], title="a <motion>")
+        self.assertEqual(self.read(other), html)
+
+    def test_bad_input(self):
+        problem = self.scenario.task(1)
+        paths = problem.team.discretise(problem.start, problem.goal)
+        out = os.path.join(self.dir, "x.html")
+        with self.assertRaises(TypeError):
+            vamrmp.save_html(out, "cage-4", paths)
+        with self.assertRaises(ValueError) as cm:
+            vamrmp.save_html(out, problem, paths[:3])
+        self.assertEqual(str(cm.exception), "3 paths given for a team of 4 robots")
+        bad = [p.copy() for p in paths]
+        bad[0][3, 1] = np.nan
+        with self.assertRaises(ValueError):
+            vamrmp.save_html(out, problem, bad)
+        with self.assertRaises(RuntimeError) as cm:
+            vamrmp.save_html(os.path.join(self.dir, "missing", "dir", "x.html"), problem, paths)
+        self.assertIn("missing", str(cm.exception))
+        self.assertFalse(os.path.exists(out))
 
 
 class BadInputTest(unittest.TestCase):
