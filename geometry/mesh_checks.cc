@@ -82,4 +82,45 @@ TriangleMesh BoxMesh(const Point3d& h) {
   return m;
 }
 
+TriangleMesh CapsuleMesh(double radius, double half_length, int segments, int bands) {
+  constexpr double kPiD = 3.14159265358979323846;
+  TriangleMesh m;
+  // Rings from the bottom pole up: latitude angles of the lower cap, the
+  // cylinder's rings, the upper cap's.
+  struct Ring {
+    double z, r;
+  };
+  std::vector<Ring> rings;
+  const int lat = segments / 4;
+  for (int k = 1; k < lat; ++k) {  // lower cap, from the pole up
+    const double a = -kPiD / 2 + kPiD / 2 * k / lat;
+    rings.push_back({-half_length + radius * std::sin(a), radius * std::cos(a)});
+  }
+  for (int k = 0; k <= bands; ++k) rings.push_back({-half_length + 2 * half_length * k / bands, radius});
+  for (int k = 1; k < lat; ++k) {
+    const double a = kPiD / 2 * k / lat;
+    rings.push_back({half_length + radius * std::sin(a), radius * std::cos(a)});
+  }
+  m.vertices.push_back({0, 0, -half_length - radius});  // bottom pole: vertex 0
+  for (const Ring& ring : rings) {
+    for (int s = 0; s < segments; ++s) {
+      const double t = 2 * kPiD * s / segments;
+      m.vertices.push_back({ring.r * std::cos(t), ring.r * std::sin(t), ring.z});
+    }
+  }
+  const int top = static_cast<int>(m.vertices.size());
+  m.vertices.push_back({0, 0, half_length + radius});
+  auto at = [&](int ring, int s) { return 1 + ring * segments + (s % segments); };
+  const int n = static_cast<int>(rings.size());
+  for (int s = 0; s < segments; ++s) {
+    m.triangles.push_back({0, at(0, s + 1), at(0, s)});
+    for (int r = 0; r + 1 < n; ++r) {
+      m.triangles.push_back({at(r, s), at(r, s + 1), at(r + 1, s + 1)});
+      m.triangles.push_back({at(r, s), at(r + 1, s + 1), at(r + 1, s)});
+    }
+    m.triangles.push_back({top, at(n - 1, s), at(n - 1, s + 1)});
+  }
+  return m;
+}
+
 }  // namespace vamrmp

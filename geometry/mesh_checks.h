@@ -33,6 +33,13 @@ absl::Status CheckClosedOriented(const TriangleMesh& mesh);
 // The box [-h, h] (per axis) as 12 outward triangles on its 8 corners.
 TriangleMesh BoxMesh(const Point3d& half_extents);
 
+// A closed outward capsule along z: the points within `radius` of the
+// segment z in [-half_length, half_length], as `segments` vertices around
+// (on the circle of that radius) at `bands` + 1 evenly spaced cylinder rings
+// (z = -half_length + k * 2 half_length / bands) and segments / 4 latitude
+// rings per hemispherical cap plus its pole; segments >= 8, bands >= 1.
+TriangleMesh CapsuleMesh(double radius, double half_length, int segments, int bands);
+
 }  // namespace vamrmp
 
 #endif  // VAMRMP_GEOMETRY_MESH_CHECKS_H_

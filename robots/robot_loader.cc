@@ -224,15 +224,47 @@ SphereGroup BoundSpheres(const std::vector<LinkSphere>& s, uint32_t begin, uint3
   return g;
 }
 
-}  // namespace
+// The leaf below `root` with the most planning joints (movable, not mimic)
+// above it; the first in depth-first order on a tie.
+std::string LongestChainTip(const urdf::LinkConstSharedPtr& root) {
+  std::string best = root->name;
+  int best_joints = -1;
+  std::vector<std::pair<urdf::LinkConstSharedPtr, int>> stack = {{root, 0}};
+  while (!stack.empty()) {
+    const auto [l, joints] = stack.back();
+    stack.pop_back();
+    if (l->child_links.empty() && joints > best_joints) {
+      best = l->name;
+      best_joints = joints;
+    }
+    for (auto it = l->child_links.rbegin(); it != l->child_links.rend(); ++it) {
+      const urdf::JointConstSharedPtr& j = (*it)->parent_joint;
+      const bool planning = j != nullptr && Moves(*j) && j->mimic == nullptr;
+      stack.push_back({*it, joints + (planning ? 1 : 0)});
+    }
+  }
+  return best;
+}
 
-absl::StatusOr<RobotModel> LoadRobotModel(const RobotFiles& files) {
+// What LoadRobotModel reads before the spheres: the parsed URDF and SRDF,
+// and the description's joints and links (depth first from the base).
+struct Tree {
+  urdf::ModelInterfaceSharedPtr urdf;
+  Srdf srdf;
+  RobotDescription d;
+  std::map<std::string, int> index;  // link name -> model link index
+  std::vector<urdf::LinkConstSharedPtr> links;
+};
+
+absl::StatusOr<Tree> LoadTree(const RobotFiles& files) {
   absl::StatusOr<urdf::ModelInterfaceSharedPtr> parsed = ParseUrdf(files.urdf);
   if (!parsed.ok()) return parsed.status();
+  Tree tree;
+  tree.urdf = *parsed;
   const urdf::ModelInterface& urdf = **parsed;
   const std::string& path = files.urdf;
 
-  Srdf srdf;
+  Srdf& srdf = tree.srdf;
   if (!files.srdf.empty()) {
     absl::StatusOr<Srdf> s = ParseSrdf(files.srdf, urdf);
     if (!s.ok()) return s.status();
@@ -242,11 +274,15 @@ absl::StatusOr<RobotModel> LoadRobotModel(const RobotFiles& files) {
   // The base and the planning joints' source.
   std::string base = files.base_link, tip = files.tip_link;
   std::vector<std::string> group_joints;
+  if (base.empty() && tip.empty() && files.group.empty()) {
+    // Neither given: the whole robot, root to its longest chain.
+    base = urdf.getRoot()->name;
+    tip = LongestChainTip(urdf.getRoot());
+  }
   const bool by_chain = !base.empty() || !tip.empty();
-  if (by_chain == !files.group.empty()) {
+  if (by_chain && !files.group.empty()) {
     return absl::InvalidArgumentError(absl::StrCat(
-        path, ": give either a chain (base_link and tip_link) or an SRDF group, not ",
-        by_chain ? "both" : "neither"));
+        path, ": give either a chain (base_link and tip_link) or an SRDF group, not both"));
   }
   if (!files.group.empty()) {
     if (files.srdf.empty()) {
@@ -292,12 +328,12 @@ absl::StatusOr<RobotModel> LoadRobotModel(const RobotFiles& files) {
   }
 
   // The subtree below the base, depth first.
-  RobotDescription d;
+  RobotDescription& d = tree.d;
   d.kind = RobotKind::kArm;
   d.name = files.name.empty() ? urdf.getName() : files.name;
   d.source = path;
-  std::map<std::string, int> index;
-  std::vector<urdf::LinkConstSharedPtr> links;
+  std::map<std::string, int>& index = tree.index;
+  std::vector<urdf::LinkConstSharedPtr>& links = tree.links;
   std::vector<urdf::LinkConstSharedPtr> stack = {base_link};
   while (!stack.empty()) {
     urdf::LinkConstSharedPtr l = stack.back();
@@ -456,8 +492,29 @@ absl::StatusOr<RobotModel> LoadRobotModel(const RobotFiles& files) {
     d.links.push_back(std::move(info));
   }
 
+  return tree;
+}
+
+}  // namespace
+
+absl::StatusOr<std::vector<LinkInfo>> LoadLinkTree(const RobotFiles& files) {
+  absl::StatusOr<Tree> tree = LoadTree(files);
+  if (!tree.ok()) return tree.status();
+  return std::move(tree->d.links);
+}
+
+absl::StatusOr<RobotModel> LoadRobotModel(const RobotFiles& files) {
+  absl::StatusOr<Tree> tree = LoadTree(files);
+  if (!tree.ok()) return tree.status();
+  const urdf::ModelInterface& urdf = *tree->urdf;
+  const std::string& path = files.urdf;
+  const Srdf& srdf = tree->srdf;
+  RobotDescription& d = tree->d;
+  const std::map<std::string, int>& index = tree->index;
+  const std::vector<urdf::LinkConstSharedPtr>& links = tree->links;
+
   // Spheres, by link in model order.
-  urdf::ModelInterfaceSharedPtr spheres_model = *parsed;
+  urdf::ModelInterfaceSharedPtr spheres_model = tree->urdf;
   std::string spheres_path = path;
   if (!files.spheres_urdf.empty()) {
     absl::StatusOr<urdf::ModelInterfaceSharedPtr> s = ParseUrdf(files.spheres_urdf);
@@ -507,7 +564,7 @@ absl::StatusOr<RobotModel> LoadRobotModel(const RobotFiles& files) {
   }
   if (d.spheres.empty()) {
     return absl::InvalidArgumentError(
-        absl::StrCat(spheres_path, ": no <collision><sphere> below link '", base, "'"));
+        absl::StrCat(spheres_path, ": no <collision><sphere> below link '", d.links[0].name, "'"));
   }
 
   // Self-collision pairs. body[i]: links joined by joints that never move

@@ -37,6 +37,7 @@
 #define VAMRMP_ROBOTS_ROBOT_LOADER_H_
 
 #include <string>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "robots/robot_model.h"
@@ -53,13 +54,21 @@ struct RobotFiles {
   std::string spheres_urdf;  // collision spheres; empty: the spheres of `urdf`
   std::string srdf;          // optional
   // The planning joints: the chain base_link -> tip_link, or the SRDF
-  // group `group` (a <chain>, or a list of <joint>s). Exactly one of the two.
+  // group `group` (a <chain>, or a list of <joint>s); not both. Neither:
+  // the whole robot, from the URDF's root link to the leaf with the most
+  // planning joints above it (the first in depth-first order on a tie).
   std::string base_link, tip_link;
   std::string group;
   std::string name;  // the model's name; empty: the URDF's robot name
 };
 
 absl::StatusOr<RobotModel> LoadRobotModel(const RobotFiles& files);
+
+// The links LoadRobotModel would make (RobotDescription::links: the subtree
+// below the base, joints, collision meshes) without reading any sphere: for
+// tools that build a sphere model from the meshes (robots/spherize_lib.h).
+// `files.spheres_urdf` is not read. Errors as LoadRobotModel's.
+absl::StatusOr<std::vector<LinkInfo>> LoadLinkTree(const RobotFiles& files);
 
 }  // namespace vamrmp
 
