@@ -93,6 +93,11 @@ ABSL_FLAG(std::string, ompl_log, "",
           "OMPL benchmark logs (FILE.log: one FILE.<scenario>.log per scenario, for "
           "ompl_benchmark_statistics and Planner Arena)");
 
+// Certified paths: every solution re-checked on the meshes.
+ABSL_FLAG(std::string, certify, "",
+          "fcl: re-check every solution on the robots' collision meshes with FCL at the same "
+          "timesteps and add a \"certified\" column (mesh-valid / solved); empty: do not");
+
 namespace vamrmp {
 namespace {
 
@@ -273,6 +278,7 @@ int Main(const std::vector<std::string>& args) {
   o.task_seed_base = absl::GetFlag(FLAGS_task_seed);
   o.seed_base = absl::GetFlag(FLAGS_seed);
   o.check_solutions = absl::GetFlag(FLAGS_check);
+  o.certify = absl::GetFlag(FLAGS_certify);
   const std::string fcl_cap = absl::GetFlag(FLAGS_fcl_max_robots);
   int cap = paper ? -1 : 8;
   if (fcl_cap != "auto" && (!absl::SimpleAtoi(fcl_cap, &cap) || cap < -1)) {
@@ -361,6 +367,10 @@ int Main(const std::vector<std::string>& args) {
       o.time_limit["cage"], o.time_limit["cross"], o.time_limit["hetero"], o.cage_tasks,
       o.cage_seeds, o.cross_seeds, o.hetero_seeds, absl::StrJoin(o.backends, ", "),
       o.check_solutions ? "checked by the exhaustive ss checker" : "not checked");
+  if (!o.certify.empty()) {
+    intro += " Certified: solutions also collision-free on the robots' meshes (FCL, same "
+             "timesteps), of those solved.";
+  }
   if (paper) {
     intro += " These are the paper's trial counts and time limits (--paper).";
   } else {

@@ -16,6 +16,7 @@
 #include "experiments/summary_stats.h"
 #include "experiments/timing.h"
 #include "planners/solution_checker.h"
+#include "primitives/baselines/mesh_certifier.h"
 
 namespace vamrmp {
 namespace {
@@ -122,7 +123,8 @@ std::string SweepDescription(const PlannerBenchmarkOptions& o) {
       absl::StrJoin(o.planners, ","), absl::StrJoin(scenarios, ","), absl::StrJoin(o.backends, ","),
       absl::StrJoin(limits, ","), o.cage_tasks, o.cage_seeds, o.cross_seeds, o.hetero_seeds,
       o.task_seed_base, o.seed_base, absl::StrJoin(caps, ","), absl::StrJoin(params, ","),
-      o.check_solutions, o.checker_backend);
+      o.check_solutions, o.checker_backend) +
+         (o.certify.empty() ? "" : absl::StrCat("; certify=", o.certify));
 }
 
 std::string SweepId(const PlannerBenchmarkOptions& o) {
@@ -168,7 +170,8 @@ double PathLength(const PathSet& paths) {
 // caller fills in scenario, backend and task.
 PlannerTrial RunOneTrial(Planner& planner, const PlanningProblem& problem,
                          const PlannerOptions& po, ValidationBackend& backend,
-                         ValidationBackend* checker) {
+                         ValidationBackend* checker, MeshCertifier* certifier,
+                         std::string* certify_failure) {
   const PlanResult r = planner.Plan(problem, po, backend);
   PlannerTrial trial;
   trial.planner = planner.name();
@@ -192,8 +195,28 @@ PlannerTrial RunOneTrial(Planner& planner, const PlanningProblem& problem,
         trial.status = "CHECK FAILED: " + check.ToString();
       }
     }
+    if (certifier != nullptr && trial.solved) {
+      const absl::StatusOr<MeshCertificate> c = certifier->Certify(r.paths);
+      trial.certified = c.ok() && c->mesh_valid;
+      if (!*trial.certified) *certify_failure = c.ok() ? c->ToString() : c.status().ToString();
+    }
   }
   return trial;
+}
+
+// The certifier of `team` when the options ask for one (else null).
+absl::StatusOr<std::unique_ptr<MeshCertifier>> MakeCertifier(const PlannerBenchmarkOptions& o,
+                                                             std::shared_ptr<const Team> team) {
+  if (o.certify.empty()) return std::unique_ptr<MeshCertifier>();
+  absl::StatusOr<MeshCertifier> c = MeshCertifier::Create(std::move(team));
+  if (!c.ok()) return c.status();
+  return std::make_unique<MeshCertifier>(*std::move(c));
+}
+
+absl::Status CheckCertify(const PlannerBenchmarkOptions& o) {
+  if (o.certify.empty() || o.certify == "fcl") return absl::OkStatus();
+  return absl::InvalidArgumentError(
+      absl::StrFormat("certify '%s': the only certifier is 'fcl' (meshes)", o.certify));
 }
 
 }  // namespace
@@ -202,6 +225,7 @@ absl::StatusOr<TrialList> ListTrials(const PlannerBenchmarkOptions& o) {
   if (o.planners.empty() || o.scenarios.empty() || o.backends.empty()) {
     return absl::InvalidArgumentError("no planners, scenarios or backends to run");
   }
+  if (absl::Status s = CheckCertify(o); !s.ok()) return s;
   if (o.cage_tasks <= 0 || o.cage_seeds <= 0 || o.cross_seeds <= 0 || o.hetero_seeds <= 0) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "trial counts must be positive (cage %d tasks x %d seeds, cross %d, hetero %d)",
@@ -316,6 +340,8 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
       if (!made.ok()) return made.status();
       checker = *std::move(made);
     }
+    absl::StatusOr<std::unique_ptr<MeshCertifier>> certifier = MakeCertifier(o, scenario->team);
+    if (!certifier.ok()) return certifier.status();
     int last_task = -1;
     Task task;
     for (const TrialSpec* spec_trial : mine->second) {
@@ -331,13 +357,17 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
       po.seed = spec_trial->seed;
       po.time_limit_seconds = limit;
       Planner& planner = *planners[spec_trial->planner];
+      std::string certify_failure;
       PlannerTrial trial = RunOneTrial(planner, problem, po, *backends[spec_trial->backend],
-                                       checker.get());
+                                       checker.get(), certifier->get(), &certify_failure);
       trial.scenario = scenario->label;
       trial.backend = spec_trial->backend;
       trial.task = t;
       if (absl::StartsWith(trial.status, "CHECK FAILED")) {
         result.notes.push_back(CheckFailureNote(trial));
+      }
+      if (!certify_failure.empty()) {
+        result.notes.push_back(CertifyFailureNote(trial, certify_failure));
       }
       ++done;
       if (progress != nullptr) {
@@ -359,9 +389,13 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
 }
 
 MarkdownTable PlannerSummaryTable(const PlannerBenchmarkResult& r) {
-  MarkdownTable table({"planner", "scenario", "backend", "solved", "< 1 s", "median runtime",
-                       "MV+FFC %", "vs FCL: total / prim. (pairs)",
-                       "vs SS: total / prim. (pairs)"});
+  const bool certified = std::any_of(r.trials.begin(), r.trials.end(),
+                                     [](const PlannerTrial& t) { return t.certified.has_value(); });
+  std::vector<std::string> header = {"planner", "scenario", "backend", "solved", "< 1 s",
+                                     "median runtime", "MV+FFC %", "vs FCL: total / prim. (pairs)",
+                                     "vs SS: total / prim. (pairs)"};
+  if (certified) header.push_back("certified");
+  MarkdownTable table(header);
   std::map<std::string, std::map<TrialKey, const PlannerTrial*>> by_backend;
   // Configurations in the order they ran.
   std::vector<std::tuple<std::string, std::string, std::string>> order;
@@ -392,11 +426,22 @@ MarkdownTable PlannerSummaryTable(const PlannerBenchmarkResult& r) {
       if (ref == backend || by_backend.find(ref) == by_backend.end()) return std::string("-");
       return SpeedupCell(PairedSpeedup(trials, by_backend[ref]));
     };
-    table.AddRow({std::get<0>(key), std::get<1>(key), backend,
-                  absl::StrFormat("%d/%d", solved, trials.size()), absl::StrFormat("%d", under_1s),
-                  FormatSeconds(Median(runtimes)),
-                  shares.empty() ? "-" : absl::StrFormat("%.0f", 100 * Median(shares)), vs("fcl"),
-                  vs("ss")});
+    std::vector<std::string> row = {
+        std::get<0>(key), std::get<1>(key), backend,
+        absl::StrFormat("%d/%d", solved, trials.size()), absl::StrFormat("%d", under_1s),
+        FormatSeconds(Median(runtimes)),
+        shares.empty() ? "-" : absl::StrFormat("%.0f", 100 * Median(shares)), vs("fcl"),
+        vs("ss")};
+    if (certified) {
+      int asked = 0, valid = 0;
+      for (const PlannerTrial* t : trials) {
+        if (!t->certified.has_value()) continue;
+        ++asked;
+        valid += *t->certified ? 1 : 0;
+      }
+      row.push_back(asked == 0 ? "-" : absl::StrFormat("%d/%d", valid, asked));
+    }
+    table.AddRow(std::move(row));
   }
   return table;
 }
@@ -404,7 +449,7 @@ MarkdownTable PlannerSummaryTable(const PlannerBenchmarkResult& r) {
 absl::Status WritePlannerTrialsCsv(const PlannerBenchmarkResult& r, const std::string& path) {
   std::string out =
       "planner,scenario,backend,task,seed,solved,checked,wall_s,mv_ffc_s,primitive_s,"
-      "iterations,nodes,primitive_calls,path_timesteps,path_length,status\n";
+      "iterations,nodes,primitive_calls,path_timesteps,path_length,status,certified\n";
   for (const PlannerTrial& t : r.trials) {
     out +=
         CsvRow({t.planner, t.scenario, t.backend, absl::StrCat(t.task), absl::StrCat(t.seed),
@@ -412,7 +457,8 @@ absl::Status WritePlannerTrialsCsv(const PlannerBenchmarkResult& r, const std::s
                 absl::StrFormat("%.9g", t.wall_seconds), absl::StrFormat("%.9g", t.mv_ffc_seconds),
                 absl::StrFormat("%.9g", t.primitive_seconds), absl::StrCat(t.iterations),
                 absl::StrCat(t.nodes), absl::StrCat(t.primitive_calls),
-                absl::StrCat(t.path_timesteps), absl::StrFormat("%.9g", t.path_length), t.status});
+                absl::StrCat(t.path_timesteps), absl::StrFormat("%.9g", t.path_length), t.status,
+                t.certified.has_value() ? absl::StrCat(int(*t.certified)) : ""});
     out += '\n';
   }
   return WriteWholeFile(path, out);
@@ -423,16 +469,22 @@ std::string CheckFailureNote(const PlannerTrial& t) {
                          t.seed, t.status);
 }
 
+std::string CertifyFailureNote(const PlannerTrial& t, const std::string& what) {
+  return absl::StrFormat("%s %s %s task %d seed %d: %s", t.planner, t.scenario, t.backend, t.task,
+                         t.seed, what);
+}
+
 std::string PlannerTrialJson(const PlannerTrial& t) {
   return absl::StrFormat(
       "{\"planner\": %s, \"scenario\": %s, \"backend\": %s, \"task\": %d, \"seed\": %d, "
       "\"solved\": %s, \"checked\": %s, \"wall_s\": %s, \"mv_ffc_s\": %s, \"primitive_s\": %s, "
       "\"iterations\": %d, \"nodes\": %d, \"primitive_calls\": %d, \"path_timesteps\": %d, "
-      "\"path_length\": %s, \"status\": %s}",
+      "\"path_length\": %s, \"status\": %s, \"certified\": %s}",
       JsonString(t.planner), JsonString(t.scenario), JsonString(t.backend), t.task, t.seed,
       t.solved ? "true" : "false", t.checked ? "true" : "false", JsonNumber(t.wall_seconds),
       JsonNumber(t.mv_ffc_seconds), JsonNumber(t.primitive_seconds), t.iterations, t.nodes,
-      t.primitive_calls, t.path_timesteps, JsonNumber(t.path_length), JsonString(t.status));
+      t.primitive_calls, t.path_timesteps, JsonNumber(t.path_length), JsonString(t.status),
+      t.certified.has_value() ? (*t.certified ? "true" : "false") : "null");
 }
 
 absl::Status WritePlannerTrialsJson(const PlannerBenchmarkResult& r, const std::string& path) {
@@ -474,6 +526,7 @@ absl::StatusOr<PlannerBenchmarkResult> RunProblemBenchmark(const PlanningProblem
   if (o.planners.empty() || o.backends.empty()) {
     return absl::InvalidArgumentError("no planners or backends to run");
   }
+  if (absl::Status s = CheckCertify(o); !s.ok()) return s;
   std::vector<std::unique_ptr<Planner>> planners;
   for (const std::string& name : o.planners) {
     absl::StatusOr<PlannerParams> params = EffectiveParams(o, name, p.family);
@@ -495,6 +548,8 @@ absl::StatusOr<PlannerBenchmarkResult> RunProblemBenchmark(const PlanningProblem
     if (!made.ok()) return made.status();
     checker = *std::move(made);
   }
+  absl::StatusOr<std::unique_ptr<MeshCertifier>> certifier = MakeCertifier(o, problem.team);
+  if (!certifier.ok()) return certifier.status();
   PlannerBenchmarkResult result;
   result.time_limits[p.label] = p.time_limit_seconds;
   const std::size_t total = planners.size() * backends.size() * std::size_t(p.seeds);
@@ -504,11 +559,16 @@ absl::StatusOr<PlannerBenchmarkResult> RunProblemBenchmark(const PlanningProblem
     po.time_limit_seconds = p.time_limit_seconds;
     for (const std::unique_ptr<Planner>& planner : planners) {
       for (std::size_t b = 0; b < backends.size(); ++b) {
-        PlannerTrial trial = RunOneTrial(*planner, problem, po, *backends[b], checker.get());
+        std::string certify_failure;
+        PlannerTrial trial = RunOneTrial(*planner, problem, po, *backends[b], checker.get(),
+                                         certifier->get(), &certify_failure);
         trial.scenario = p.label;
         trial.backend = o.backends[b];
         if (absl::StartsWith(trial.status, "CHECK FAILED")) {
           result.notes.push_back(CheckFailureNote(trial));
+        }
+        if (!certify_failure.empty()) {
+          result.notes.push_back(CertifyFailureNote(trial, certify_failure));
         }
         if (progress != nullptr) {
           *progress << absl::StrFormat("[planner_benchmark] %s %s %s seed %d (%d/%d): %s in %s\n",

@@ -18,6 +18,7 @@
 #include <iosfwd>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -64,6 +65,11 @@ struct PlannerBenchmarkOptions {
   // The backend CheckSolution runs on (made with make_backend once per
   // scenario).
   std::string checker_backend = "ss";
+  // "fcl": re-check every solution on the robots' meshes with FCL at the
+  // same timesteps (primitives/baselines/mesh_certifier.h; outside the
+  // timing) and count the mesh-valid ones (PlannerTrial::certified, the
+  // table's "certified" column); "": do not. Part of the sweep only when set.
+  std::string certify;
 };
 
 // The text that fixes a sweep's trial list and what each trial does (every
@@ -95,6 +101,9 @@ struct PlannerTrial {
   // C-space (0 if unsolved).
   double path_length = 0;
   bool checked = false;     // the solution passed CheckSolution
+  // With PlannerBenchmarkOptions::certify, for a solved trial: whether the
+  // solution is also collision-free as meshes. Unset otherwise.
+  std::optional<bool> certified;
   std::string Key() const;  // as TrialSpec::Key
 };
 
@@ -150,7 +159,8 @@ absl::StatusOr<PlannerBenchmarkResult> RunPlannerBenchmark(const PlannerBenchmar
 
 // One row per planner x scenario x backend: solved k/N, < 1 s, median
 // runtime, median MV+FFC share, and speedups (total / primitive) over "fcl"
-// and "ss" on trials solved by both.
+// and "ss" on trials solved by both; when any trial was certified, a
+// "certified" column (mesh-valid k of N certified solutions).
 MarkdownTable PlannerSummaryTable(const PlannerBenchmarkResult& result);
 
 // Every trial, one row (CSV) or object (JSON) each; the JSON also holds the
@@ -161,6 +171,10 @@ absl::Status WritePlannerTrialsJson(const PlannerBenchmarkResult& result, const 
 // The note a trial whose solution failed the check gets ("planner scenario
 // backend task T seed S: CHECK FAILED: ...").
 std::string CheckFailureNote(const PlannerTrial& trial);
+
+// The note a solution that collides as meshes gets ("planner scenario
+// backend task T seed S: collides as meshes: ...").
+std::string CertifyFailureNote(const PlannerTrial& trial, const std::string& what);
 
 // One trial as a flat JSON object (no trailing newline), the unit of the
 // JSON file and of the trial logs.

@@ -115,6 +115,11 @@ absl::Status ParseTrial(const FlatJsonObject& o, const std::string& where, Plann
         f.String("status", &t->status)}) {
     if (!s.ok()) return s;
   }
+  // Optional (planner_benchmark --certify): true, false or null.
+  if (auto c = o.find("certified");
+      c != o.end() && c->second.type == FlatJsonValue::Type::kBool) {
+    t->certified = c->second.text == "true";
+  }
   return absl::OkStatus();
 }
 
