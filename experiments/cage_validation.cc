@@ -44,6 +44,9 @@ ABSL_FLAG(std::string, log, "",
           "motion log (.jsonl): every motion appended as it is measured, for --resume");
 ABSL_FLAG(bool, resume, false,
           "continue the run in --log: motions it holds are taken from it, not measured again");
+// The Pandas' sphere model.
+ABSL_FLAG(std::string, panda_spheres, "vamp59",
+          "the Pandas' sphere model: vamp59 (the paper's), own50 or covering (robots/panda.h)");
 
 namespace vamrmp {
 namespace {
@@ -55,6 +58,9 @@ int Fail(const std::string& message) {
 
 int Main() {
   ValidationExperimentOptions o;
+  absl::StatusOr<PandaSpheres> spheres = ParsePandaSpheres(absl::GetFlag(FLAGS_panda_spheres));
+  if (!spheres.ok()) return Fail("--panda_spheres: " + std::string(spheres.status().message()));
+  o.panda_spheres = *spheres;
   o.sizes.clear();
   for (const absl::string_view s : absl::StrSplit(absl::GetFlag(FLAGS_sizes), ',')) {
     int n = 0;

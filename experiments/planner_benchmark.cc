@@ -97,6 +97,9 @@ ABSL_FLAG(std::string, ompl_log, "",
 ABSL_FLAG(std::string, certify, "",
           "fcl: re-check every solution on the robots' collision meshes with FCL at the same "
           "timesteps and add a \"certified\" column (mesh-valid / solved); empty: do not");
+// The Pandas' sphere model (cage and hetero).
+ABSL_FLAG(std::string, panda_spheres, "vamp59",
+          "the Pandas' sphere model: vamp59 (the paper's), own50 or covering (robots/panda.h)");
 
 namespace vamrmp {
 namespace {
@@ -239,9 +242,12 @@ int Main(const std::vector<std::string>& args) {
   PlannerBenchmarkOptions o;
   o.planners = List(absl::GetFlag(FLAGS_planners));
   o.backends = List(absl::GetFlag(FLAGS_backends));
+  absl::StatusOr<PandaSpheres> spheres = ParsePandaSpheres(absl::GetFlag(FLAGS_panda_spheres));
+  if (!spheres.ok()) return Fail("--panda_spheres: " + std::string(spheres.status().message()));
   for (const std::string& label : List(absl::GetFlag(FLAGS_scenarios))) {
     absl::StatusOr<ScenarioSpec> spec = ParseScenarioLabel(label);
     if (!spec.ok()) return Fail("--scenarios: " + std::string(spec.status().message()));
+    spec->panda_spheres = *spheres;
     o.scenarios.push_back(*spec);
   }
   const bool paper = absl::GetFlag(FLAGS_paper);

@@ -89,6 +89,18 @@ absl::StatusOr<PlannerParams> EffectiveParams(const PlannerBenchmarkOptions& o,
   return params;
 }
 
+// "; panda_spheres=NAME,..." when a scenario's Pandas are not VAMP's
+// spheres (so old sweeps keep their ids).
+std::string PandaSpheresOf(const PlannerBenchmarkOptions& o) {
+  std::vector<std::string> names;
+  bool other = false;
+  for (const ScenarioSpec& s : o.scenarios) {
+    names.push_back(PandaSpheresName(s.panda_spheres));
+    other = other || s.panda_spheres != PandaSpheres::kVamp59;
+  }
+  return other ? absl::StrCat("; panda_spheres=", absl::StrJoin(names, ",")) : "";
+}
+
 }  // namespace
 
 std::string SweepDescription(const PlannerBenchmarkOptions& o) {
@@ -124,7 +136,7 @@ std::string SweepDescription(const PlannerBenchmarkOptions& o) {
       absl::StrJoin(limits, ","), o.cage_tasks, o.cage_seeds, o.cross_seeds, o.hetero_seeds,
       o.task_seed_base, o.seed_base, absl::StrJoin(caps, ","), absl::StrJoin(params, ","),
       o.check_solutions, o.checker_backend) +
-         (o.certify.empty() ? "" : absl::StrCat("; certify=", o.certify));
+         (o.certify.empty() ? "" : absl::StrCat("; certify=", o.certify)) + PandaSpheresOf(o);
 }
 
 std::string SweepId(const PlannerBenchmarkOptions& o) {

@@ -14,9 +14,10 @@
 namespace vamrmp {
 namespace {
 
-absl::StatusOr<std::vector<TeamMember>> Pandas(const std::vector<Pose>& mounts) {
+absl::StatusOr<std::vector<TeamMember>> Pandas(const std::vector<Pose>& mounts,
+                                               PandaSpheres spheres) {
   std::vector<TeamMember> robots;
-  const RobotModel panda = PandaModel();
+  const RobotModel panda = PandaModel(spheres);
   for (const Pose& X_WB : mounts) {
     absl::StatusOr<Mount> m = Mount::FromPose(X_WB);
     if (!m.ok()) return m.status();
@@ -99,7 +100,7 @@ absl::StatusOr<Scenario> MakeScenario(const ScenarioSpec& spec) {
   if (spec.name == "cage") {
     absl::StatusOr<std::vector<Pose>> mounts = CageMounts(spec.size);
     if (!mounts.ok()) return mounts.status();
-    absl::StatusOr<std::vector<TeamMember>> pandas = Pandas(*mounts);
+    absl::StatusOr<std::vector<TeamMember>> pandas = Pandas(*mounts, spec.panda_spheres);
     if (!pandas.ok()) return pandas.status();
     robots = std::move(*pandas);
     if (spec.obstacles) env = CageObstacles();
@@ -120,7 +121,7 @@ absl::StatusOr<Scenario> MakeScenario(const ScenarioSpec& spec) {
     }
     absl::StatusOr<std::vector<Pose>> mounts = HeteroPandaMounts(spec.size);
     if (!mounts.ok()) return mounts.status();
-    absl::StatusOr<std::vector<TeamMember>> pandas = Pandas(*mounts);
+    absl::StatusOr<std::vector<TeamMember>> pandas = Pandas(*mounts, spec.panda_spheres);
     if (!pandas.ok()) return pandas.status();
     robots = std::move(*pandas);
     const AxisAlignedBox b = HeteroSphereBounds();

@@ -19,6 +19,7 @@
 #include "absl/status/statusor.h"
 #include "geometry/scene_layouts.h"
 #include "primitives/team.h"
+#include "robots/panda.h"
 
 namespace vamrmp {
 
@@ -26,6 +27,9 @@ struct ScenarioSpec {
   std::string name;      // "cage", "cross" or "hetero"
   int size = 4;          // cage: Pandas; cross: discs; hetero: Pandas (spheres = 2x)
   bool obstacles = true; // cage only: false = the "empty" variant, same robots
+  // cage and hetero: the Pandas' sphere model (robots/panda.h; the label
+  // does not change).
+  PandaSpheres panda_spheres = PandaSpheres::kVamp59;
 };
 
 struct Scenario {

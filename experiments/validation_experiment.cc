@@ -93,7 +93,7 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
   result.peak_pair_checks_per_second = result.peak_flops / kFlopsPerSpherePairTest;
   for (const int size : o.sizes) {
     for (const bool obstacles : o.obstacles) {
-      absl::StatusOr<Scenario> s = MakeScenario({"cage", size, obstacles});
+      absl::StatusOr<Scenario> s = MakeScenario({"cage", size, obstacles, o.panda_spheres});
       if (!s.ok()) return s.status();
       result.settings.push_back(s->label);
       // One backend per name, shared by the variants that use it.
@@ -369,7 +369,10 @@ std::string ValidationRunDescription(const ValidationExperimentOptions& o) {
       absl::StrJoin(o.obstacles, ",",
                     [](std::string* out, bool b) { out->append(b ? "on" : "off"); }),
       o.motions, o.seed, absl::StrJoin(methods, ","), o.early_termination, o.exhaustive,
-      o.fcl_exhaustive_every, o.timing.samples, ActiveSimdTargetName());
+      o.fcl_exhaustive_every, o.timing.samples, ActiveSimdTargetName()) +
+         (o.panda_spheres == PandaSpheres::kVamp59
+              ? ""
+              : absl::StrCat("; panda_spheres=", PandaSpheresName(o.panda_spheres)));
 }
 
 std::string MotionLogHeader(const ValidationExperimentOptions& o) {

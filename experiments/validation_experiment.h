@@ -52,6 +52,8 @@ struct ValidationExperimentOptions {
   // only (1 = all); its speedups are then over that subset (the table says so).
   int fcl_exhaustive_every = 1;
   TimingOptions timing;
+  // The Pandas' sphere model (robots/panda.h): VAMP's by default.
+  PandaSpheres panda_spheres = PandaSpheres::kVamp59;
 };
 
 // The times and efforts of one method on one motion, in one mode.

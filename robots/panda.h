@@ -2,8 +2,10 @@
 // third_party/robots/panda: panda.urdf (kinematics, limits, Franka's
 // collision meshes), panda.srdf (disabled pairs; planning group panda_arm,
 // panda_link0 -> panda_link8) and a sphere model: by default VAMP's 59
-// spheres (panda_spherized.urdf, the model the paper used), or the 50
-// spheres VA-MRMP used before (panda_50.urdf), to compare sphere models.
+// spheres (panda_spherized.urdf, the model the paper used), the 50 spheres
+// VA-MRMP used before (panda_50.urdf), or the covering model built from
+// Franka's meshes by //robots:spherize (panda_covering.urdf: no mesh surface
+// point more than 1 mm outside its spheres), for paths that hold as meshes.
 //
 //   const vamrmp::RobotModel panda = vamrmp::PandaModel();   // the default
 //   absl::StatusOr<vamrmp::RobotModel> own = vamrmp::LoadPanda(vamrmp::PandaSpheres::kOwn50);
@@ -13,6 +15,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
@@ -23,14 +26,19 @@ namespace vamrmp {
 
 inline constexpr std::size_t kPandaDof = 7;
 
-enum class PandaSpheres { kVamp59, kOwn50 };
+enum class PandaSpheres { kVamp59, kOwn50, kCovering };
 
 absl::StatusOr<RobotModel> LoadPanda(PandaSpheres spheres = PandaSpheres::kVamp59);
 
-// LoadPanda() with the default spheres, loaded once. A missing or broken
+// LoadPanda(spheres), loaded once per sphere model. A missing or broken
 // data file is a broken installation: it stops the program with the
 // loader's message (which names the file).
-RobotModel PandaModel();
+RobotModel PandaModel(PandaSpheres spheres = PandaSpheres::kVamp59);
+
+// The sphere models by name, for flags: "vamp59", "own50", "covering"
+// (kInvalidArgument naming the value and the names otherwise).
+absl::StatusOr<PandaSpheres> ParsePandaSpheres(const std::string& name);
+const char* PandaSpheresName(PandaSpheres spheres);
 
 // [0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4]: a common "home" (the SRDF's "ready").
 std::array<float, kPandaDof> PandaReadyConfiguration();
