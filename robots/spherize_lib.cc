@@ -17,6 +17,8 @@ namespace {
 // lists, and time).
 constexpr std::size_t kMaxCandidates = 40000;
 constexpr double kStoredResolution = 1e-6;  // the URDF's digits
+// Rounds of moving each centre to its points' smallest enclosing sphere.
+constexpr int kCentreRounds = 3;
 
 double Distance(const Point3d& a, const Point3d& b) {
   const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
@@ -126,17 +128,58 @@ std::vector<Ball> Cover(const std::vector<Point3d>& points, const std::vector<Po
   const std::size_t P = points.size();
   std::vector<Ball> chosen;
   for (const Point3d& c : centres) chosen.push_back({c, 0});
-  for (const Point3d& p : points) {
-    std::size_t best = 0;
-    double d_best = INFINITY;
-    for (std::size_t c = 0; c < centres.size(); ++c) {
-      const double d = Distance(p, centres[c]);
-      if (d < d_best) {
-        d_best = d;
-        best = c;
+  // Rounds of: each point to its nearest centre, then each centre to the
+  // centre of the smallest sphere around its points (Badoiu-Clarkson
+  // iterations), which is what its radius has to reach.
+  std::vector<std::size_t> owner(P, 0);
+  for (int round = 0; round <= kCentreRounds; ++round) {
+    for (std::size_t p = 0; p < P; ++p) {
+      double d_best = INFINITY;
+      for (std::size_t c = 0; c < chosen.size(); ++c) {
+        const double d = Distance(points[p], chosen[c].center);
+        if (d < d_best) {
+          d_best = d;
+          owner[p] = c;
+        }
       }
     }
-    chosen[best].radius = std::max(chosen[best].radius, d_best);
+    std::vector<std::vector<std::size_t>> members(chosen.size());
+    for (std::size_t p = 0; p < P; ++p) members[owner[p]].push_back(p);
+    for (std::size_t c = 0; c < chosen.size(); ++c) {
+      Ball& b = chosen[c];
+      auto reach = [&](const Point3d& at, std::size_t* far) {
+        double r = 0;
+        for (const std::size_t p : members[c]) {
+          const double d = Distance(points[p], at);
+          if (d >= r) {
+            r = d;
+            *far = p;
+          }
+        }
+        return r;
+      };
+      if (members[c].empty()) {
+        b.radius = 0;
+        continue;
+      }
+      std::size_t far = members[c][0];
+      Point3d at = b.center;
+      double best = reach(at, &far);
+      Point3d best_at = at;
+      if (round < kCentreRounds) {
+        for (int it = 1; it <= 200; ++it) {
+          const Point3d& f = points[far];
+          const double step = 1.0 / (it + 1);
+          at = {at.x + (f.x - at.x) * step, at.y + (f.y - at.y) * step, at.z + (f.z - at.z) * step};
+          const double r = reach(at, &far);
+          if (r < best) {
+            best = r;
+            best_at = at;
+          }
+        }
+      }
+      b = {best_at, best};
+    }
   }
   std::vector<int> count(P, 0);
   for (const Ball& b : chosen) {

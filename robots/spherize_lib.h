@@ -16,8 +16,10 @@
 //     from the deepest point, then k-means): they follow the link's bulk,
 //     so spheres around them stick out of the mesh little.
 //  3. Cover set: every vertex and `cover_samples` area-weighted surface
-//     samples; each goes to its nearest centre, whose radius grows to reach
-//     it: every cover point is covered.
+//     samples; each goes to its nearest centre; each centre moves to the
+//     centre of the smallest sphere around its points (a few rounds of
+//     both), and its radius reaches its farthest point: every cover point
+//     is covered.
 //  4. Shrink: each sphere in turn (largest first) shrinks to the smallest
 //     radius that still covers, within cover_tolerance = `cover_fraction` *
 //     max_miss, the cover points no other sphere covers, and is dropped if
@@ -49,7 +51,7 @@ struct SpherizeOptions {
   double cover_fraction = 0.5;
   double grid_m = 0.005;
   int cover_samples = 6000;
-  int refine_rounds = 3;
+  int refine_rounds = 5;
   int refine_samples = 20000;
   int max_per_link = 24;        // SpherizeCounts: k = 1..max_per_link
   int excess_samples = 4000;    // Monte Carlo points per trial's excess

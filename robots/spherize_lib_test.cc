@@ -65,8 +65,9 @@ TEST(SpherizeTest, MoreSpheresStickOutLessAndTheBudgetGoesWhereItHelps) {
   const LinkMesh bar = Link("bar", BoxMesh({0.02, 0.02, 0.2}));
   const LinkMesh cube = Link("cube", BoxMesh({0.05, 0.05, 0.05}));
   SpherizeOptions o;
-  o.cover_samples = 2000;
-  o.refine_samples = 3000;
+  o.cover_samples = 3000;
+  o.refine_samples = 10000;
+  o.refine_rounds = 6;
   o.max_per_link = 6;
   absl::StatusOr<std::vector<SpherizeTrial>> tb = SpherizeCounts(bar, o);
   absl::StatusOr<std::vector<SpherizeTrial>> tc = SpherizeCounts(cube, o);
