@@ -24,6 +24,7 @@
 #include "experiments/markdown_table.h"
 #include "experiments/timing.h"
 #include "primitives/validation_backend.h"
+#include "robots/panda.h"
 
 namespace vamrmp {
 

@@ -7,6 +7,7 @@
 #include "geometry/mesh_checks.h"
 #include "geometry/mesh_sampling.h"
 #include "gtest/gtest.h"
+#include "robots/panda.h"
 #include "robots/robot_loader.h"
 
 namespace vamrmp {
@@ -128,6 +129,29 @@ TEST(SphereCoverageTest, ARobotsOtherSpheresCoverWhatALinksOwnMiss) {
   EXPECT_NEAR(r->robot.own.max_m, tip.own.max_m, 1e-15);
   // Pooled by area: the tip is 1/100 of the surface.
   EXPECT_NEAR(r->robot.own.outside_share, tip.own.outside_share * 0.01 / 1.01, 1e-9);
+}
+
+// The shipped covering Panda (third_party/robots/panda/panda_covering.urdf)
+// meets the targets it was made for, measured on samples of other seeds
+// than the spherizer's; VAMP's model, measured the same way, does not.
+TEST(SphereCoverageTest, TheCoveringPandaCoversFrankasMeshesWithinOneMillimetre) {
+  CoverageOptions o;
+  o.seed = 2024;
+  o.surface_samples = 10000;
+  o.volume_samples = 5000;
+  o.configurations = 0;
+  absl::StatusOr<RobotModel> covering = LoadPanda(PandaSpheres::kCovering);
+  ASSERT_TRUE(covering.ok()) << covering.status();
+  absl::StatusOr<CoverageReport> r = MeasureCoverage(*covering, o);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->links.size(), 11u);
+  for (const LinkCoverage& c : r->links) EXPECT_LE(c.own.max_m, 0.001) << c.link;
+  EXPECT_LE(r->robot.spheres, 100);
+  EXPECT_LE(r->robot.excess_share, 0.6);
+  absl::StatusOr<CoverageReport> vamp = MeasureCoverage(PandaModel(), o);
+  ASSERT_TRUE(vamp.ok()) << vamp.status();
+  EXPECT_GT(vamp->robot.own.max_m, 0.05);
+  EXPECT_GT(vamp->robot.own.outside_share, 0.3);
 }
 
 TEST(SphereCoverageTest, BadInputGetsAnErrorNamingIt) {

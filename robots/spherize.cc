@@ -11,9 +11,10 @@
 // meshes. Each budget's model is measured on fresh samples (another seed
 // than the build's): its largest miss over every link's own spheres, its
 // sphere count and its excess; the trade-off table lists them all. The model
-// written is the one with the least excess among those within --max_miss_mm
-// everywhere and with at most --max_spheres spheres. Relative paths are
-// taken relative to `bazel run`'s directory.
+// written has the fewest spheres among those within --max_miss_mm
+// everywhere, with at most --max_spheres spheres and an excess within
+// --excess_slack points of the least. Relative paths are taken relative to
+// `bazel run`'s directory.
 #include <iostream>
 #include <string>
 #include <vector>
@@ -41,6 +42,8 @@ ABSL_FLAG(std::string, budgets, "20,30,40,50,60,80,100",
           "comma-separated total sphere counts to build and compare");
 ABSL_FLAG(int, max_per_link, 24, "most spheres any one link may get");
 ABSL_FLAG(int, max_spheres, 100, "choose among models with at most this many spheres");
+ABSL_FLAG(double, excess_slack, 2.0,
+          "percentage points of excess worth giving up for fewer spheres when choosing");
 ABSL_FLAG(double, grid_mm, 5.0, "candidate centre grid spacing");
 ABSL_FLAG(int, cover_samples, 6000, "surface samples per link to cover (besides vertices)");
 ABSL_FLAG(int, verify_samples, 20000, "fresh surface samples per link to measure each model");
@@ -139,19 +142,19 @@ int Main() {
                                  budget, m.count, 1000 * m.worst_miss, 100 * m.excess);
     models.push_back(std::move(m));
   }
-  // Choose by measurement.
+  // Choose by measurement: among the models within the miss everywhere and
+  // the sphere cap, the fewest spheres whose excess is within
+  // --excess_slack of the least (more spheres cost planning time).
+  double least = INFINITY;
+  for (const Measured& m : models) {
+    if (m.worst_miss <= o.max_miss_m && m.count <= max_spheres) least = std::min(least, m.excess);
+  }
   int best = -1;
+  const double slack = absl::GetFlag(FLAGS_excess_slack) / 100;
   for (std::size_t k = 0; k < models.size(); ++k) {
     const Measured& m = models[k];
-    if (m.worst_miss > o.max_miss_m || m.count > max_spheres) continue;
-    if (best < 0 || m.excess < models[best].excess) best = static_cast<int>(k);
-  }
-  if (best < 0) {
-    for (std::size_t k = 0; k < models.size(); ++k) {
-      const Measured& m = models[k];
-      if (m.worst_miss > o.max_miss_m) continue;
-      if (best < 0 || m.count < models[best].count) best = static_cast<int>(k);
-    }
+    if (m.worst_miss > o.max_miss_m || m.count > max_spheres || m.excess > least + slack) continue;
+    if (best < 0 || m.count < models[best].count) best = static_cast<int>(k);
   }
   if (best < 0) {
     return fail(absl::InternalError(absl::StrFormat(

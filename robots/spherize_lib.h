@@ -48,7 +48,7 @@ namespace vamrmp {
 
 struct SpherizeOptions {
   double max_miss_m = 1e-3;
-  double cover_fraction = 0.5;
+  double cover_fraction = 0.3;
   double grid_m = 0.005;
   int cover_samples = 6000;
   int refine_rounds = 5;
