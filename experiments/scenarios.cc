@@ -17,7 +17,7 @@ namespace {
 absl::StatusOr<std::vector<TeamMember>> Pandas(const std::vector<Pose>& mounts,
                                                PandaSpheres spheres) {
   std::vector<TeamMember> robots;
-  const RobotModel panda = PandaModel(spheres);
+  const RobotModel panda = PandaModelWithSpheres(spheres);
   for (const Pose& X_WB : mounts) {
     absl::StatusOr<Mount> m = Mount::FromPose(X_WB);
     if (!m.ok()) return m.status();

@@ -40,7 +40,9 @@ absl::StatusOr<RobotModel> LoadPanda(PandaSpheres spheres) {
   return LoadShippedRobot(f);
 }
 
-RobotModel PandaModel(PandaSpheres spheres) {
+RobotModel PandaModel() { return DefaultPanda(); }
+
+RobotModel PandaModelWithSpheres(PandaSpheres spheres) {
   switch (spheres) {
     case PandaSpheres::kOwn50:
       return LoadOnceOrDie(LoadOwn50Panda, "50-sphere Panda");

@@ -30,10 +30,12 @@ enum class PandaSpheres { kVamp59, kOwn50, kCovering };
 
 absl::StatusOr<RobotModel> LoadPanda(PandaSpheres spheres = PandaSpheres::kVamp59);
 
-// LoadPanda(spheres), loaded once per sphere model. A missing or broken
+// LoadPanda() with the default spheres, loaded once. A missing or broken
 // data file is a broken installation: it stops the program with the
 // loader's message (which names the file).
-RobotModel PandaModel(PandaSpheres spheres = PandaSpheres::kVamp59);
+RobotModel PandaModel();
+// The same for any sphere model (loaded once per model).
+RobotModel PandaModelWithSpheres(PandaSpheres spheres);
 
 // The sphere models by name, for flags: "vamp59", "own50", "covering"
 // (kInvalidArgument naming the value and the names otherwise).
