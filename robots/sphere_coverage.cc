@@ -14,16 +14,12 @@
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "experiments/report_writer.h"
+#include "robots/robot_files_flags.h"
 #include "robots/robot_loader.h"
 #include "robots/sphere_coverage_lib.h"
 #include "robots/sphere_coverage_report.h"
 
-ABSL_FLAG(std::string, urdf, "", "URDF with the collision meshes (and the kinematics)");
 ABSL_FLAG(std::string, spheres, "", "spherized URDF with the spheres (empty: those of --urdf)");
-ABSL_FLAG(std::string, srdf, "", "SRDF (optional: disabled pairs and groups)");
-ABSL_FLAG(std::string, group, "", "SRDF planning group (or give --base_link and --tip_link)");
-ABSL_FLAG(std::string, base_link, "", "base link of the chain");
-ABSL_FLAG(std::string, tip_link, "", "tip link of the chain");
 ABSL_FLAG(std::string, output, "", "write the report as JSON to this file");
 ABSL_FLAG(int, surface_samples, 20000, "area-weighted surface samples per link (besides vertices)");
 ABSL_FLAG(int, configurations, 50, "random configurations for the robot-wide miss (0: skip)");
@@ -38,13 +34,8 @@ int Main() {
     std::cerr << "sphere_coverage: " << s.message() << "\n";
     return s.code() == absl::StatusCode::kInvalidArgument ? 2 : 1;
   };
-  RobotFiles f;
-  f.urdf = UserPath(absl::GetFlag(FLAGS_urdf));
+  RobotFiles f = RobotFilesFromFlags();
   f.spheres_urdf = UserPath(absl::GetFlag(FLAGS_spheres));
-  f.srdf = UserPath(absl::GetFlag(FLAGS_srdf));
-  f.group = absl::GetFlag(FLAGS_group);
-  f.base_link = absl::GetFlag(FLAGS_base_link);
-  f.tip_link = absl::GetFlag(FLAGS_tip_link);
   if (f.urdf.empty()) return fail(absl::InvalidArgumentError("--urdf is required"));
   const std::string output = UserPath(absl::GetFlag(FLAGS_output));
   if (!output.empty()) {

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/flags/declare.h"
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "absl/strings/numbers.h"
@@ -26,16 +27,14 @@
 #include "absl/strings/str_split.h"
 #include "experiments/markdown_table.h"
 #include "experiments/report_writer.h"
+#include "robots/robot_files_flags.h"
 #include "robots/robot_loader.h"
 #include "robots/sphere_coverage_lib.h"
 #include "robots/sphere_coverage_report.h"
 #include "robots/spherize_lib.h"
 
-ABSL_FLAG(std::string, urdf, "", "URDF with the collision meshes");
-ABSL_FLAG(std::string, srdf, "", "SRDF (optional; for the coverage report of the result)");
-ABSL_FLAG(std::string, group, "", "SRDF planning group (or --base_link and --tip_link)");
-ABSL_FLAG(std::string, base_link, "", "base link of the chain");
-ABSL_FLAG(std::string, tip_link, "", "tip link of the chain");
+// As typed, for the written file's comment (robot_files_flags.cc).
+ABSL_DECLARE_FLAG(std::string, urdf);
 ABSL_FLAG(std::string, output, "", "the spherized URDF to write (required)");
 ABSL_FLAG(double, max_miss_mm, 1.0, "no surface point farther than this outside the spheres");
 ABSL_FLAG(std::string, budgets, "20,30,40,50,60,80,100",
@@ -65,12 +64,7 @@ int Main() {
     std::cerr << "spherize: " << s.message() << "\n";
     return s.code() == absl::StatusCode::kInvalidArgument ? 2 : 1;
   };
-  RobotFiles f;
-  f.urdf = UserPath(absl::GetFlag(FLAGS_urdf));
-  f.srdf = UserPath(absl::GetFlag(FLAGS_srdf));
-  f.group = absl::GetFlag(FLAGS_group);
-  f.base_link = absl::GetFlag(FLAGS_base_link);
-  f.tip_link = absl::GetFlag(FLAGS_tip_link);
+  RobotFiles f = RobotFilesFromFlags();
   const std::string output = UserPath(absl::GetFlag(FLAGS_output));
   if (f.urdf.empty()) return fail(absl::InvalidArgumentError("--urdf is required"));
   if (output.empty()) return fail(absl::InvalidArgumentError("--output is required"));
