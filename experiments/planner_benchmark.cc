@@ -114,6 +114,13 @@ ABSL_FLAG(std::string, view, "",
 ABSL_FLAG(std::string, view_trials, "first",
           "with --view: first (the first solved per planner x scenario), all (every solved), or "
           "trial keys / key prefixes, comma-separated (planner/scenario/backend/task/seed)");
+// Certified paths: every solution re-checked on the meshes.
+ABSL_FLAG(std::string, certify, "",
+          "fcl: re-check every solution on the robots' collision meshes with FCL at the same "
+          "timesteps and add a \"certified\" column (mesh-valid / solved); empty: do not");
+// The Pandas' sphere model (cage and hetero).
+ABSL_FLAG(std::string, panda_spheres, "vamp59",
+          "the Pandas' sphere model: vamp59 (the paper's), own50 or covering (robots/panda.h)");
 
 namespace vamrmp {
 namespace {
@@ -256,9 +263,12 @@ int Main(const std::vector<std::string>& args) {
   PlannerBenchmarkOptions o;
   o.planners = List(absl::GetFlag(FLAGS_planners));
   o.backends = List(absl::GetFlag(FLAGS_backends));
+  absl::StatusOr<PandaSpheres> spheres = ParsePandaSpheres(absl::GetFlag(FLAGS_panda_spheres));
+  if (!spheres.ok()) return Fail("--panda_spheres: " + std::string(spheres.status().message()));
   for (const std::string& label : List(absl::GetFlag(FLAGS_scenarios))) {
     absl::StatusOr<ScenarioSpec> spec = ParseScenarioLabel(label);
     if (!spec.ok()) return Fail("--scenarios: " + std::string(spec.status().message()));
+    spec->panda_spheres = *spheres;
     o.scenarios.push_back(*spec);
   }
   const bool paper = absl::GetFlag(FLAGS_paper);
@@ -325,6 +335,7 @@ int Main(const std::vector<std::string>& args) {
   o.task_seed_base = absl::GetFlag(FLAGS_task_seed);
   o.seed_base = absl::GetFlag(FLAGS_seed);
   o.check_solutions = absl::GetFlag(FLAGS_check);
+  o.certify = absl::GetFlag(FLAGS_certify);
   const std::string fcl_cap = absl::GetFlag(FLAGS_fcl_max_robots);
   int cap = paper ? -1 : 8;
   if (fcl_cap != "auto" && (!absl::SimpleAtoi(fcl_cap, &cap) || cap < -1)) {
@@ -437,6 +448,10 @@ int Main(const std::vector<std::string>& args) {
   if (!o.trials_for_label.empty()) {
     intro += absl::StrFormat(" Per scenario (--scenario_trials): %s.",
                              FormatTrialsForLabel(o.trials_for_label));
+  }
+  if (!o.certify.empty()) {
+    intro += " Certified: solutions also collision-free on the robots' meshes (FCL, same "
+             "timesteps), of those solved.";
   }
   if (paper) {
     intro += " These are the paper's trial counts and time limits (--paper).";
