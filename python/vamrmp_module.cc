@@ -49,6 +49,7 @@
 #include "primitives/validation_backend.h"
 #include "robots/mount.h"
 #include "robots/panda.h"
+#include "robots/robot_data.h"
 #include "robots/point_robots.h"
 #include "robots/robot_model.h"
 #include "viewer/solution_page.h"
@@ -80,6 +81,15 @@ template <class T>
 T Unwrap(absl::StatusOr<T> value) {
   if (!value.ok()) Raise(value.status());
   return *std::move(value);
+}
+
+// The shipped Panda is loaded once on first use, and a missing data file
+// stops a C++ program (robots/robot_data.h); from Python it must raise
+// instead, so the files are looked up first and a miss is reported.
+void RequirePandaData() {
+  for (const char* file : {"panda/panda.urdf", "panda/panda.srdf", "panda/panda_spherized.urdf"}) {
+    Unwrap(RobotDataPath(file));
+  }
 }
 
 std::string ShapeString(const std::vector<py::ssize_t>& shape) {
@@ -552,7 +562,14 @@ void DefineModule(py::module_& m) {
                             r.num_spheres(), " spheres>");
       });
 
-  m.def("panda", &PandaModel, "The Franka Emika Panda (7 DOF) with the default sphere model.");
+  m.def(
+      "panda",
+      [] {
+        RequirePandaData();
+        return PandaModel();
+      },
+      "The Franka Emika Panda (7 DOF) with the default sphere model. Raises if its data files "
+      "are not found (set VAMRMP_ROBOTS_DIR to a copy of third_party/robots).");
   m.def(
       "mobile_sphere",
       [](float radius, std::array<float, 2> lower, std::array<float, 2> upper) {
@@ -899,7 +916,9 @@ void DefineModule(py::module_& m) {
       "scenario",
       [](const std::string& label) {
         PyScenario s;
-        s.scenario = Unwrap(MakeScenario(Unwrap(ParseScenarioLabel(label))));
+        const ScenarioSpec spec = Unwrap(ParseScenarioLabel(label));
+        if (spec.name != "cross") RequirePandaData();
+        s.scenario = Unwrap(MakeScenario(spec));
         s.team = std::make_shared<PyTeam>();
         s.team->team = s.scenario.team;
         return s;
