@@ -43,6 +43,7 @@
 #include "planners/planner_registry.h"
 #include "planners/solution_checker.h"
 #include "primitives/backends.h"
+#include "primitives/baselines/mesh_certifier.h"
 #include "primitives/packing.h"
 #include "primitives/path.h"
 #include "primitives/team.h"
@@ -284,6 +285,7 @@ struct PyTeam {
   PathSet scratch;
   std::vector<py::object> keep_alive;
   std::vector<ChunkBounds> bounds;  // per robot, see Bounds()
+  std::unique_ptr<MeshCertifier> certifier;  // made on the first certify()
 
   ValidationBackend& Backend(const std::string& name) {
     auto it = backends.find(name);
@@ -844,6 +846,22 @@ void DefineModule(py::module_& m) {
           "MotionValidation ('vamrmp' backend, default options but early_termination) on these "
           "paths, copied once into a PathSet, over `calls` calls in this process, so Python and "
           "C++ are timed side by side under the same load.")
+      .def(
+          "certify",
+          [](PyTeam& t, const py::handle& paths_obj) {
+            if (t.certifier == nullptr) {
+              t.certifier = std::make_unique<MeshCertifier>(Unwrap(MeshCertifier::Create(t.team)));
+            }
+            const ScopedPathViews views(t, paths_obj);
+            const MeshCertificate c = Unwrap(t.certifier->Certify(views.paths()));
+            return py::make_tuple(c.mesh_valid, c.ToString());
+          },
+          py::arg("paths"),
+          "Certifies a (sphere-valid) solution on the robots' collision meshes: FCL's exhaustive "
+          "MotionValidation at the same timesteps (primitives/baselines/mesh_certifier.h; "
+          "obstacles checked exactly, robots without meshes as their spheres). Returns "
+          "(mesh_valid, report); the report says which robots collide and the first "
+          "robot-robot contact. Paths as for validate_motion.")
       .def(
           "first_conflict",
           [](PyTeam& t, const py::handle& paths_obj, const std::string& backend,

@@ -393,6 +393,41 @@ class PlanTest(unittest.TestCase):
             for a, b in zip(r.paths, again.paths):
                 np.testing.assert_array_equal(a, b)
 
+    def test_certify_is_fcls_exhaustive_verdict_on_the_meshes(self):
+        # VAMP's spheres leave parts of Franka's meshes uncovered, so some
+        # sphere-valid cage solutions collide as meshes; certify() must say
+        # exactly what the FCL backend's exhaustive check says.
+        verdicts = []
+        for task in range(4):
+            problem = vamrmp.scenario("cage-4").task(task)
+            r = vamrmp.plan(problem, seed=1, time_limit=30)
+            self.assertTrue(r.solved, r.status)
+            valid, report = problem.team.certify(r.paths)
+            fcl = problem.team.validate_motion(r.paths, backend="fcl", early_termination=False)
+            self.assertEqual(valid, fcl, report)
+            self.assertEqual(report == "mesh-valid", valid, report)
+            verdicts.append(valid)
+        self.assertIn(False, verdicts)
+        # Robots without meshes are certified as their spheres.
+        env = vamrmp.Environment()
+        env.add_box([0.0, 0.6, 0.3], [0.2, 0.1, 0.3])
+        env.add_cylinder([0.6, -0.6, 0.0], [0.6, -0.6, 1.2], 0.05)
+        env.add_sphere([0.3, 0.0, 0.1], 0.3)
+        team = vamrmp.Team([
+            (vamrmp.mobile_sphere(0.2, [-1.0, -1.0], [1.0, 1.0]), vamrmp.Mount()),
+            (vamrmp.flying_sphere(0.1, [-1.0, -1.0, 0.0], [1.0, 1.0, 1.5]), vamrmp.Mount()),
+        ], env)
+        rng = np.random.default_rng(RNG_SEED + 7)
+        seen = set()
+        for _ in range(30):
+            paths = [np.repeat(uniform_config(rng, team.robot(i))[None, :], 3, axis=0)
+                     for i in range(len(team))]
+            valid, report = team.certify(paths)
+            ss = team.validate_motion(paths, backend="ss", early_termination=False)
+            self.assertEqual(valid, ss, report)
+            seen.add(valid)
+        self.assertEqual(seen, {True, False})
+
     def test_a_broken_solution_is_rejected(self):
         problem = vamrmp.scenario("cage-4").task(2)
         r = vamrmp.plan(problem, seed=3)
