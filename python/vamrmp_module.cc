@@ -50,7 +50,6 @@
 #include "primitives/validation_backend.h"
 #include "robots/mount.h"
 #include "robots/panda.h"
-#include "robots/robot_data.h"
 #include "robots/point_robots.h"
 #include "robots/robot_model.h"
 #include "viewer/solution_page.h"
@@ -82,15 +81,6 @@ template <class T>
 T Unwrap(absl::StatusOr<T> value) {
   if (!value.ok()) Raise(value.status());
   return *std::move(value);
-}
-
-// The shipped Panda is loaded once on first use, and a missing data file
-// stops a C++ program (robots/robot_data.h); from Python it must raise
-// instead, so the files are looked up first and a miss is reported.
-void RequirePandaData() {
-  for (const char* file : {"panda/panda.urdf", "panda/panda.srdf", "panda/panda_spherized.urdf"}) {
-    Unwrap(RobotDataPath(file));
-  }
 }
 
 std::string ShapeString(const std::vector<py::ssize_t>& shape) {
@@ -566,10 +556,7 @@ void DefineModule(py::module_& m) {
 
   m.def(
       "panda",
-      [] {
-        RequirePandaData();
-        return PandaModel();
-      },
+      [] { return Unwrap(PandaModelOrError()); },
       "The Franka Emika Panda (7 DOF) with the default sphere model. Raises if its data files "
       "are not found (set VAMRMP_ROBOTS_DIR to a copy of third_party/robots).");
   m.def(
@@ -935,7 +922,9 @@ void DefineModule(py::module_& m) {
       [](const std::string& label) {
         PyScenario s;
         const ScenarioSpec spec = Unwrap(ParseScenarioLabel(label));
-        if (spec.name != "cross") RequirePandaData();
+        // The Pandas are loaded once and a missing file would stop the
+        // process inside MakeScenario: raise the loader's error first.
+        if (spec.name != "cross") Unwrap(PandaModelOrError(spec.panda_spheres));
         s.scenario = Unwrap(MakeScenario(spec));
         s.team = std::make_shared<PyTeam>();
         s.team->team = s.scenario.team;

@@ -55,6 +55,18 @@ RobotModel PandaModelWithSpheres(PandaSpheres spheres) {
   return DefaultPanda();
 }
 
+absl::StatusOr<RobotModel> PandaModelOrError(PandaSpheres spheres) {
+  switch (spheres) {
+    case PandaSpheres::kOwn50:
+      return LoadOnce(LoadOwn50Panda);
+    case PandaSpheres::kCovering:
+      return LoadOnce(LoadCoveringPanda);
+    case PandaSpheres::kVamp59:
+      break;
+  }
+  return LoadOnce(LoadDefaultPanda);
+}
+
 absl::StatusOr<PandaSpheres> ParsePandaSpheres(const std::string& name) {
   for (const PandaSpheres s : {PandaSpheres::kVamp59, PandaSpheres::kOwn50, PandaSpheres::kCovering}) {
     if (name == PandaSpheresName(s)) return s;

@@ -39,6 +39,9 @@ absl::StatusOr<RobotModel> LoadPanda(PandaSpheres spheres = PandaSpheres::kVamp5
 RobotModel PandaModel();
 // The same for any sphere model (loaded once per model).
 RobotModel PandaModelWithSpheres(PandaSpheres spheres);
+// The same once-loaded model, or the loader's error (naming the file) for a
+// caller that must not stop the program (the Python module).
+absl::StatusOr<RobotModel> PandaModelOrError(PandaSpheres spheres = PandaSpheres::kVamp59);
 
 // The sphere models by name, for flags: "vamp59", "own50", "covering"
 // (kInvalidArgument naming the value and the names otherwise).

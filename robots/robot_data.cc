@@ -69,23 +69,26 @@ absl::StatusOr<RobotModel> LoadShippedRobot(RobotFiles files) {
   return LoadRobotModel(files);
 }
 
-const RobotModel& LoadOnceOrDie(absl::StatusOr<RobotModel> (*load)(), const char* what) {
+const absl::StatusOr<RobotModel>& LoadOnce(absl::StatusOr<RobotModel> (*load)()) {
   static std::mutex* const mu = new std::mutex;
-  static auto* const loaded = new std::map<absl::StatusOr<RobotModel> (*)(), const RobotModel*>;
+  static auto* const loaded =
+      new std::map<absl::StatusOr<RobotModel> (*)(), const absl::StatusOr<RobotModel>*>;
   std::lock_guard<std::mutex> lock(*mu);
-  const RobotModel*& m = (*loaded)[load];
-  if (m == nullptr) {
-    absl::StatusOr<RobotModel> r = load();
-    if (!r.ok()) {
-      std::fprintf(stderr, "vamrmp: cannot load the %s: %s\n", what,
-                   std::string(r.status().message()).c_str());
-      // A missing data file is a setup error, not a bug: exit with a
-      // failure code rather than abort()'s core dump and "signal 6".
-      std::exit(EXIT_FAILURE);
-    }
-    m = new RobotModel(*std::move(r));
-  }
+  const absl::StatusOr<RobotModel>*& m = (*loaded)[load];
+  if (m == nullptr) m = new absl::StatusOr<RobotModel>(load());
   return *m;
+}
+
+const RobotModel& LoadOnceOrDie(absl::StatusOr<RobotModel> (*load)(), const char* what) {
+  const absl::StatusOr<RobotModel>& r = LoadOnce(load);
+  if (!r.ok()) {
+    std::fprintf(stderr, "vamrmp: cannot load the %s: %s\n", what,
+                 std::string(r.status().message()).c_str());
+    // A missing data file is a setup error, not a bug: exit with a
+    // failure code rather than abort()'s core dump and "signal 6".
+    std::exit(EXIT_FAILURE);
+  }
+  return *r;
 }
 
 }  // namespace vamrmp

@@ -28,9 +28,13 @@ absl::StatusOr<std::string> RobotDataPath(const std::string& relative);
 // third_party/robots (through RobotDataPath).
 absl::StatusOr<RobotModel> LoadShippedRobot(RobotFiles files);
 
-// A shipped robot, loaded once by `load`: a missing or broken data file is a
-// broken installation, so it stops the program with the loader's message
-// (which names the file).
+// A shipped robot, loaded once by `load` (the outcome, error included, is
+// kept for the life of the process).
+const absl::StatusOr<RobotModel>& LoadOnce(absl::StatusOr<RobotModel> (*load)());
+
+// LoadOnce for programs: a missing or broken data file is a broken
+// installation, so it stops the program with the loader's message (which
+// names the file).
 const RobotModel& LoadOnceOrDie(absl::StatusOr<RobotModel> (*load)(), const char* what);
 
 }  // namespace vamrmp
