@@ -20,6 +20,18 @@
 namespace vamrmp {
 namespace {
 
+// The space-time RRT's parameters, which PP-ST-RRT and ST-CBS share (the
+// same names and meanings in both parameter structs).
+template <class Params>
+void BindSpaceTimeTree(ParamBinder& b, Params& p) {
+  b.Double("range", &p.range);
+  b.Int("batch_iterations", &p.batch_iterations);
+  b.Double("initial_bound_factor", &p.initial_bound_factor);
+  b.Double("bound_growth", &p.bound_growth);
+  b.Double("max_bound_factor", &p.max_bound_factor);
+  b.Int("sample_attempts", &p.sample_attempts);
+}
+
 // The table. Ranges are in each scenario's C-space units: radians for Panda
 // joints, metres for the discs and spheres; composite ranges are in the
 // product space, so they are larger than single-robot ones.
@@ -32,13 +44,8 @@ std::vector<PlannerEntry> Rows() {
   rows.push_back(PlannerRow<PpStRrtParams, PpStRrtPlanner>(
       "pp_st_rrt", "prioritized planning, a space-time RRT per robot",
       [](ParamBinder& b, PpStRrtParams& p) {
-        b.Double("range", &p.range);
-        b.Int("batch_iterations", &p.batch_iterations);
-        b.Double("initial_bound_factor", &p.initial_bound_factor);
-        b.Double("bound_growth", &p.bound_growth);
-        b.Double("max_bound_factor", &p.max_bound_factor);
+        BindSpaceTimeTree(b, p);
         b.Int("goal_roots_per_batch", &p.goal_roots_per_batch);
-        b.Int("sample_attempts", &p.sample_attempts);
       },
       {{"cage", {{"range", 2.0}}}, {"cross", {{"range", 3.0}}}, {"hetero", {{"range", 2.0}}}}));
   rows.push_back(PlannerRow<MrDrrtParams, MrDrrtPlanner>(
@@ -87,12 +94,7 @@ std::vector<PlannerEntry> Rows() {
       "st_cbs", "conflict-based search, a space-time RRT per robot under constraints, FFC",
       [](ParamBinder& b, StCbsParams& p) {
         b.Int("window", &p.window);
-        b.Double("range", &p.range);
-        b.Int("batch_iterations", &p.batch_iterations);
-        b.Double("initial_bound_factor", &p.initial_bound_factor);
-        b.Double("bound_growth", &p.bound_growth);
-        b.Double("max_bound_factor", &p.max_bound_factor);
-        b.Int("sample_attempts", &p.sample_attempts);
+        BindSpaceTimeTree(b, p);
         b.Int("replan_samples", &p.replan_samples);
         b.Int("max_ct_nodes", &p.max_ct_nodes);
         b.Bool("keep_prefix", &p.keep_prefix);
