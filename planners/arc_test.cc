@@ -85,7 +85,9 @@ TEST(ArcTest, SolvesPandaTeamsIdenticallyOnBothSphereBackends) {
           planner, RandomProblem(team, 10 * n + seed, *Vamrmp({team, {}, {}})), Options(seed));
       if (r.solved() && r.stats.counters.at("subproblems") > 0) ++repaired;
     }
-    if (n == 4) EXPECT_GT(repaired, 0) << "no subproblem arose: the test proves little";
+    if (n == 4) {
+      EXPECT_GT(repaired, 0) << "no subproblem arose: the test proves little";
+    }
   }
 }
 
