@@ -35,6 +35,11 @@ VAMRMP_COPTS = [
     # references must do the same IEEE operations to give the same bits on
     # every target (collision labels must not depend on the CPU).
     "-ffp-contract=off",
+    # The Python extension links these libraries into a shared object, so
+    # they are compiled as PIC; by default GCC then assumes any exported
+    # function may be interposed at load time and neither inlines nor
+    # specialises calls to it. Nothing of ours is meant to be interposed.
+    "-fno-semantic-interposition",
 ]
 
 def vamrmp_simd_copts():
