@@ -34,6 +34,7 @@ ABSL_FLAG(double, time_limit, 30.0, "Planning time limit per run, seconds.");
 ABSL_FLAG(int, samples, 21, "Timing samples per motion (median reported).");
 ABSL_FLAG(int, plan_repeats, 3,
           "Runs of each (task, seed); the fastest is reported (the search is identical).");
+ABSL_FLAG(bool, plan_only, false, "Only the planning runs (no MV timings).");
 
 namespace vamrmp {
 namespace {
@@ -97,6 +98,7 @@ int Run() {
           static_cast<unsigned long long>(r.stats.iterations), seconds);
       if (seed == 1 && r.solved()) solution = r.paths;
     }
+    if (absl::GetFlag(FLAGS_plan_only)) continue;
     absl::StatusOr<PathSet> straight = DiscretiseCompositeMotion(task->start, task->goal);
     if (!straight.ok()) return Fail(straight.status());
     const std::vector<std::pair<const char*, const PathSet*>> motions = {{"straight", &*straight},

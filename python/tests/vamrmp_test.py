@@ -348,6 +348,31 @@ class BadInputTest(unittest.TestCase):
         self.assertRaisesMessage(ValueError, f"robot 1 ({self.panda.name}): {cpp}",
                                  vamrmp.Problem, self.team, start, self.problem.goal)
 
+    def test_a_bad_value_anywhere_is_caught(self):
+        # The bounds pass reads values in blocks of 8 against a period of
+        # 8 states; put each kind of bad value at every position of two
+        # periods and of the tail, for arms and point robots, against numpy's
+        # verdict (a value is good iff lower <= value <= upper).
+        team = mixed_team()
+        rng = np.random.default_rng(RNG_SEED)
+        T = 8 * 2 + 5
+        robots = [team.robot(i) for i in range(len(team))]
+        good = [np.stack([uniform_config(rng, r) for _ in range(T)]) for r in robots]
+        for i, r in enumerate(robots):
+            lo, hi = r.lower, r.upper
+            for k in range(T * r.dof):
+                t, j = divmod(k, r.dof)
+                for value in (np.nan, np.inf, -np.inf, np.nextafter(hi[j], np.float32(np.inf)),
+                              np.nextafter(lo[j], np.float32(-np.inf)), lo[j], hi[j]):
+                    paths = [p.copy() for p in good]
+                    paths[i][t, j] = value
+                    bad = not (lo[j] <= paths[i][t, j] <= hi[j])
+                    if bad:
+                        with self.assertRaises(ValueError, msg=f"robot {i} [{t}, {j}] = {value}"):
+                            team.validate_motion(paths)
+                    else:
+                        team.validate_motion(paths)  # raises nothing
+
     def test_unknown_names(self):
         self.assertRaisesMessage(
             ValueError, "unknown planner 'nope' (known: " + ", ".join(vamrmp.planners()) + ")",
