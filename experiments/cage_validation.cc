@@ -24,7 +24,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 #include "experiments/validation_experiment.h"
 #include "simd/width.h"
 

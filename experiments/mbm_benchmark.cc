@@ -25,7 +25,7 @@
 #include "experiments/mbm_benchmark_lib.h"
 #include "experiments/ompl_benchmark_log.h"
 #include "experiments/planner_benchmark_lib.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 #include "problems/mbm_problems.h"
 
 ABSL_FLAG(std::string, families, "",

@@ -10,7 +10,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 
 namespace vamrmp {
 namespace {

@@ -47,7 +47,7 @@
 #include "absl/strings/str_split.h"
 #include "experiments/ompl_benchmark_log.h"
 #include "experiments/planner_benchmark_lib.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 #include "experiments/trial_log.h"
 #include "experiments/trial_pages.h"
 #include "planners/planner_registry.h"

@@ -14,7 +14,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 #include "experiments/summary_stats.h"
 #include "experiments/timing.h"
 #include "planners/solution_checker.h"

@@ -24,7 +24,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "experiments/planner_benchmark_lib.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 
 namespace vamrmp {
 

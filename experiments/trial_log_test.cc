@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "experiments/internal/status_test_util.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 #include "gtest/gtest.h"
 
 namespace vamrmp {

@@ -10,7 +10,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 #include "experiments/scenarios.h"
 #include "experiments/summary_stats.h"
 #include "planners/planner_registry.h"

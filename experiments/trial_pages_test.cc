@@ -7,7 +7,7 @@
 #include "absl/strings/match.h"
 #include "experiments/planner_benchmark_lib.h"
 #include "experiments/scenarios.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 #include "experiments/trial_log.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"

@@ -10,7 +10,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 #include "experiments/scenarios.h"
 #include "primitives/backends.h"
 #include "simd/peak.h"

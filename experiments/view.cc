@@ -19,7 +19,7 @@
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
 #include "absl/strings/str_format.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 #include "experiments/trial_log.h"
 #include "experiments/trial_pages.h"
 

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "absl/flags/flag.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 
 ABSL_FLAG(std::string, urdf, "", "URDF with the collision meshes (and the kinematics)");
 ABSL_FLAG(std::string, srdf, "", "SRDF (optional: disabled pairs and groups)");

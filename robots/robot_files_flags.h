@@ -13,7 +13,7 @@
 namespace vamrmp {
 
 // The flags' values; file names relative to the directory `bazel run` was
-// typed in (experiments/report_writer.h's UserPath). spheres_urdf is left
+// typed in (io/report_writer.h's UserPath). spheres_urdf is left
 // empty for the caller.
 RobotFiles RobotFilesFromFlags();
 

@@ -13,7 +13,7 @@
 
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 #include "robots/robot_files_flags.h"
 #include "robots/robot_loader.h"
 #include "robots/sphere_coverage_lib.h"

@@ -5,7 +5,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 
 namespace vamrmp {
 namespace {

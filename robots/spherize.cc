@@ -26,7 +26,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
 #include "experiments/markdown_table.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 #include "robots/robot_files_flags.h"
 #include "robots/robot_loader.h"
 #include "robots/sphere_coverage_lib.h"

@@ -13,7 +13,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_replace.h"
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 #include "primitives/backends.h"
 #include "primitives/validation_backend.h"
 #include "viewer/page_assets.h"

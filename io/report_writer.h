@@ -6,8 +6,8 @@
 //   absl::StatusOr<std::string> path = UserPath(flag);           // relative to `bazel run`'s cwd
 //   if (absl::Status s = CheckWritable(*path); !s.ok()) return s;  // before the run
 //   ReportFile out;  out.Open(*path);  out.Line(CsvRow({"a", "b"}));  out.Close();
-#ifndef VAMRMP_EXPERIMENTS_REPORT_WRITER_H_
-#define VAMRMP_EXPERIMENTS_REPORT_WRITER_H_
+#ifndef VAMRMP_IO_REPORT_WRITER_H_
+#define VAMRMP_IO_REPORT_WRITER_H_
 
 #include <cstdio>
 #include <map>
@@ -94,4 +94,4 @@ absl::StatusOr<std::string> ReadWholeFile(const std::string& path);
 
 }  // namespace vamrmp
 
-#endif  // VAMRMP_EXPERIMENTS_REPORT_WRITER_H_
+#endif  // VAMRMP_IO_REPORT_WRITER_H_

@@ -1,4 +1,4 @@
-#include "experiments/report_writer.h"
+#include "io/report_writer.h"
 
 #include <cstdint>
 
