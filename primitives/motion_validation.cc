@@ -96,13 +96,18 @@ class BatchWork {
     PackCfgBatch(*bt_, dof, [&](std::size_t t) { return p.StateAt(off + t); }, q);
   }
 
-  const SphereBatch& World(std::size_t i) {
+  // Robot i's spheres in the world frame, mapped group by group as the
+  // pair tests reach them (most groups of a robot are culled against the
+  // other robot at the group-bound level, so mapping them all would be
+  // wasted; the mapped ones have ToWorldKernel's bits).
+  LazyWorldSpheres World(std::size_t i) {
+    const RobotRuntime& r = ctx_.robots[i];
+    LazyWorldSpheres w(r.X_WB, *r.layout, Local(i), r.world, ctx_.world_group_ready[i].data());
     if (!ctx_.world_ready[i]) {
-      const RobotRuntime& r = ctx_.robots[i];
-      ToWorldKernel(r.X_WB, *r.layout, Local(i), r.world->view());
+      w.Compute();
       ctx_.world_ready[i] = 1;
     }
-    return *ctx_.robots[i].world;
+    return w;
   }
 
   // Robot i against the environment (in its base frame) and itself.
@@ -116,8 +121,8 @@ class BatchWork {
   }
 
   MB Pair(std::size_t i, std::size_t j, bool early_exit) {
-    const SphereBatch& a = World(i);
-    const SphereBatch& b = World(j);
+    LazyWorldSpheres a = World(i);
+    LazyWorldSpheres b = World(j);
     return RobotRobotCollisionKernel(*ctx_.robots[i].layout, a, *ctx_.robots[j].layout, b,
                                      early_exit);
   }

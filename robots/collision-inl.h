@@ -60,6 +60,17 @@ HWY_INLINE MB Apart(const FB& ax, const FB& ay, const FB& az, const FB& bx, cons
   return MulAdd(dx, dx, MulAdd(dy, dy, dz * dz)) > rr * rr;
 }
 
+// A sphere source whose groups are all computed (ComputeSpheres,
+// SpheresToWorld). The robot-pair kernel reads spheres through a source
+// and asks for group g's (Need(g)) only once a test reaches them;
+// LazyWorldSpheres (robots/kinematics-inl.h) maps them into the world
+// frame then.
+struct Complete {
+  const SphereBatch& s;
+  HWY_INLINE const SphereBatch& batch() const { return s; }
+  HWY_INLINE void Need(std::size_t) const {}
+};
+
 HWY_INLINE bool Done(const MB& hit, bool early_exit) {
   return early_exit ? hit.AnyTrue() : hit.AllTrue();
 }
@@ -372,19 +383,18 @@ HWY_INLINE MaskBatch<kBatchWidth> EnvironmentCollisionKernel(const RobotLayout& 
   return hit;
 }
 
-// Two robots, both in the world frame (after SpheresToWorld, which also
-// fills the lane bounds).
-HWY_INLINE MaskBatch<kBatchWidth> RobotRobotCollisionKernel(const RobotLayout& La,
-                                                            const SphereBatch& a,
-                                                            const RobotLayout& Lb,
-                                                            const SphereBatch& b, bool early_exit) {
-  namespace rci = robots_collision_internal;
-  using FB = rci::FB;
-  rci::MB hit = rci::MB::None();
+namespace robots_collision_internal {
+
+template <class SourceA, class SourceB>
+HWY_INLINE MB RobotRobotCollision(const RobotLayout& La, SourceA& src_a, const RobotLayout& Lb,
+                                  SourceB& src_b, bool early_exit) {
+  MB hit = MB::None();
+  const SphereBatch& a = src_a.batch();
+  const SphereBatch& b = src_b.batch();
   const FB bbx = FB::Load(b.bx()), bby = FB::Load(b.by()), bbz = FB::Load(b.bz());
   const FB bbr = FB::Load(b.br());
-  if (rci::Apart(FB::Load(a.bx()), FB::Load(a.by()), FB::Load(a.bz()), bbx, bby, bbz,
-                 FB::Load(a.br()) + bbr)
+  if (Apart(FB::Load(a.bx()), FB::Load(a.by()), FB::Load(a.bz()), bbx, bby, bbz,
+            FB::Load(a.br()) + bbr)
           .AllTrue()) {
     return hit;
   }
@@ -392,19 +402,43 @@ HWY_INLINE MaskBatch<kBatchWidth> RobotRobotCollisionKernel(const RobotLayout& L
     const std::size_t oa = ga * kBatchWidth;
     const FB ax = FB::Load(a.gx() + oa), ay = FB::Load(a.gy() + oa), az = FB::Load(a.gz() + oa);
     const FB ar = FB::Broadcast(La.group_radius[ga]);
-    if (rci::Apart(ax, ay, az, bbx, bby, bbz, ar + bbr).AllTrue()) continue;
+    if (Apart(ax, ay, az, bbx, bby, bbz, ar + bbr).AllTrue()) continue;
     for (std::size_t gb = 0; gb < Lb.num_groups; ++gb) {
       const std::size_t ob = gb * kBatchWidth;
-      if (rci::Apart(ax, ay, az, FB::Load(b.gx() + ob), FB::Load(b.gy() + ob),
-                     FB::Load(b.gz() + ob), ar + FB::Broadcast(Lb.group_radius[gb]))
+      if (Apart(ax, ay, az, FB::Load(b.gx() + ob), FB::Load(b.gy() + ob), FB::Load(b.gz() + ob),
+                ar + FB::Broadcast(Lb.group_radius[gb]))
               .AllTrue()) {
         continue;
       }
-      hit |= rci::GroupPairOverlap(La, a, ga, Lb, b, gb, early_exit);
-      if (rci::Done(hit, early_exit)) return hit;
+      src_a.Need(ga);
+      src_b.Need(gb);
+      hit |= GroupPairOverlap(La, a, ga, Lb, b, gb, early_exit);
+      if (Done(hit, early_exit)) return hit;
     }
   }
   return hit;
+}
+
+}  // namespace robots_collision_internal
+
+// Two robots, both in the world frame (after SpheresToWorld, which also
+// fills the lane bounds).
+HWY_INLINE MaskBatch<kBatchWidth> RobotRobotCollisionKernel(const RobotLayout& La,
+                                                            const SphereBatch& a,
+                                                            const RobotLayout& Lb,
+                                                            const SphereBatch& b, bool early_exit) {
+  robots_collision_internal::Complete src_a{a}, src_b{b};
+  return robots_collision_internal::RobotRobotCollision(La, src_a, Lb, src_b, early_exit);
+}
+
+// The same on world-frame spheres mapped group by group as the tests reach
+// them (LazyWorldSpheres, after Compute()): the same mask, without mapping
+// the groups that no test reaches.
+HWY_INLINE MaskBatch<kBatchWidth> RobotRobotCollisionKernel(const RobotLayout& La,
+                                                            LazyWorldSpheres& a,
+                                                            const RobotLayout& Lb,
+                                                            LazyWorldSpheres& b, bool early_exit) {
+  return robots_collision_internal::RobotRobotCollision(La, a, Lb, b, early_exit);
 }
 
 }  // namespace HWY_NAMESPACE

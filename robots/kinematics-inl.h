@@ -162,6 +162,49 @@ HWY_INLINE void LaneBoundKernel(const RobotLayout& L, const SphereBatchView& s) 
   r.Store(s.br);
 }
 
+// The world-frame spheres of a base-frame batch, mapped group by group
+// when a test first needs them: Compute() maps the group centres and sets
+// the lane bounds (what the robot-pair kernel culls on), Need(g) maps group
+// g's spheres. The same operations per point as ToWorldKernel, so the same
+// bits; groups no test reaches are never mapped. `ready` holds a flag per
+// group (the caller's storage, valid for one batch).
+//
+//   LazyWorldSpheres w(X_WB, layout, spheres_B, &spheres_W, ready);
+//   w.Compute();
+//   RobotRobotCollisionKernel(layout, w, layout_b, w_b, early_exit);
+class LazyWorldSpheres {
+ public:
+  HWY_INLINE LazyWorldSpheres(const Pose& X_WB, const RobotLayout& L, const SphereBatch& in,
+                              SphereBatch* out, uint8_t* ready)
+      : X_WB_(&X_WB), L_(&L), in_(&in), out_(out), v_(out->view()), ready_(ready) {}
+
+  HWY_INLINE void Compute() {
+    const SphereBatchView& v = v_;
+    TransformPoints(*X_WB_, in_->gx(), in_->gy(), in_->gz(), L_->num_groups, v.gx, v.gy, v.gz);
+    LaneBoundKernel(*L_, v);
+    for (std::size_t g = 0; g < L_->num_groups; ++g) ready_[g] = 0;
+  }
+
+  HWY_INLINE void Need(std::size_t g) {
+    if (ready_[g] != 0) return;
+    ready_[g] = 1;
+    const std::size_t o = L_->group_begin[g] * kBatchWidth;
+    const std::size_t n = L_->group_begin[g + 1] - L_->group_begin[g];
+    TransformPoints(*X_WB_, in_->x() + o, in_->y() + o, in_->z() + o, n, v_.x + o, v_.y + o,
+                    v_.z + o);
+  }
+
+  const SphereBatch& batch() const { return *out_; }
+
+ private:
+  const Pose* X_WB_;
+  const RobotLayout* L_;
+  const SphereBatch* in_;
+  SphereBatch* out_;
+  SphereBatchView v_;
+  uint8_t* ready_;
+};
+
 HWY_INLINE void ToWorldKernel(const Pose& X_WB, const RobotLayout& L, const SphereBatch& in,
                               const SphereBatchView& out) {
   TransformPoints(X_WB, in.x(), in.y(), in.z(), L.num_spheres, out.x, out.y, out.z);

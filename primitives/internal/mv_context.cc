@@ -18,6 +18,7 @@ MvContext::MvContext(const Team& team) {
                       team.environment_in_base(i).view(), storage[2 * i].get(),
                       storage[2 * i + 1].get()});
     max_dof = std::max(max_dof, m.dof());
+    world_group_ready.emplace_back(m.num_groups(), 0);
   }
   q_soa.resize(max_dof * kBatchWidth);
   local_ready.resize(n);

@@ -4,6 +4,7 @@
 #define VAMRMP_PRIMITIVES_INTERNAL_MV_CONTEXT_H_
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -35,6 +36,9 @@ struct MvContext {
   std::vector<float> q_soa;  // one robot's batch of configurations, SoA
   // Per robot, for the batch being checked.
   std::vector<char> local_ready, world_ready;
+  // Per robot and group: its world-frame spheres are mapped for this batch
+  // (valid while world_ready).
+  std::vector<std::vector<uint8_t>> world_group_ready;
   // Per robot, for the call: its states come from path[i] (from timestep
   // t_offset[i]) or, when motion_a[i] is set, from the straight motion
   // motion_a[i] -> motion_b[i] over motion_timesteps (generated per batch).
