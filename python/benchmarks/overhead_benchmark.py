@@ -112,6 +112,8 @@ def main():
     parser.add_argument("--samples", type=int, default=21)
     parser.add_argument("--plan_repeats", type=int, default=3,
                         help="runs of each (task, seed); the fastest counts")
+    parser.add_argument("--paired_repeats", type=int, default=9,
+                        help="in-process runs of each search on each side (the fastest counts)")
     parser.add_argument("--plan_rounds", type=int, default=7,
                         help="rounds of C++ (a --plan_only process) then Python planning on "
                              "the same seeds; the planning target is judged on the median "
@@ -222,14 +224,14 @@ def main():
     plan_ratio = statistics.median(round_ratios)
 
     # And in this process, search by search: the C++ Plan() call (no Python
-    # in the clock) then plan(), alternately, --plan_repeats times each; the
+    # in the clock) then plan(), alternately, --paired_repeats times each; the
     # ratio of their fastest runs per search.
     paired_ratios, paired_cpp, paired_py = [], [], []
     for (t, seed), (_, r) in py_plan.items():
         c_best = p_best = None
-        for _ in range(args.plan_repeats):
-            c, iterations = vamrmp._vamrmp._cpp_plan_seconds(problems[t], "composite_rrt_connect", seed,
-                                                     args.time_limit)
+        for _ in range(args.paired_repeats):
+            c, iterations = vamrmp._vamrmp._cpp_plan_seconds(
+                problems[t], "composite_rrt_connect", seed, args.time_limit)
             if iterations != r.stats["iterations"]:
                 sys.exit(f"overhead_benchmark: task {t} seed {seed}: the C++ search differs")
             t0 = time.perf_counter()
@@ -241,9 +243,11 @@ def main():
         paired_cpp.append(c_best)
         paired_py.append(p_best)
         paired_ratios.append(p_best / c_best)
-    print(f"\nIn one process, alternately, per search (fastest of {args.plan_repeats} each): "
+    paired_of_medians = statistics.median(paired_py) / statistics.median(paired_cpp)
+    print(f"\nIn one process, alternately, per search (fastest of {args.paired_repeats} each): "
           f"C++ Plan() median {statistics.median(paired_cpp) * 1e3:.3f} ms, plan() median "
-          f"{statistics.median(paired_py) * 1e3:.3f} ms, median ratio "
+          f"{statistics.median(paired_py) * 1e3:.3f} ms (ratio of the medians "
+          f"{paired_of_medians:.3f}); per search, median ratio "
           f"{statistics.median(paired_ratios):.3f} (range {min(paired_ratios):.3f}-"
           f"{max(paired_ratios):.3f})")
     print()
@@ -251,12 +255,12 @@ def main():
         worst = max(ratios) if ratios else float("nan")
         print(f"MV target, paired, {label} (<= 2x, motions of >= 100 timesteps): worst {worst:.2f}x, "
               f"median {statistics.median(ratios):.2f}x -> {'met' if worst <= 2 else 'NOT met'}")
-    paired_ratio = statistics.median(paired_ratios)
-    plan_ok = abs(paired_ratio - 1) <= 0.10
-    print(f"Planning target (within 10%; judged in one process, search by search, where both "
-          f"sides see the same machine): {paired_ratio - 1:+.1%} -> "
-          f"{'met' if plan_ok else 'NOT met'} (separate processes, median of the rounds' "
-          f"ratios: {plan_ratio - 1:+.1%})")
+    plan_ok = abs(paired_of_medians - 1) <= 0.10
+    print(f"Planning target (medians within 10%; judged in one process, where both sides see "
+          f"the same machine): {paired_of_medians - 1:+.1%} -> "
+          f"{'met' if plan_ok else 'NOT met'} (per search: median "
+          f"{statistics.median(paired_ratios) - 1:+.1%}; separate processes, median of the "
+          f"rounds' ratios: {plan_ratio - 1:+.1%})")
 
 
 if __name__ == "__main__":
