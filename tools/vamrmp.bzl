@@ -83,11 +83,11 @@ def vamrmp_cc_binary(name, simd = False, copts = [], **kwargs):
     )
 
 def vamrmp_cc_test(name, simd = False, copts = [], deps = [], **kwargs):
-    """cc_test linked with gtest_main."""
+    """cc_test linked with gtest_main (and //tools:lsan_suppressions)."""
     native.cc_test(
         name = name,
         copts = VAMRMP_COPTS + (vamrmp_simd_copts() if simd else []) + copts,
-        deps = deps + ["@googletest//:gtest_main"],
+        deps = deps + ["@googletest//:gtest_main", str(Label("//tools:lsan_suppressions"))],
         **kwargs
     )
 
