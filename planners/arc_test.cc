@@ -79,7 +79,10 @@ TEST(ArcTest, SolvesPandaTeamsIdenticallyOnBothSphereBackends) {
   for (const int n : {2, 3, 4}) {
     const std::shared_ptr<const Team> team = PandaRing(n);
     int repaired = 0;
-    for (uint64_t seed = 1; seed <= (planners_testing::kSanitizer ? 1u : 4u); ++seed) {
+    // Sanitizer builds are slow: one seed for the small teams, but all four
+    // for n = 4, where the check below needs a search that had to repair.
+    const uint64_t seeds = planners_testing::kSanitizer && n < 4 ? 1u : 4u;
+    for (uint64_t seed = 1; seed <= seeds; ++seed) {
       ArcPlanner planner;
       const PlanResult r = SolvedIdentically(
           planner, RandomProblem(team, 10 * n + seed, *Vamrmp({team, {}, {}})), Options(seed));

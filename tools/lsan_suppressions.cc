@@ -1,8 +1,15 @@
 // LeakSanitizer suppressions for our tests under --config=asan (linked into
 // every vamrmp_cc_test; without LeakSanitizer the hook is never called).
+// Each is a leak inside a Debian library with nothing of ours holding it;
+// leaks in our own code still fail a test.
 //
-// Debian's libassimp 5 leaves two objects (2.4 KB) allocated per process
-// once it has imported a file, inside the library, with nothing of ours on
-// the stack (geometry/mesh_loader.cc owns its Assimp::Importer on the stack
-// and frees the scene with it). Leaks in our own code still fail a test.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libassimp.so\n"; }
+// libassimp 5: two objects (2.4 KB) left allocated per process once it has
+// imported a file (geometry/mesh_loader.cc owns its Assimp::Importer on the
+// stack, and the scene goes with it).
+// liburdfdom_model 3: when urdf::parseURDF rejects a URDF with a loop or two
+// roots it returns null, and the links it had already joined to each other
+// keep each other alive (robot_loader_test's bad-input cases).
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libassimp.so\n"
+         "leak:liburdfdom_model.so\n";
+}
