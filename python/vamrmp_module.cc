@@ -519,25 +519,46 @@ struct PyPlanResult {
   std::string planner;
 };
 
-PyPlanResult Plan(const PyProblem& problem, const std::string& planner_name,
-                  const std::map<std::string, double>& params, uint64_t seed, double time_limit,
-                  uint64_t max_iterations, const std::string& backend_name) {
+// What plan() hands to Planner::Plan: the planner with the problem family's
+// tuned parameters and the caller's overrides, the options, the backend
+// and the C++ problem. Raises on a bad name, parameter or option.
+struct PlanCall {
+  std::unique_ptr<Planner> planner;
+  PlannerOptions options;
+  ValidationBackend* backend = nullptr;
+  PlanningProblem problem;
+
+  // Plans with the GIL released.
+  PlanResult Run() const {
+    py::gil_scoped_release release;
+    return planner->Plan(problem, options, *backend);
+  }
+};
+
+PlanCall MakePlanCall(const PyProblem& problem, const std::string& planner_name,
+                      const std::map<std::string, double>& params, uint64_t seed,
+                      double time_limit, uint64_t max_iterations,
+                      const std::string& backend_name) {
   PlannerParams values;
   if (!problem.family.empty()) values = Unwrap(DefaultPlannerParams(planner_name, problem.family));
   for (const auto& [name, value] : params) values[name] = value;
-  std::unique_ptr<Planner> planner = Unwrap(MakePlanner(planner_name, values));
-  PlannerOptions options;
-  options.seed = seed;
-  options.time_limit_seconds = time_limit;
-  options.max_iterations = max_iterations;
-  Check(ValidateOptions(options));
-  ValidationBackend& backend = problem.team->Backend(backend_name);
-  const PlanningProblem cpp = problem.ToCpp();
-  PlanResult r;
-  {
-    py::gil_scoped_release release;
-    r = planner->Plan(cpp, options, backend);
-  }
+  PlanCall call;
+  call.planner = Unwrap(MakePlanner(planner_name, values));
+  call.options.seed = seed;
+  call.options.time_limit_seconds = time_limit;
+  call.options.max_iterations = max_iterations;
+  Check(ValidateOptions(call.options));
+  call.backend = &problem.team->Backend(backend_name);
+  call.problem = problem.ToCpp();
+  return call;
+}
+
+PyPlanResult Plan(const PyProblem& problem, const std::string& planner_name,
+                  const std::map<std::string, double>& params, uint64_t seed, double time_limit,
+                  uint64_t max_iterations, const std::string& backend_name) {
+  const PlanCall call =
+      MakePlanCall(problem, planner_name, params, seed, time_limit, max_iterations, backend_name);
+  const PlanResult r = call.Run();
   // A bad start or goal is the caller's error, raised like every other.
   if (absl::IsInvalidArgument(r.status)) Raise(r.status);
   PyPlanResult out;
@@ -1007,24 +1028,12 @@ void DefineModule(py::module_& m) {
          double time_limit) {
         // What plan() does before and after the search stays out of the
         // clock: this is the C++ call a C++ user makes.
-        PlannerParams values;
-        if (!problem.family.empty()) {
-          values = Unwrap(DefaultPlannerParams(planner_name, problem.family));
-        }
-        std::unique_ptr<Planner> planner = Unwrap(MakePlanner(planner_name, values));
-        PlannerOptions options;
-        options.seed = seed;
-        options.time_limit_seconds = time_limit;
-        ValidationBackend& backend = problem.team->Backend("vamrmp");
-        const PlanningProblem cpp = problem.ToCpp();
-        PlanResult r;
-        double s = 0;
-        {
-          py::gil_scoped_release release;  // as plan() does
-          const auto start = std::chrono::steady_clock::now();
-          r = planner->Plan(cpp, options, backend);
-          s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        }
+        const PlanCall call = MakePlanCall(problem, planner_name, {}, seed, time_limit,
+                                           /*max_iterations=*/0, "vamrmp");
+        const auto start = std::chrono::steady_clock::now();
+        const PlanResult r = call.Run();
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return py::make_tuple(s, r.stats.iterations);
       },
       py::arg("problem"), py::arg("planner"), py::arg("seed"), py::arg("time_limit"),

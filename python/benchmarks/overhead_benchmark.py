@@ -116,8 +116,8 @@ def main():
                         help="in-process runs of each search on each side (the fastest counts)")
     parser.add_argument("--plan_rounds", type=int, default=7,
                         help="rounds of C++ (a --plan_only process) then Python planning on "
-                             "the same seeds; the planning target is judged on the median "
-                             "of the rounds' ratios")
+                             "the same seeds, reported beside the in-process pairs that the "
+                             "planning target is judged on")
     args = parser.parse_args()
 
     flags = [f"--scenario={args.scenario}", f"--tasks={args.tasks}",
@@ -127,23 +127,24 @@ def main():
     out = subprocess.run([reference_binary()] + flags, check=True, capture_output=True, text=True)
     cpp = [json.loads(line) for line in out.stdout.splitlines() if line.strip()]
 
+    def plan_once(problem, seed):
+        """Seconds of one vamrmp.plan() call, and its result."""
+        t0 = time.perf_counter()
+        r = vamrmp.plan(problem, planner="composite_rrt_connect", seed=seed,
+                        time_limit=args.time_limit)
+        return time.perf_counter() - t0, r
+
     def plan_in_python(problem, seed):
         """The fastest of --plan_repeats identical searches, and the last result."""
-        best = None
-        for _ in range(args.plan_repeats):
-            t0 = time.perf_counter()
-            r = vamrmp.plan(problem, planner="composite_rrt_connect", seed=seed,
-                            time_limit=args.time_limit)
-            s = time.perf_counter() - t0
-            best = s if best is None else min(best, s)
-        return best, r
+        runs = [plan_once(problem, seed) for _ in range(args.plan_repeats)]
+        return min(s for s, _ in runs), runs[-1][1]
 
     print("Python side ...", file=sys.stderr)
     scenario = vamrmp.scenario(args.scenario)
     team = scenario.team
+    problems = {t: scenario.task(t) for t in range(1, args.tasks + 1)}
     py_plan, solutions, rows = {}, {}, []
-    for task_seed in range(1, args.tasks + 1):
-        problem = scenario.task(task_seed)
+    for task_seed, problem in problems.items():
         for seed in range(1, args.plan_seeds + 1):
             best, r = plan_in_python(problem, seed)
             py_plan[(task_seed, seed)] = (best, r)
@@ -211,7 +212,6 @@ def main():
           f"Python; medians over the {len(py_plan)} searches)\n")
     print("| round | C++ median (ms) | Python median (ms) | Python / C++ |")
     print("|---|---|---|---|")
-    problems = {t: scenario.task(t) for t in range(1, args.tasks + 1)}
     round_ratios = []
     for k in range(1, args.plan_rounds + 1):
         out = subprocess.run([reference_binary()] + flags + ["--plan_only"], check=True,
@@ -234,10 +234,7 @@ def main():
                 problems[t], "composite_rrt_connect", seed, args.time_limit)
             if iterations != r.stats["iterations"]:
                 sys.exit(f"overhead_benchmark: task {t} seed {seed}: the C++ search differs")
-            t0 = time.perf_counter()
-            vamrmp.plan(problems[t], planner="composite_rrt_connect", seed=seed,
-                        time_limit=args.time_limit)
-            p = time.perf_counter() - t0
+            p, _ = plan_once(problems[t], seed)
             c_best = c if c_best is None else min(c_best, c)
             p_best = p if p_best is None else min(p_best, p)
         paired_cpp.append(c_best)
