@@ -392,7 +392,11 @@ HWY_INLINE void SinCos(const FloatBatch<W>& x, FloatBatch<W>* sin_x, FloatBatch<
   for (std::size_t i = 0; i < FloatBatch<W>::kVectors; ++i) {
     const auto v = x.vec(i);
     const auto magic = hn::Set(d, k::kRoundMagic);
-    const auto q = hn::Sub(hn::Add(hn::Mul(v, hn::Set(d, k::kTwoOverPi)), magic), magic);
+    // t holds round(x 2/pi) in its low mantissa bits (magic's exponent puts
+    // the units bit at bit 0, and magic's own low bits are 0), so the
+    // quadrant is read from t's bits: no float-to-int conversion.
+    const auto t = hn::Add(hn::Mul(v, hn::Set(d, k::kTwoOverPi)), magic);
+    const auto q = hn::Sub(t, magic);
     auto r = hn::Sub(v, hn::Mul(q, hn::Set(d, k::kPiOver2Hi)));
     r = hn::Sub(r, hn::Mul(q, hn::Set(d, k::kPiOver2Mid)));
     r = hn::Sub(r, hn::Mul(q, hn::Set(d, k::kPiOver2Lo)));
@@ -405,7 +409,7 @@ HWY_INLINE void SinCos(const FloatBatch<W>& x, FloatBatch<W>* sin_x, FloatBatch<
     const auto c = hn::Add(hn::Sub(hn::Set(d, 1.0f), hn::Mul(hn::Set(d, 0.5f), z)),
                            hn::Mul(hn::Mul(z, z), pc));
     // Quadrant n = q mod 4: sin x = (s, c, -s, -c)[n], cos x = (c, -s, -c, s)[n].
-    const auto n = hn::ConvertTo(di, q);
+    const auto n = hn::BitCast(di, t);
     const auto one = hn::Set(di, 1), two = hn::Set(di, 2);
     const auto swap = hn::RebindMask(d, hn::Eq(hn::And(n, one), one));
     const auto sin_neg = hn::RebindMask(d, hn::Eq(hn::And(n, two), two));

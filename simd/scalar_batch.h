@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "simd/width.h"
 
@@ -210,7 +211,8 @@ inline void ScalarSinCos(float x, float* sin_x, float* cos_x) {
                   kSin3 = -1.9515295891e-4f;
   constexpr float kCos1 = 4.166664568298827e-2f, kCos2 = -1.388731625493765e-3f,
                   kCos3 = 2.443315711809948e-5f;
-  const float q = (x * kTwoOverPi + kRoundMagic) - kRoundMagic;
+  const float t = x * kTwoOverPi + kRoundMagic;
+  const float q = t - kRoundMagic;
   float r = x - q * kPiOver2Hi;
   r = r - q * kPiOver2Mid;
   r = r - q * kPiOver2Lo;
@@ -219,7 +221,9 @@ inline void ScalarSinCos(float x, float* sin_x, float* cos_x) {
   const float s = r + (r * z) * ps;
   const float pc = kCos1 + z * (kCos2 + z * kCos3);
   const float c = (1.0f - 0.5f * z) + (z * z) * pc;
-  const int n = static_cast<int>(q);
+  // The quadrant from t's low bits, as SinCos (simd/batch-inl.h) reads it.
+  int32_t n;
+  std::memcpy(&n, &t, sizeof n);
   const float sv = (n & 1) ? c : s;
   const float cv = (n & 1) ? s : c;
   *sin_x = (n & 2) ? -sv : sv;

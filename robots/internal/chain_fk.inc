@@ -171,14 +171,20 @@ CHAIN_INLINE void ChainRun(const ChainProgram& prog, const float* q, Sink& sink)
   Real v[kMaxChainSteps], s[kMaxChainSteps], c[kMaxChainSteps];
   for (std::size_t i = 0; i < n; ++i) {
     const ChainStep& st = prog.steps[i];
-    v[i] = K(0.0f);
-    s[i] = K(0.0f);
-    c[i] = K(1.0f);
-    if (st.kind == StepKind::kFixed) continue;
+    if (st.kind == StepKind::kFixed) {
+      v[i] = s[i] = K(0.0f);
+      c[i] = K(1.0f);
+      continue;
+    }
     const ChainValue& cv = prog.values[st.value];
     v[i] = LoadDof(q, cv.dof);
     if (!cv.identity) v[i] = v[i] * K(cv.multiplier) + K(cv.offset);
-    if (st.kind == StepKind::kRevolute) SinCosR(v[i], &s[i], &c[i]);
+    if (st.kind == StepKind::kRevolute) {
+      SinCosR(v[i], &s[i], &c[i]);
+    } else {
+      s[i] = K(0.0f);
+      c[i] = K(1.0f);
+    }
   }
   for (std::size_t i = 0; i < n; ++i) {
     const ChainStep& st = prog.steps[i];
