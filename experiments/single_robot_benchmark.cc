@@ -168,6 +168,9 @@ int Main() {
   s.repeats = absl::GetFlag(FLAGS_repeats);
   const int queries = absl::GetFlag(FLAGS_queries);
   if (queries < 0) return Fail(absl::StrFormat("--queries=%d is negative", queries));
+  if (queries == 0 && absl::GetFlag(FLAGS_families).empty()) {
+    return Fail("nothing to run: --queries=0 and no --families");
+  }
 
   MarkdownTable plans({"problems", "range", "backend", "solved", "median", "p95", "mean",
                        "median CPU",
