@@ -13,6 +13,7 @@
 #include "primitives/internal/mv_context.h"
 #include "robots/collision-inl.h"
 #include "robots/kinematics-inl.h"
+#include "robots/kinematics.h"
 #include "simd/batch-inl.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -50,15 +51,30 @@ void StraightMotionBatch(const BatchTimesteps& bt, int dof, const float* a, cons
 
 // One call's view of the robots for the current batch: FK in the base frame
 // and the world-frame spheres are computed at most once per robot and batch.
+// Where the FK of two batches costs less than two (ComputeSpheresPair in one
+// pass: AVX-512 at 8 lanes), a robot's FK also computes the next batch's
+// when the loop names it, and that batch then starts with it.
 class BatchWork {
  public:
-  explicit BatchWork(MvContext& ctx) : ctx_(ctx) {}
+  // A new number first, so a next batch an earlier call computed (and then
+  // stopped before) never passes for this call's first.
+  explicit BatchWork(MvContext& ctx) : ctx_(ctx), pair_fk_(primitives_internal::UsePairedFk()) {
+    ++ctx_.batch_serial;
+  }
 
   // Starts a batch: robot i takes its states at `t_offset[i] + bt.t[lane]`
-  // from `paths[i]` (padded). Nothing is computed until asked for.
-  void Begin(const BatchTimesteps& bt) {
+  // from `paths[i]` (padded). Nothing is computed until asked for. `next`:
+  // the batch the loop checks after this one, if its FK may be paired with
+  // this one's (the same bits either way).
+  void Begin(const BatchTimesteps& bt, const BatchTimesteps* next = nullptr) {
     bt_ = &bt;
-    std::fill(ctx_.local_ready.begin(), ctx_.local_ready.end(), 0);
+    next_ = pair_fk_ ? next : nullptr;
+    const uint64_t serial = ++ctx_.batch_serial;
+    for (std::size_t i = 0; i < ctx_.robots.size(); ++i) {
+      const bool ready = ctx_.next_batch[i] == serial;
+      if (ready) std::swap(ctx_.robots[i].local, ctx_.robots[i].next);
+      ctx_.local_ready[i] = ready;
+    }
     std::fill(ctx_.world_ready.begin(), ctx_.world_ready.end(), 0);
   }
   void SetPath(std::size_t i, const RobotPath* path, std::size_t t_offset) {
@@ -77,23 +93,30 @@ class BatchWork {
     if (!ctx_.local_ready[i]) {
       const RobotRuntime& r = ctx_.robots[i];
       float* q = ctx_.q_soa.data();
-      PackStates(i, q);
-      RobotSpheresKernel(*r.layout, q, r.local->view());
+      PackStates(i, *bt_, q);
+      if (next_ != nullptr) {
+        float* q_next = ctx_.q_soa_next.data();
+        PackStates(i, *next_, q_next);
+        ComputeSpheresPair(*r.layout, q, q_next, r.local, r.next);
+        ctx_.next_batch[i] = ctx_.batch_serial + 1;
+      } else {
+        RobotSpheresKernel(*r.layout, q, r.local->view());
+      }
       ctx_.local_ready[i] = 1;
     }
     return *ctx_.robots[i].local;
   }
 
-  // Robot i's configurations of the current batch, SoA, into q.
-  void PackStates(std::size_t i, float* q) const {
+  // Robot i's configurations at the timesteps of bt, SoA, into q.
+  void PackStates(std::size_t i, const BatchTimesteps& bt, float* q) const {
     const int dof = ctx_.robots[i].dof;
     if (ctx_.motion_a[i] != nullptr) {
-      StraightMotionBatch(*bt_, dof, ctx_.motion_a[i], ctx_.motion_b[i], ctx_.motion_timesteps, q);
+      StraightMotionBatch(bt, dof, ctx_.motion_a[i], ctx_.motion_b[i], ctx_.motion_timesteps, q);
       return;
     }
     const RobotPath& p = *ctx_.path[i];
     const std::size_t off = ctx_.t_offset[i];
-    PackCfgBatch(*bt_, dof, [&](std::size_t t) { return p.StateAt(off + t); }, q);
+    PackCfgBatch(bt, dof, [&](std::size_t t) { return p.StateAt(off + t); }, q);
   }
 
   // Robot i's spheres in the world frame, mapped group by group as the
@@ -129,8 +152,21 @@ class BatchWork {
 
  private:
   MvContext& ctx_;
+  const bool pair_fk_;
   const BatchTimesteps* bt_ = nullptr;
+  const BatchTimesteps* next_ = nullptr;
 };
+
+// Batches are checked one by one, with the FK of batches 1 and 2, 3 and 4,
+// ... paired (BatchWork): batch 0 alone, since an early-terminating check
+// most often ends there, and a failing pair wastes at most its second half.
+// The batch to pair with batch b, or nullptr.
+const BatchTimesteps* PairedNext(Packing packing, std::size_t b, std::size_t num_batches,
+                                 std::size_t t_max, BatchTimesteps* storage) {
+  if (b % 2 == 0 || b + 1 >= num_batches) return nullptr;
+  *storage = PackTimesteps(packing, b + 1, t_max);
+  return storage;
+}
 
 uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
 
@@ -151,10 +187,11 @@ bool ValidateBatches(BatchWork& work, std::size_t n, std::size_t t_max, const Mv
   };
 
   // Alg. 1 lines 3-9: hierarchical, all robot-obstacle checks first.
+  BatchTimesteps next;
   if (o.order == MvOrder::kHierarchical && o.check_environment) {
     for (std::size_t b = 0; b < num_batches; ++b) {
       const BatchTimesteps bt = PackTimesteps(o.packing, b, t_max);
-      work.Begin(bt);
+      work.Begin(bt, PairedNext(o.packing, b, num_batches, t_max, &next));
       for (std::size_t i = 0; i < n; ++i) {
         executed += bt.real_lanes;
         if (work.EnvironmentAndSelf(i, early).AnyTrue()) {
@@ -167,7 +204,7 @@ bool ValidateBatches(BatchWork& work, std::size_t n, std::size_t t_max, const Mv
   // Alg. 1 lines 10-23.
   for (std::size_t b = 0; b < num_batches; ++b) {
     const BatchTimesteps bt = PackTimesteps(o.packing, b, t_max);
-    work.Begin(bt);
+    work.Begin(bt, PairedNext(o.packing, b, num_batches, t_max, &next));
     if (o.order == MvOrder::kCombined && o.check_environment) {
       for (std::size_t i = 0; i < n; ++i) {
         executed += bt.real_lanes;
@@ -228,10 +265,11 @@ bool FindFirstConflictImpl(MvContext& ctx, const PathSet& paths, Effort* effort,
     }
     return found;
   };
+  BatchTimesteps next;
   for (std::size_t b = 0; b < num_batches; ++b) {
     const BatchTimesteps bt = PackTimesteps(Packing::kLinear, b, t_max);
     const std::size_t t_batch_start = b * kBatchWidth;
-    work.Begin(bt);
+    work.Begin(bt, PairedNext(Packing::kLinear, b, num_batches, t_max, &next));
     bool found = false;
     for (std::size_t i = 0; i + 1 < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) {
@@ -258,9 +296,11 @@ bool FindFirstConflictImpl(MvContext& ctx, const PathSet& paths, Effort* effort,
 bool ValidateRobotBatches(BatchWork& work, std::size_t robot, std::size_t t_max, Effort* effort) {
   uint64_t executed = 0;
   bool valid = true;
-  for (std::size_t b = 0; b < NumBatches(t_max) && valid; ++b) {
+  const std::size_t num_batches = NumBatches(t_max);
+  BatchTimesteps next;
+  for (std::size_t b = 0; b < num_batches && valid; ++b) {
     const BatchTimesteps bt = PackTimesteps(Packing::kRake, b, t_max);
-    work.Begin(bt);
+    work.Begin(bt, PairedNext(Packing::kRake, b, num_batches, t_max, &next));
     executed += bt.real_lanes;
     valid = work.EnvironmentAndSelf(robot, /*early_exit=*/true).NoneTrue();
   }
@@ -296,9 +336,11 @@ bool PrioritizedImpl(MvContext& ctx, std::size_t robot, const RobotPath& segment
   for (std::size_t k = 0; k < num_others; ++k) work.SetPath(others[k], others_paths[k], t0);
   uint64_t executed = 0;
   bool valid = true;
-  for (std::size_t b = 0; b < NumBatches(t_max) && valid; ++b) {
+  const std::size_t num_batches = NumBatches(t_max);
+  BatchTimesteps next;
+  for (std::size_t b = 0; b < num_batches && valid; ++b) {
     const BatchTimesteps bt = PackTimesteps(Packing::kRake, b, t_max);
-    work.Begin(bt);
+    work.Begin(bt, PairedNext(Packing::kRake, b, num_batches, t_max, &next));
     if (check_environment) {
       executed += bt.real_lanes;
       if (work.EnvironmentAndSelf(robot, true).AnyTrue()) {

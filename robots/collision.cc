@@ -9,6 +9,7 @@
 #include "hwy/highway.h"
 #include "robots/collision-inl.h"
 #include "robots/kinematics-inl.h"
+#include "robots/kinematics.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace vamrmp {
@@ -26,13 +27,26 @@ uint32_t RobotRobotImpl(const RobotLayout& La, const SphereBatch& a, const Robot
                         const SphereBatch& b, bool early_exit) {
   return RobotRobotCollisionKernel(La, a, Lb, b, early_exit).Bits();
 }
+// Self, then environment, of spheres already computed.
+uint32_t SpheresMask(const RobotLayout& L, const SphereBatch& s, const EnvironmentView& env,
+                     bool early_exit) {
+  MaskBatch<kBatchWidth> hit = SelfCollisionKernel(L, s, early_exit);
+  if (early_exit ? hit.AnyTrue() : hit.AllTrue()) return hit.Bits();
+  hit |= EnvironmentCollisionKernel(L, s, env, early_exit);
+  return hit.Bits();
+}
 uint32_t StateImpl(const RobotLayout& L, const float* q, const EnvironmentView& env,
                    bool early_exit, SphereBatch* scratch) {
   RobotSpheresKernel(L, q, scratch->view());
-  MaskBatch<kBatchWidth> hit = SelfCollisionKernel(L, *scratch, early_exit);
-  if (early_exit ? hit.AnyTrue() : hit.AllTrue()) return hit.Bits();
-  hit |= EnvironmentCollisionKernel(L, *scratch, env, early_exit);
-  return hit.Bits();
+  return SpheresMask(L, *scratch, env, early_exit);
+}
+uint32_t StatePairImpl(const RobotLayout& L, const float* q0, const float* q1,
+                       const EnvironmentView& env, bool early_exit, SphereBatch* s0,
+                       SphereBatch* s1) {
+  ComputeSpheresPair(L, q0, q1, s0, s1);
+  const uint32_t hit0 = SpheresMask(L, *s0, env, early_exit);
+  if (early_exit && hit0 != 0) return hit0;
+  return hit0 | SpheresMask(L, *s1, env, early_exit) << kBatchWidth;
 }
 
 }  // namespace
@@ -47,6 +61,7 @@ HWY_EXPORT(SelfImpl);
 HWY_EXPORT(EnvironmentImpl);
 HWY_EXPORT(RobotRobotImpl);
 HWY_EXPORT(StateImpl);
+HWY_EXPORT(StatePairImpl);
 
 uint32_t SelfCollisionMask(const RobotModel& model, const SphereBatch& spheres,
                            bool early_exit) noexcept {
@@ -70,6 +85,14 @@ uint32_t StateCollisionMask(const RobotModel& model, const float* q_soa,
                             const EnvironmentView& env_B, bool early_exit,
                             SphereBatch* scratch) noexcept {
   return HWY_DYNAMIC_DISPATCH(StateImpl)(model.layout(), q_soa, env_B, early_exit, scratch);
+}
+
+uint32_t StateCollisionMaskPair(const RobotModel& model, const float* q0_soa,
+                                const float* q1_soa, const EnvironmentView& env_B,
+                                bool early_exit, SphereBatch* scratch0,
+                                SphereBatch* scratch1) noexcept {
+  return HWY_DYNAMIC_DISPATCH(StatePairImpl)(model.layout(), q0_soa, q1_soa, env_B, early_exit,
+                                             scratch0, scratch1);
 }
 
 }  // namespace vamrmp

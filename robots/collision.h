@@ -49,6 +49,15 @@ uint32_t StateCollisionMask(const RobotModel& model, const float* q_soa,
                             const EnvironmentView& env_B, bool early_exit,
                             SphereBatch* scratch) noexcept;
 
+// The same for two batches (2 x kBatchWidth configurations; the second
+// batch's lanes in bits kBatchWidth..), with their FK in one pass where the
+// CPU allows (ComputeSpheresPair). With early_exit the second batch is
+// skipped once the first has a hit.
+uint32_t StateCollisionMaskPair(const RobotModel& model, const float* q0_soa,
+                                const float* q1_soa, const EnvironmentView& env_B,
+                                bool early_exit, SphereBatch* scratch0,
+                                SphereBatch* scratch1) noexcept;
+
 }  // namespace vamrmp
 
 #endif  // VAMRMP_ROBOTS_COLLISION_H_

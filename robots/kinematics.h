@@ -23,6 +23,17 @@ namespace vamrmp {
 // group centres in the base frame. The whole-robot bound is left unset.
 void ComputeSpheres(const RobotModel& model, const float* q_soa, SphereBatch* out) noexcept;
 
+// ComputeSpheres of two batches at once, with the same bits. Where one SIMD
+// register holds 2 x kBatchWidth lanes (AVX-512 at 8 configurations per
+// batch) the FK runs once for both, at about 0.7x the time of two calls
+// (robots_benchmark BM_FkPair); elsewhere it is two calls.
+// ComputeSpheresPairInOnePass() says which, so a caller that may not need
+// the second batch (an early-terminating check) pairs only when it pays.
+// Takes the model's layout (RobotModel::layout()), so kernels can call it.
+void ComputeSpheresPair(const RobotLayout& layout, const float* q0_soa, const float* q1_soa,
+                        SphereBatch* out0, SphereBatch* out1) noexcept;
+bool ComputeSpheresPairInOnePass() noexcept;
+
 // Sphere and group centres mapped by the mount into the world frame, and the
 // whole-robot bounding sphere of every lane (SphereBatch::bx() ... br()).
 void SpheresToWorld(const RobotModel& model, const Mount& mount, const SphereBatch& spheres_B,

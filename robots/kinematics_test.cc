@@ -198,6 +198,51 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace vamrmp {
 namespace {
+
+using namespace kinematics_test;  // NOLINT
+
+// ComputeSpheresPair on each target its dispatch has that this CPU supports
+// (AVX3 too, which the other kernels of the default build leave out): both
+// batches get the scalar twin's bits, whether the target computes them in
+// one pass or in two.
+TEST(KinematicsPairTest, BothBatchesMatchScalarExactlyOnEveryTarget) {
+  int one_pass_targets = 0;
+  for (const int64_t target : {HWY_AVX3, HWY_AVX2, HWY_SSE4, HWY_EMU128, HWY_SCALAR}) {
+    if ((hwy::SupportedTargets() & target) == 0) continue;
+    // This target and every lesser one (Highway: lower bits are better), so
+    // a target the pair's dispatch lacks falls to the next it has.
+    hwy::SetSupportedTargetsForTest(target | ~(target - 1));
+    one_pass_targets += ComputeSpheresPairInOnePass() ? 1 : 0;
+    std::mt19937 rng(13);
+    std::vector<RobotModel> models = test_models::Arms();
+    for (RobotModel& m : test_models::PointRobots()) models.push_back(std::move(m));
+    for (const RobotModel& m : models) {
+      SphereBatch a(m), b(m), ref_a(m), ref_b(m);
+      std::vector<float> q0(m.dof() * kW), q1(m.dof() * kW);
+      for (int n = 0; n < kBatches / 16; ++n) {
+        RandomBatch(m, rng, q0.data());
+        RandomBatch(m, rng, q1.data());
+        ComputeSpheresPair(m.layout(), q0.data(), q1.data(), &a, &b);
+        RobotSpheresBatchScalar(m, q0.data(), &ref_a);
+        RobotSpheresBatchScalar(m, q1.data(), &ref_b);
+        ASSERT_NO_FATAL_FAILURE(ExpectSameBatch(a, ref_a, false))
+            << m.name() << " on " << hwy::TargetName(target) << ", first batch";
+        ASSERT_NO_FATAL_FAILURE(ExpectSameBatch(b, ref_b, false))
+            << m.name() << " on " << hwy::TargetName(target) << ", second batch";
+      }
+    }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  // One pass needs 2 x kBatchWidth lanes: AVX-512 at 8 per batch, built in
+  // the default (dynamic) build and in --config=avx512.
+#if (!defined(HWY_COMPILE_ONLY_STATIC) && !defined(HWY_COMPILE_ONLY_EMU128)) || \
+    HWY_STATIC_TARGET == HWY_AVX3
+  if (kBatchWidth == 8 && (hwy::SupportedTargets() & HWY_AVX3) != 0) {
+    EXPECT_GE(one_pass_targets, 1) << "with AVX-512 the pair should run in one pass";
+  }
+#endif
+}
+
 HWY_BEFORE_TEST(KinematicsTest);
 HWY_EXPORT_AND_TEST_P(KinematicsTest, TestArmFkMatchesScalarExactly);
 HWY_EXPORT_AND_TEST_P(KinematicsTest, TestPointRobotFkMatchesScalarExactly);

@@ -8,11 +8,6 @@
 #include "simd/width.h"
 
 namespace vamrmp {
-namespace {
-// CheckBatch gathers one lane on the stack.
-constexpr std::size_t kMaxDof = 64;
-}  // namespace
-
 namespace robot_model_internal {
 absl::StatusOr<RobotModel> Factory::Make(RobotDescription desc) {
   if (absl::Status s = RobotModel::Validate(desc); !s.ok()) return s;
@@ -136,10 +131,10 @@ absl::Status RobotModel::Validate(const RobotDescription& d) {
           absl::StrCat(d.name, ": joint ", j, " bounds [", d.lower[j], ", ", d.upper[j], "]"));
     }
   }
-  if (d.lower.size() > kMaxDof || d.joint_names.size() != d.lower.size()) {
+  if (d.lower.size() > kMaxRobotDof || d.joint_names.size() != d.lower.size()) {
     return absl::InvalidArgumentError(absl::StrCat(d.name, ": ", d.lower.size(), " joints and ",
                                                    d.joint_names.size(), " joint names (at most ",
-                                                   kMaxDof, ")"));
+                                                   kMaxRobotDof, ")"));
   }
   if (d.spheres.empty() || d.groups.empty()) {
     return absl::InvalidArgumentError(absl::StrCat(d.name, ": no spheres or no groups"));
@@ -279,7 +274,7 @@ absl::Status RobotModel::CheckBatch(absl::Span<const float> q_soa) const {
     return absl::InvalidArgumentError(absl::StrCat(
         desc_.name, ": batch has ", q_soa.size(), " values, expected ", dof(), " x ", kBatchWidth));
   }
-  float q[kMaxDof];
+  float q[kMaxRobotDof];
   for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
     for (std::size_t j = 0; j < dof(); ++j) q[j] = q_soa[j * kBatchWidth + lane];
     const absl::Status s = CheckConfiguration(absl::MakeConstSpan(q, dof()));

@@ -151,6 +151,10 @@ struct RobotLayout {
   const uint32_t* box_begin = nullptr;  // [num_box_groups + 1]
 };
 
+// At most this many joints per model (Validate refuses more): kernels and
+// checks gather a configuration on the stack.
+inline constexpr std::size_t kMaxRobotDof = 64;
+
 // At most this many box groups (robot_model.cc says how they are chosen).
 inline constexpr std::size_t kMaxBoxGroups = 16;
 

@@ -128,6 +128,38 @@ void BM_Fk_Simd(benchmark::State& state, int64_t target) {
   hwy::SetSupportedTargetsForTest(0);
 }
 
+// ComputeSpheresPair: two pool batches per call, both checked against the
+// scalar twin first. Registered for AVX3 too, where one register holds
+// both batches (one_pass = 1).
+template <int kModel>
+void BM_FkPair_Simd(benchmark::State& state, int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  const RobotModel& m = Model(kModel);
+  SphereBatch out0(m), out1(m), ref(m);
+  ComputeSpheresPair(m.layout(), FreePool(kModel)[0].data(), FreePool(kModel)[1].data(), &out0,
+                     &out1);
+  for (int half = 0; half < 2; ++half) {
+    RobotSpheresBatchScalar(m, FreePool(kModel)[half].data(), &ref);
+    const SphereBatch& out = half == 0 ? out0 : out1;
+    for (std::size_t i = 0; i < m.num_spheres() * kW; ++i) {
+      if (out.x()[i] != ref.x()[i] || out.y()[i] != ref.y()[i] || out.z()[i] != ref.z()[i]) {
+        state.SkipWithError("paired SIMD FK disagrees with the scalar twin");
+      }
+    }
+  }
+  std::size_t b = 0;
+  for (auto _ : state) {
+    ComputeSpheresPair(m.layout(), FreePool(kModel)[b].data(), FreePool(kModel)[b + 1].data(),
+                       &out0, &out1);
+    benchmark::DoNotOptimize(out0.x());
+    benchmark::DoNotOptimize(out1.x());
+    b = (b + 2) % kPoolBatches;
+  }
+  state.SetItemsProcessed(state.iterations() * 2 * kW);
+  state.counters["one_pass"] = ComputeSpheresPairInOnePass() ? 1 : 0;
+  hwy::SetSupportedTargetsForTest(0);
+}
+
 // FK + self-collision + cage, as a state-validity check asks it.
 void BM_PandaFkSelfCage_Scalar(benchmark::State& state) {
   SphereBatch s(Panda());
@@ -256,6 +288,33 @@ void BM_PandaSelfOnly_Simd(benchmark::State& state, int64_t target) {
   state.SetItemsProcessed(state.iterations() * kW);
   hwy::SetSupportedTargetsForTest(0);
 }
+// The same for two batches in one call (StateCollisionMaskPair: their FK in
+// one pass where the CPU allows), as the motion validation checks a
+// motion's batches after its first.
+void BM_PandaFkPairSelfCage_Simd(benchmark::State& state, int64_t target) {
+  // A CPU with `target` and every lesser one (Highway: lower bits are
+  // better targets): the checks, built without AVX3, then run on AVX2 when
+  // the pair's FK runs on AVX3, as in the default build.
+  hwy::SetSupportedTargetsForTest(target | ~(target - 1));
+  SphereBatch s0(Panda()), s1(Panda());
+  const EnvironmentView env = CageInBaseFrame().view();
+  for (std::size_t b = 0; b < kPoolBatches; b += 2) {
+    if (StateCollisionMaskPair(Panda(), FreePool()[b].data(), FreePool()[b + 1].data(), env,
+                               false, &s0, &s1) != 0) {
+      state.SkipWithError("a collision-free state was reported colliding");
+    }
+  }
+  std::size_t b = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(StateCollisionMaskPair(Panda(), FreePool()[b].data(),
+                                                    FreePool()[b + 1].data(), env,
+                                                    /*early_exit=*/true, &s0, &s1));
+    b = (b + 2) % kPoolBatches;
+  }
+  state.SetItemsProcessed(state.iterations() * 2 * kW);
+  hwy::SetSupportedTargetsForTest(0);
+}
+
 void BM_PandaCageOnly_Simd(benchmark::State& state, int64_t target) {
   hwy::SetSupportedTargetsForTest(target);
   const EnvironmentView env = CageInBaseFrame().view();
@@ -273,6 +332,10 @@ void RegisterPerTarget() {
   RegisterPerSimdTarget("BM_Fk_Simd<1>", BM_Fk_Simd<1>);
   RegisterPerSimdTarget("BM_Fk_Simd<2>", BM_Fk_Simd<2>);
   RegisterPerSimdTarget("BM_PandaFkSelfCage_Simd", BM_PandaFkSelfCage_Simd);
+  // ComputeSpheresPair also dispatches to AVX3 in the default build.
+  RegisterPerSimdTarget("BM_FkPair_Simd<0>", BM_FkPair_Simd<0>, HWY_AVX3);
+  RegisterPerSimdTarget("BM_FkPair_Simd<2>", BM_FkPair_Simd<2>, HWY_AVX3);
+  RegisterPerSimdTarget("BM_PandaFkPairSelfCage_Simd", BM_PandaFkPairSelfCage_Simd, HWY_AVX3);
   RegisterPerSimdTarget("BM_PandaGroups_Simd<0>", BM_PandaGroups_Simd<0>);
   RegisterPerSimdTarget("BM_PandaGroups_Simd<2>", BM_PandaGroups_Simd<2>);
   RegisterPerSimdTarget("BM_PandaGroups_Simd<3>", BM_PandaGroups_Simd<3>);

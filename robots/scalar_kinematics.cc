@@ -60,7 +60,7 @@ void RobotSpheresBatchScalar(const RobotModel& model, const float* q_soa,
                              SphereBatch* out) noexcept {
   const RobotLayout& L = model.layout();
   const SphereBatchView v = out->view();
-  float q[64];  // RobotModel::Validate caps the dimension at 64
+  float q[kMaxRobotDof];
   for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
     for (std::size_t j = 0; j < L.dof; ++j) q[j] = q_soa[j * kBatchWidth + lane];
     if (L.kind == RobotKind::kArm) {

@@ -21,8 +21,11 @@ namespace vamrmp {
 using PerTargetBenchmark = void (*)(benchmark::State&, int64_t target);
 
 // Registers `fn` as "<name>/<TARGET>" for every target the kernels were
-// compiled for that this CPU supports.
-void RegisterPerSimdTarget(const std::string& name, PerTargetBenchmark fn);
+// compiled for that this CPU supports, and for those of `also_targets`
+// (bits) this CPU supports: for a kernel whose dispatch has targets the
+// others lack (ComputeSpheresPair's AVX3).
+void RegisterPerSimdTarget(const std::string& name, PerTargetBenchmark fn,
+                           int64_t also_targets = 0);
 
 // Initialises Google Benchmark, calls `register_benchmarks`, runs.
 int RunBenchmarks(int argc, char** argv, void (*register_benchmarks)());

@@ -1,27 +1,48 @@
 #include "primitives/internal/mv_context.h"
 
 #include <algorithm>
+#include <atomic>
 
+#include "robots/kinematics.h"
 #include "simd/width.h"
 
 namespace vamrmp {
 namespace primitives_internal {
+
+namespace {
+std::atomic<PairedFk> paired_fk{PairedFk::kAsCpu};
+}  // namespace
+
+void SetPairedFkForTest(PairedFk mode) { paired_fk.store(mode, std::memory_order_relaxed); }
+
+bool UsePairedFk() {
+  switch (paired_fk.load(std::memory_order_relaxed)) {
+    case PairedFk::kAlways:
+      return true;
+    case PairedFk::kNever:
+      return false;
+    case PairedFk::kAsCpu:
+      break;
+  }
+  return ComputeSpheresPairInOnePass();
+}
 
 MvContext::MvContext(const Team& team) {
   const std::size_t n = team.size();
   std::size_t max_dof = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const RobotModel& m = team.model(i);
-    storage.push_back(std::make_unique<SphereBatch>(m));
-    storage.push_back(std::make_unique<SphereBatch>(m));
+    for (int k = 0; k < 3; ++k) storage.push_back(std::make_unique<SphereBatch>(m));
     robots.push_back({m.kind(), static_cast<int>(m.dof()), team.mount(i).X_WB(), &m.layout(),
-                      team.environment_in_base(i).view(), storage[2 * i].get(),
-                      storage[2 * i + 1].get()});
+                      team.environment_in_base(i).view(), storage[3 * i].get(),
+                      storage[3 * i + 1].get(), storage[3 * i + 2].get()});
     max_dof = std::max(max_dof, m.dof());
     world_group_ready.emplace_back(m.num_groups(), 0);
   }
   q_soa.resize(max_dof * kBatchWidth);
+  q_soa_next.resize(max_dof * kBatchWidth);
   local_ready.resize(n);
+  next_batch.resize(n);
   world_ready.resize(n);
   path.resize(n);
   t_offset.resize(n);

@@ -26,6 +26,7 @@ struct RobotRuntime {
   EnvironmentView env_B;  // the team's obstacles in this robot's base frame
   SphereBatch* local;     // FK output, base frame
   SphereBatch* world;     // the same spheres in the world frame
+  SphereBatch* next;      // the next batch's FK, when computed with this one's
 };
 
 struct MvContext {
@@ -33,9 +34,13 @@ struct MvContext {
 
   std::vector<RobotRuntime> robots;
   std::vector<std::unique_ptr<SphereBatch>> storage;
-  std::vector<float> q_soa;  // one robot's batch of configurations, SoA
+  std::vector<float> q_soa, q_soa_next;  // one robot's batch of configurations, SoA
   // Per robot, for the batch being checked.
   std::vector<char> local_ready, world_ready;
+  // Batches are numbered across calls (BatchWork::Begin); next_batch[i] is
+  // the number of the batch robot i's `next` spheres belong to (0: none).
+  uint64_t batch_serial = 0;
+  std::vector<uint64_t> next_batch;
   // Per robot and group: its world-frame spheres are mapped for this batch
   // (valid while world_ready).
   std::vector<std::vector<uint8_t>> world_group_ready;
@@ -47,6 +52,14 @@ struct MvContext {
   std::vector<const float*> motion_a, motion_b;
   int motion_timesteps = 0;
 };
+
+// Whether the vamrmp backend pairs the FK of consecutive batches
+// (ComputeSpheresPair): as the CPU makes it pay (kAsCpu, the default), or
+// always / never, so tests cover both ways on any CPU (the answers are the
+// same bits either way). Process-wide; set it before the calls it governs.
+enum class PairedFk { kAsCpu, kAlways, kNever };
+void SetPairedFkForTest(PairedFk mode);
+bool UsePairedFk();
 
 }  // namespace primitives_internal
 }  // namespace vamrmp

@@ -1,0 +1,136 @@
+// FK of two batches in one pass (ComputeSpheresPair, robots/kinematics.h).
+//
+// Unlike the rest of the default build, this kernel's dispatch includes
+// AVX-512 (HWY_AVX3): with 8 configurations per batch every other kernel
+// fills one AVX2 register and gains nothing from AVX-512 (tools/vamrmp.bzl),
+// but two batches fill one 16-lane register, and the FK's per-batch work
+// (the frames, the sines and cosines, the walk over the program) is then
+// done once for 16 configurations. On every other target, and with 16
+// configurations per batch, the pair is two ComputeSpheres calls.
+//
+// The same float operations per lane as ComputeSpheres (chain_fk.inc, no
+// fused multiply-adds, SinCos), so the same bits on every target.
+
+// The static configs (--config=avx2, avx512, portable) compile one target
+// and are left alone; the default (dynamic) one disables AVX3 for every
+// kernel in tools/vamrmp.bzl, which is lifted here.
+#if !defined(HWY_COMPILE_ONLY_STATIC) && !defined(HWY_COMPILE_ONLY_EMU128)
+#undef HWY_DISABLED_TARGETS
+#define HWY_DISABLED_TARGETS (HWY_SSSE3 | HWY_AVX3_DL)
+#endif
+
+// clang-format off
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "robots/kinematics_pair.cc"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
+
+#include <cstddef>
+#include <cstdint>
+
+#include "hwy/highway.h"
+#include "robots/kinematics-inl.h"
+#include "robots/kinematics.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace vamrmp {
+namespace HWY_NAMESPACE {
+namespace {
+
+constexpr std::size_t kPairWidth = 2 * kBatchWidth;
+// True where one register holds both batches.
+constexpr bool kOnePass = hn::MaxLanes(hn::ScalableTag<float>()) >= kPairWidth;
+
+#if HWY_TARGET != HWY_SCALAR  // (no half vectors there; never one pass)
+namespace chain_fk_pair {
+using Real = FloatBatch<kPairWidth>;
+// q: the two batches side by side, q[j * 2W + lane] (lanes W.. the second).
+HWY_INLINE Real K(float v) { return Real::Broadcast(v); }
+HWY_INLINE Real LoadDof(const float* q, int dof) { return Real::Load(q + dof * kPairWidth); }
+HWY_INLINE void SinCosR(const Real& x, Real* s, Real* c) { SinCos(x, s, c); }
+#define CHAIN_INLINE HWY_INLINE
+#include "robots/internal/chain_fk.inc"
+#undef CHAIN_INLINE
+
+// Lanes 0..W-1 into the first batch, W..2W-1 into the second, at the
+// offsets the program precomputed for a SphereBatch.
+// (A template, so it is compiled only where kOnePass uses it.)
+template <class R>
+struct PairSink {
+  float* base0;
+  float* base1;
+  HWY_INLINE void Halves(const R& v, uint32_t offset) {
+    using D = typename R::D;
+    const hn::Half<D> dh;
+    hn::StoreU(hn::LowerHalf(dh, v.vec(0)), dh, base0 + offset);
+    hn::StoreU(hn::UpperHalf(dh, v.vec(0)), dh, base1 + offset);
+  }
+  HWY_INLINE void Store(const ChainPoint& p, const R& x, const R& y, const R& z) {
+    Halves(x, p.offset[0]);
+    Halves(y, p.offset[1]);
+    Halves(z, p.offset[2]);
+  }
+  HWY_INLINE void StoreConstant(const ChainPoint& p) {
+    Store(p, R::Broadcast(p.x), R::Broadcast(p.y), R::Broadcast(p.z));
+  }
+};
+}  // namespace chain_fk_pair
+#endif
+
+template <bool kUsePair = kOnePass>
+HWY_INLINE void ChainPair(const robots_internal::ChainProgram& prog, std::size_t dof,
+                          const float* q0, const float* q1, const SphereBatchView& out0,
+                          const SphereBatchView& out1) {
+#if HWY_TARGET != HWY_SCALAR
+  if constexpr (kUsePair) {
+    HWY_ALIGN float q[kMaxRobotDof * kPairWidth];
+    for (std::size_t j = 0; j < dof; ++j) {
+      for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
+        q[j * kPairWidth + lane] = q0[j * kBatchWidth + lane];
+        q[j * kPairWidth + kBatchWidth + lane] = q1[j * kBatchWidth + lane];
+      }
+    }
+    chain_fk_pair::PairSink<chain_fk_pair::Real> sink{out0.x, out1.x};
+    chain_fk_pair::ChainRun(prog, q, sink);
+    return;
+  }
+#endif
+  {
+    chain_fk::BatchSink sink0{out0.x}, sink1{out1.x};
+    chain_fk::ChainRun(prog, q0, sink0);
+    chain_fk::ChainRun(prog, q1, sink1);
+  }
+}
+
+void RobotSpheresPairImpl(const RobotLayout& layout, const float* q0, const float* q1,
+                          SphereBatchView out0, SphereBatchView out1) {
+  if (layout.kind == RobotKind::kArm) {
+    ChainPair(*layout.chain, layout.dof, q0, q1, out0, out1);
+    return;
+  }
+  RobotSpheresKernel(layout, q0, out0);  // a point robot: its centre is q
+  RobotSpheresKernel(layout, q1, out1);
+}
+
+bool PairInOnePassImpl() { return kOnePass; }
+
+}  // namespace
+}  // namespace HWY_NAMESPACE
+}  // namespace vamrmp
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vamrmp {
+
+HWY_EXPORT(RobotSpheresPairImpl);
+HWY_EXPORT(PairInOnePassImpl);
+
+void ComputeSpheresPair(const RobotLayout& layout, const float* q0_soa, const float* q1_soa,
+                        SphereBatch* out0, SphereBatch* out1) noexcept {
+  HWY_DYNAMIC_DISPATCH(RobotSpheresPairImpl)(layout, q0_soa, q1_soa, out0->view(), out1->view());
+}
+
+bool ComputeSpheresPairInOnePass() noexcept { return HWY_DYNAMIC_DISPATCH(PairInOnePassImpl)(); }
+
+}  // namespace vamrmp
+#endif  // HWY_ONCE
