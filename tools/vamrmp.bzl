@@ -19,7 +19,9 @@ The default build leaves AVX-512 out of the dispatch: with 8 configurations
 per batch a kernel fills one AVX2 register, and the AVX-512 target ran
 FK + self + cage no faster than AVX2 on an AVX-512 Xeon (robots_benchmark,
 README "Kernels"), so dispatching to it only risked a slower target. The
-AVX-512 width pays with 16 configurations per batch: `--config=avx512_w16`.
+AVX-512 width pays with 16 configurations per batch: `--config=avx512_w16`,
+and, in the default build, the paired FK of two batches of 8
+(robots/kinematics_pair.cc lifts the exclusion for its own dispatch).
 
 ISA flags go only on targets declared with `simd = True`, never globally:
 Debian builds FCL and OMPL for baseline x86-64, and Eigen types crossing into
