@@ -89,7 +89,7 @@ TEST(ScenariosTest, BadNamesAndSizesAreRejected) {
   EXPECT_FALSE(MakeScenario({"cross", 4, false}).ok());
   EXPECT_TRUE(ParseScenarioLabel("cage-8-empty").ok());
   // ScenarioLabel is the label MakeScenario gives.
-  for (const ScenarioSpec spec : {ScenarioSpec{"cage", 8, false}, ScenarioSpec{"cross", 16, true},
+  for (const ScenarioSpec& spec : {ScenarioSpec{"cage", 8, false}, ScenarioSpec{"cross", 16, true},
                                   ScenarioSpec{"hetero", 4, true}}) {
     VAMRMP_ASSERT_OK_AND_ASSIGN(const Scenario made, MakeScenario(spec));
     EXPECT_EQ(ScenarioLabel(spec), made.label);
