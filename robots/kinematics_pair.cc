@@ -77,10 +77,12 @@ struct PairSink {
 }  // namespace chain_fk_pair
 #endif
 
+// Both batches in one pass; false (nothing done) where the target cannot
+// (a template, so those targets never compile the 16-lane path).
 template <bool kUsePair = kOnePass>
-HWY_INLINE void ChainPair(const robots_internal::ChainProgram& prog, std::size_t dof,
-                          const float* q0, const float* q1, const SphereBatchView& out0,
-                          const SphereBatchView& out1) {
+HWY_INLINE bool ChainPairOnePass(const robots_internal::ChainProgram& prog, std::size_t dof,
+                                 const float* q0, const float* q1, const SphereBatchView& out0,
+                                 const SphereBatchView& out1) {
 #if HWY_TARGET != HWY_SCALAR
   if constexpr (kUsePair) {
     HWY_ALIGN float q[kMaxRobotDof * kPairWidth];
@@ -92,23 +94,20 @@ HWY_INLINE void ChainPair(const robots_internal::ChainProgram& prog, std::size_t
     }
     chain_fk_pair::PairSink<chain_fk_pair::Real> sink{out0.x, out1.x};
     chain_fk_pair::ChainRun(prog, q, sink);
-    return;
+    return true;
   }
 #endif
-  {
-    chain_fk::BatchSink sink0{out0.x}, sink1{out1.x};
-    chain_fk::ChainRun(prog, q0, sink0);
-    chain_fk::ChainRun(prog, q1, sink1);
-  }
+  return false;
 }
 
 void RobotSpheresPairImpl(const RobotLayout& layout, const float* q0, const float* q1,
                           SphereBatchView out0, SphereBatchView out1) {
-  if (layout.kind == RobotKind::kArm) {
-    ChainPair(*layout.chain, layout.dof, q0, q1, out0, out1);
+  if (layout.kind == RobotKind::kArm &&
+      ChainPairOnePass(*layout.chain, layout.dof, q0, q1, out0, out1)) {
     return;
   }
-  RobotSpheresKernel(layout, q0, out0);  // a point robot: its centre is q
+  // Two passes (and a point robot, whose centre is q).
+  RobotSpheresKernel(layout, q0, out0);
   RobotSpheresKernel(layout, q1, out1);
 }
 
