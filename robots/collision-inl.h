@@ -2,8 +2,9 @@
 // robot pairs: whole-robot bounds per lane (robot pairs), group bounds, then
 // each group's spheres near the other group's bound (GroupPairOverlap).
 // Environment: per-lane boxes of the robot and of its box groups against
-// each obstacle's box, then group bounds and spheres by square-root-free
-// tests, then the exact sphere tests (geometry/collision-inl.h).
+// each obstacle's box, then group bounds by square-root-free tests, then
+// the exact sphere tests (geometry/collision-inl.h; against cylinders a
+// square-root-free pass over the spheres first).
 //
 // Include inside a Highway per-target section; dispatched entry points are
 // in robots/collision.h.
@@ -32,6 +33,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "geometry/collision-inl.h"
 #include "geometry/environment_view.h"
@@ -280,10 +282,17 @@ HWY_INLINE MB BoxesApart(const FB* lo, const FB* hi, const float* m, const float
   return apart;
 }
 
+// Whether CullApart is cheaper than ExactApart for an obstacle type (no
+// square root): only then does a sphere pass of the cheap test before the
+// exact one pay. For the others the two are the same arithmetic, so a
+// padded pass would only repeat the exact one.
+template <class Obstacles>
+inline constexpr bool kCheaperCull = std::is_same_v<Obstacles, CylinderObstacles>;
+
 // Lanes where a sphere of group g touches obstacle i: the group bound by the
-// cheap test, then its spheres by the cheap test (radius widened by a
-// margin, so a sphere it calls apart is apart in the exact test too), then
-// exactly.
+// cheap test, then (where it is cheaper, kCheaperCull) its spheres by the
+// cheap test with the radius widened by a margin, so a sphere it calls
+// apart is apart in the exact test too, then exactly.
 template <class Obstacles>
 HWY_INLINE MB GroupVsObstacle(const RobotLayout& L, const SphereBatch& s, std::size_t g,
                               const Obstacles& all, std::size_t i) {
@@ -294,13 +303,15 @@ HWY_INLINE MB GroupVsObstacle(const RobotLayout& L, const SphereBatch& s, std::s
     return MB::None();
   }
   const uint32_t k0 = L.group_begin[g], k1 = L.group_begin[g + 1];
-  MB culled = MB::All();
-  for (uint32_t k = k0; k < k1; ++k) {
-    const std::size_t ok = k * kBatchWidth;
-    culled &= CullApart(FB::Load(s.x() + ok), FB::Load(s.y() + ok), FB::Load(s.z() + ok),
-                        L.sphere_radius[k] + kSphereCullPad, all, i);
+  if constexpr (kCheaperCull<Obstacles>) {
+    MB culled = MB::All();
+    for (uint32_t k = k0; k < k1; ++k) {
+      const std::size_t ok = k * kBatchWidth;
+      culled &= CullApart(FB::Load(s.x() + ok), FB::Load(s.y() + ok), FB::Load(s.z() + ok),
+                          L.sphere_radius[k] + kSphereCullPad, all, i);
+    }
+    if (culled.AllTrue()) return MB::None();
   }
-  if (culled.AllTrue()) return MB::None();
   MB apart = MB::All();
   for (uint32_t k = k0; k < k1; ++k) {
     const std::size_t ok = k * kBatchWidth;

@@ -27,12 +27,13 @@ uint32_t RobotRobotImpl(const RobotLayout& La, const SphereBatch& a, const Robot
                         const SphereBatch& b, bool early_exit) {
   return RobotRobotCollisionKernel(La, a, Lb, b, early_exit).Bits();
 }
-// Self, then environment, of spheres already computed.
+// Environment, then self, of spheres already computed (the order of MV's,
+// primitives/motion_validation.cc: obstacles are hit far more often).
 uint32_t SpheresMask(const RobotLayout& L, const SphereBatch& s, const EnvironmentView& env,
                      bool early_exit) {
-  MaskBatch<kBatchWidth> hit = SelfCollisionKernel(L, s, early_exit);
+  MaskBatch<kBatchWidth> hit = EnvironmentCollisionKernel(L, s, env, early_exit);
   if (early_exit ? hit.AnyTrue() : hit.AllTrue()) return hit.Bits();
-  hit |= EnvironmentCollisionKernel(L, s, env, early_exit);
+  hit |= SelfCollisionKernel(L, s, early_exit);
   return hit.Bits();
 }
 uint32_t StateImpl(const RobotLayout& L, const float* q, const EnvironmentView& env,
