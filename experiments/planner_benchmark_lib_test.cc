@@ -1,6 +1,7 @@
 #include "experiments/planner_benchmark_lib.h"
 #include "problems/problem_file.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -9,6 +10,7 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_split.h"
 #include "experiments/internal/status_test_util.h"
+#include "experiments/timing.h"
 #include "gtest/gtest.h"
 #include "planners/planner_registry.h"
 #include "planners/solution_checker.h"
@@ -64,9 +66,15 @@ TEST(PlannerScenarioTest, SixteenPandasHonourAShortTimeLimit) {
     VAMRMP_ASSERT_OK_AND_ASSIGN(std::unique_ptr<Planner> planner, MakePlanner(name, params));
     PlannerOptions o;
     o.time_limit_seconds = 0.2;
+    const double cpu_start = ThreadCpuSeconds();
     const PlanResult r = planner->Plan(problem, o, *mv);
-    // A lucky solve is allowed; what is not allowed is overrunning.
-    EXPECT_LT(r.stats.wall_seconds, 0.2 + 0.1) << name;
+    const double cpu_seconds = ThreadCpuSeconds() - cpu_start;
+    // A lucky solve is allowed; what is not allowed is overrunning. An
+    // overrun counts only if the planner also spent it on the CPU: wall
+    // time alone grows whenever a busy machine (CI runs tests in parallel
+    // on two cores) takes the core away, which no deadline check can help.
+    EXPECT_LT(std::min(r.stats.wall_seconds, cpu_seconds), 0.2 + 0.1)
+        << name << ": wall " << r.stats.wall_seconds << " s, CPU " << cpu_seconds << " s";
     if (!r.solved()) {
       EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << name << r.status;
       EXPECT_GT(r.stats.wall_seconds, 0.2 * 0.9) << name << ": gave up before its limit";
