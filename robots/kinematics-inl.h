@@ -130,16 +130,24 @@ inline constexpr float kLaneBoundPad = 1e-4f;
 HWY_INLINE void LaneBound(const RobotLayout& L, const float* gx, const float* gy, const float* gz,
                           FloatBatch<kBatchWidth>* c, FloatBatch<kBatchWidth>* radius) {
   using FB = FloatBatch<kBatchWidth>;
-  FB lo[3], hi[3];
-  const float* g[3] = {gx, gy, gz};
-  for (std::size_t i = 0; i < L.num_groups; ++i) {
+  // Group 0 starts the box (peeled: a first-iteration test inside the loop
+  // kept the box in memory); every model has at least one group.
+  const FB r0 = FB::Broadcast(L.group_radius[0]);
+  const FB x0 = FB::Load(gx), y0 = FB::Load(gy), z0 = FB::Load(gz);
+  FB lo_x = x0 - r0, lo_y = y0 - r0, lo_z = z0 - r0;
+  FB hi_x = x0 + r0, hi_y = y0 + r0, hi_z = z0 + r0;
+  for (std::size_t i = 1; i < L.num_groups; ++i) {
     const FB r = FB::Broadcast(L.group_radius[i]);
-    for (int k = 0; k < 3; ++k) {
-      const FB v = FB::Load(g[k] + i * kBatchWidth);
-      lo[k] = i == 0 ? v - r : Min(lo[k], v - r);
-      hi[k] = i == 0 ? v + r : Max(hi[k], v + r);
-    }
+    const std::size_t o = i * kBatchWidth;
+    const FB x = FB::Load(gx + o), y = FB::Load(gy + o), z = FB::Load(gz + o);
+    lo_x = Min(lo_x, x - r);
+    lo_y = Min(lo_y, y - r);
+    lo_z = Min(lo_z, z - r);
+    hi_x = Max(hi_x, x + r);
+    hi_y = Max(hi_y, y + r);
+    hi_z = Max(hi_z, z + r);
   }
+  const FB lo[3] = {lo_x, lo_y, lo_z}, hi[3] = {hi_x, hi_y, hi_z};
   const FB half = FB::Broadcast(0.5f);
   for (int k = 0; k < 3; ++k) c[k] = half * (lo[k] + hi[k]);
   FB rad = FB::Zero();
