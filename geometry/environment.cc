@@ -18,7 +18,21 @@ namespace {
 
 bool SameBits(const Pose& a, const Pose& b) { return std::memcmp(&a, &b, sizeof(Pose)) == 0; }
 
+float Abs(float x) { return x < 0 ? -x : x; }
+
 }  // namespace
+
+void Environment::BoxArrays::Push(const float m[3], const float e[3]) {
+  for (int k = 0; k < 3; ++k) {
+    const float w = e[k] + kObstacleBoxMargin;
+    lo[k].push_back(m[k] - w);
+    hi[k].push_back(m[k] + w);
+  }
+}
+
+ObstacleBoxes Environment::BoxArrays::view() const {
+  return {{lo[0].data(), lo[1].data(), lo[2].data()}, {hi[0].data(), hi[1].data(), hi[2].data()}};
+}
 
 absl::Status Environment::AddSphere(const Sphere& sphere) {
   if (absl::Status s = Validate(sphere); !s.ok()) return s;
@@ -50,6 +64,9 @@ void Environment::PushSphere(const Sphere& s) {
   sphere_soa_.cy.push_back(s.center.y);
   sphere_soa_.cz.push_back(s.center.z);
   sphere_soa_.radius.push_back(s.radius);
+  const float m[3] = {s.center.x, s.center.y, s.center.z};
+  const float e[3] = {s.radius, s.radius, s.radius};
+  sphere_soa_.box.Push(m, e);
 }
 
 void Environment::PushCapsule(const Capsule& c) {
@@ -64,6 +81,15 @@ void Environment::PushCapsule(const Capsule& c) {
   a.dz.push_back(p.d.z);
   a.inv_length2.push_back(p.inv_length2);
   a.radius.push_back(p.radius);
+  // The segment's box grown by the radius.
+  const float d[3] = {p.d.x, p.d.y, p.d.z};
+  const float p0[3] = {p.p0.x, p.p0.y, p.p0.z};
+  float m[3], e[3];
+  for (int k = 0; k < 3; ++k) {
+    m[k] = p0[k] + 0.5f * d[k];
+    e[k] = 0.5f * Abs(d[k]) + p.radius;
+  }
+  a.box.Push(m, e);
 }
 
 void Environment::PushCylinder(const Cylinder& c) {
@@ -78,6 +104,13 @@ void Environment::PushCylinder(const Cylinder& c) {
   a.uz.push_back(p.axis.z);
   a.half_length.push_back(p.half_length);
   a.radius.push_back(p.radius);
+  // Along axis k the caps reach half_length |u_k| and the rim r sqrt(1 -
+  // u_k^2) <= r (no root needed).
+  const float m[3] = {p.center.x, p.center.y, p.center.z};
+  const float u[3] = {p.axis.x, p.axis.y, p.axis.z};
+  float e[3];
+  for (int k = 0; k < 3; ++k) e[k] = p.half_length * Abs(u[k]) + p.radius;
+  a.box.Push(m, e);
 }
 
 void Environment::PushCuboid(const Cuboid& c) {
@@ -92,6 +125,17 @@ void Environment::PushCuboid(const Cuboid& c) {
   a.hx.push_back(c.half_extents.x);
   a.hy.push_back(c.half_extents.y);
   a.hz.push_back(c.half_extents.z);
+  // Along axis k of this frame: sum_j |R_kj| h_j.
+  const Rotation3& R = c.X_WC.rotation();
+  const Vector3& t = c.X_WC.translation();
+  const float m[3] = {t.x, t.y, t.z};
+  const float h[3] = {c.half_extents.x, c.half_extents.y, c.half_extents.z};
+  float e[3];
+  for (int k = 0; k < 3; ++k) {
+    e[k] = 0.0f;
+    for (int j = 0; j < 3; ++j) e[k] += Abs(R.r[k][j]) * h[j];
+  }
+  a.box.Push(m, e);
 }
 
 absl::StatusOr<Environment> Environment::TryInFrame(const Pose& X_FW) const {
@@ -127,13 +171,16 @@ Environment Environment::InFrame(const Pose& X_FW) const {
 EnvironmentView Environment::view() const {
   EnvironmentView v;
   const SphereArrays& s = sphere_soa_;
-  v.spheres = {s.cx.data(), s.cy.data(), s.cz.data(), s.radius.data(), spheres_.size()};
+  v.spheres = {s.cx.data(), s.cy.data(), s.cz.data(), s.radius.data(), spheres_.size(),
+               s.box.view()};
   const CapsuleArrays& c = capsule_soa_;
   v.capsules = {c.p0x.data(), c.p0y.data(),         c.p0z.data(),    c.dx.data(),     c.dy.data(),
-                c.dz.data(),  c.inv_length2.data(), c.radius.data(), capsules_.size()};
+                c.dz.data(),  c.inv_length2.data(), c.radius.data(), capsules_.size(),
+                c.box.view()};
   const CylinderArrays& y = cylinder_soa_;
   v.cylinders = {y.cx.data(), y.cy.data(),          y.cz.data(),     y.ux.data(),      y.uy.data(),
-                 y.uz.data(), y.half_length.data(), y.radius.data(), cylinders_.size()};
+                 y.uz.data(), y.half_length.data(), y.radius.data(), cylinders_.size(),
+                 y.box.view()};
   const CuboidArrays& b = cuboid_soa_;
   for (int k = 0; k < 9; ++k) v.cuboids.rot[k] = b.rot[k].data();
   v.cuboids.tx = b.tx.data();
@@ -143,6 +190,7 @@ EnvironmentView Environment::view() const {
   v.cuboids.hy = b.hy.data();
   v.cuboids.hz = b.hz.data();
   v.cuboids.count = cuboids_.size();
+  v.cuboids.box = b.box.view();
   return v;
 }
 

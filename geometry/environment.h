@@ -85,18 +85,29 @@ class Environment {
   std::vector<Cuboid> cuboids_;
 
   // Structure of arrays, one vector per field (see environment_view.h).
+  // The boxes of one obstacle type (ObstacleBoxes).
+  struct BoxArrays {
+    std::vector<float> lo[3], hi[3];
+    // The box of centre m and half extents e, grown by kObstacleBoxMargin.
+    void Push(const float m[3], const float e[3]);
+    ObstacleBoxes view() const;
+  };
   struct SphereArrays {
     std::vector<float> cx, cy, cz, radius;
+    BoxArrays box;
   } sphere_soa_;
   struct CapsuleArrays {
     std::vector<float> p0x, p0y, p0z, dx, dy, dz, inv_length2, radius;
+    BoxArrays box;
   } capsule_soa_;
   struct CylinderArrays {
     std::vector<float> cx, cy, cz, ux, uy, uz, half_length, radius;
+    BoxArrays box;
   } cylinder_soa_;
   struct CuboidArrays {
     std::vector<float> rot[9];
     std::vector<float> tx, ty, tz, hx, hy, hz;
+    BoxArrays box;
   } cuboid_soa_;
 };
 

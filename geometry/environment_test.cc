@@ -1,5 +1,7 @@
 #include "geometry/environment.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -84,6 +86,94 @@ TEST(EnvironmentTest, PrecomputesWhatTheKernelsNeed) {
   EXPECT_EQ(v.cylinders.ux[0], 0.0f);
   EXPECT_EQ(v.cylinders.half_length[0], 2.0f);
   EXPECT_EQ(v.cylinders.radius[0], 0.25f);
+}
+
+// A unit vector in double precision, uniform on the sphere.
+std::array<double, 3> UnitVector(std::mt19937& rng) {
+  std::normal_distribution<double> n(0, 1);
+  for (;;) {
+    const std::array<double, 3> v = {n(rng), n(rng), n(rng)};
+    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (len > 1e-6) return {v[0] / len, v[1] / len, v[2] / len};
+  }
+}
+
+// Every box of the view (ObstacleBoxes) holds its obstacle: points of each
+// solid, drawn in double precision from the shapes as added (surface points
+// of spheres and capsules, rim points of cylinders, the corners of boxes),
+// lie inside it; a box's corner reaches the cuboid's, so the boxes are not
+// merely large.
+TEST(EnvironmentTest, ObstacleBoxesHoldTheirObstacles) {
+  std::mt19937 rng(7);
+  const Environment env = RandomEnvironment(rng, 50);
+  const EnvironmentView v = env.view();
+  auto expect_inside = [](const ObstacleBoxes& box, std::size_t i, const std::array<double, 3>& p,
+                          const char* what) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_LE(box.lo[k][i], p[k]) << what << " " << i << " axis " << k;
+      EXPECT_GE(box.hi[k][i], p[k]) << what << " " << i << " axis " << k;
+    }
+  };
+  auto at = [](const Vector3& a, const Vector3& b, double t, double r,
+               const std::array<double, 3>& u) {
+    const double pa[3] = {a.x, a.y, a.z}, pb[3] = {b.x, b.y, b.z};
+    std::array<double, 3> p;
+    for (int k = 0; k < 3; ++k) p[k] = pa[k] + t * (pb[k] - pa[k]) + r * u[k];
+    return p;
+  };
+  for (std::size_t i = 0; i < env.num_spheres(); ++i) {
+    const Sphere& s = env.spheres()[i];
+    for (int n = 0; n < 200; ++n) {
+      expect_inside(v.spheres.box, i, at(s.center, s.center, 0, s.radius, UnitVector(rng)),
+                    "sphere");
+    }
+  }
+  for (std::size_t i = 0; i < env.num_capsules(); ++i) {
+    const Capsule& c = env.capsules()[i];
+    for (int n = 0; n < 200; ++n) {
+      const double t = std::uniform_real_distribution<double>(0, 1)(rng);
+      expect_inside(v.capsules.box, i, at(c.p0, c.p1, t, c.radius, UnitVector(rng)), "capsule");
+    }
+  }
+  for (std::size_t i = 0; i < env.num_cylinders(); ++i) {
+    const Cylinder& c = env.cylinders()[i];
+    const double a[3] = {double(c.p1.x) - c.p0.x, double(c.p1.y) - c.p0.y,
+                         double(c.p1.z) - c.p0.z};
+    const double len = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    for (int n = 0; n < 200; ++n) {
+      // A rim point: a unit vector with its component along the axis removed.
+      std::array<double, 3> u = UnitVector(rng);
+      const double along = (u[0] * a[0] + u[1] * a[1] + u[2] * a[2]) / (len * len);
+      for (int k = 0; k < 3; ++k) u[k] -= along * a[k];
+      const double norm = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+      if (norm < 1e-6) continue;
+      for (int k = 0; k < 3; ++k) u[k] /= norm;
+      const double t = n % 4 == 0   ? 0.0  // on a cap's rim
+                       : n % 4 == 1 ? 1.0
+                                    : std::uniform_real_distribution<double>(0, 1)(rng);
+      expect_inside(v.cylinders.box, i, at(c.p0, c.p1, t, c.radius, u), "cylinder");
+    }
+  }
+  for (std::size_t i = 0; i < env.num_cuboids(); ++i) {
+    const Cuboid& c = env.cuboids()[i];
+    const Rotation3& R = c.X_WC.rotation();
+    const Vector3& t = c.X_WC.translation();
+    const double h[3] = {c.half_extents.x, c.half_extents.y, c.half_extents.z};
+    const double o[3] = {t.x, t.y, t.z};
+    double reach[3] = {-1e30, -1e30, -1e30};
+    for (int corner = 0; corner < 8; ++corner) {
+      std::array<double, 3> p;
+      for (int k = 0; k < 3; ++k) {
+        p[k] = o[k];
+        for (int j = 0; j < 3; ++j) p[k] += double(R.r[k][j]) * ((corner >> j) & 1 ? h[j] : -h[j]);
+        reach[k] = std::max(reach[k], p[k]);
+      }
+      expect_inside(v.cuboids.box, i, p, "cuboid");
+    }
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_LE(v.cuboids.box.hi[k][i] - reach[k], kObstacleBoxMargin + 1e-5) << "cuboid " << i;
+    }
+  }
 }
 
 TEST(EnvironmentTest, BadObstaclesAreRejectedWithTheValue) {

@@ -2,8 +2,9 @@
 // structure-of-arrays form, for the SIMD kernels (collision-inl.h).
 //
 // Field k of obstacle i is `view.<type>.<field>[i]`. The arrays hold the
-// shapes already prepared for the kernels (unit axes, reciprocal lengths), so
-// a kernel broadcasts a few floats per obstacle and never divides.
+// shapes already prepared for the kernels (unit axes, reciprocal lengths, a
+// bounding box per obstacle), so a kernel broadcasts a few floats per
+// obstacle and never divides.
 //
 //   const EnvironmentView view = env.view();  // valid while env is unchanged
 //   for (std::size_t i = 0; i < view.cylinders.count; ++i) use(view.cylinders.radius[i]);
@@ -14,12 +15,26 @@
 
 namespace vamrmp {
 
+// Margin of ObstacleBoxes: far above the float rounding of the boxes (of
+// obstacles and of what is tested against them) at coordinates of a few
+// metres, so a box test that says "apart" is never wrong.
+inline constexpr float kObstacleBoxMargin = 1e-5f;
+
+// Per obstacle of a type, an axis-aligned box that holds it with
+// kObstacleBoxMargin to spare: [lo[k][i], hi[k][i]] along axis k (x, y, z).
+// Computed once when the obstacle is added, for culling in the kernels.
+struct ObstacleBoxes {
+  const float* lo[3];
+  const float* hi[3];
+};
+
 struct SphereObstacles {
   const float* cx;  // centre
   const float* cy;
   const float* cz;
   const float* radius;
   std::size_t count;
+  ObstacleBoxes box;
 };
 
 // Segment p0 + t d, t in [0, 1]. inv_length2 = 1 / |d|^2 (0 if p0 == p1).
@@ -33,6 +48,7 @@ struct CapsuleObstacles {
   const float* inv_length2;
   const float* radius;
   std::size_t count;
+  ObstacleBoxes box;
 };
 
 // Centre c (midpoint of p0 and p1), unit axis u, caps at c +- half_length u.
@@ -46,6 +62,7 @@ struct CylinderObstacles {
   const float* half_length;
   const float* radius;
   std::size_t count;
+  ObstacleBoxes box;
 };
 
 // Pose X_WC of the box frame C: rotation r[i][j] (row i, column j of R_WC)
@@ -59,6 +76,7 @@ struct CuboidObstacles {
   const float* hy;
   const float* hz;
   std::size_t count;
+  ObstacleBoxes box;
 };
 
 struct EnvironmentView {

@@ -150,8 +150,13 @@ TEST(MrDrrtRoadmapTest, LazyEdgesAreCheckedWhenUsed) {
 std::vector<RobotRoadmap> TwoEdgeRoadmaps(std::vector<float> a0, std::vector<float> a1,
                                           std::vector<float> b0, std::vector<float> b1) {
   std::vector<RobotRoadmap> rms(2);
-  rms[0] = {2, {a0[0], a0[1], a1[0], a1[1]}, {{1}, {0}}};
-  rms[1] = {2, {b0[0], b0[1], b1[0], b1[1]}, {{1}, {0}}};
+  const std::vector<float> vertices[2] = {{a0[0], a0[1], a1[0], a1[1]},
+                                          {b0[0], b0[1], b1[0], b1[1]}};
+  for (int i = 0; i < 2; ++i) {
+    rms[i].dimension = 2;
+    rms[i].vertices = vertices[i];
+    rms[i].neighbours = {{1}, {0}};
+  }
   return rms;
 }
 

@@ -82,10 +82,6 @@ HWY_INLINE bool Done(const MB& hit, bool early_exit) {
 // (robots_benchmark, BM_PandaSelfOnly_Simd).
 inline constexpr uint32_t kFilterMinPairs = 8;
 
-// Margin of the box tests against obstacles: the group bounds' margin
-// covers the spheres; this covers the rounding of the boxes themselves
-// (coordinates of a few metres).
-inline constexpr float kBoxPad = 1e-5f;
 // A sphere's radius in the cheap test before the exact one: far above the
 // rounding of either (~1e-7 m), so "apart" there is "apart" in the exact
 // test and in the scalar reference.
@@ -234,50 +230,12 @@ HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const C
   return collision_internal::ApartFromCuboid(x, y, z, FB::Broadcast(r * r), o, i);
 }
 
-// An axis-aligned box holding obstacle i: centre m, half extents e. A
-// cylinder's is hl |u_k| + r along axis k (r sqrt(1 - u_k^2) <= r: no root).
-HWY_INLINE void ObstacleBox(const SphereObstacles& o, std::size_t i, float* m, float* e) {
-  m[0] = o.cx[i];
-  m[1] = o.cy[i];
-  m[2] = o.cz[i];
-  e[0] = e[1] = e[2] = o.radius[i];
-}
-HWY_INLINE void ObstacleBox(const CapsuleObstacles& o, std::size_t i, float* m, float* e) {
-  const float d[3] = {o.dx[i], o.dy[i], o.dz[i]};
-  const float p[3] = {o.p0x[i], o.p0y[i], o.p0z[i]};
-  for (int k = 0; k < 3; ++k) {
-    m[k] = p[k] + 0.5f * d[k];
-    e[k] = 0.5f * (d[k] < 0 ? -d[k] : d[k]) + o.radius[i];
-  }
-}
-HWY_INLINE void ObstacleBox(const CylinderObstacles& o, std::size_t i, float* m, float* e) {
-  const float u[3] = {o.ux[i], o.uy[i], o.uz[i]};
-  m[0] = o.cx[i];
-  m[1] = o.cy[i];
-  m[2] = o.cz[i];
-  for (int k = 0; k < 3; ++k) e[k] = o.half_length[i] * (u[k] < 0 ? -u[k] : u[k]) + o.radius[i];
-}
-HWY_INLINE void ObstacleBox(const CuboidObstacles& o, std::size_t i, float* m, float* e) {
-  m[0] = o.tx[i];
-  m[1] = o.ty[i];
-  m[2] = o.tz[i];
-  const float h[3] = {o.hx[i], o.hy[i], o.hz[i]};
-  for (int k = 0; k < 3; ++k) {
-    e[k] = 0.0f;
-    for (int j = 0; j < 3; ++j) {
-      const float r = o.rot[3 * k + j][i];
-      e[k] += (r < 0 ? -r : r) * h[j];
-    }
-  }
-}
-
-// Lanes whose box [lo, hi] misses the box (m, e), widened by a margin for
-// the rounding of both.
-HWY_INLINE MB BoxesApart(const FB* lo, const FB* hi, const float* m, const float* e) {
+// Lanes whose box [lo, hi] misses obstacle i's box (ObstacleBoxes: it
+// already holds the obstacle with a margin for the rounding of both boxes).
+HWY_INLINE MB BoxesApart(const FB* lo, const FB* hi, const ObstacleBoxes& box, std::size_t i) {
   MB apart = MB::None();
   for (int k = 0; k < 3; ++k) {
-    const float w = e[k] + kBoxPad;
-    apart |= (lo[k] > FB::Broadcast(m[k] + w)) | (hi[k] < FB::Broadcast(m[k] - w));
+    apart |= (lo[k] > FB::Broadcast(box.hi[k][i])) | (hi[k] < FB::Broadcast(box.lo[k][i]));
   }
   return apart;
 }
@@ -354,12 +312,10 @@ HWY_INLINE bool AccumulateObstacles(const RobotLayout& L, const SphereBatch& s,
                                     const LaneBoxes& boxes, const Obstacles& all, bool early_exit,
                                     MB& hit) {
   for (std::size_t i = 0; i < all.count; ++i) {
-    float m[3], e[3];
-    ObstacleBox(all, i, m, e);
-    if (BoxesApart(boxes.lo[0], boxes.hi[0], m, e).AllTrue()) continue;
+    if (BoxesApart(boxes.lo[0], boxes.hi[0], all.box, i).AllTrue()) continue;
     for (std::size_t bg = 0; bg < L.num_box_groups; ++bg) {
       if (L.num_box_groups > 1 &&
-          BoxesApart(boxes.lo[1 + bg], boxes.hi[1 + bg], m, e).AllTrue()) {
+          BoxesApart(boxes.lo[1 + bg], boxes.hi[1 + bg], all.box, i).AllTrue()) {
         continue;
       }
       for (std::size_t g = L.box_begin[bg]; g < L.box_begin[bg + 1]; ++g) {
