@@ -11,8 +11,8 @@
 //
 //   bazel run //experiments:single_robot_benchmark                  # 50 queries, 1000 motions
 //   bazel run //experiments:single_robot_benchmark -- --ranges=1,1.5,2,3   # range sweep
-//   bazel run //experiments:single_robot_benchmark -- \
-//       --families=third_party/mbm_panda/box_panda --backends=vamrmp
+//   F=third_party/mbm_panda/box_panda                                # one family, ours only
+//   bazel run //experiments:single_robot_benchmark -- --families=$F --backends=vamrmp
 //
 // Markdown tables on stdout: per range and backend, solved, median, p95 and
 // mean planning time (the whole Plan() call), the median in thread CPU time

@@ -156,6 +156,43 @@ HWY_INLINE MaskBatch<W> ApartFromCuboid(const FloatBatch<W>& x, const FloatBatch
   return SquaredNorm3(ex, ey, ez) > r2;
 }
 
+// The same tests for an upright obstacle (EnvironmentView's `upright`): the
+// products with the zero entries of its axis or rotation are left out.
+// Those products are +-0, which change a sum at most in the sign of a zero,
+// and every such sum is then squared or passed through Abs, so the masks
+// are the general tests' bit for bit (robots/collision_test checks it on
+// obstacles that graze a sphere to a few ulps).
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> ApartFromUprightCylinder(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                                 const FloatBatch<W>& z, const FloatBatch<W>& r2,
+                                                 const CylinderObstacles& o, std::size_t i) {
+  using FB = FloatBatch<W>;
+  const FB vx = x - FB::Broadcast(o.cx[i]);
+  const FB vy = y - FB::Broadcast(o.cy[i]);
+  const FB vz = z - FB::Broadcast(o.cz[i]);
+  // Along the axis |h| = |vz|; across it (vx, vy, 0).
+  const FB rho = Sqrt(Mul(vx, vx) + Mul(vy, vy));
+  const FB axial = PositivePart(Abs(vz) - FB::Broadcast(o.half_length[i]));
+  const FB radial = PositivePart(rho - FB::Broadcast(o.radius[i]));
+  return Mul(axial, axial) + Mul(radial, radial) > r2;
+}
+
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> ApartFromUprightCuboid(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                               const FloatBatch<W>& z, const FloatBatch<W>& r2,
+                                               const CuboidObstacles& o, std::size_t i) {
+  using FB = FloatBatch<W>;
+  const FB dx = x - FB::Broadcast(o.tx[i]);
+  const FB dy = y - FB::Broadcast(o.ty[i]);
+  const FB dz = z - FB::Broadcast(o.tz[i]);
+  const FB qx = Mul(dx, FB::Broadcast(o.rot[0][i])) + Mul(dy, FB::Broadcast(o.rot[3][i]));
+  const FB qy = Mul(dx, FB::Broadcast(o.rot[1][i])) + Mul(dy, FB::Broadcast(o.rot[4][i]));
+  const FB ex = PositivePart(Abs(qx) - FB::Broadcast(o.hx[i]));
+  const FB ey = PositivePart(Abs(qy) - FB::Broadcast(o.hy[i]));
+  const FB ez = PositivePart(Abs(dz) - FB::Broadcast(o.hz[i]));
+  return SquaredNorm3(ex, ey, ez) > r2;
+}
+
 // apart &= apart_from(i) for every obstacle; with kEarlyExit, returns true
 // as soon as some lane is known to overlap.
 template <bool kEarlyExit, std::size_t W, class F>

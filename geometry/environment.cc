@@ -104,6 +104,7 @@ void Environment::PushCylinder(const Cylinder& c) {
   a.uz.push_back(p.axis.z);
   a.half_length.push_back(p.half_length);
   a.radius.push_back(p.radius);
+  a.upright.push_back(p.axis.x == 0 && p.axis.y == 0 && (p.axis.z == 1 || p.axis.z == -1));
   // Along axis k the caps reach half_length |u_k| and the rim r sqrt(1 -
   // u_k^2) <= r (no root needed).
   const float m[3] = {p.center.x, p.center.y, p.center.z};
@@ -125,6 +126,11 @@ void Environment::PushCuboid(const Cuboid& c) {
   a.hx.push_back(c.half_extents.x);
   a.hy.push_back(c.half_extents.y);
   a.hz.push_back(c.half_extents.z);
+  {
+    const Rotation3& R = c.X_WC.rotation();
+    a.upright.push_back(R.r[0][2] == 0 && R.r[1][2] == 0 && R.r[2][0] == 0 && R.r[2][1] == 0 &&
+                        R.r[2][2] == 1);
+  }
   // Along axis k of this frame: sum_j |R_kj| h_j.
   const Rotation3& R = c.X_WC.rotation();
   const Vector3& t = c.X_WC.translation();
@@ -180,7 +186,7 @@ EnvironmentView Environment::view() const {
   const CylinderArrays& y = cylinder_soa_;
   v.cylinders = {y.cx.data(), y.cy.data(),          y.cz.data(),     y.ux.data(),      y.uy.data(),
                  y.uz.data(), y.half_length.data(), y.radius.data(), cylinders_.size(),
-                 y.box.view()};
+                 y.box.view(), y.upright.data()};
   const CuboidArrays& b = cuboid_soa_;
   for (int k = 0; k < 9; ++k) v.cuboids.rot[k] = b.rot[k].data();
   v.cuboids.tx = b.tx.data();
@@ -191,6 +197,7 @@ EnvironmentView Environment::view() const {
   v.cuboids.hz = b.hz.data();
   v.cuboids.count = cuboids_.size();
   v.cuboids.box = b.box.view();
+  v.cuboids.upright = b.upright.data();
   return v;
 }
 

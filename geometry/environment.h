@@ -13,6 +13,7 @@
 #define VAMRMP_GEOMETRY_ENVIRONMENT_H_
 
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <utility>
 #include <vector>
@@ -103,11 +104,13 @@ class Environment {
   struct CylinderArrays {
     std::vector<float> cx, cy, cz, ux, uy, uz, half_length, radius;
     BoxArrays box;
+    std::vector<uint8_t> upright;
   } cylinder_soa_;
   struct CuboidArrays {
     std::vector<float> rot[9];
     std::vector<float> tx, ty, tz, hx, hy, hz;
     BoxArrays box;
+    std::vector<uint8_t> upright;
   } cuboid_soa_;
 };
 

@@ -12,6 +12,7 @@
 #define VAMRMP_GEOMETRY_ENVIRONMENT_VIEW_H_
 
 #include <cstddef>
+#include <cstdint>
 
 namespace vamrmp {
 
@@ -63,6 +64,9 @@ struct CylinderObstacles {
   const float* radius;
   std::size_t count;
   ObstacleBoxes box;
+  // 1 iff the axis is exactly (0, 0, +-1): the kernels then drop the
+  // products with its zero entries (geometry/collision-inl.h).
+  const uint8_t* upright;
 };
 
 // Pose X_WC of the box frame C: rotation r[i][j] (row i, column j of R_WC)
@@ -77,6 +81,9 @@ struct CuboidObstacles {
   const float* hz;
   std::size_t count;
   ObstacleBoxes box;
+  // 1 iff the box turns about z only: the third row and column of R_WC are
+  // exactly (0, 0, 1) (as a quaternion (0, 0, z, w) gives them).
+  const uint8_t* upright;
 };
 
 struct EnvironmentView {

@@ -212,6 +212,31 @@ HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const Cu
   return collision_internal::ApartFromCuboid(x, y, z, FB::Broadcast(R * R), o, i);
 }
 
+// The upright ones of a type (EnvironmentView's `upright` flags), tested
+// with geometry's upright arithmetic: the same masks, fewer operations.
+template <class Obstacles>
+struct Upright {
+  const Obstacles& all;
+};
+template <class Obstacles>
+inline constexpr bool kHasUpright = std::is_same_v<Obstacles, CylinderObstacles> ||
+                                    std::is_same_v<Obstacles, CuboidObstacles>;
+
+HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R,
+                        const Upright<CylinderObstacles>& u, std::size_t i) {
+  const CylinderObstacles& o = u.all;
+  const FB vx = x - FB::Broadcast(o.cx[i]);
+  const FB vy = y - FB::Broadcast(o.cy[i]);
+  const FB vz = z - FB::Broadcast(o.cz[i]);
+  const float rr = o.radius[i] + R;
+  return (Abs(vz) > FB::Broadcast(o.half_length[i] + R)) |
+         (MulAdd(vx, vx, vy * vy) > FB::Broadcast(rr * rr));
+}
+HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R,
+                        const Upright<CuboidObstacles>& u, std::size_t i) {
+  return collision_internal::ApartFromUprightCuboid(x, y, z, FB::Broadcast(R * R), u.all, i);
+}
+
 // The exact sphere test of geometry/collision-inl.h (the scalar reference's bits).
 HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const SphereObstacles& o,
                          std::size_t i) {
@@ -229,6 +254,14 @@ HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const C
                          std::size_t i) {
   return collision_internal::ApartFromCuboid(x, y, z, FB::Broadcast(r * r), o, i);
 }
+HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r,
+                         const Upright<CylinderObstacles>& u, std::size_t i) {
+  return collision_internal::ApartFromUprightCylinder(x, y, z, FB::Broadcast(r * r), u.all, i);
+}
+HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r,
+                         const Upright<CuboidObstacles>& u, std::size_t i) {
+  return collision_internal::ApartFromUprightCuboid(x, y, z, FB::Broadcast(r * r), u.all, i);
+}
 
 // Lanes whose box [lo, hi] misses obstacle i's box (ObstacleBoxes: it
 // already holds the obstacle with a margin for the rounding of both boxes).
@@ -245,7 +278,8 @@ HWY_INLINE MB BoxesApart(const FB* lo, const FB* hi, const ObstacleBoxes& box, s
 // exact one pay. For the others the two are the same arithmetic, so a
 // padded pass would only repeat the exact one.
 template <class Obstacles>
-inline constexpr bool kCheaperCull = std::is_same_v<Obstacles, CylinderObstacles>;
+inline constexpr bool kCheaperCull = std::is_same_v<Obstacles, CylinderObstacles> ||
+                                     std::is_same_v<Obstacles, Upright<CylinderObstacles>>;
 
 // Lanes where a sphere of group g touches obstacle i: the group bound by the
 // cheap test, then (where it is cheaper, kCheaperCull) its spheres by the
@@ -308,21 +342,37 @@ HWY_INLINE void ComputeLaneBoxes(const RobotLayout& L, const SphereBatch& s, Lan
 // robot; else box group by box group (skipped likewise), and their groups
 // (GroupVsObstacle). Returns true when done.
 template <class Obstacles>
+HWY_INLINE bool AccumulateObstacle(const RobotLayout& L, const SphereBatch& s,
+                                   const LaneBoxes& boxes, const ObstacleBoxes& box,
+                                   const Obstacles& all, std::size_t i, bool early_exit, MB& hit) {
+  for (std::size_t bg = 0; bg < L.num_box_groups; ++bg) {
+    if (L.num_box_groups > 1 && BoxesApart(boxes.lo[1 + bg], boxes.hi[1 + bg], box, i).AllTrue()) {
+      continue;
+    }
+    for (std::size_t g = L.box_begin[bg]; g < L.box_begin[bg + 1]; ++g) {
+      hit |= GroupVsObstacle(L, s, g, all, i);
+      if (Done(hit, early_exit)) return true;
+    }
+  }
+  return false;
+}
+
+template <class Obstacles>
 HWY_INLINE bool AccumulateObstacles(const RobotLayout& L, const SphereBatch& s,
                                     const LaneBoxes& boxes, const Obstacles& all, bool early_exit,
                                     MB& hit) {
   for (std::size_t i = 0; i < all.count; ++i) {
     if (BoxesApart(boxes.lo[0], boxes.hi[0], all.box, i).AllTrue()) continue;
-    for (std::size_t bg = 0; bg < L.num_box_groups; ++bg) {
-      if (L.num_box_groups > 1 &&
-          BoxesApart(boxes.lo[1 + bg], boxes.hi[1 + bg], all.box, i).AllTrue()) {
-        continue;
-      }
-      for (std::size_t g = L.box_begin[bg]; g < L.box_begin[bg + 1]; ++g) {
-        hit |= GroupVsObstacle(L, s, g, all, i);
-        if (Done(hit, early_exit)) return true;
-      }
+    bool done;
+    if constexpr (kHasUpright<Obstacles>) {
+      done = all.upright[i] != 0
+                 ? AccumulateObstacle(L, s, boxes, all.box, Upright<Obstacles>{all}, i, early_exit,
+                                      hit)
+                 : AccumulateObstacle(L, s, boxes, all.box, all, i, early_exit, hit);
+    } else {
+      done = AccumulateObstacle(L, s, boxes, all.box, all, i, early_exit, hit);
     }
+    if (done) return true;
   }
   return false;
 }

@@ -166,7 +166,26 @@ void TestPandaNearTouchingObstacles() {
     const Vector3 f = s.sphere(i, lane) +
                       NearlyTouching(panda.layout().sphere_radius[i] + h, rng) * Vector3{0, 0, 1};
     ASSERT_TRUE(env_B.AddCuboid({Pose::FromTranslation(f), {h, h, h}}).ok());
+    // Upright ones (the kernels' upright arithmetic): a post whose side
+    // grazes it, one whose cap does, and a box turned about z whose face does.
+    const float yaw = std::uniform_real_distribution<float>(-3.14f, 3.14f)(rng);
+    const Vector3 across{std::cos(yaw), std::sin(yaw), 0.0f};
+    const Vector3 up{0.0f, 0.0f, 1.0f};
+    const float touch = NearlyTouching(panda.layout().sphere_radius[i] + r, rng);
+    const Vector3 post = s.sphere(i, lane) + touch * across;
+    ASSERT_TRUE(env_B.AddCylinder({post - 0.2f * up, post + 0.2f * up, r}).ok());
+    const float ri = panda.layout().sphere_radius[i];
+    const Vector3 cap = s.sphere(i, lane) + NearlyTouching(ri, rng) * up;
+    ASSERT_TRUE(env_B.AddCylinder({cap + 0.3f * up, cap, r}).ok());
+    const Vector3 face = s.sphere(i, lane) + NearlyTouching(ri + h, rng) * across;
+    ASSERT_TRUE(env_B.AddCuboid({Pose::FromRpy(0, 0, yaw, face), {h, 2 * h, h}}).ok());
     const EnvironmentView env = env_B.view();
+    ASSERT_EQ(env.cylinders.count, 3u);
+    EXPECT_EQ(env.cylinders.upright[0], 0) << "a random axis";
+    EXPECT_EQ(env.cylinders.upright[1], 1);
+    EXPECT_EQ(env.cylinders.upright[2], 1);
+    EXPECT_EQ(env.cuboids.upright[0], 1);
+    EXPECT_EQ(env.cuboids.upright[1], 1);
     ExpectMasks(
         reference::EnvironmentCollisionBruteForce(panda, s, env),
         reference::EnvironmentCollision(panda, s, env),
