@@ -122,6 +122,18 @@ HWY_INLINE MaskBatch<W> ApartFromCapsule(const FloatBatch<W>& x, const FloatBatc
   return d2 > FB::Broadcast(rr * rr);
 }
 
+// The last step of the cylinder test: from the distance |h| along the axis
+// (from the centre) and rho across it.
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> CylinderApart(const FloatBatch<W>& abs_h, const FloatBatch<W>& rho,
+                                      const FloatBatch<W>& r2, const CylinderObstacles& o,
+                                      std::size_t i) {
+  using FB = FloatBatch<W>;
+  const FB axial = PositivePart(abs_h - FB::Broadcast(o.half_length[i]));
+  const FB radial = PositivePart(rho - FB::Broadcast(o.radius[i]));
+  return Mul(axial, axial) + Mul(radial, radial) > r2;
+}
+
 template <std::size_t W>
 HWY_INLINE MaskBatch<W> ApartFromCylinder(const FloatBatch<W>& x, const FloatBatch<W>& y,
                                           const FloatBatch<W>& z, const FloatBatch<W>& r2,
@@ -133,9 +145,20 @@ HWY_INLINE MaskBatch<W> ApartFromCylinder(const FloatBatch<W>& x, const FloatBat
   const FB ux = FB::Broadcast(o.ux[i]), uy = FB::Broadcast(o.uy[i]), uz = FB::Broadcast(o.uz[i]);
   const FB h = Dot3(vx, vy, vz, o.ux[i], o.uy[i], o.uz[i]);
   const FB rho = Sqrt(SquaredNorm3(vx - Mul(h, ux), vy - Mul(h, uy), vz - Mul(h, uz)));
-  const FB axial = PositivePart(Abs(h) - FB::Broadcast(o.half_length[i]));
-  const FB radial = PositivePart(rho - FB::Broadcast(o.radius[i]));
-  return Mul(axial, axial) + Mul(radial, radial) > r2;
+  return CylinderApart(Abs(h), rho, r2, o, i);
+}
+
+// The last step of the box test: from the point's coordinates in the box
+// frame C (their signs do not matter).
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> CuboidApart(const FloatBatch<W>& qx, const FloatBatch<W>& qy,
+                                    const FloatBatch<W>& qz, const FloatBatch<W>& r2,
+                                    const CuboidObstacles& o, std::size_t i) {
+  using FB = FloatBatch<W>;
+  const FB ex = PositivePart(Abs(qx) - FB::Broadcast(o.hx[i]));
+  const FB ey = PositivePart(Abs(qy) - FB::Broadcast(o.hy[i]));
+  const FB ez = PositivePart(Abs(qz) - FB::Broadcast(o.hz[i]));
+  return SquaredNorm3(ex, ey, ez) > r2;
 }
 
 template <std::size_t W>
@@ -150,10 +173,7 @@ HWY_INLINE MaskBatch<W> ApartFromCuboid(const FloatBatch<W>& x, const FloatBatch
   const FB qx = Dot3(dx, dy, dz, o.rot[0][i], o.rot[3][i], o.rot[6][i]);
   const FB qy = Dot3(dx, dy, dz, o.rot[1][i], o.rot[4][i], o.rot[7][i]);
   const FB qz = Dot3(dx, dy, dz, o.rot[2][i], o.rot[5][i], o.rot[8][i]);
-  const FB ex = PositivePart(Abs(qx) - FB::Broadcast(o.hx[i]));
-  const FB ey = PositivePart(Abs(qy) - FB::Broadcast(o.hy[i]));
-  const FB ez = PositivePart(Abs(qz) - FB::Broadcast(o.hz[i]));
-  return SquaredNorm3(ex, ey, ez) > r2;
+  return CuboidApart(qx, qy, qz, r2, o, i);
 }
 
 // The same tests for an upright obstacle (EnvironmentView's `upright`): the
@@ -171,10 +191,7 @@ HWY_INLINE MaskBatch<W> ApartFromUprightCylinder(const FloatBatch<W>& x, const F
   const FB vy = y - FB::Broadcast(o.cy[i]);
   const FB vz = z - FB::Broadcast(o.cz[i]);
   // Along the axis |h| = |vz|; across it (vx, vy, 0).
-  const FB rho = Sqrt(Mul(vx, vx) + Mul(vy, vy));
-  const FB axial = PositivePart(Abs(vz) - FB::Broadcast(o.half_length[i]));
-  const FB radial = PositivePart(rho - FB::Broadcast(o.radius[i]));
-  return Mul(axial, axial) + Mul(radial, radial) > r2;
+  return CylinderApart(Abs(vz), Sqrt(Mul(vx, vx) + Mul(vy, vy)), r2, o, i);
 }
 
 template <std::size_t W>
@@ -187,10 +204,7 @@ HWY_INLINE MaskBatch<W> ApartFromUprightCuboid(const FloatBatch<W>& x, const Flo
   const FB dz = z - FB::Broadcast(o.tz[i]);
   const FB qx = Mul(dx, FB::Broadcast(o.rot[0][i])) + Mul(dy, FB::Broadcast(o.rot[3][i]));
   const FB qy = Mul(dx, FB::Broadcast(o.rot[1][i])) + Mul(dy, FB::Broadcast(o.rot[4][i]));
-  const FB ex = PositivePart(Abs(qx) - FB::Broadcast(o.hx[i]));
-  const FB ey = PositivePart(Abs(qy) - FB::Broadcast(o.hy[i]));
-  const FB ez = PositivePart(Abs(dz) - FB::Broadcast(o.hz[i]));
-  return SquaredNorm3(ex, ey, ez) > r2;
+  return CuboidApart(qx, qy, dz, r2, o, i);
 }
 
 // apart &= apart_from(i) for every obstacle; with kEarlyExit, returns true
