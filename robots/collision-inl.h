@@ -338,8 +338,8 @@ HWY_INLINE void ComputeLaneBoxes(const RobotLayout& L, const SphereBatch& s, Lan
   }
 }
 
-// Obstacle by obstacle: skipped if its box misses every lane's box of the
-// robot; else box group by box group (skipped likewise), and their groups
+// Obstacle i (of `all`, its box in `box`) box group by box group, each
+// skipped if every lane's box of it misses the obstacle's, and their groups
 // (GroupVsObstacle). Returns true when done.
 template <class Obstacles>
 HWY_INLINE bool AccumulateObstacle(const RobotLayout& L, const SphereBatch& s,
@@ -357,6 +357,9 @@ HWY_INLINE bool AccumulateObstacle(const RobotLayout& L, const SphereBatch& s,
   return false;
 }
 
+// Obstacle by obstacle: skipped if its box misses every lane's box of the
+// robot; else AccumulateObstacle, with the upright arithmetic where the
+// obstacle is upright. Returns true when done.
 template <class Obstacles>
 HWY_INLINE bool AccumulateObstacles(const RobotLayout& L, const SphereBatch& s,
                                     const LaneBoxes& boxes, const Obstacles& all, bool early_exit,
