@@ -1,5 +1,6 @@
 #include "geometry/environment.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -17,8 +18,6 @@ namespace {
 }
 
 bool SameBits(const Pose& a, const Pose& b) { return std::memcmp(&a, &b, sizeof(Pose)) == 0; }
-
-float Abs(float x) { return x < 0 ? -x : x; }
 
 }  // namespace
 
@@ -87,7 +86,7 @@ void Environment::PushCapsule(const Capsule& c) {
   float m[3], e[3];
   for (int k = 0; k < 3; ++k) {
     m[k] = p0[k] + 0.5f * d[k];
-    e[k] = 0.5f * Abs(d[k]) + p.radius;
+    e[k] = 0.5f * std::abs(d[k]) + p.radius;
   }
   a.box.Push(m, e);
 }
@@ -110,36 +109,33 @@ void Environment::PushCylinder(const Cylinder& c) {
   const float m[3] = {p.center.x, p.center.y, p.center.z};
   const float u[3] = {p.axis.x, p.axis.y, p.axis.z};
   float e[3];
-  for (int k = 0; k < 3; ++k) e[k] = p.half_length * Abs(u[k]) + p.radius;
+  for (int k = 0; k < 3; ++k) e[k] = p.half_length * std::abs(u[k]) + p.radius;
   a.box.Push(m, e);
 }
 
 void Environment::PushCuboid(const Cuboid& c) {
   cuboids_.push_back(c);
   CuboidArrays& a = cuboid_soa_;
+  const Rotation3& R = c.X_WC.rotation();
+  const Vector3& t = c.X_WC.translation();
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) a.rot[3 * i + j].push_back(c.X_WC.rotation().r[i][j]);
+    for (int j = 0; j < 3; ++j) a.rot[3 * i + j].push_back(R.r[i][j]);
   }
-  a.tx.push_back(c.X_WC.translation().x);
-  a.ty.push_back(c.X_WC.translation().y);
-  a.tz.push_back(c.X_WC.translation().z);
+  a.tx.push_back(t.x);
+  a.ty.push_back(t.y);
+  a.tz.push_back(t.z);
   a.hx.push_back(c.half_extents.x);
   a.hy.push_back(c.half_extents.y);
   a.hz.push_back(c.half_extents.z);
-  {
-    const Rotation3& R = c.X_WC.rotation();
-    a.upright.push_back(R.r[0][2] == 0 && R.r[1][2] == 0 && R.r[2][0] == 0 && R.r[2][1] == 0 &&
-                        R.r[2][2] == 1);
-  }
+  a.upright.push_back(R.r[0][2] == 0 && R.r[1][2] == 0 && R.r[2][0] == 0 && R.r[2][1] == 0 &&
+                      R.r[2][2] == 1);
   // Along axis k of this frame: sum_j |R_kj| h_j.
-  const Rotation3& R = c.X_WC.rotation();
-  const Vector3& t = c.X_WC.translation();
   const float m[3] = {t.x, t.y, t.z};
   const float h[3] = {c.half_extents.x, c.half_extents.y, c.half_extents.z};
   float e[3];
   for (int k = 0; k < 3; ++k) {
     e[k] = 0.0f;
-    for (int j = 0; j < 3; ++j) e[k] += Abs(R.r[k][j]) * h[j];
+    for (int j = 0; j < 3; ++j) e[k] += std::abs(R.r[k][j]) * h[j];
   }
   a.box.Push(m, e);
 }
