@@ -432,22 +432,59 @@ struct PyTeam {
   }
 };
 
-// The views ViewPaths made, dropped when the call returns (or throws), so
-// no RobotPath outlives the arrays it reads.
+// Paths checked once and copied (Team.path_set): the Python form of the
+// PathSet a C++ caller builds with RobotPath::FromStates and then validates
+// as often as it likes, so that each validation costs only the call.
+struct PyPathSet {
+  std::shared_ptr<const Team> team;  // the team whose bounds they were checked against
+  PathSet paths;
+};
+
+// The paths of one call: a PathSet's own (checked again only if it was made
+// for another team), or views of the arrays that ViewPaths made, dropped
+// when the call returns (or throws), so no RobotPath outlives the arrays it
+// reads.
 class ScopedPathViews {
  public:
   ScopedPathViews(PyTeam& team, const py::handle& obj, bool check_states = true) : team_(team) {
+    py::detail::make_caster<const PyPathSet&> set;
+    if (set.load(obj, /*convert=*/false)) {
+      const PyPathSet& s = py::detail::cast_op<const PyPathSet&>(set);
+      if (s.team != team_.team) {  // checked against another team's dimensions and bounds
+        Check(ValidatePathSet(s.paths, team_.team->dimensions()));
+        for (std::size_t i = 0; i < s.paths.size(); ++i) {
+          team_.CheckBounds(static_cast<int>(i), s.paths[i].states().data(), s.paths[i].size());
+        }
+      }
+      paths_ = &s.paths;
+      return;
+    }
     team_.ViewPaths(obj, &team_.scratch, check_states);
+    paths_ = &team_.scratch;
   }
   ~ScopedPathViews() {
     team_.scratch.clear();
     team_.keep_alive.clear();
   }
-  const PathSet& paths() const { return team_.scratch; }
+  const PathSet& paths() const { return *paths_; }
 
  private:
   PyTeam& team_;
+  const PathSet* paths_ = nullptr;
 };
+
+// A PathSet owning copies of the paths, checked as validate_motion checks
+// arrays (shapes, dimensions, finite values, joint bounds).
+PyPathSet MakePathSet(PyTeam& team, const py::handle& obj) {
+  PyPathSet out{team.team, {}};
+  const ScopedPathViews views(team, obj);
+  for (const RobotPath& v : views.paths()) {
+    // Copies: the arrays may change after this call.
+    out.paths.push_back(Unwrap(RobotPath::FromStates(
+        v.dimension(), std::vector<float>(v.states().begin(), v.states().end()))));
+  }
+  return out;
+}
 
 MvOptions ReadMvOptions(const std::string& order, const std::string& packing,
                         bool check_environment, bool early_termination) {
@@ -747,6 +784,22 @@ void DefineModule(py::module_& m) {
                             ")");
       });
 
+  py::class_<PyPathSet>(m, "PathSet",
+                        "Paths checked once and copied: made by Team.path_set(paths). "
+                        "Another team's validation calls check it again against their own "
+                        "robots.")
+      .def("__len__", [](const PyPathSet& s) { return s.paths.size(); }, "Number of robots.")
+      .def_property_readonly(
+          "paths", [](const PyPathSet& s) { return PathsToList(s.paths); },
+          "Copies of the paths, one (T_i, dof_i) float32 array per robot.")
+      .def_property_readonly(
+          "timesteps", [](const PyPathSet& s) { return MaxTimesteps(s.paths); },
+          "The longest path's number of states.")
+      .def("__repr__", [](const PyPathSet& s) {
+        return absl::StrCat("PathSet(", s.paths.size(), " robots, ", MaxTimesteps(s.paths),
+                            " timesteps)");
+      });
+
   py::class_<PyTeam, std::shared_ptr<PyTeam>>(
       m, "Team",
       "Robots sharing a workspace: (model, mount) pairs and the static environment. Validation "
@@ -878,14 +931,7 @@ void DefineModule(py::module_& m) {
             MvOptions options;
             options.early_termination = early_termination;
             ValidationBackend& b = t.Backend("vamrmp");
-            PathSet paths;  // owned, as a C++ caller holds them
-            {
-              const ScopedPathViews views(t, paths_obj);
-              for (const RobotPath& v : views.paths()) {
-                paths.push_back(Unwrap(RobotPath::FromStates(
-                    v.dimension(), std::vector<float>(v.states().begin(), v.states().end()))));
-              }
-            }
+            const PathSet paths = MakePathSet(t, paths_obj).paths;  // as a C++ caller holds them
             Unwrap(b.MotionValidation(paths, options));  // warm-up
             const auto start = std::chrono::steady_clock::now();
             for (int k = 0; k < calls; ++k) Unwrap(b.MotionValidation(paths, options));
@@ -936,7 +982,13 @@ void DefineModule(py::module_& m) {
           },
           py::arg("q_a"), py::arg("q_b"),
           "The composite straight-line motion q_a -> q_b on the 1/128 time grid "
-          "(DiscretiseCompositeMotion): one (T + 1, dof) float32 array per robot.");
+          "(DiscretiseCompositeMotion): one (T + 1, dof) float32 array per robot.")
+      .def("path_set", &MakePathSet, py::arg("paths"),
+           "A PathSet: copies of the paths (one (T_i, dof_i) array per robot), checked once as "
+           "validate_motion checks arrays. validate_motion, first_conflict, certify, "
+           "check_solution and save_html take it wherever they take paths, and do not check it "
+           "again, as a C++ PathSet is checked once when it is built: for paths validated more "
+           "than once, e.g. with several backends or options.");
 
   py::class_<PyProblem>(m, "Problem",
                         "A planning problem: a team, a composite start and goal, and the "

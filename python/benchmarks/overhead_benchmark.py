@@ -15,7 +15,10 @@ load, so the targets are judged on them. Python reads the arrays in place;
 by default it checks every value against the joint bounds first (one
 vectorised pass over all T x dof values, most of the cost of a motion that
 fails in its first batch); check_states=False skips that pass, as C++ trusts
-a PathSet:
+a PathSet. The "PathSet" columns validate a Team.path_set() of the same
+paths, checked once when it was made, as a C++ PathSet is (the Python form of
+the C++ call's argument); options at their defaults are left out of the call,
+as a caller writes it:
 
     bazel run -c opt //python:overhead_benchmark -- --tasks=5 --plan_seeds=3
 
@@ -165,9 +168,16 @@ def main():
                 pair_trusted = paired(
                     lambda: team.validate_motion(paths, early_termination=early,
                                                  check_states=False), cpp_calls, args.samples)
+                path_set = team.path_set(paths)
+                set_call = ((lambda: team.validate_motion(path_set)) if early else
+                            (lambda: team.validate_motion(path_set, early_termination=False)))
+                if set_call() != valid:
+                    sys.exit(f"overhead_benchmark: task {task_seed} {name}: the PathSet's "
+                             "answer differs from the arrays'")
+                pair_set = paired(set_call, cpp_calls, args.samples)
                 rows.append(dict(task=task_seed, motion=name, early_termination=early,
                                  timesteps=max(len(p) for p in paths), valid=valid, seconds=s,
-                                 pair=pair, pair_trusted=pair_trusted))
+                                 pair=pair, pair_trusted=pair_trusted, pair_set=pair_set))
 
     # MV: pair each Python row with its C++ row.
     cpp_mv = {(c["task"], c["motion"], c["early_termination"]): c for c in cpp if c["kind"] == "mv"}
@@ -175,9 +185,10 @@ def main():
           f"{args.samples} samples)\n")
     print("| task | motion | mode | timesteps | valid | C++ MV (us) | C++ copy+MV (us) "
           "| Python (us) | Python / C++ MV | paired: C++ (us) | Python (us) | ratio "
-          "| paired, check_states=False: Python (us) | ratio |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    mv_ratios, trusted_ratios = [], []
+          "| paired, check_states=False: Python (us) | ratio | paired, PathSet: Python (us) "
+          "| ratio |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    mv_ratios, trusted_ratios, set_ratios = [], [], []
     for row in rows:
         c = cpp_mv[(row["task"], row["motion"], row["early_termination"])]
         if c["timesteps"] != row["timesteps"] or c["valid"] != row["valid"]:
@@ -185,14 +196,16 @@ def main():
         ratio = row["seconds"] / c["seconds"]
         pc, pp, pr = row["pair"]
         _, tp, tr = row["pair_trusted"]
+        _, sp, sr = row["pair_set"]
         if row["timesteps"] >= 100:
             mv_ratios.append(pr)
             trusted_ratios.append(tr)
+            set_ratios.append(sr)
         mode = "early" if row["early_termination"] else "exhaustive"
         print(f"| {row['task']} | {row['motion']} | {mode} | {row['timesteps']} | {row['valid']} "
               f"| {c['seconds'] * 1e6:.2f} | {c['seconds_with_copy'] * 1e6:.2f} "
               f"| {row['seconds'] * 1e6:.2f} | {ratio:.2f}x | {pc * 1e6:.2f} | {pp * 1e6:.2f} "
-              f"| {pr:.2f}x | {tp * 1e6:.2f} | {tr:.2f}x |")
+              f"| {pr:.2f}x | {tp * 1e6:.2f} | {tr:.2f}x | {sp * 1e6:.2f} | {sr:.2f}x |")
 
     cpp_plan = {(c["task"], c["seed"]): c for c in cpp if c["kind"] == "plan"}
     same_search = all(cpp_plan[k]["iterations"] == r.stats["iterations"]
@@ -248,7 +261,9 @@ def main():
           f"{statistics.median(paired_ratios):.3f} (range {min(paired_ratios):.3f}-"
           f"{max(paired_ratios):.3f})")
     print()
-    for label, ratios in (("checked", mv_ratios), ("check_states=False", trusted_ratios)):
+    for label, ratios in (("arrays, checked", mv_ratios),
+                          ("arrays, check_states=False", trusted_ratios),
+                          ("PathSet", set_ratios)):
         worst = max(ratios) if ratios else float("nan")
         print(f"MV target, paired, {label} (<= 2x, motions of >= 100 timesteps): worst {worst:.2f}x, "
               f"median {statistics.median(ratios):.2f}x -> {'met' if worst <= 2 else 'NOT met'}")

@@ -229,6 +229,90 @@ class PathInputTest(unittest.TestCase):
             np.testing.assert_array_equal(p, q)
 
 
+class PathSetTest(unittest.TestCase):
+    """Team.path_set: checked once, copied, then validated without a check;
+    its answers are the arrays' (and so the scalar backend's)."""
+
+    def setUp(self):
+        self.rng = np.random.default_rng(RNG_SEED + 2)
+        self.cage = vamrmp.scenario("cage-4")
+        self.team = self.cage.team
+        self.anchors = [self.cage.task(seed).start for seed in range(1, 4)]
+
+    def test_a_path_set_gives_the_answers_of_the_scalar_backend(self):
+        answers = set()
+        for k, paths in enumerate(random_motions(self.rng, self.team, 40, 0.6, self.anchors)):
+            path_set = self.team.path_set(paths)
+            early = k % 2 == 0
+            ss = self.team.validate_motion(paths, backend="ss", early_termination=early)
+            self.assertEqual(self.team.validate_motion(path_set, early_termination=early), ss)
+            self.assertEqual(
+                self.team.validate_motion(path_set, backend="ss", early_termination=early), ss)
+            self.assertEqual(self.team.validate_motion(path_set, return_effort=True),
+                             self.team.validate_motion(paths, return_effort=True))
+            self.assertEqual(self.team.first_conflict(path_set),
+                             self.team.first_conflict(paths, backend="ss"))
+            answers.add(ss)
+        self.assertEqual(answers, {True, False})
+
+    def test_it_holds_copies(self):
+        problem = self.cage.task(3)
+        paths = [p.copy() for p in self.team.discretise(problem.start, problem.goal)]
+        path_set = self.team.path_set(paths)
+        self.assertEqual(len(path_set), 4)
+        self.assertEqual(path_set.timesteps, max(len(p) for p in paths))
+        self.assertEqual(repr(path_set), f"PathSet(4 robots, {path_set.timesteps} timesteps)")
+        for p, q in zip(path_set.paths, paths):
+            np.testing.assert_array_equal(p, q)
+        self.assertTrue(self.team.validate_motion(path_set))
+        self.assertTrue(vamrmp.check_solution(problem, path_set))
+        # Changing the arrays afterwards changes neither its states nor its answer.
+        before = [p.copy() for p in paths]
+        for p in paths:
+            p[:] = np.nan
+        with self.assertRaises(ValueError):
+            self.team.validate_motion(paths)
+        self.assertTrue(self.team.validate_motion(path_set))
+        for p, q in zip(path_set.paths, before):
+            np.testing.assert_array_equal(p, q)
+
+    def test_bad_paths_raise_when_it_is_made(self):
+        problem = self.cage.task(1)
+        paths = [p.copy() for p in self.team.discretise(problem.start, problem.goal)]
+        paths[1][3, 2] = np.nan
+        with self.assertRaises(ValueError) as made:
+            self.team.path_set(paths)
+        with self.assertRaises(ValueError) as validated:
+            self.team.validate_motion(paths)
+        self.assertEqual(str(made.exception), str(validated.exception))
+        self.assertEqual(str(made.exception), "path of robot 1: path state 3, coordinate 2 is nan")
+        with self.assertRaises(ValueError):
+            self.team.path_set(paths[:3])
+        with self.assertRaises(TypeError):
+            self.team.path_set("paths")
+
+    def test_another_team_checks_it_against_its_own_robots(self):
+        # A flying sphere in a box of side 2 and one of side 0.5: a path set
+        # of the larger one is out of the smaller one's bounds.
+        def team(half):
+            return vamrmp.Team([(vamrmp.flying_sphere(0.05, [-half] * 3, [half] * 3),
+                                 vamrmp.Mount())])
+        big, small = team(1.0), team(0.25)
+        path = np.array([[0.0, 0.0, 0.0], [0.9, 0.0, 0.0]], dtype=np.float32)
+        path_set = big.path_set([path])
+        self.assertTrue(big.validate_motion(path_set))
+        with self.assertRaises(ValueError) as from_set:
+            small.validate_motion(path_set)
+        with self.assertRaises(ValueError) as from_array:
+            small.validate_motion([path])
+        self.assertEqual(str(from_set.exception), str(from_array.exception))
+        self.assertIn("path of robot 0, timestep 1: ", str(from_set.exception))
+        with self.assertRaises(ValueError):  # two robots expected, one given
+            mixed_team().validate_motion(path_set)
+        inside = big.path_set([path * np.float32(0.25)])
+        self.assertTrue(small.validate_motion(inside))
+
+
 class SaveHtmlTest(unittest.TestCase):
     """save_html writes the viewer page (its browser tests: //viewer:browser_test)."""
 
