@@ -48,6 +48,7 @@
 #include "primitives/path.h"
 #include "primitives/team.h"
 #include "primitives/validation_backend.h"
+#include "python/fast_method.h"
 #include "robots/mount.h"
 #include "robots/panda.h"
 #include "robots/point_robots.h"
@@ -447,9 +448,8 @@ struct PyPathSet {
 class ScopedPathViews {
  public:
   ScopedPathViews(PyTeam& team, const py::handle& obj, bool check_states = true) : team_(team) {
-    py::detail::make_caster<const PyPathSet&> set;
-    if (set.load(obj, /*convert=*/false)) {
-      const PyPathSet& s = py::detail::cast_op<const PyPathSet&>(set);
+    if (const PyPathSet* set = CppObject<PyPathSet>(obj); set != nullptr) {
+      const PyPathSet& s = *set;
       if (s.team != team_.team) {  // checked against another team's dimensions and bounds
         Check(ValidatePathSet(s.paths, team_.team->dimensions()));
         for (std::size_t i = 0; i < s.paths.size(); ++i) {
@@ -508,6 +508,67 @@ MvOptions ReadMvOptions(const std::string& order, const std::string& packing,
   o.early_termination = early_termination;
   return o;
 }
+
+// validate_motion and first_conflict: the calls whose own work can take
+// less than a microsecond (a motion that collides in its first batch), so
+// they are fast methods (fast_method.h), not pybind11 functions.
+PyObject* ValidateMotion(PyObject* self, PyObject* const* args, Py_ssize_t nargs,
+                         PyObject* kwnames) {
+  return CallTranslatingErrors([&]() -> py::object {
+    const FastArguments<8> a("validate_motion",
+                             {"paths", "backend", "order", "packing", "check_environment",
+                              "early_termination", "return_effort", "check_states"},
+                             1, args, nargs, kwnames);
+    PyTeam& t = SelfAs<PyTeam>(self);
+    const MvOptions options = ReadMvOptions(
+        a.Get<std::string>(2, "combined"), a.Get<std::string>(3, "rake"), a.Get<bool>(4, true),
+        a.Get<bool>(5, true));
+    ValidationBackend& b = t.Backend(a.Get<std::string>(1, "vamrmp"));
+    const bool return_effort = a.Get<bool>(6, false);
+    const ScopedPathViews views(t, a[0], a.Get<bool>(7, true));
+    Effort effort;
+    const bool valid = Unwrap(b.MotionValidation(views.paths(), options, &effort));
+    if (!return_effort) return py::bool_(valid);
+    return py::make_tuple(valid, effort.executed, effort.available);
+  });
+}
+
+PyMethodDef validate_motion_def = {
+    "validate_motion", FAST_METHOD(ValidateMotion),
+    "validate_motion($self, paths, backend='vamrmp', order='combined', packing='rake', "
+    "check_environment=True, early_termination=True, return_effort=False, check_states=True)\n"
+    "--\n\n"
+    "MotionValidation (Alg. 1) of one float32 path of shape (T_i, dof_i) per robot on the "
+    "1/128 time grid (shorter paths are padded with their last state), or of a PathSet "
+    "(Team.path_set). True iff no robot hits the environment or itself (if check_environment) "
+    "and no two robots collide at any timestep. order: 'combined' | 'hierarchical'; packing: "
+    "'rake' | 'linear'. With return_effort, returns (valid, checks executed, checks "
+    "available). The arrays are read in place (C-contiguous float32 ones are not copied). "
+    "check_states: every value is first checked against the joint bounds (NaN and infinities "
+    "raise ValueError too); that pass reads all T x dof values, the main cost of a motion that "
+    "fails early. check_states=False skips it, for states known to be good (from plan(), "
+    "discretise() or checked before): a bad value then gives an unspecified answer. A "
+    "PathSet was checked when it was made and is not checked again."};
+
+PyObject* FirstConflict(PyObject* self, PyObject* const* args, Py_ssize_t nargs,
+                        PyObject* kwnames) {
+  return CallTranslatingErrors([&]() -> py::object {
+    const FastArguments<3> a("first_conflict", {"paths", "backend", "check_states"}, 1, args,
+                             nargs, kwnames);
+    PyTeam& t = SelfAs<PyTeam>(self);
+    ValidationBackend& b = t.Backend(a.Get<std::string>(1, "vamrmp"));
+    const ScopedPathViews views(t, a[0], a.Get<bool>(2, true));
+    const std::optional<Conflict> c = Unwrap(b.FindFirstConflict(views.paths()));
+    return c.has_value() ? py::cast(*c) : py::none();
+  });
+}
+
+PyMethodDef first_conflict_def = {
+    "first_conflict", FAST_METHOD(FirstConflict),
+    "first_conflict($self, paths, backend='vamrmp', check_states=True)\n--\n\n"
+    "FindFirstConflict (Alg. 2): the earliest robot-robot collision of the paths as a "
+    "Conflict(t, robot_i, robot_j), ties to the lowest (i, j), or None. Obstacles are not "
+    "checked. Paths and check_states as for validate_motion."};
 
 // A problem as Python holds it: the team (with its backends), start, goal,
 // and the scenario family whose tuned planner defaults apply ("" = none).
@@ -897,34 +958,6 @@ void DefineModule(py::module_& m) {
           "True iff the composite configuration (one (dof,) array per robot) is valid: every "
           "robot free of the environment and itself, and no two robots in contact.")
       .def(
-          "validate_motion",
-          [](PyTeam& t, const py::handle& paths_obj, const std::string& backend,
-             const std::string& order, const std::string& packing, bool check_environment,
-             bool early_termination, bool return_effort, bool check_states) -> py::object {
-            const MvOptions options =
-                ReadMvOptions(order, packing, check_environment, early_termination);
-            ValidationBackend& b = t.Backend(backend);
-            const ScopedPathViews views(t, paths_obj, check_states);
-            Effort effort;
-            const bool valid = Unwrap(b.MotionValidation(views.paths(), options, &effort));
-            if (!return_effort) return py::bool_(valid);
-            return py::make_tuple(valid, effort.executed, effort.available);
-          },
-          py::arg("paths"), py::arg("backend") = "vamrmp", py::arg("order") = "combined",
-          py::arg("packing") = "rake", py::arg("check_environment") = true,
-          py::arg("early_termination") = true, py::arg("return_effort") = false,
-          py::arg("check_states") = true,
-          "MotionValidation (Alg. 1) of one float32 path of shape (T_i, dof_i) per robot on the "
-          "1/128 time grid (shorter paths are padded with their last state). True iff no robot "
-          "hits the environment or itself (if check_environment) and no two robots collide at any "
-          "timestep. order: 'combined' | 'hierarchical'; packing: 'rake' | 'linear'. With "
-          "return_effort, returns (valid, checks executed, checks available). The arrays are read "
-          "in place (C-contiguous float32 ones are not copied). check_states: every value is "
-          "first checked against the joint bounds (NaN and infinities raise ValueError too); "
-          "that pass reads all T x dof values, the main cost of a motion that fails early. "
-          "check_states=False skips it, for states known to be good (from plan(), discretise() "
-          "or checked before): a bad value then gives an unspecified answer.")
-      .def(
           "_cpp_motion_validation_seconds",
           [](PyTeam& t, const py::handle& paths_obj, bool early_termination, int calls) {
             if (calls < 1) throw py::value_error("calls must be positive");
@@ -961,18 +994,6 @@ void DefineModule(py::module_& m) {
           "(mesh_valid, report); the report says which robots collide and the first "
           "robot-robot contact. Paths as for validate_motion.")
       .def(
-          "first_conflict",
-          [](PyTeam& t, const py::handle& paths_obj, const std::string& backend,
-             bool check_states) {
-            ValidationBackend& b = t.Backend(backend);
-            const ScopedPathViews views(t, paths_obj, check_states);
-            return Unwrap(b.FindFirstConflict(views.paths()));
-          },
-          py::arg("paths"), py::arg("backend") = "vamrmp", py::arg("check_states") = true,
-          "FindFirstConflict (Alg. 2): the earliest robot-robot collision of the paths as a "
-          "Conflict(t, robot_i, robot_j), ties to the lowest (i, j), or None. Obstacles are not "
-          "checked. Paths and check_states as for validate_motion.")
-      .def(
           "discretise",
           [](const PyTeam& t, const py::handle& a, const py::handle& b) {
             const CompositeConfig qa = ReadComposite(a, "q_a"), qb = ReadComposite(b, "q_b");
@@ -989,6 +1010,8 @@ void DefineModule(py::module_& m) {
            "check_solution and save_html take it wherever they take paths, and do not check it "
            "again, as a C++ PathSet is checked once when it is built: for paths validated more "
            "than once, e.g. with several backends or options.");
+  AddFastMethod(m.attr("Team"), &validate_motion_def);
+  AddFastMethod(m.attr("Team"), &first_conflict_def);
 
   py::class_<PyProblem>(m, "Problem",
                         "A planning problem: a team, a composite start and goal, and the "

@@ -7,6 +7,7 @@ the point robots, the C++ scalar reference FK for the Panda. Bad inputs: each
 raises with the C++ message.
 """
 
+import inspect
 import math
 import os
 import tempfile
@@ -473,6 +474,44 @@ class BadInputTest(unittest.TestCase):
         self.assertIn("cube", str(cm.exception))
         self.assertRaisesMessage(ValueError, "robot 4 out of range: the team has 4 robots",
                                  self.team.fk, 4, self.problem.start[0])
+
+    def test_arguments_bind_as_in_python(self):
+        # validate_motion and first_conflict bind their arguments themselves
+        # (python/fast_method.h), as a Python function would.
+        vm, ffc = self.team.validate_motion, self.team.first_conflict
+        expected = vm(self.paths, backend="ss", early_termination=False, return_effort=True)
+        self.assertEqual(vm(self.paths, "ss", "combined", "rake", True, False, True), expected)
+        self.assertEqual(vm(paths=self.paths, return_effort=True, backend="ss",
+                            early_termination=False), expected)
+        self.assertEqual(ffc(self.paths, "ss", True), ffc(paths=self.paths))
+        self.assertEqual(vm(self.paths, early_termination=np.bool_(False)), vm(self.paths))
+        self.assertEqual(str(inspect.signature(ffc)), "(paths, backend='vamrmp', check_states=True)")
+        self.assertIn("return_effort=False", str(inspect.signature(vm)))
+        self.assertIn("MotionValidation (Alg. 1)", vm.__doc__)
+        self.assertRaisesMessage(TypeError, "validate_motion() missing required argument 'paths'",
+                                 vm)
+        self.assertRaisesMessage(TypeError, "first_conflict() missing required argument 'paths'",
+                                 ffc, backend="ss")
+        self.assertRaisesMessage(TypeError, "validate_motion() takes at most 8 arguments (9 given)",
+                                 vm, self.paths, "ss", "combined", "rake", True, True, False,
+                                 True, 1)
+        self.assertRaisesMessage(
+            TypeError, "validate_motion() got an unexpected keyword argument 'early_terminate'",
+            vm, self.paths, early_terminate=False)
+        self.assertRaisesMessage(TypeError,
+                                 "first_conflict() got multiple values for argument 'backend'",
+                                 ffc, self.paths, "ss", backend="ss")
+        self.assertRaisesMessage(TypeError,
+                                 "validate_motion(): early_termination must be a bool, not int",
+                                 vm, self.paths, early_termination=0)
+        self.assertRaisesMessage(TypeError, "first_conflict(): backend must be a str, not NoneType",
+                                 ffc, self.paths, backend=None)
+        self.assertRaisesMessage(TypeError, "validate_motion(): order must be a str, not float",
+                                 vm, self.paths, order=1.5)
+        self.assertRaisesMessage(ValueError, "unknown MV order 'best' (known: combined, hierarchical)",
+                                 vm, self.paths, order="best")
+        with self.assertRaises(TypeError):  # not a Team
+            vamrmp.Team.validate_motion(vamrmp.Environment(), self.paths)
 
     def test_bad_obstacle(self):
         env = vamrmp.Environment()
