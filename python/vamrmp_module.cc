@@ -52,7 +52,10 @@
 #include "robots/mount.h"
 #include "robots/panda.h"
 #include "robots/point_robots.h"
+#include "robots/robot_data.h"
+#include "robots/robot_loader.h"
 #include "robots/robot_model.h"
+#include "robots/ur5.h"
 #include "viewer/solution_page.h"
 #include "viewer/world_spheres.h"
 
@@ -676,7 +679,7 @@ void DefineModule(py::module_& m) {
 
   py::class_<RobotModel>(m, "RobotModel",
                          "A robot model: dimension, joint bounds and collision spheres. Made by "
-                         "panda(), mobile_sphere() or flying_sphere().")
+                         "load_robot(), panda(), ur5(), mobile_sphere() or flying_sphere().")
       .def_property_readonly("name", &RobotModel::name, "The model's name.")
       .def_property_readonly("dof", &RobotModel::dof, "Degrees of freedom.")
       .def_property_readonly(
@@ -719,9 +722,59 @@ void DefineModule(py::module_& m) {
 
   m.def(
       "panda",
-      [] { return Unwrap(PandaModelOrError()); },
-      "The Franka Emika Panda (7 DOF) with the default sphere model. Raises if its data files "
-      "are not found (set VAMRMP_ROBOTS_DIR to a copy of third_party/robots).");
+      [](const std::string& spheres) {
+        return Unwrap(PandaModelOrError(Unwrap(ParsePandaSpheres(spheres))));
+      },
+      py::arg("spheres") = PandaSpheresName(PandaSpheres::kVamp59),
+      "The Franka Emika Panda (7 DOF) from its descriptions in third_party/robots/panda. "
+      "spheres: 'vamp59' (VAMP's 59-sphere model, the default, as the paper), 'own50' (our "
+      "earlier 50-sphere model) or 'covering' (spheres that cover Franka's meshes). Raises if "
+      "its data files are not found (set VAMRMP_ROBOTS_DIR to a copy of third_party/robots).");
+  m.def(
+      "ur5", [] { return Unwrap(LoadUr5()); },
+      "The Universal Robots UR5 with a Robotiq 85 gripper (6 DOF; MotionBenchMaker's, from "
+      "third_party/robots/ur5), planning group 'manipulator'. Raises as panda() does.");
+  m.def(
+      "robot_data_path",
+      [](const std::string& relative) {
+        absl::StatusOr<std::string> path = RobotDataPath(relative);
+        if (!path.ok()) throw py::value_error(std::string(path.status().message()));
+        return *std::move(path);
+      },
+      py::arg("relative"),
+      "The path of a robot description file shipped with VA-MRMP (third_party/robots), e.g. "
+      "robot_data_path('ur5/ur5.urdf'), for load_robot(). Raises ValueError naming every "
+      "place looked in if it is not there.");
+  m.def(
+      "load_robot",
+      [](const std::string& urdf, const std::string& spheres_urdf, const std::string& srdf,
+         const std::string& group, const std::string& base_link, const std::string& tip_link,
+         const std::string& name, int max_group_spheres) {
+        RobotFiles f;
+        f.urdf = urdf;
+        f.spheres_urdf = spheres_urdf;
+        f.srdf = srdf;
+        f.group = group;
+        f.base_link = base_link;
+        f.tip_link = tip_link;
+        f.name = name;
+        f.max_group_spheres = max_group_spheres;
+        absl::StatusOr<RobotModel> model = LoadRobotModel(f);
+        // Every failure of the loader is about the files it was given (a
+        // missing or malformed file, an unknown link or group, a bad value),
+        // and its message names the file and what is wrong there.
+        if (!model.ok()) throw py::value_error(std::string(model.status().message()));
+        return *std::move(model);
+      },
+      py::arg("urdf"), py::arg("spheres_urdf") = "", py::arg("srdf") = "",
+      py::arg("group") = "", py::arg("base_link") = "", py::arg("tip_link") = "",
+      py::arg("name") = "", py::arg("max_group_spheres") = kDefaultMaxGroupSpheres,
+      "A robot model from its descriptions (robots/robot_loader.h): the URDF (kinematics, "
+      "joint limits), a spherized URDF with the collision spheres (empty: the URDF's own "
+      "<collision><sphere>s) and optionally an SRDF (disabled collision pairs, groups). The "
+      "planning joints: the SRDF group `group`, or the chain base_link -> tip_link, or neither "
+      "(the URDF's root to its deepest chain). Revolute, continuous, prismatic, fixed and mimic "
+      "joints. Raises ValueError naming the file and the link, joint or value at fault.");
   m.def(
       "mobile_sphere",
       [](float radius, std::array<float, 2> lower, std::array<float, 2> upper) {

@@ -523,6 +523,87 @@ class BadInputTest(unittest.TestCase):
             env.add_cylinder([0, 0, 0], [0, 0, 0], 0.1)
 
 
+class RobotFilesTest(unittest.TestCase):
+    """Robots from their descriptions: load_robot gives the shipped models
+    (the same spheres and FK bits), and broken files raise naming the file."""
+
+    def setUp(self):
+        self.rng = np.random.default_rng(RNG_SEED + 3)
+        self.tmp = tempfile.TemporaryDirectory()
+        self.addCleanup(self.tmp.cleanup)
+
+    def test_load_robot_gives_the_shipped_panda_and_ur5(self):
+        data = vamrmp.robot_data_path
+        loaded = vamrmp.load_robot(data("panda/panda.urdf"), data("panda/panda_spherized.urdf"),
+                                   data("panda/panda.srdf"), group="panda_arm")
+        ur5 = vamrmp.load_robot(data("ur5/ur5.urdf"), data("ur5/ur5_spherized.urdf"),
+                                data("ur5/ur5.srdf"), group="manipulator")
+        for mine, shipped, dof, spheres in ((loaded, vamrmp.panda(), 7, 59),
+                                            (ur5, vamrmp.ur5(), 6, None)):
+            self.assertEqual((mine.dof, mine.num_spheres), (shipped.dof, shipped.num_spheres))
+            self.assertEqual(mine.dof, dof)
+            if spheres is not None:
+                self.assertEqual(mine.num_spheres, spheres)
+            np.testing.assert_array_equal(mine.lower, shipped.lower)
+            np.testing.assert_array_equal(mine.upper, shipped.upper)
+            np.testing.assert_array_equal(mine.radii, shipped.radii)
+            q = np.stack([uniform_config(self.rng, mine) for _ in range(9)])
+            a, _ = vamrmp.Team([(mine, vamrmp.Mount())]).fk(0, q)
+            b, _ = vamrmp.Team([(shipped, vamrmp.Mount())]).fk(0, q)
+            np.testing.assert_array_equal(a, b)
+        self.assertEqual(vamrmp.panda("own50").num_spheres, 50)
+        with self.assertRaises(ValueError) as cm:
+            vamrmp.panda("vamp58")
+        self.assertIn("vamp58", str(cm.exception))
+
+    def test_a_team_of_pandas_and_ur5s_agrees_with_the_scalar_backend(self):
+        panda, ur5 = vamrmp.panda(), vamrmp.ur5()
+        cage = vamrmp.scenario("cage-4").team
+        team = vamrmp.Team([(panda if i % 2 == 0 else ur5, cage.mount(i)) for i in range(4)],
+                           cage.environment)
+        self.assertEqual(team.dimensions, [7, 6, 7, 6])
+        answers = set()
+        for paths in random_motions(self.rng, team, 30, 0.6):
+            ss = team.validate_motion(paths, backend="ss", early_termination=False)
+            self.assertEqual(team.validate_motion(paths), ss)
+            self.assertEqual(team.first_conflict(paths), team.first_conflict(paths, backend="ss"))
+            answers.add(ss)
+        for _ in range(100):
+            q = [uniform_config(self.rng, team.robot(i)) for i in range(4)]
+            answers.add(("state", team.validate(q, backend="ss")))
+            self.assertEqual(team.validate(q), team.validate(q, backend="ss"))
+        self.assertIn(False, answers)
+        self.assertIn(("state", True), answers)
+
+    def write(self, name, text):
+        path = os.path.join(self.tmp.name, name)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def test_broken_files_raise_naming_the_file(self):
+        missing = os.path.join(self.tmp.name, "nope.urdf")
+        with self.assertRaises(ValueError) as cm:
+            vamrmp.load_robot(missing)
+        self.assertIn(missing, str(cm.exception))
+        malformed = self.write("malformed.urdf", "<robot name='r'><link name='a'>")
+        with self.assertRaises(ValueError) as cm:
+            vamrmp.load_robot(malformed)
+        self.assertIn(malformed, str(cm.exception))
+        urdf = vamrmp.robot_data_path("panda/panda.urdf")
+        with self.assertRaises(ValueError) as cm:
+            vamrmp.load_robot(urdf, vamrmp.robot_data_path("panda/panda_spherized.urdf"),
+                              base_link="panda_link0", tip_link="no_such_link")
+        self.assertIn("no_such_link", str(cm.exception))
+        with self.assertRaises(ValueError) as cm:
+            vamrmp.load_robot(urdf, srdf=vamrmp.robot_data_path("panda/panda.srdf"),
+                              group="no_such_group")
+        self.assertIn("no_such_group", str(cm.exception))
+        with self.assertRaises(ValueError) as cm:
+            vamrmp.robot_data_path("panda/nope.urdf")
+        self.assertIn("panda/nope.urdf", str(cm.exception))
+
+
 class PlanTest(unittest.TestCase):
     def test_every_planner_solves_a_cage_task_and_the_checker_agrees(self):
         problem = vamrmp.scenario("cage-4").task(2)
