@@ -176,16 +176,24 @@ def fmt(v):
     return f"{float(v):g}"
 
 
-class PathInputTest(unittest.TestCase):
+class CageTestCase(unittest.TestCase):
+    """The cage-4 team, three valid starts, and a generator seeded per class."""
+
+    SEED = RNG_SEED
+
+    def setUp(self):
+        self.rng = np.random.default_rng(self.SEED)
+        self.cage = vamrmp.scenario("cage-4")
+        self.team = self.cage.team
+        self.anchors = [self.cage.task(seed).start for seed in range(1, 4)]
+
+
+class PathInputTest(CageTestCase):
     """Paths are read in place when they are C-contiguous float32 arrays and
     converted otherwise: the answers must not depend on which, nor on
     check_states; bad values anywhere raise, even past an early collision."""
 
-    def setUp(self):
-        self.rng = np.random.default_rng(RNG_SEED + 1)
-        self.cage = vamrmp.scenario("cage-4")
-        self.team = self.cage.team
-        self.anchors = [self.cage.task(seed).start for seed in range(1, 4)]
+    SEED = RNG_SEED + 1
 
     def test_every_layout_gives_the_answers_of_the_scalar_backend(self):
         answers = set()
@@ -230,15 +238,11 @@ class PathInputTest(unittest.TestCase):
             np.testing.assert_array_equal(p, q)
 
 
-class PathSetTest(unittest.TestCase):
+class PathSetTest(CageTestCase):
     """Team.path_set: checked once, copied, then validated without a check;
     its answers are the arrays' (and so the scalar backend's)."""
 
-    def setUp(self):
-        self.rng = np.random.default_rng(RNG_SEED + 2)
-        self.cage = vamrmp.scenario("cage-4")
-        self.team = self.cage.team
-        self.anchors = [self.cage.task(seed).start for seed in range(1, 4)]
+    SEED = RNG_SEED + 2
 
     def test_a_path_set_gives_the_answers_of_the_scalar_backend(self):
         answers = set()
