@@ -49,6 +49,17 @@ Pose LinkPose::ToFloat() const {
   return Pose(r, {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
 }
 
+LinkPose LinkPose::FromFloat(const Pose& X) {
+  LinkPose P;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) P.R[i][j] = X.rotation().r[i][j];
+  }
+  P.p[0] = X.translation().x;
+  P.p[1] = X.translation().y;
+  P.p[2] = X.translation().z;
+  return P;
+}
+
 int RobotDescription::FindLink(const std::string& link) const {
   for (std::size_t i = 0; i < links.size(); ++i) {
     if (links[i].name == link) return static_cast<int>(i);

@@ -58,6 +58,8 @@ struct LinkPose {
   LinkPose operator*(const LinkPose& b) const;
   std::array<double, 3> operator*(const std::array<double, 3>& v) const;
   Pose ToFloat() const;
+  // The same transform in double precision (exact: every float is a double).
+  static LinkPose FromFloat(const Pose& X);
 };
 
 enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };

@@ -14,6 +14,7 @@ import shutil
 import subprocess
 import tempfile
 import unittest
+from xml.etree import ElementTree
 
 import numpy as np
 from PIL import Image
@@ -76,6 +77,10 @@ class BrowserTest(unittest.TestCase):
             title="a colliding motion")
         team = cls.problem.team
         cls.spheres = sum(len(team.fk(i, cls.solution[i][0])[1]) for i in range(len(team)))
+        # Mesh parts: the <collision><mesh>es of the Panda's URDF, per Panda.
+        urdf = ElementTree.parse(vamrmp.robot_data_path("panda/panda.urdf"))
+        cls.mesh_parts = len(team) * len(urdf.findall("./link/collision/geometry/mesh"))
+        assert cls.mesh_parts >= 4 * 9, cls.mesh_parts
 
     def chromium(self, page, fragment, *flags, screenshot=None):
         """Runs headless Chromium on file://page#fragment; returns the DOM it
@@ -126,12 +131,28 @@ class BrowserTest(unittest.TestCase):
             self.assertEqual(attributes["frames"], str(frames))
             self.assertEqual(attributes["robots"], "4")
             self.assertEqual(attributes["spheres"], str(self.spheres))
+            self.assertEqual(attributes["meshes"], str(self.mesh_parts))
             self.assertEqual(attributes["webgl"], "1", "SwiftShader should provide WebGL")
             self.assertEqual(text, f"frame {frame} of {frames}, timestep {frame}, 4 robots, "
-                                   f"{self.spheres} spheres")
+                                   f"{self.spheres} spheres, {self.mesh_parts} mesh parts")
+        # #meshes=0 starts with the meshes hidden.
+        attributes, text = self.status(self.chromium(self.solution_page, "frame=3&meshes=0"))
+        self.assertEqual(attributes["meshes"], "0")
+        self.assertEqual(text, f"frame 3 of {frames}, timestep 3, 4 robots, {self.spheres} spheres")
 
     def test_the_scene_is_drawn(self):
-        image = self.screenshot(self.solution_page, "frame=300")
+        # As it opens (meshes and translucent spheres), with the meshes alone and
+        # with the spheres alone: each shows every robot.
+        for fragment in ("frame=300", "frame=300&spheres=0", "frame=300&meshes=0"):
+            with self.subTest(fragment):
+                self.check_scene(fragment)
+        # The meshes and the spheres draw different pictures.
+        meshes = self.screenshot(self.solution_page, "frame=300&spheres=0")
+        spheres = self.screenshot(self.solution_page, "frame=300&meshes=0")
+        self.assertGreater(np.any(meshes != spheres, axis=2).mean(), 0.01)
+
+    def check_scene(self, fragment):
+        image = self.screenshot(self.solution_page, fragment)
         scene = self.scene_pixels(image)
         background = np.all(scene == CLEAR, axis=1).mean()
         self.assertLess(background, 0.97, "the view is (nearly) all background")

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
-#include <utility>
+#include <map>
 #include <optional>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "absl/strings/escaping.h"
@@ -13,9 +16,12 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_replace.h"
+#include "geometry/mesh_loader.h"
+#include "geometry/triangle_mesh.h"
 #include "io/report_writer.h"
 #include "primitives/backends.h"
 #include "primitives/validation_backend.h"
+#include "robots/robot_model.h"
 #include "viewer/page_assets.h"
 #include "viewer/world_spheres.h"
 
@@ -34,7 +40,9 @@ constexpr double kFixedPointMax = 32000.0;
 
 std::string Num(double v) { return absl::StrFormat("%.6g", v); }
 
-std::string Vec(const Vector3& v) { return absl::StrCat("[", Num(v.x), ",", Num(v.y), ",", Num(v.z), "]"); }
+std::string Vec(const Vector3& v) {
+  return absl::StrCat("[", Num(v.x), ",", Num(v.y), ",", Num(v.z), "]");
+}
 
 std::string ObstaclesJson(const Environment& env) {
   std::vector<std::string> boxes, cylinders, capsules, spheres;
@@ -64,12 +72,98 @@ std::string ObstaclesJson(const Environment& env) {
                       absl::StrJoin(spheres, ","), "]}");
 }
 
+// The robots' collision meshes as the page stores them: every file (at its
+// scale) once, and per robot the parts that draw them and the link of each
+// pose slot (the links with at least one part, in link order).
+struct PageMeshes {
+  struct Part {
+    std::size_t mesh, slot;
+    LinkPose X_LM;  // the mesh in its link's frame
+  };
+  std::vector<TriangleMesh> meshes;
+  std::vector<std::vector<Part>> parts;      // per robot
+  std::vector<std::vector<int>> slot_links;  // per robot
+  std::size_t triangles = 0, slots = 0;
+};
+
+absl::StatusOr<PageMeshes> LoadPageMeshes(const Team& team) {
+  PageMeshes out;
+  out.parts.resize(team.size());
+  out.slot_links.resize(team.size());
+  std::map<std::tuple<std::string, double, double, double>, std::size_t> loaded;
+  for (std::size_t i = 0; i < team.size(); ++i) {
+    const RobotModel& model = team.model(i);
+    const std::vector<LinkInfo>& links = model.description().links;
+    for (std::size_t l = 0; l < links.size(); ++l) {
+      if (links[l].meshes.empty()) continue;
+      const std::size_t slot = out.slot_links[i].size();
+      out.slot_links[i].push_back(static_cast<int>(l));
+      for (const CollisionMesh& m : links[l].meshes) {
+        auto [it, added] = loaded.try_emplace({m.path, m.scale[0], m.scale[1], m.scale[2]},
+                                              out.meshes.size());
+        if (added) {
+          absl::StatusOr<TriangleMesh> mesh =
+              LoadMesh(m.path, {m.scale[0], m.scale[1], m.scale[2]});
+          if (!mesh.ok()) {
+            return absl::Status(mesh.status().code(),
+                                absl::StrCat("solution page: robot ", i, " (", model.name(),
+                                             "), link '", links[l].name,
+                                             "': ", mesh.status().message()));
+          }
+          out.triangles += mesh->triangles.size();
+          out.meshes.push_back(*std::move(mesh));
+        }
+        out.parts[i].push_back({it->second, slot, m.X_LM});
+      }
+    }
+    out.slots += out.slot_links[i].size();
+  }
+  return out;
+}
+
+// Little-endian 32-bit words, as the page's typed arrays read them.
+void AppendWord(std::uint32_t w, std::string* out) {
+  for (int k = 0; k < 4; ++k) out->push_back(static_cast<char>((w >> (8 * k)) & 0xff));
+}
+
+void AppendFloat(double v, std::string* out) {
+  const float f = static_cast<float>(v);
+  std::uint32_t w;
+  std::memcpy(&w, &f, sizeof w);
+  AppendWord(w, out);
+}
+
+// R row by row, then p.
+std::string PoseJson(const LinkPose& X) {
+  std::vector<std::string> v;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) v.push_back(Num(X.R[i][j]));
+  }
+  for (int i = 0; i < 3; ++i) v.push_back(Num(X.p[i]));
+  return absl::StrCat("[", absl::StrJoin(v, ","), "]");
+}
+
+// {"v": vertices (float32 x y z), "t": triangles (uint32 a b c)}, base64.
+std::string MeshJson(const TriangleMesh& mesh) {
+  std::string v, t;
+  for (const Point3d& p : mesh.vertices) {
+    AppendFloat(p.x, &v);
+    AppendFloat(p.y, &v);
+    AppendFloat(p.z, &v);
+  }
+  for (const std::array<int, 3>& tri : mesh.triangles) {
+    for (int c : tri) AppendWord(static_cast<std::uint32_t>(c), &t);
+  }
+  return absl::StrCat("{\"v\":\"", absl::Base64Escape(v), "\",\"t\":\"", absl::Base64Escape(t),
+                      "\"}");
+}
+
 // The timesteps stored as frames: all of them, or every k-th (with the last
-// one and `keep`) when there are too many coordinates.
-std::vector<std::size_t> FrameTimesteps(std::size_t timesteps, std::size_t spheres,
+// one and `keep`) when there are too many coordinates (`per_frame` each).
+std::vector<std::size_t> FrameTimesteps(std::size_t timesteps, std::size_t per_frame,
                                         std::size_t max_coordinates,
                                         std::optional<std::size_t> keep) {
-  const std::size_t per_frame = std::max<std::size_t>(1, 3 * spheres);
+  per_frame = std::max<std::size_t>(1, per_frame);
   const std::size_t budget = std::max<std::size_t>(2, max_coordinates / per_frame);
   const std::size_t stride = timesteps <= budget ? 1 : (timesteps + budget - 2) / (budget - 1);
   std::vector<std::size_t> out;
@@ -139,18 +233,33 @@ absl::StatusOr<std::string> SolutionPageHtml(const std::shared_ptr<const Team>& 
     }
   }
   // What the page says about the paths: MV's verdict and FFC's conflict.
-  absl::StatusOr<std::unique_ptr<ValidationBackend>> backend = MakeValidationBackend("vamrmp", team);
+  absl::StatusOr<std::unique_ptr<ValidationBackend>> backend =
+      MakeValidationBackend("vamrmp", team);
   if (!backend.ok()) return backend.status();
   absl::StatusOr<bool> valid = (*backend)->MotionValidation(paths);
   if (!valid.ok()) return valid.status();
   absl::StatusOr<std::optional<Conflict>> conflict = (*backend)->FindFirstConflict(paths);
   if (!conflict.ok()) return conflict.status();
 
+  PageMeshes meshes;
+  std::string mesh_note;
+  if (options.meshes) {
+    absl::StatusOr<PageMeshes> loaded = LoadPageMeshes(*team);
+    if (!loaded.ok()) return loaded.status();
+    if (loaded->triangles > options.max_mesh_triangles) {
+      mesh_note = absl::StrCat("Meshes left out: ", loaded->triangles,
+                               " triangles, more than this page's max_mesh_triangles (",
+                               options.max_mesh_triangles, "). The robots are their spheres.");
+    } else {
+      meshes = *std::move(loaded);
+    }
+  }
+
   const std::size_t T = MaxTimesteps(paths);
   std::size_t total_spheres = 0;
   for (std::size_t i = 0; i < team->size(); ++i) total_spheres += team->model(i).num_spheres();
   const std::vector<std::size_t> frames = FrameTimesteps(
-      T, total_spheres, options.max_stored_coordinates,
+      T, 3 * total_spheres + 12 * meshes.slots, options.max_stored_coordinates,
       conflict->has_value() ? std::optional<std::size_t>((*conflict)->t) : std::nullopt);
 
   // Centres of every robot at every stored frame, then fixed point.
@@ -183,16 +292,51 @@ absl::StatusOr<std::string> SolutionPageHtml(const std::shared_ptr<const Team>& 
     }
   }
 
+  // The world pose of every pose slot at every frame (frame, robot, slot;
+  // R row by row, then p), float32.
+  std::string poses;
+  if (meshes.slots > 0) {
+    poses.reserve(frames.size() * meshes.slots * 12 * 4);
+    for (std::size_t t : frames) {
+      for (std::size_t i = 0; i < team->size(); ++i) {
+        if (meshes.slot_links[i].empty()) continue;
+        const RobotModel& model = team->model(i);
+        const float* q = paths[i].StateAt(t);
+        const std::vector<LinkPose> X_BL =
+            model.LinkPoses(absl::MakeConstSpan(q, static_cast<std::size_t>(model.dof())));
+        const LinkPose X_WB = LinkPose::FromFloat(team->mount(i).X_WB());
+        for (int link : meshes.slot_links[i]) {
+          const LinkPose X_WL = X_WB * X_BL[link];
+          for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c) AppendFloat(X_WL.R[r][c], &poses);
+          }
+          for (int r = 0; r < 3; ++r) AppendFloat(X_WL.p[r], &poses);
+        }
+      }
+    }
+  }
+
   std::vector<std::string> robots;
   for (std::size_t i = 0; i < team->size(); ++i) {
     const RobotModel& model = team->model(i);
     const float* radius = model.layout().sphere_radius;
     std::vector<std::string> radii;
     for (std::size_t s = 0; s < model.num_spheres(); ++s) radii.push_back(Num(radius[s]));
-    robots.push_back(absl::StrCat("{\"name\":", JsonString(model.name()), ",\"color\":\"",
-                                  kRobotColors[i % (sizeof kRobotColors / sizeof *kRobotColors)],
-                                  "\",\"radii\":[", absl::StrJoin(radii, ","), "]}"));
+    std::vector<std::string> parts;
+    if (!meshes.parts.empty()) {
+      for (const PageMeshes::Part& p : meshes.parts[i]) {
+        parts.push_back(absl::StrCat("[", p.mesh, ",", p.slot, ",", PoseJson(p.X_LM), "]"));
+      }
+    }
+    robots.push_back(absl::StrCat(
+        "{\"name\":", JsonString(model.name()), ",\"color\":\"",
+        kRobotColors[i % (sizeof kRobotColors / sizeof *kRobotColors)], "\",\"radii\":[",
+        absl::StrJoin(radii, ","), "],\"slots\":",
+        meshes.slot_links.empty() ? 0 : meshes.slot_links[i].size(), ",\"parts\":[",
+        absl::StrJoin(parts, ","), "]}"));
   }
+  std::vector<std::string> mesh_json;
+  for (const TriangleMesh& m : meshes.meshes) mesh_json.push_back(MeshJson(m));
   std::string conflict_json = "null";
   if (conflict->has_value()) {
     const Conflict& c = **conflict;
@@ -203,19 +347,23 @@ absl::StatusOr<std::string> SolutionPageHtml(const std::shared_ptr<const Team>& 
                                  ",\"contacts\":", ContactsJson(*team, centers, frame, c), "}");
   }
   std::string data = absl::StrCat(
-      "{\"title\":", JsonString(options.title), ",\"description\":", JsonString(options.description),
+      "{\"title\":", JsonString(options.title),
+      ",\"description\":", JsonString(options.description),
       ",\"valid\":", *valid ? "true" : "false", ",\"timesteps\":[", absl::StrJoin(frames, ","),
-      "],\"robots\":[", absl::StrJoin(robots, ","), "],\"obstacles\":", ObstaclesJson(team->world()),
-      ",\"conflict\":", conflict_json, ",\"scale\":", absl::StrFormat("%.9g", scale),
-      ",\"centers\":\"", absl::Base64Escape(fixed), "\"}");
+      "],\"robots\":[", absl::StrJoin(robots, ","),
+      "],\"obstacles\":", ObstaclesJson(team->world()), ",\"conflict\":", conflict_json,
+      ",\"scale\":", absl::StrFormat("%.9g", scale), ",\"centers\":\"", absl::Base64Escape(fixed),
+      "\",\"meshes\":[", absl::StrJoin(mesh_json, ","), "],\"poses\":\"",
+      absl::Base64Escape(poses), "\",\"meshNote\":", JsonString(mesh_note), "}");
   // Inside <script>, "</" could end the element: JSON allows "\/" for "/".
   data = absl::StrReplaceAll(data, {{"</", "<\\/"}});
   // The title goes into <title> as text.
   const std::string title =
       absl::StrReplaceAll(options.title, {{"&", "&amp;"}, {"<", "&lt;"}, {">", "&gt;"}});
-  return absl::StrReplaceAll(viewer_internal::kPageTemplate, {{"@@VAMRMP_TITLE@@", title},
-                                                             {"@@VAMRMP_DATA@@", data},
-                                                             {"@@VAMRMP_THREE@@", viewer_internal::kThreeJs}});
+  return absl::StrReplaceAll(viewer_internal::kPageTemplate,
+                             {{"@@VAMRMP_TITLE@@", title},
+                              {"@@VAMRMP_DATA@@", data},
+                              {"@@VAMRMP_THREE@@", viewer_internal::kThreeJs}});
 }
 
 absl::Status WriteSolutionPage(const std::string& file, const std::shared_ptr<const Team>& team,

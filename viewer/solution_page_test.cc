@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <fstream>
 #include <limits>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,10 @@
 #include "gtest/gtest.h"
 #include "primitives/backends.h"
 #include "primitives/path.h"
+#include "primitives/team.h"
+#include "robots/mount.h"
+#include "robots/robot_loader.h"
+#include "robots/robot_model.h"
 #include "viewer/world_spheres.h"
 
 namespace vamrmp {
@@ -44,6 +51,27 @@ std::vector<std::size_t> Numbers(const std::string& list) {  // "[1,2,3"
     out.push_back(n);
   }
   return out;
+}
+
+// The bytes of a base64 field of the page's data ("key":"..." then `end`).
+std::string Bytes(const std::string& html, const std::string& key, char end = ',') {
+  const std::string quoted = Field(html, key, end);
+  std::string out;
+  EXPECT_GE(quoted.size(), 2u) << key;
+  EXPECT_TRUE(absl::Base64Unescape(quoted.substr(1, quoted.size() - 2), &out)) << key;
+  return out;
+}
+
+// Little-endian 32-bit word k of `bytes` as a T (float, uint32_t).
+template <class T>
+T Word(const std::string& bytes, std::size_t k) {
+  std::uint32_t w = 0;
+  for (int b = 0; b < 4; ++b) {
+    w |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[4 * k + b])) << (8 * b);
+  }
+  T v;
+  std::memcpy(&v, &w, sizeof v);
+  return v;
 }
 
 int Count(const std::string& text, const std::string& what) {
@@ -112,9 +140,7 @@ TEST_F(SolutionPageTest, StoresEveryTimestepAndTheSphereCentres) {
 
   double scale = 0;
   ASSERT_TRUE(absl::SimpleAtod(Field(*html, "scale", ','), &scale));
-  std::string fixed;
-  const std::string quoted = Field(*html, "centers", '}');  // "..."
-  ASSERT_TRUE(absl::Base64Unescape(quoted.substr(1, quoted.size() - 2), &fixed));
+  const std::string fixed = Bytes(*html, "centers");
   std::size_t total = 0;
   for (std::size_t i = 0; i < team_->size(); ++i) total += team_->model(i).num_spheres();
   ASSERT_EQ(fixed.size(), T * total * 3 * 2);
@@ -180,6 +206,7 @@ TEST_F(SolutionPageTest, NamesTheFirstConflictOfFindFirstConflict) {
 
 TEST_F(SolutionPageTest, ALongMotionKeepsEveryKthTimestepTheLastAndTheConflict) {
   SolutionPageOptions o;
+  o.meshes = false;  // the budget counts sphere centres alone
   std::size_t total = 0;
   for (std::size_t i = 0; i < team_->size(); ++i) total += team_->model(i).num_spheres();
   o.max_stored_coordinates = 3 * total * 50;  // 50 frames
@@ -197,6 +224,109 @@ TEST_F(SolutionPageTest, ALongMotionKeepsEveryKthTimestepTheLastAndTheConflict) 
   ASSERT_NE(at, frames.end()) << "the conflict's timestep is kept";
   EXPECT_THAT(*html,
               HasSubstr(absl::StrCat(",\"frame\":", at - frames.begin(), ",\"contacts\":")));
+}
+
+// Each mesh file once, every robot's parts, and the pose of each link with
+// meshes at every frame: the spheres on that link, placed by the stored
+// (double-precision, LinkPoses) pose, land where the SIMD FK puts them.
+TEST_F(SolutionPageTest, StoresTheCollisionMeshesAndTheLinkPoses) {
+  absl::StatusOr<std::string> html = SolutionPageHtml(team_, free_);
+  ASSERT_TRUE(html.ok()) << html.status();
+  const RobotDescription& d = team_->model(0).description();
+  std::set<std::string> files;
+  std::vector<int> slot_links;
+  std::size_t parts = 0;
+  for (std::size_t l = 0; l < d.links.size(); ++l) {
+    for (const CollisionMesh& m : d.links[l].meshes) files.insert(m.path);
+    parts += d.links[l].meshes.size();
+    if (!d.links[l].meshes.empty()) slot_links.push_back(static_cast<int>(l));
+  }
+  ASSERT_GE(files.size(), 9u) << "Franka's meshes: link0-7, hand, finger";
+  EXPECT_GT(parts, files.size()) << "the finger's file serves both fingers";
+  EXPECT_EQ(Count(*html, "{\"v\":\""), static_cast<int>(files.size()));
+  EXPECT_EQ(Count(*html, absl::StrCat("\"slots\":", slot_links.size(), ",\"parts\":[[")), 4);
+  // The first mesh: whole triangles over its own vertices.
+  const std::string v = Bytes(*html, "v"), t = Bytes(*html, "t", '}');
+  ASSERT_EQ(v.size() % 12, 0u);
+  ASSERT_EQ(t.size() % 12, 0u);
+  ASSERT_GT(t.size(), 0u);
+  for (std::size_t k = 0; k < t.size() / 4; ++k) {
+    ASSERT_LT(Word<std::uint32_t>(t, k), v.size() / 12);
+  }
+
+  const std::string poses = Bytes(*html, "poses");
+  const std::size_t T = MaxTimesteps(free_), slots = 4 * slot_links.size();
+  ASSERT_EQ(poses.size(), T * slots * 12 * 4);
+  const std::size_t frame = T / 2, robot = 2;
+  const RobotModel& model = team_->model(robot);
+  const std::vector<float> p_W = WorldSphereCenters(
+      model, team_->mount(robot), absl::MakeConstSpan(free_[robot].StateAt(frame), model.dof()));
+  std::size_t checked = 0;
+  for (std::size_t slot = 0; slot < slot_links.size(); ++slot) {
+    const std::size_t at = (frame * slots + robot * slot_links.size() + slot) * 12;
+    for (std::size_t s = 0; s < d.spheres.size(); ++s) {
+      if (d.spheres[s].frame != slot_links[slot]) continue;
+      const Vector3& p = d.spheres[s].p_F;
+      for (int r = 0; r < 3; ++r) {
+        const double x = Word<float>(poses, at + 3 * r) * p.x +
+                         Word<float>(poses, at + 3 * r + 1) * p.y +
+                         Word<float>(poses, at + 3 * r + 2) * p.z + Word<float>(poses, at + 9 + r);
+        EXPECT_NEAR(x, p_W[3 * s + r], 2e-5) << "sphere " << s << " of link " << slot_links[slot];
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 40u);
+}
+
+TEST_F(SolutionPageTest, MeshesCanBeLeftOut) {
+  SolutionPageOptions o;
+  o.meshes = false;
+  absl::StatusOr<std::string> html = SolutionPageHtml(team_, free_, o);
+  ASSERT_TRUE(html.ok()) << html.status();
+  EXPECT_EQ(Count(*html, "{\"v\":"), 0);
+  EXPECT_EQ(Count(*html, "\"slots\":0,\"parts\":[]"), 4);
+  EXPECT_THAT(*html, HasSubstr("\"poses\":\"\",\"meshNote\":\"\""));
+  o.meshes = true;
+  o.max_mesh_triangles = 10;  // far fewer than Franka's meshes have
+  html = SolutionPageHtml(team_, free_, o);
+  ASSERT_TRUE(html.ok()) << html.status();
+  EXPECT_EQ(Count(*html, "{\"v\":"), 0);
+  EXPECT_THAT(*html, HasSubstr("Meshes left out: "));
+  EXPECT_THAT(*html, HasSubstr("max_mesh_triangles (10)"));
+}
+
+TEST(SolutionPageMeshTest, AMeshThatDoesNotLoadIsAnErrorNamingIt) {
+  const std::string dir = ::testing::TempDir();
+  const std::string urdf = dir + "/missing_mesh.urdf";
+  std::ofstream(urdf) << R"(<?xml version="1.0"?>
+<robot name="two_links">
+  <link name="base"><collision><geometry><sphere radius="0.05"/></geometry></collision></link>
+  <link name="arm">
+    <collision><origin xyz="0 0 0.1"/><geometry><sphere radius="0.04"/></geometry></collision>
+    <collision><geometry><mesh filename="meshes/missing.stl"/></geometry></collision>
+  </link>
+  <joint name="joint1" type="revolute">
+    <parent link="base"/><child link="arm"/><origin xyz="0 0 0.1"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+</robot>
+)";
+  RobotFiles files;
+  files.urdf = urdf;
+  absl::StatusOr<RobotModel> model = LoadRobotModel(files);
+  ASSERT_TRUE(model.ok()) << model.status();
+  absl::StatusOr<std::shared_ptr<const Team>> team = Team::Create({{*model, Mount()}}, {});
+  ASSERT_TRUE(team.ok()) << team.status();
+  absl::StatusOr<RobotPath> path = RobotPath::FromStates(1, {0.0f, 0.5f});
+  ASSERT_TRUE(path.ok()) << path.status();
+  const absl::Status s = SolutionPageHtml(*team, {*path}).status();
+  EXPECT_EQ(s.code(), absl::StatusCode::kNotFound) << s;
+  EXPECT_THAT(s.message(), HasSubstr("robot 0 (two_links), link 'arm'"));
+  EXPECT_THAT(s.message(), HasSubstr("missing.stl"));
+  SolutionPageOptions o;
+  o.meshes = false;
+  EXPECT_TRUE(SolutionPageHtml(*team, {*path}, o).ok()) << "and the spheres alone still draw";
 }
 
 TEST_F(SolutionPageTest, RejectsPathsThatDoNotFitTheTeam) {

@@ -14,20 +14,6 @@
 #include "geometry/mesh_loader.h"
 
 namespace vamrmp {
-namespace {
-
-LinkPose FromFloat(const Pose& X) {
-  LinkPose P;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) P.R[i][j] = X.rotation().r[i][j];
-  }
-  P.p[0] = X.translation().x;
-  P.p[1] = X.translation().y;
-  P.p[2] = X.translation().z;
-  return P;
-}
-
-}  // namespace
 
 fcl::Transform3d ToFclTransform(const LinkPose& X_AB) {
   fcl::Transform3d X = fcl::Transform3d::Identity();
@@ -39,7 +25,7 @@ fcl::Transform3d ToFclTransform(const LinkPose& X_AB) {
 }
 
 FclRobot::FclRobot(const RobotModel& model, const Pose& X_WB)
-    : model_(model), X_WB_(FromFloat(X_WB)) {}
+    : model_(model), X_WB_(LinkPose::FromFloat(X_WB)) {}
 
 absl::StatusOr<FclRobot> FclRobot::Create(const RobotModel& model, const Pose& X_WB) {
   FclRobot r(model, X_WB);
