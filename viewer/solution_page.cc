@@ -34,8 +34,9 @@ constexpr const char* kRobotColors[] = {"#1f77b4", "#2ca02c", "#ff9f1c", "#9467b
                                         "#17becf", "#8c564b", "#e377c2", "#bcbd22",
                                         "#3a5fcd", "#7f7f7f", "#00a087", "#f0c808"};
 
-// Largest stored magnitude of the 16-bit fixed-point centres (a margin
-// below 32767 keeps rounding inside the range).
+// Largest stored magnitude of the 16-bit fixed-point centres, link origins
+// and rotation entries (a margin below 32767 keeps rounding inside the
+// range).
 constexpr double kFixedPointMax = 32000.0;
 
 std::string Num(double v) { return absl::StrFormat("%.6g", v); }
@@ -124,6 +125,13 @@ absl::StatusOr<PageMeshes> LoadPageMeshes(const Team& team) {
 // Little-endian 32-bit words, as the page's typed arrays read them.
 void AppendWord(std::uint32_t w, std::string* out) {
   for (int k = 0; k < 4; ++k) out->push_back(static_cast<char>((w >> (8 * k)) & 0xff));
+}
+
+// round(v) as a little-endian int16 (|v| <= kFixedPointMax).
+void AppendFixed(double v, std::string* out) {
+  const auto u = static_cast<std::uint16_t>(static_cast<std::int16_t>(std::lround(v)));
+  out->push_back(static_cast<char>(u & 0xff));
+  out->push_back(static_cast<char>(u >> 8));
 }
 
 void AppendFloat(double v, std::string* out) {
@@ -262,7 +270,9 @@ absl::StatusOr<std::string> SolutionPageHtml(const std::shared_ptr<const Team>& 
       T, 3 * total_spheres + 12 * meshes.slots, options.max_stored_coordinates,
       conflict->has_value() ? std::optional<std::size_t>((*conflict)->t) : std::nullopt);
 
-  // Centres of every robot at every stored frame, then fixed point.
+  // Centres of every robot at every stored frame, and the world pose of
+  // every pose slot at every frame (frame, robot, slot; R row by row, then
+  // p), then both in fixed point.
   std::vector<std::vector<float>> centers(team->size());
   float max_abs = 1e-3f;
   for (std::size_t i = 0; i < team->size(); ++i) {
@@ -276,6 +286,21 @@ absl::StatusOr<std::string> SolutionPageHtml(const std::shared_ptr<const Team>& 
     centers[i] = WorldSphereCenters(team->model(i), team->mount(i), states);
     for (float v : centers[i]) max_abs = std::max(max_abs, std::fabs(v));
   }
+  std::vector<LinkPose> X_WL;  // frame-major, as stored
+  X_WL.reserve(frames.size() * meshes.slots);
+  for (std::size_t t : frames) {
+    for (std::size_t i = 0; i < team->size() && meshes.slots > 0; ++i) {
+      if (meshes.slot_links[i].empty()) continue;
+      const RobotModel& model = team->model(i);
+      const std::vector<LinkPose> X_BL = model.LinkPoses(
+          absl::MakeConstSpan(paths[i].StateAt(t), static_cast<std::size_t>(model.dof())));
+      const LinkPose X_WB = LinkPose::FromFloat(team->mount(i).X_WB());
+      for (int link : meshes.slot_links[i]) {
+        X_WL.push_back(X_WB * X_BL[link]);
+        for (double p : X_WL.back().p) max_abs = std::max(max_abs, float(std::fabs(p)));
+      }
+    }
+  }
   const double scale = double(max_abs) / kFixedPointMax;
   std::string fixed;
   fixed.reserve(frames.size() * total_spheres * 3 * 2);
@@ -283,37 +308,16 @@ absl::StatusOr<std::string> SolutionPageHtml(const std::shared_ptr<const Team>& 
     for (std::size_t i = 0; i < team->size(); ++i) {
       const std::size_t n = team->model(i).num_spheres() * 3;
       const float* c = centers[i].data() + f * n;
-      for (std::size_t k = 0; k < n; ++k) {
-        const auto q = static_cast<std::int16_t>(std::lround(double(c[k]) / scale));
-        const auto u = static_cast<std::uint16_t>(q);
-        fixed.push_back(static_cast<char>(u & 0xff));  // little-endian
-        fixed.push_back(static_cast<char>(u >> 8));
-      }
+      for (std::size_t k = 0; k < n; ++k) AppendFixed(c[k] / scale, &fixed);
     }
   }
-
-  // The world pose of every pose slot at every frame (frame, robot, slot;
-  // R row by row, then p), float32.
   std::string poses;
-  if (meshes.slots > 0) {
-    poses.reserve(frames.size() * meshes.slots * 12 * 4);
-    for (std::size_t t : frames) {
-      for (std::size_t i = 0; i < team->size(); ++i) {
-        if (meshes.slot_links[i].empty()) continue;
-        const RobotModel& model = team->model(i);
-        const float* q = paths[i].StateAt(t);
-        const std::vector<LinkPose> X_BL =
-            model.LinkPoses(absl::MakeConstSpan(q, static_cast<std::size_t>(model.dof())));
-        const LinkPose X_WB = LinkPose::FromFloat(team->mount(i).X_WB());
-        for (int link : meshes.slot_links[i]) {
-          const LinkPose X_WL = X_WB * X_BL[link];
-          for (int r = 0; r < 3; ++r) {
-            for (int c = 0; c < 3; ++c) AppendFloat(X_WL.R[r][c], &poses);
-          }
-          for (int r = 0; r < 3; ++r) AppendFloat(X_WL.p[r], &poses);
-        }
-      }
+  poses.reserve(X_WL.size() * 12 * 2);
+  for (const LinkPose& X : X_WL) {
+    for (const auto& row : X.R) {
+      for (double r : row) AppendFixed(r * kFixedPointMax, &poses);  // |r| <= 1
     }
+    for (double p : X.p) AppendFixed(p / scale, &poses);
   }
 
   std::vector<std::string> robots;
@@ -353,7 +357,8 @@ absl::StatusOr<std::string> SolutionPageHtml(const std::shared_ptr<const Team>& 
       "],\"robots\":[", absl::StrJoin(robots, ","),
       "],\"obstacles\":", ObstaclesJson(team->world()), ",\"conflict\":", conflict_json,
       ",\"scale\":", absl::StrFormat("%.9g", scale), ",\"centers\":\"", absl::Base64Escape(fixed),
-      "\",\"meshes\":[", absl::StrJoin(mesh_json, ","), "],\"poses\":\"",
+      "\",\"meshes\":[", absl::StrJoin(mesh_json, ","),
+      "],\"rotationScale\":", absl::StrFormat("%.9g", 1 / kFixedPointMax), ",\"poses\":\"",
       absl::Base64Escape(poses), "\",\"meshNote\":", JsonString(mesh_note), "}");
   // Inside <script>, "</" could end the element: JSON allows "\/" for "/".
   data = absl::StrReplaceAll(data, {{"</", "<\\/"}});

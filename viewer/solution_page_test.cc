@@ -256,7 +256,15 @@ TEST_F(SolutionPageTest, StoresTheCollisionMeshesAndTheLinkPoses) {
 
   const std::string poses = Bytes(*html, "poses");
   const std::size_t T = MaxTimesteps(free_), slots = 4 * slot_links.size();
-  ASSERT_EQ(poses.size(), T * slots * 12 * 4);
+  ASSERT_EQ(poses.size(), T * slots * 12 * 2);
+  double scale = 0, rotation_scale = 0;
+  ASSERT_TRUE(absl::SimpleAtod(Field(*html, "scale", ','), &scale));
+  ASSERT_TRUE(absl::SimpleAtod(Field(*html, "rotationScale", ','), &rotation_scale));
+  auto entry = [&](std::size_t k) {  // int16 k, in metres or as a rotation entry
+    const auto u = static_cast<std::uint16_t>(static_cast<unsigned char>(poses[2 * k]) |
+                                              (static_cast<unsigned char>(poses[2 * k + 1]) << 8));
+    return static_cast<std::int16_t>(u) * (k % 12 < 9 ? rotation_scale : scale);
+  };
   const std::size_t frame = T / 2, robot = 2;
   const RobotModel& model = team_->model(robot);
   const std::vector<float> p_W = WorldSphereCenters(
@@ -268,10 +276,11 @@ TEST_F(SolutionPageTest, StoresTheCollisionMeshesAndTheLinkPoses) {
       if (d.spheres[s].frame != slot_links[slot]) continue;
       const Vector3& p = d.spheres[s].p_F;
       for (int r = 0; r < 3; ++r) {
-        const double x = Word<float>(poses, at + 3 * r) * p.x +
-                         Word<float>(poses, at + 3 * r + 1) * p.y +
-                         Word<float>(poses, at + 3 * r + 2) * p.z + Word<float>(poses, at + 9 + r);
-        EXPECT_NEAR(x, p_W[3 * s + r], 2e-5) << "sphere " << s << " of link " << slot_links[slot];
+        const double x = entry(at + 3 * r) * p.x + entry(at + 3 * r + 1) * p.y +
+                         entry(at + 3 * r + 2) * p.z + entry(at + 9 + r);
+        // The rounding of the 16-bit entries: half a unit of each, times |p|.
+        EXPECT_NEAR(x, p_W[3 * s + r], scale + 0.5 * rotation_scale * 0.3)
+            << "sphere " << s << " of link " << slot_links[slot];
       }
       ++checked;
     }
