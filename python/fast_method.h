@@ -5,7 +5,7 @@
 // their defaults and 0.45 us more per keyword argument (it copies the
 // keyword dict and looks every parameter up by name). As a METH_FASTCALL
 // method (Python's vectorcall convention: the arguments as an array, keyword
-// names as a tuple) it takes 0.49 us. Everything else keeps pybind11: its
+// names as a tuple) it takes 0.53 us. Everything else keeps pybind11: its
 // declarations are easier to read and its cost does not matter there.
 //
 //   PyObject* Fn(PyObject* self, PyObject* const* args, Py_ssize_t nargs,

@@ -46,8 +46,8 @@ struct SolutionPageOptions {
   // Draw the collision meshes of the models that have them (each file
   // stored once, its link's pose at every stored frame).
   bool meshes = true;
-  // More triangles than this in all (~14 bytes each in the page) and the
-  // page draws spheres only, saying so in its panel.
+  // More triangles than this in all (~24 bytes each in the page, with their
+  // vertices) and the page draws spheres only, saying so in its panel.
   std::size_t max_mesh_triangles = 400'000;
 };
 
