@@ -482,9 +482,10 @@ PyPathSet MakePathSet(PyTeam& team, const py::handle& obj) {
   PyPathSet out{team.team, {}};
   const ScopedPathViews views(team, obj);
   for (const RobotPath& v : views.paths()) {
-    // Copies: the arrays may change after this call.
-    out.paths.push_back(Unwrap(RobotPath::FromStates(
-        v.dimension(), std::vector<float>(v.states().begin(), v.states().end()))));
+    // Copies (the arrays may change after this call), already checked by
+    // the views.
+    out.paths.emplace_back(v.dimension());
+    out.paths.back().AppendPath(v);
   }
   return out;
 }
