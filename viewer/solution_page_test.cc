@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -62,16 +61,20 @@ std::string Bytes(const std::string& html, const std::string& key, char end = ',
   return out;
 }
 
-// Little-endian 32-bit word k of `bytes` as a T (float, uint32_t).
-template <class T>
-T Word(const std::string& bytes, std::size_t k) {
+// Little-endian 32-bit word k of `bytes`.
+std::uint32_t Word(const std::string& bytes, std::size_t k) {
   std::uint32_t w = 0;
   for (int b = 0; b < 4; ++b) {
     w |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[4 * k + b])) << (8 * b);
   }
-  T v;
-  std::memcpy(&v, &w, sizeof v);
-  return v;
+  return w;
+}
+
+// Little-endian 16-bit signed word k of `bytes` (the page's fixed point).
+int Fixed(const std::string& bytes, std::size_t k) {
+  const auto u = static_cast<std::uint16_t>(static_cast<unsigned char>(bytes[2 * k]) |
+                                            (static_cast<unsigned char>(bytes[2 * k + 1]) << 8));
+  return static_cast<std::int16_t>(u);
 }
 
 int Count(const std::string& text, const std::string& what) {
@@ -145,10 +148,7 @@ TEST_F(SolutionPageTest, StoresEveryTimestepAndTheSphereCentres) {
   for (std::size_t i = 0; i < team_->size(); ++i) total += team_->model(i).num_spheres();
   ASSERT_EQ(fixed.size(), T * total * 3 * 2);
   auto stored = [&](std::size_t frame, std::size_t k) {
-    const std::size_t at = 2 * (frame * total * 3 + k);
-    const auto u = static_cast<std::uint16_t>(static_cast<unsigned char>(fixed[at]) |
-                                              (static_cast<unsigned char>(fixed[at + 1]) << 8));
-    return static_cast<std::int16_t>(u) * scale;
+    return Fixed(fixed, frame * total * 3 + k) * scale;
   };
   // Robot 2's spheres at a middle timestep, against WorldSphereCenters.
   const std::size_t t = T / 2;
@@ -251,7 +251,7 @@ TEST_F(SolutionPageTest, StoresTheCollisionMeshesAndTheLinkPoses) {
   ASSERT_EQ(t.size() % 12, 0u);
   ASSERT_GT(t.size(), 0u);
   for (std::size_t k = 0; k < t.size() / 4; ++k) {
-    ASSERT_LT(Word<std::uint32_t>(t, k), v.size() / 12);
+    ASSERT_LT(Word(t, k), v.size() / 12);
   }
 
   const std::string poses = Bytes(*html, "poses");
@@ -260,10 +260,8 @@ TEST_F(SolutionPageTest, StoresTheCollisionMeshesAndTheLinkPoses) {
   double scale = 0, rotation_scale = 0;
   ASSERT_TRUE(absl::SimpleAtod(Field(*html, "scale", ','), &scale));
   ASSERT_TRUE(absl::SimpleAtod(Field(*html, "rotationScale", ','), &rotation_scale));
-  auto entry = [&](std::size_t k) {  // int16 k, in metres or as a rotation entry
-    const auto u = static_cast<std::uint16_t>(static_cast<unsigned char>(poses[2 * k]) |
-                                              (static_cast<unsigned char>(poses[2 * k + 1]) << 8));
-    return static_cast<std::int16_t>(u) * (k % 12 < 9 ? rotation_scale : scale);
+  auto entry = [&](std::size_t k) {  // in metres or as a rotation entry
+    return Fixed(poses, k) * (k % 12 < 9 ? rotation_scale : scale);
   };
   const std::size_t frame = T / 2, robot = 2;
   const RobotModel& model = team_->model(robot);
