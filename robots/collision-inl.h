@@ -319,44 +319,23 @@ struct LaneBoxes {
 };
 
 HWY_INLINE void ComputeLaneBoxes(const RobotLayout& L, const SphereBatch& s, LaneBoxes* b) {
-  // Named accumulators, written out once per box group: min/max through the
-  // array kept each one in memory, a store-to-load chain per group.
-  FB all_lo_x, all_lo_y, all_lo_z, all_hi_x, all_hi_y, all_hi_z;
   for (std::size_t k = 0; k < L.num_box_groups; ++k) {
-    uint32_t i = L.box_begin[k];
-    const uint32_t end = L.box_begin[k + 1];
-    FB r = FB::Broadcast(L.group_radius[i]);
-    FB x = FB::Load(s.gx() + i * kBatchWidth), y = FB::Load(s.gy() + i * kBatchWidth),
-       z = FB::Load(s.gz() + i * kBatchWidth);
-    FB lo_x = x - r, lo_y = y - r, lo_z = z - r, hi_x = x + r, hi_y = y + r, hi_z = z + r;
-    for (++i; i < end; ++i) {
-      r = FB::Broadcast(L.group_radius[i]);
-      x = FB::Load(s.gx() + i * kBatchWidth);
-      y = FB::Load(s.gy() + i * kBatchWidth);
-      z = FB::Load(s.gz() + i * kBatchWidth);
-      lo_x = Min(lo_x, x - r);
-      lo_y = Min(lo_y, y - r);
-      lo_z = Min(lo_z, z - r);
-      hi_x = Max(hi_x, x + r);
-      hi_y = Max(hi_y, y + r);
-      hi_z = Max(hi_z, z + r);
-    }
-    FB* lo = b->lo[1 + k];
-    FB* hi = b->hi[1 + k];
-    lo[0] = lo_x, lo[1] = lo_y, lo[2] = lo_z;
-    hi[0] = hi_x, hi[1] = hi_y, hi[2] = hi_z;
-    if (k == 0) {
-      all_lo_x = lo_x, all_lo_y = lo_y, all_lo_z = lo_z;
-      all_hi_x = hi_x, all_hi_y = hi_y, all_hi_z = hi_z;
-    } else {
-      all_lo_x = Min(all_lo_x, lo_x), all_lo_y = Min(all_lo_y, lo_y);
-      all_lo_z = Min(all_lo_z, lo_z);
-      all_hi_x = Max(all_hi_x, hi_x), all_hi_y = Max(all_hi_y, hi_y);
-      all_hi_z = Max(all_hi_z, hi_z);
-    }
+    GroupsBox(L, s.gx(), s.gy(), s.gz(), L.box_begin[k], L.box_begin[k + 1], b->lo[1 + k],
+              b->hi[1 + k]);
   }
-  b->lo[0][0] = all_lo_x, b->lo[0][1] = all_lo_y, b->lo[0][2] = all_lo_z;
-  b->hi[0][0] = all_hi_x, b->hi[0][1] = all_hi_y, b->hi[0][2] = all_hi_z;
+  if (L.num_box_groups == 0) return;
+  FB lo_x = b->lo[1][0], lo_y = b->lo[1][1], lo_z = b->lo[1][2];
+  FB hi_x = b->hi[1][0], hi_y = b->hi[1][1], hi_z = b->hi[1][2];
+  for (std::size_t k = 1; k < L.num_box_groups; ++k) {
+    lo_x = Min(lo_x, b->lo[1 + k][0]);
+    lo_y = Min(lo_y, b->lo[1 + k][1]);
+    lo_z = Min(lo_z, b->lo[1 + k][2]);
+    hi_x = Max(hi_x, b->hi[1 + k][0]);
+    hi_y = Max(hi_y, b->hi[1 + k][1]);
+    hi_z = Max(hi_z, b->hi[1 + k][2]);
+  }
+  b->lo[0][0] = lo_x, b->lo[0][1] = lo_y, b->lo[0][2] = lo_z;
+  b->hi[0][0] = hi_x, b->hi[0][1] = hi_y, b->hi[0][2] = hi_z;
 }
 
 // Obstacle i (of `all`, its box in `box`) box group by box group, each

@@ -126,17 +126,21 @@ HWY_INLINE void TransformPoints(const Pose& X_WB, const float* x, const float* y
 // their spheres with 1 mm to spare, so containment survives rounding).
 inline constexpr float kLaneBoundPad = 1e-4f;
 
-// The lane bound from group centres gx, gy, gz ([g * W + lane]).
-HWY_INLINE void LaneBound(const RobotLayout& L, const float* gx, const float* gy, const float* gz,
-                          FloatBatch<kBatchWidth>* c, FloatBatch<kBatchWidth>* radius) {
+// Per lane, the box around the bounds of groups [begin, end) (begin < end)
+// from their centres gx, gy, gz ([g * W + lane]), into lo[3], hi[3].
+// Accumulated in named values: a first-iteration test inside the loop, or
+// min/max into the output arrays, kept the box in memory (a store-to-load
+// chain per group).
+HWY_INLINE void GroupsBox(const RobotLayout& L, const float* gx, const float* gy, const float* gz,
+                          std::size_t begin, std::size_t end, FloatBatch<kBatchWidth>* lo,
+                          FloatBatch<kBatchWidth>* hi) {
   using FB = FloatBatch<kBatchWidth>;
-  // Group 0 starts the box (peeled: a first-iteration test inside the loop
-  // kept the box in memory); every model has at least one group.
-  const FB r0 = FB::Broadcast(L.group_radius[0]);
-  const FB x0 = FB::Load(gx), y0 = FB::Load(gy), z0 = FB::Load(gz);
+  const FB r0 = FB::Broadcast(L.group_radius[begin]);
+  const std::size_t o0 = begin * kBatchWidth;
+  const FB x0 = FB::Load(gx + o0), y0 = FB::Load(gy + o0), z0 = FB::Load(gz + o0);
   FB lo_x = x0 - r0, lo_y = y0 - r0, lo_z = z0 - r0;
   FB hi_x = x0 + r0, hi_y = y0 + r0, hi_z = z0 + r0;
-  for (std::size_t i = 1; i < L.num_groups; ++i) {
+  for (std::size_t i = begin + 1; i < end; ++i) {
     const FB r = FB::Broadcast(L.group_radius[i]);
     const std::size_t o = i * kBatchWidth;
     const FB x = FB::Load(gx + o), y = FB::Load(gy + o), z = FB::Load(gz + o);
@@ -147,7 +151,16 @@ HWY_INLINE void LaneBound(const RobotLayout& L, const float* gx, const float* gy
     hi_y = Max(hi_y, y + r);
     hi_z = Max(hi_z, z + r);
   }
-  const FB lo[3] = {lo_x, lo_y, lo_z}, hi[3] = {hi_x, hi_y, hi_z};
+  lo[0] = lo_x, lo[1] = lo_y, lo[2] = lo_z;
+  hi[0] = hi_x, hi[1] = hi_y, hi[2] = hi_z;
+}
+
+// The lane bound from group centres gx, gy, gz ([g * W + lane]).
+HWY_INLINE void LaneBound(const RobotLayout& L, const float* gx, const float* gy, const float* gz,
+                          FloatBatch<kBatchWidth>* c, FloatBatch<kBatchWidth>* radius) {
+  using FB = FloatBatch<kBatchWidth>;
+  FB lo[3], hi[3];
+  GroupsBox(L, gx, gy, gz, 0, L.num_groups, lo, hi);  // every model has a group
   const FB half = FB::Broadcast(0.5f);
   for (int k = 0; k < 3; ++k) c[k] = half * (lo[k] + hi[k]);
   FB rad = FB::Zero();
