@@ -324,6 +324,8 @@ HWY_INLINE void ComputeLaneBoxes(const RobotLayout& L, const SphereBatch& s, Lan
               b->hi[1 + k]);
   }
   if (L.num_box_groups == 0) return;
+  // The whole robot's box: the union of its box groups' (min and max are
+  // exact, so the same box as over all its groups at once).
   FB lo_x = b->lo[1][0], lo_y = b->lo[1][1], lo_z = b->lo[1][2];
   FB hi_x = b->hi[1][0], hi_y = b->hi[1][1], hi_z = b->hi[1][2];
   for (std::size_t k = 1; k < L.num_box_groups; ++k) {
