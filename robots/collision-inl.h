@@ -31,6 +31,7 @@
 #define VAMRMP_ROBOTS_COLLISION_INL_H_
 #endif
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
@@ -167,15 +168,32 @@ HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, cons
   const float* gx = s.gx();
   const float* gy = s.gy();
   const float* gz = s.gz();
-  for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
-    const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
-    const std::size_t oa = a * kBatchWidth, ob = b * kBatchWidth;
-    const rci::MB apart = rci::Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa),
-                                     FB::Load(gx + ob), FB::Load(gy + ob), FB::Load(gz + ob),
-                                     FB::Broadcast(L.group_radius[a] + L.group_radius[b]));
-    if (apart.AllTrue()) continue;
-    hit |= rci::GroupPairOverlap(L, s, a, L, s, b, early_exit);
-    if (rci::Done(hit, early_exit)) return hit;
+  // The pairs whose bounds touch in some lane are listed first, without a
+  // branch, then tested in order: a branch per bound test was mispredicted
+  // often (the Panda's forearm and hand bounds touch in most batches, some
+  // others in half of them), a tenth of the self-collision time in perf.
+  // The same pairs tested in the same order, so the same mask.
+  constexpr std::size_t kChunk = 64;  // pairs listed at a time (on the stack)
+  uint32_t listed[kChunk];
+  for (std::size_t p0 = 0; p0 < L.num_self_pairs; p0 += kChunk) {
+    const std::size_t p1 = std::min(L.num_self_pairs, p0 + kChunk);
+    uint32_t n = 0;
+    for (std::size_t p = p0; p < p1; ++p) {
+      const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
+      const std::size_t oa = a * kBatchWidth, ob = b * kBatchWidth;
+      listed[n] = static_cast<uint32_t>(p);
+      n += rci::Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa), FB::Load(gx + ob),
+                      FB::Load(gy + ob), FB::Load(gz + ob),
+                      FB::Broadcast(L.group_radius[a] + L.group_radius[b]))
+                   .AllTrue()
+               ? 0
+               : 1;
+    }
+    for (uint32_t k = 0; k < n; ++k) {
+      const uint32_t a = L.self_pairs[2 * listed[k]], b = L.self_pairs[2 * listed[k] + 1];
+      hit |= rci::GroupPairOverlap(L, s, a, L, s, b, early_exit);
+      if (rci::Done(hit, early_exit)) return hit;
+    }
   }
   return hit;
 }
