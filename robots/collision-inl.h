@@ -171,7 +171,8 @@ HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, cons
   // The pairs whose bounds touch in some lane are listed first, without a
   // branch, then tested in order: a branch per bound test was mispredicted
   // often (the Panda's forearm and hand bounds touch in most batches, some
-  // others in half of them), a tenth of the self-collision time in perf.
+  // others in half of them): listed, BM_PandaSelfOnly_Simd takes 0.91x
+  // the time and FK + self + cage 0.88x (robots_benchmark).
   // The same pairs tested in the same order, so the same mask.
   constexpr std::size_t kChunk = 64;  // pairs listed at a time (on the stack)
   uint32_t listed[kChunk];
