@@ -88,6 +88,21 @@ inline constexpr uint32_t kFilterMinPairs = 8;
 // test and in the scalar reference.
 inline constexpr float kSphereCullPad = 1e-4f;
 
+// The indices i in [begin, end) where apart(i) (a mask) is not true in
+// every lane, into idx, without a branch; returns how many. Listing first
+// and then testing the listed ones replaces a branch per culling test,
+// mispredicted whenever its outcome varies from batch to batch.
+template <class ApartFn>
+HWY_INLINE uint32_t ListNotApart(uint32_t begin, uint32_t end, uint32_t* idx,
+                                 const ApartFn& apart) {
+  uint32_t n = 0;
+  for (uint32_t i = begin; i < end; ++i) {
+    idx[n] = i;
+    n += apart(i).AllTrue() ? 0 : 1;
+  }
+  return n;
+}
+
 // The spheres [begin, end) of batch s that some lane has touching the bound
 // of group g of batch o, into idx; returns how many.
 HWY_INLINE uint32_t NearBound(const RobotLayout& Ls, const SphereBatch& s, uint32_t begin,
@@ -95,17 +110,11 @@ HWY_INLINE uint32_t NearBound(const RobotLayout& Ls, const SphereBatch& s, uint3
                               std::size_t g, uint32_t* idx) {
   const std::size_t og = g * kBatchWidth;
   const FB cx = FB::Load(o.gx() + og), cy = FB::Load(o.gy() + og), cz = FB::Load(o.gz() + og);
-  uint32_t n = 0;
-  for (uint32_t i = begin; i < end; ++i) {
+  return ListNotApart(begin, end, idx, [&](uint32_t i) {
     const std::size_t os = i * kBatchWidth;
-    idx[n] = i;  // kept iff not apart in every lane (no branch)
-    n += Apart(FB::Load(s.x() + os), FB::Load(s.y() + os), FB::Load(s.z() + os), cx, cy, cz,
-               FB::Broadcast(Ls.sphere_radius[i] + Lo.group_radius[g]))
-                 .AllTrue()
-             ? 0
-             : 1;
-  }
-  return n;
+    return Apart(FB::Load(s.x() + os), FB::Load(s.y() + os), FB::Load(s.z() + os), cx, cy, cz,
+                 FB::Broadcast(Ls.sphere_radius[i] + Lo.group_radius[g]));
+  });
 }
 
 // Lanes where some sphere of group ga (of batch a) overlaps or touches some
@@ -168,28 +177,23 @@ HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, cons
   const float* gx = s.gx();
   const float* gy = s.gy();
   const float* gz = s.gz();
-  // The pairs whose bounds touch in some lane are listed first, without a
-  // branch, then tested in order: a branch per bound test was mispredicted
-  // often (the Panda's forearm and hand bounds touch in most batches, some
-  // others in half of them): listed, BM_PandaSelfOnly_Simd takes 0.91x
-  // the time and FK + self + cage 0.88x (robots_benchmark).
-  // The same pairs tested in the same order, so the same mask.
-  constexpr std::size_t kChunk = 64;  // pairs listed at a time (on the stack)
+  // The pairs whose bounds touch in some lane are listed first, then tested
+  // in order (ListNotApart): the Panda's forearm and hand bounds touch in
+  // most batches, some others in half of them. Listed, BM_PandaSelfOnly_Simd
+  // takes 0.91x the time and FK + self + cage 0.88x (robots_benchmark). The
+  // same pairs in the same order, so the same mask.
+  constexpr uint32_t kChunk = 64;  // pairs listed at a time (on the stack)
   uint32_t listed[kChunk];
-  for (std::size_t p0 = 0; p0 < L.num_self_pairs; p0 += kChunk) {
-    const std::size_t p1 = std::min(L.num_self_pairs, p0 + kChunk);
-    uint32_t n = 0;
-    for (std::size_t p = p0; p < p1; ++p) {
+  const uint32_t num_pairs = static_cast<uint32_t>(L.num_self_pairs);
+  for (uint32_t p0 = 0; p0 < num_pairs; p0 += kChunk) {
+    const uint32_t n = rci::ListNotApart(p0, std::min(num_pairs, p0 + kChunk), listed,
+                                         [&](uint32_t p) {
       const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
       const std::size_t oa = a * kBatchWidth, ob = b * kBatchWidth;
-      listed[n] = static_cast<uint32_t>(p);
-      n += rci::Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa), FB::Load(gx + ob),
-                      FB::Load(gy + ob), FB::Load(gz + ob),
-                      FB::Broadcast(L.group_radius[a] + L.group_radius[b]))
-                   .AllTrue()
-               ? 0
-               : 1;
-    }
+      return rci::Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa),
+                        FB::Load(gx + ob), FB::Load(gy + ob), FB::Load(gz + ob),
+                        FB::Broadcast(L.group_radius[a] + L.group_radius[b]));
+    });
     for (uint32_t k = 0; k < n; ++k) {
       const uint32_t a = L.self_pairs[2 * listed[k]], b = L.self_pairs[2 * listed[k] + 1];
       hit |= rci::GroupPairOverlap(L, s, a, L, s, b, early_exit);
@@ -439,22 +443,37 @@ HWY_INLINE MB RobotRobotCollision(const RobotLayout& La, SourceA& src_a, const R
           .AllTrue()) {
     return hit;
   }
-  for (std::size_t ga = 0; ga < La.num_groups; ++ga) {
-    const std::size_t oa = ga * kBatchWidth;
-    const FB ax = FB::Load(a.gx() + oa), ay = FB::Load(a.gy() + oa), az = FB::Load(a.gz() + oa);
-    const FB ar = FB::Broadcast(La.group_radius[ga]);
-    if (Apart(ax, ay, az, bbx, bby, bbz, ar + bbr).AllTrue()) continue;
-    for (std::size_t gb = 0; gb < Lb.num_groups; ++gb) {
-      const std::size_t ob = gb * kBatchWidth;
-      if (Apart(ax, ay, az, FB::Load(b.gx() + ob), FB::Load(b.gy() + ob), FB::Load(b.gz() + ob),
-                ar + FB::Broadcast(Lb.group_radius[gb]))
-              .AllTrue()) {
-        continue;
+  // A's groups that touch B's bound, then for each the groups of B that
+  // touch it, listed before they are tested (ListNotApart): the same pairs
+  // in the same order as testing each bound pair in turn.
+  constexpr uint32_t kChunk = 64;  // groups listed at a time (on the stack)
+  uint32_t near_a[kChunk], near_b[kChunk];
+  const uint32_t na = static_cast<uint32_t>(La.num_groups);
+  const uint32_t nb = static_cast<uint32_t>(Lb.num_groups);
+  for (uint32_t a0 = 0; a0 < na; a0 += kChunk) {
+    const uint32_t la = ListNotApart(a0, std::min(na, a0 + kChunk), near_a, [&](uint32_t ga) {
+      const std::size_t oa = ga * kBatchWidth;
+      return Apart(FB::Load(a.gx() + oa), FB::Load(a.gy() + oa), FB::Load(a.gz() + oa), bbx, bby,
+                   bbz, FB::Broadcast(La.group_radius[ga]) + bbr);
+    });
+    for (uint32_t i = 0; i < la; ++i) {
+      const uint32_t ga = near_a[i];
+      const std::size_t oa = ga * kBatchWidth;
+      const FB ax = FB::Load(a.gx() + oa), ay = FB::Load(a.gy() + oa), az = FB::Load(a.gz() + oa);
+      const FB ar = FB::Broadcast(La.group_radius[ga]);
+      for (uint32_t b0 = 0; b0 < nb; b0 += kChunk) {
+        const uint32_t lb = ListNotApart(b0, std::min(nb, b0 + kChunk), near_b, [&](uint32_t gb) {
+          const std::size_t ob = gb * kBatchWidth;
+          return Apart(ax, ay, az, FB::Load(b.gx() + ob), FB::Load(b.gy() + ob),
+                       FB::Load(b.gz() + ob), ar + FB::Broadcast(Lb.group_radius[gb]));
+        });
+        for (uint32_t j = 0; j < lb; ++j) {
+          src_a.Need(ga);
+          src_b.Need(near_b[j]);
+          hit |= GroupPairOverlap(La, a, ga, Lb, b, near_b[j], early_exit);
+          if (Done(hit, early_exit)) return hit;
+        }
       }
-      src_a.Need(ga);
-      src_b.Need(gb);
-      hit |= GroupPairOverlap(La, a, ga, Lb, b, gb, early_exit);
-      if (Done(hit, early_exit)) return hit;
     }
   }
   return hit;
