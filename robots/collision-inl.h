@@ -103,6 +103,19 @@ HWY_INLINE uint32_t ListNotApart(uint32_t begin, uint32_t end, uint32_t* idx,
   return n;
 }
 
+// The same as bits: bit i - begin is set iff apart(i) is not true in every
+// lane (end - begin <= 64). Cheaper than the list where the set bits are
+// visited once: the bits are independent of each other, where each list
+// entry's place depends on the previous test.
+template <class ApartFn>
+HWY_INLINE uint64_t NotApartBits(uint32_t begin, uint32_t end, const ApartFn& apart) {
+  uint64_t bits = 0;
+  for (uint32_t i = begin; i < end; ++i) {
+    bits |= static_cast<uint64_t>(apart(i).AllTrue() ? 0 : 1) << (i - begin);
+  }
+  return bits;
+}
+
 // The spheres [begin, end) of batch s that some lane has touching the bound
 // of group g of batch o, into idx; returns how many.
 HWY_INLINE uint32_t NearBound(const RobotLayout& Ls, const SphereBatch& s, uint32_t begin,
@@ -182,21 +195,20 @@ HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, cons
   // most batches, some others in half of them. Listed, BM_PandaSelfOnly_Simd
   // takes 0.91x the time and FK + self + cage 0.88x (robots_benchmark). The
   // same pairs in the same order, so the same mask.
-  constexpr uint32_t kChunk = 64;  // pairs listed at a time (on the stack)
-  uint32_t listed[kChunk];
+  constexpr uint32_t kChunk = 64;  // pairs listed at a time (bits of a word)
   const uint32_t num_pairs = static_cast<uint32_t>(L.num_self_pairs);
   for (uint32_t p0 = 0; p0 < num_pairs; p0 += kChunk) {
-    const uint32_t n = rci::ListNotApart(p0, std::min(num_pairs, p0 + kChunk), listed,
-                                         [&](uint32_t p) {
+    uint64_t bits = rci::NotApartBits(p0, std::min(num_pairs, p0 + kChunk), [&](uint32_t p) {
       const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
       const std::size_t oa = a * kBatchWidth, ob = b * kBatchWidth;
       return rci::Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa),
                         FB::Load(gx + ob), FB::Load(gy + ob), FB::Load(gz + ob),
                         FB::Broadcast(L.group_radius[a] + L.group_radius[b]));
     });
-    for (uint32_t k = 0; k < n; ++k) {
-      const uint32_t a = L.self_pairs[2 * listed[k]], b = L.self_pairs[2 * listed[k] + 1];
-      hit |= rci::GroupPairOverlap(L, s, a, L, s, b, early_exit);
+    for (; bits != 0; bits &= bits - 1) {
+      const uint32_t p = p0 + static_cast<uint32_t>(__builtin_ctzll(bits));
+      hit |= rci::GroupPairOverlap(L, s, L.self_pairs[2 * p], L, s, L.self_pairs[2 * p + 1],
+                                   early_exit);
       if (rci::Done(hit, early_exit)) return hit;
     }
   }
@@ -446,31 +458,31 @@ HWY_INLINE MB RobotRobotCollision(const RobotLayout& La, SourceA& src_a, const R
   // A's groups that touch B's bound, then for each the groups of B that
   // touch it, listed before they are tested (ListNotApart): the same pairs
   // in the same order as testing each bound pair in turn.
-  constexpr uint32_t kChunk = 64;  // groups listed at a time (on the stack)
-  uint32_t near_a[kChunk], near_b[kChunk];
+  constexpr uint32_t kChunk = 64;  // groups listed at a time (bits of a word)
   const uint32_t na = static_cast<uint32_t>(La.num_groups);
   const uint32_t nb = static_cast<uint32_t>(Lb.num_groups);
   for (uint32_t a0 = 0; a0 < na; a0 += kChunk) {
-    const uint32_t la = ListNotApart(a0, std::min(na, a0 + kChunk), near_a, [&](uint32_t ga) {
+    uint64_t near_a = NotApartBits(a0, std::min(na, a0 + kChunk), [&](uint32_t ga) {
       const std::size_t oa = ga * kBatchWidth;
       return Apart(FB::Load(a.gx() + oa), FB::Load(a.gy() + oa), FB::Load(a.gz() + oa), bbx, bby,
                    bbz, FB::Broadcast(La.group_radius[ga]) + bbr);
     });
-    for (uint32_t i = 0; i < la; ++i) {
-      const uint32_t ga = near_a[i];
+    for (; near_a != 0; near_a &= near_a - 1) {
+      const uint32_t ga = a0 + static_cast<uint32_t>(__builtin_ctzll(near_a));
       const std::size_t oa = ga * kBatchWidth;
       const FB ax = FB::Load(a.gx() + oa), ay = FB::Load(a.gy() + oa), az = FB::Load(a.gz() + oa);
       const FB ar = FB::Broadcast(La.group_radius[ga]);
       for (uint32_t b0 = 0; b0 < nb; b0 += kChunk) {
-        const uint32_t lb = ListNotApart(b0, std::min(nb, b0 + kChunk), near_b, [&](uint32_t gb) {
+        uint64_t near_b = NotApartBits(b0, std::min(nb, b0 + kChunk), [&](uint32_t gb) {
           const std::size_t ob = gb * kBatchWidth;
           return Apart(ax, ay, az, FB::Load(b.gx() + ob), FB::Load(b.gy() + ob),
                        FB::Load(b.gz() + ob), ar + FB::Broadcast(Lb.group_radius[gb]));
         });
-        for (uint32_t j = 0; j < lb; ++j) {
+        for (; near_b != 0; near_b &= near_b - 1) {
+          const uint32_t gb = b0 + static_cast<uint32_t>(__builtin_ctzll(near_b));
           src_a.Need(ga);
-          src_b.Need(near_b[j]);
-          hit |= GroupPairOverlap(La, a, ga, Lb, b, near_b[j], early_exit);
+          src_b.Need(gb);
+          hit |= GroupPairOverlap(La, a, ga, Lb, b, gb, early_exit);
           if (Done(hit, early_exit)) return hit;
         }
       }
