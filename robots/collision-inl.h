@@ -190,9 +190,10 @@ HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, cons
   const float* gx = s.gx();
   const float* gy = s.gy();
   const float* gz = s.gz();
-  // The pairs whose bounds touch in some lane are listed first, then tested
-  // in order (ListNotApart): the Panda's forearm and hand bounds touch in
-  // most batches, some others in half of them. Listed, BM_PandaSelfOnly_Simd
+  // The pairs whose bounds touch in some lane are found first, as bits
+  // (NotApartBits), then tested in order: a branch on each bound test was
+  // mispredicted often (the Panda's forearm and hand bounds touch in every
+  // batch, three other pairs in 55-77% of them). So BM_PandaSelfOnly_Simd
   // takes 0.91x the time and FK + self + cage 0.88x (robots_benchmark). The
   // same pairs in the same order, so the same mask.
   constexpr uint32_t kChunk = 64;  // pairs listed at a time (bits of a word)
@@ -456,8 +457,9 @@ HWY_INLINE MB RobotRobotCollision(const RobotLayout& La, SourceA& src_a, const R
     return hit;
   }
   // A's groups that touch B's bound, then for each the groups of B that
-  // touch it, listed before they are tested (ListNotApart): the same pairs
-  // in the same order as testing each bound pair in turn.
+  // touch it, found as bits before they are tested (NotApartBits, as in
+  // SelfCollisionKernel): the same pairs in the same order as a branch on
+  // each bound test.
   constexpr uint32_t kChunk = 64;  // groups listed at a time (bits of a word)
   const uint32_t na = static_cast<uint32_t>(La.num_groups);
   const uint32_t nb = static_cast<uint32_t>(Lb.num_groups);
