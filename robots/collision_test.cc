@@ -197,6 +197,7 @@ void TestPandaNearTouchingObstacles() {
 void TestArmPairsMatchReference() {
   const RobotModel panda = PandaModel(), ur5 = Ur5Model();
   const RobotModel split = test_models::OrDie(LoadPanda(PandaSpheres::kVamp59, 2));
+  const RobotModel many = test_models::ManySpheresArm();  // 71 groups: listed in chunks
   std::mt19937 rng(23);
   // Facing across the cage, side by side on a level, floor vs ceiling, and
   // close enough to collide often.
@@ -205,7 +206,8 @@ void TestArmPairsMatchReference() {
                           Mount::Floor({0.0f, 0.0f, 0.0f}, 0.0f)};
   const Mount mount_a = test_scenes::CageMount(0, false);
   const std::pair<const RobotModel*, const RobotModel*> teams[] = {
-      {&panda, &panda}, {&panda, &ur5}, {&ur5, &ur5}, {&split, &panda}};
+      {&panda, &panda}, {&panda, &ur5}, {&ur5, &ur5}, {&split, &panda}, {&many, &many},
+      {&panda, &many}};
   for (const auto& [ma, mb] : teams) {
     SphereBatch a_B(*ma), b_B(*mb), a_W(*ma), b_W(*mb);
     std::vector<float> qa(ma->dof() * kW), qb(mb->dof() * kW);

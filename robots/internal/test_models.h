@@ -1,6 +1,7 @@
 // Models for robots/ tests and benchmarks: every arm we ship (VAMP's
-// 59-sphere Panda, our 50-sphere Panda, the UR5) and a small test arm with
-// every joint kind (robots/testdata/arm.urdf), plus the point robots.
+// 59-sphere Panda, our 50-sphere Panda, the UR5), a small test arm with
+// every joint kind (robots/testdata/arm.urdf) and one with many groups
+// (robots/testdata/many_spheres.urdf), plus the point robots.
 //
 //   for (const vamrmp::RobotModel& m : vamrmp::test_models::Arms()) { ... }
 #ifndef VAMRMP_ROBOTS_INTERNAL_TEST_MODELS_H_
@@ -38,12 +39,27 @@ inline RobotModel TestArm() {
   return OrDie(LoadRobotModel(f));
 }
 
+// A column and a boom of 35 spheres each, one group per sphere: 71 groups
+// and 1225 self-collision group pairs, more than the collision kernels list
+// at a time (robots/testdata/many_spheres.urdf).
+inline RobotModel ManySpheresArm() {
+  RobotFiles f;
+  f.urdf = "robots/testdata/many_spheres.urdf";
+  f.max_group_spheres = 1;
+  return OrDie(LoadRobotModel(f));
+}
+
 // The default Panda with its links' spheres in groups of at most 2 and 6
 // (RobotFiles::max_group_spheres): several groups per link, for the culling
 // tests.
 inline std::vector<RobotModel> Arms() {
-  return {PandaModel(), OrDie(LoadPanda(PandaSpheres::kOwn50)), Ur5Model(), TestArm(),
-          OrDie(LoadPanda(PandaSpheres::kVamp59, 2)), OrDie(LoadPanda(PandaSpheres::kVamp59, 6))};
+  return {PandaModel(),
+          OrDie(LoadPanda(PandaSpheres::kOwn50)),
+          Ur5Model(),
+          TestArm(),
+          OrDie(LoadPanda(PandaSpheres::kVamp59, 2)),
+          OrDie(LoadPanda(PandaSpheres::kVamp59, 6)),
+          ManySpheresArm()};
 }
 
 inline std::vector<RobotModel> PointRobots() {
