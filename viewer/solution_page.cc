@@ -249,7 +249,11 @@ absl::StatusOr<std::string> SolutionPageHtml(const std::shared_ptr<const Team>& 
   absl::StatusOr<std::optional<Conflict>> conflict = (*backend)->FindFirstConflict(paths);
   if (!conflict.ok()) return conflict.status();
 
+  // No meshes unless they are loaded below: a part list and slot list per
+  // robot, all empty.
   PageMeshes meshes;
+  meshes.parts.resize(team->size());
+  meshes.slot_links.resize(team->size());
   std::string mesh_note;
   if (options.meshes) {
     absl::StatusOr<PageMeshes> loaded = LoadPageMeshes(*team);
@@ -286,17 +290,20 @@ absl::StatusOr<std::string> SolutionPageHtml(const std::shared_ptr<const Team>& 
     centers[i] = WorldSphereCenters(team->model(i), team->mount(i), states);
     for (float v : centers[i]) max_abs = std::max(max_abs, std::fabs(v));
   }
+  std::vector<LinkPose> X_WB(team->size());  // the mounts, in double precision
+  for (std::size_t i = 0; i < team->size(); ++i) {
+    X_WB[i] = LinkPose::FromFloat(team->mount(i).X_WB());
+  }
   std::vector<LinkPose> X_WL;  // frame-major, as stored
   X_WL.reserve(frames.size() * meshes.slots);
   for (std::size_t t : frames) {
-    for (std::size_t i = 0; i < team->size() && meshes.slots > 0; ++i) {
+    for (std::size_t i = 0; i < team->size(); ++i) {
       if (meshes.slot_links[i].empty()) continue;
       const RobotModel& model = team->model(i);
       const std::vector<LinkPose> X_BL = model.LinkPoses(
           absl::MakeConstSpan(paths[i].StateAt(t), static_cast<std::size_t>(model.dof())));
-      const LinkPose X_WB = LinkPose::FromFloat(team->mount(i).X_WB());
       for (int link : meshes.slot_links[i]) {
-        X_WL.push_back(X_WB * X_BL[link]);
+        X_WL.push_back(X_WB[i] * X_BL[link]);
         for (double p : X_WL.back().p) max_abs = std::max(max_abs, float(std::fabs(p)));
       }
     }
@@ -327,17 +334,14 @@ absl::StatusOr<std::string> SolutionPageHtml(const std::shared_ptr<const Team>& 
     std::vector<std::string> radii;
     for (std::size_t s = 0; s < model.num_spheres(); ++s) radii.push_back(Num(radius[s]));
     std::vector<std::string> parts;
-    if (!meshes.parts.empty()) {
-      for (const PageMeshes::Part& p : meshes.parts[i]) {
-        parts.push_back(absl::StrCat("[", p.mesh, ",", p.slot, ",", PoseJson(p.X_LM), "]"));
-      }
+    for (const PageMeshes::Part& p : meshes.parts[i]) {
+      parts.push_back(absl::StrCat("[", p.mesh, ",", p.slot, ",", PoseJson(p.X_LM), "]"));
     }
     robots.push_back(absl::StrCat(
         "{\"name\":", JsonString(model.name()), ",\"color\":\"",
         kRobotColors[i % (sizeof kRobotColors / sizeof *kRobotColors)], "\",\"radii\":[",
-        absl::StrJoin(radii, ","), "],\"slots\":",
-        meshes.slot_links.empty() ? 0 : meshes.slot_links[i].size(), ",\"parts\":[",
-        absl::StrJoin(parts, ","), "]}"));
+        absl::StrJoin(radii, ","), "],\"slots\":", meshes.slot_links[i].size(),
+        ",\"parts\":[", absl::StrJoin(parts, ","), "]}"));
   }
   std::vector<std::string> mesh_json;
   for (const TriangleMesh& m : meshes.meshes) mesh_json.push_back(MeshJson(m));
