@@ -4,7 +4,8 @@
 // configurations free of the cage and the arm, or with --endpoints=tcp_in_cage
 // also with the tool centre point inside the cage as the cage scenario draws
 // them) and random straight motions between valid states validated from
-// their endpoints, on each
+// their endpoints (and, for the comparison with planners that validate at a
+// coarser resolution, the same motions on a coarser grid as paths), on each
 // backend in one run; optionally the same planner on MotionBenchMaker
 // families (the focused form of //experiments:mbm_benchmark: our planner
 // only, every problem timed as the median of repeats).
@@ -26,6 +27,7 @@
 // with the first one's (a seed must give the same path on every sphere
 // backend).
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <string>
@@ -58,6 +60,10 @@ ABSL_FLAG(int, repeats, 11, "runs per query (median) and passes over the motions
 ABSL_FLAG(std::string, backends, "vamrmp,ss", "backends, comma-separated; the last is the baseline");
 ABSL_FLAG(std::string, ranges, "", "RRT-Connect ranges, comma-separated (default: the planner's)");
 ABSL_FLAG(double, time_limit, 10, "seconds per query");
+ABSL_FLAG(double, coarse_motion_resolution, 32,
+          "also time the motions discretised at this many states per unit of C-space distance "
+          "and validated as paths: the work of a planner validating at that resolution (VAMP: "
+          "32; ours: the paper's 128); 0: off");
 ABSL_FLAG(std::string, families, "", "MotionBenchMaker family folders, comma-separated");
 ABSL_FLAG(int, max_problems, 0, "the first N problems of each family (0: all)");
 
@@ -168,6 +174,11 @@ int Main() {
   s.repeats = absl::GetFlag(FLAGS_repeats);
   const int queries = absl::GetFlag(FLAGS_queries);
   if (queries < 0) return Fail(absl::StrFormat("--queries=%d is negative", queries));
+  const double coarse = absl::GetFlag(FLAGS_coarse_motion_resolution);
+  if (!(coarse >= 0) || !std::isfinite(coarse)) {
+    return Fail(absl::StrFormat("--coarse_motion_resolution=%g: want 0 (off) or a positive number",
+                                coarse));
+  }
   if (queries == 0 && absl::GetFlag(FLAGS_families).empty()) {
     return Fail("nothing to run: --queries=0 and no --families");
   }
@@ -189,26 +200,38 @@ int Main() {
       return Fail(std::string(st.message()));
     }
     if (!q->motions.empty()) {
-      MarkdownTable motions({"backend", "valid", "mean per motion", "mean CPU",
+      // The paper's grid from the endpoints, then (optionally) a coarser
+      // grid as paths: one table, a row per (grid, backend).
+      std::vector<double> grids = {0};
+      if (coarse > 0) grids.push_back(coarse);
+      MarkdownTable motions({"grid (states per unit)", "backend", "valid", "states per motion",
+                             "mean per motion", "mean CPU",
                              absl::StrFormat("vs %s (CPU)", s.backends.back())});
-      std::vector<MotionTiming> m;
-      for (const std::string& b : s.backends) {
-        absl::StatusOr<MotionTiming> t = TimeMotions(q->team, q->motions, b, s.repeats);
-        if (!t.ok()) return Fail(std::string(t.status().message()));
-        m.push_back(*t);
-      }
-      for (std::size_t i = 0; i < m.size(); ++i) {
-        if (m[i].valid != m[0].valid) {
-          notes.push_back(absl::StrFormat("motions: %s finds %d valid, %s %d", s.backends[i],
-                                          m[i].valid, s.backends[0], m[0].valid));
+      for (double grid : grids) {
+        std::vector<MotionTiming> m;
+        for (const std::string& b : s.backends) {
+          absl::StatusOr<MotionTiming> t = TimeMotions(q->team, q->motions, b, s.repeats, grid);
+          if (!t.ok()) return Fail(std::string(t.status().message()));
+          m.push_back(*t);
         }
-        motions.AddRow({s.backends[i], absl::StrFormat("%d/%d", m[i].valid, q->motions.size()),
-                        FormatSeconds(m[i].mean_seconds), FormatSeconds(m[i].mean_cpu_seconds),
-                        absl::StrFormat("%.1fx", m.back().mean_cpu_seconds / m[i].mean_cpu_seconds)});
+        const std::string name =
+            grid == 0 ? "128 (paper), from endpoints" : absl::StrFormat("%g, as paths", grid);
+        for (std::size_t i = 0; i < m.size(); ++i) {
+          if (m[i].valid != m[0].valid) {
+            notes.push_back(absl::StrFormat("motions (%s): %s finds %d valid, %s %d", name,
+                                            s.backends[i], m[i].valid, s.backends[0],
+                                            m[0].valid));
+          }
+          motions.AddRow(
+              {name, s.backends[i], absl::StrFormat("%d/%d", m[i].valid, q->motions.size()),
+               absl::StrFormat("%.0f", m[i].mean_states), FormatSeconds(m[i].mean_seconds),
+               FormatSeconds(m[i].mean_cpu_seconds),
+               absl::StrFormat("%.1fx", m.back().mean_cpu_seconds / m[i].mean_cpu_seconds)});
+        }
       }
       motion_report = absl::StrFormat(
           "\n## Random straight motions in the cage (%d, between valid states drawn as the "
-          "queries' endpoints; RobotMotionValid from the endpoints, median of %d passes)\n\n%s",
+          "queries' endpoints; RobotMotionValid, median of %d passes)\n\n%s",
           q->motions.size(), s.repeats, motions.ToString());
     }
   }

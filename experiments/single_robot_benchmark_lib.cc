@@ -1,6 +1,7 @@
 #include "experiments/single_robot_benchmark_lib.h"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "absl/strings/str_format.h"
@@ -132,20 +133,49 @@ absl::StatusOr<std::vector<QueryTiming>> TimeRrtConnect(
 absl::StatusOr<MotionTiming> TimeMotions(
     const std::shared_ptr<const Team>& team,
     const std::vector<std::pair<std::vector<float>, std::vector<float>>>& motions,
-    const std::string& backend_name, int repeats) {
+    const std::string& backend_name, int repeats, double states_per_unit) {
   if (repeats < 1) return absl::InvalidArgumentError(absl::StrFormat("%d repeats", repeats));
   if (motions.empty()) return absl::InvalidArgumentError("no motions");
+  if (!(states_per_unit >= 0) || !std::isfinite(states_per_unit)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "states per unit must be 0 (the paper's grid) or positive, got %f", states_per_unit));
+  }
   absl::StatusOr<std::unique_ptr<ValidationBackend>> backend =
       MakeValidationBackend(backend_name, team);
   if (!backend.ok()) return backend.status();
   MotionTiming out;
+  // The coarser grid's paths, built before the clock starts.
+  std::vector<RobotPath> paths;
+  double states = 0;
+  for (const auto& [a, b] : motions) {
+    if (states_per_unit == 0) {
+      states += MotionTimesteps(a, b) + 1;
+      continue;
+    }
+    double d2 = 0;
+    for (std::size_t j = 0; j < a.size(); ++j) d2 += (double(b[j]) - a[j]) * (double(b[j]) - a[j]);
+    const double d = std::sqrt(d2);
+    const int steps = std::max(1, static_cast<int>(std::ceil(states_per_unit * d)));
+    RobotPath p(static_cast<int>(a.size()));
+    std::vector<float> q(a.size());
+    for (int t = 0; t <= steps; ++t) {
+      const float s = static_cast<float>(t) / static_cast<float>(steps);
+      for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + s * (b[j] - a[j]);
+      p.Append(q.data());
+    }
+    states += steps + 1;
+    paths.push_back(std::move(p));
+  }
+  out.mean_states = states / static_cast<double>(motions.size());
   std::vector<double> passes, cpu_passes;
   for (int pass = 0; pass <= repeats; ++pass) {  // pass 0 warms up and counts
     int valid = 0;
     const double cpu_start = ThreadCpuSeconds();
     const Clock::time_point start = Clock::now();
-    for (const auto& [a, b] : motions) {
-      absl::StatusOr<bool> ok = (*backend)->RobotMotionValid(0, a, b);
+    for (std::size_t k = 0; k < motions.size(); ++k) {
+      absl::StatusOr<bool> ok =
+          paths.empty() ? (*backend)->RobotMotionValid(0, motions[k].first, motions[k].second)
+                        : (*backend)->RobotMotionValid(0, paths[k]);
       if (!ok.ok()) return ok.status();
       valid += *ok;
     }

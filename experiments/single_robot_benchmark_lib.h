@@ -73,18 +73,25 @@ absl::StatusOr<std::vector<QueryTiming>> TimeRrtConnect(
 
 struct MotionTiming {
   int valid = 0;              // motions the backend found valid
+  double mean_states = 0;     // states per motion on the grid validated
   double mean_seconds = 0;    // per motion: median over `repeats` passes of the set
   double mean_cpu_seconds = 0;  // the same in thread CPU time
 };
 
 
-// Validates every motion (RobotMotionValid from the endpoints, robot 0),
-// the whole set `repeats` times; the time of a motion is the median pass over
-// the number of motions. Errors as for TimeRrtConnect.
+// Validates every motion (robot 0), the whole set `repeats` times; the time
+// of a motion is the median pass over the number of motions. With
+// states_per_unit = 0, on the paper's 1/128 grid from the endpoints
+// (RobotMotionValid(0, q_a, q_b)). With states_per_unit = r > 0, each motion
+// is discretised beforehand (untimed) into T = max(1, ceil(r |q_b - q_a|))
+// equal steps and validated as a path: the work of a planner that validates
+// at that resolution (VAMP validates at 32 states per unit), for a
+// like-for-like comparison. Errors as for TimeRrtConnect, and
+// kInvalidArgument for a negative or non-finite states_per_unit.
 absl::StatusOr<MotionTiming> TimeMotions(
     const std::shared_ptr<const Team>& team,
     const std::vector<std::pair<std::vector<float>, std::vector<float>>>& motions,
-    const std::string& backend_name, int repeats);
+    const std::string& backend_name, int repeats, double states_per_unit = 0);
 
 }  // namespace vamrmp
 

@@ -1,6 +1,8 @@
 #include "experiments/single_robot_benchmark_lib.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "gtest/gtest.h"
 #include "planners/solution_checker.h"
@@ -94,6 +96,36 @@ TEST(TimeMotionsTest, CountsTheValidMotionsAsTheDiscretisedCheckDoes) {
   EXPECT_GT(v->mean_seconds, 0);
 }
 
+TEST(TimeMotionsTest, ACoarserGridChecksThePathsItNames) {
+  const SingleRobotQueries q = *CageQueries(5, 3, 4);
+  absl::StatusOr<MotionTiming> v = TimeMotions(q.team, q.motions, "vamrmp", 1, 32);
+  ASSERT_TRUE(v.ok()) << v.status();
+  // Reference: the scalar checker state by state on the 32-per-unit grid.
+  std::unique_ptr<ValidationBackend> ss = *MakeValidationBackend("ss", q.team);
+  int valid = 0;
+  double states = 0;
+  for (const auto& [a, b] : q.motions) {
+    double d = 0;
+    for (std::size_t j = 0; j < a.size(); ++j) d += (double(b[j]) - a[j]) * (double(b[j]) - a[j]);
+    const int steps = std::max(1, static_cast<int>(std::ceil(32 * std::sqrt(d))));
+    bool free = true;
+    std::vector<float> s(a.size());
+    for (int t = 0; t <= steps && free; ++t) {
+      const float f = static_cast<float>(t) / static_cast<float>(steps);
+      for (std::size_t j = 0; j < a.size(); ++j) s[j] = a[j] + f * (b[j] - a[j]);
+      free = *ss->StateValid(0, s);
+    }
+    valid += free;
+    states += steps + 1;
+  }
+  EXPECT_EQ(v->valid, valid);
+  EXPECT_DOUBLE_EQ(v->mean_states, states / q.motions.size());
+  // The paper's grid has about 4x the states.
+  absl::StatusOr<MotionTiming> fine = TimeMotions(q.team, q.motions, "vamrmp", 1);
+  ASSERT_TRUE(fine.ok()) << fine.status();
+  EXPECT_GT(fine->mean_states, 3.5 * v->mean_states);
+}
+
 TEST(TimeMotionsTest, RejectsBadInput) {
   const SingleRobotQueries q = *CageQueries(1, 3, 1);
   EXPECT_EQ(TimeMotions(q.team, q.motions, "gpu", 1).status().code(),
@@ -101,6 +133,10 @@ TEST(TimeMotionsTest, RejectsBadInput) {
   EXPECT_EQ(TimeMotions(q.team, q.motions, "vamrmp", 0).status().code(),
             absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(TimeMotions(q.team, {}, "vamrmp", 1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(TimeMotions(q.team, q.motions, "vamrmp", 1, -1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(TimeMotions(q.team, q.motions, "vamrmp", 1, std::nan("")).status().code(),
             absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(TimeRrtConnect(q.problems, {.range = 0}, {}, "vamrmp", 1).status().code(),
             absl::StatusCode::kInvalidArgument);
