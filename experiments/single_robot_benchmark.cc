@@ -27,7 +27,6 @@
 // with the first one's (a seed must give the same path on every sphere
 // backend).
 #include <algorithm>
-#include <cmath>
 #include <iostream>
 #include <map>
 #include <string>
@@ -175,9 +174,8 @@ int Main() {
   const int queries = absl::GetFlag(FLAGS_queries);
   if (queries < 0) return Fail(absl::StrFormat("--queries=%d is negative", queries));
   const double coarse = absl::GetFlag(FLAGS_coarse_motion_resolution);
-  if (!(coarse >= 0) || !std::isfinite(coarse)) {
-    return Fail(absl::StrFormat("--coarse_motion_resolution=%g: want 0 (off) or a positive number",
-                                coarse));
+  if (absl::Status st = CheckStatesPerUnit(coarse); !st.ok()) {
+    return Fail("--coarse_motion_resolution: " + std::string(st.message()));
   }
   if (queries == 0 && absl::GetFlag(FLAGS_families).empty()) {
     return Fail("nothing to run: --queries=0 and no --families");

@@ -130,16 +130,20 @@ absl::StatusOr<std::vector<QueryTiming>> TimeRrtConnect(
   return out;
 }
 
+absl::Status CheckStatesPerUnit(double states_per_unit) {
+  if (states_per_unit >= 0 && states_per_unit <= kMaxStatesPerUnit) return absl::OkStatus();
+  return absl::InvalidArgumentError(
+      absl::StrFormat("states per unit must be 0 (the paper's grid) or in (0, %g], got %g",
+                      kMaxStatesPerUnit, states_per_unit));
+}
+
 absl::StatusOr<MotionTiming> TimeMotions(
     const std::shared_ptr<const Team>& team,
     const std::vector<std::pair<std::vector<float>, std::vector<float>>>& motions,
     const std::string& backend_name, int repeats, double states_per_unit) {
   if (repeats < 1) return absl::InvalidArgumentError(absl::StrFormat("%d repeats", repeats));
   if (motions.empty()) return absl::InvalidArgumentError("no motions");
-  if (!(states_per_unit >= 0) || !std::isfinite(states_per_unit)) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "states per unit must be 0 (the paper's grid) or positive, got %f", states_per_unit));
-  }
+  if (absl::Status st = CheckStatesPerUnit(states_per_unit); !st.ok()) return st;
   absl::StatusOr<std::unique_ptr<ValidationBackend>> backend =
       MakeValidationBackend(backend_name, team);
   if (!backend.ok()) return backend.status();

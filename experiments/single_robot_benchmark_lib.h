@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "planners/planner.h"
 #include "planners/rrt_connect.h"
@@ -71,6 +72,12 @@ absl::StatusOr<std::vector<QueryTiming>> TimeRrtConnect(
     const std::vector<PlanningProblem>& problems, const RrtConnectParams& params,
     const PlannerOptions& options, const std::string& backend_name, int repeats);
 
+// The grids TimeMotions takes: 0 (the paper's) or (0, kMaxStatesPerUnit];
+// kInvalidArgument naming the value otherwise (negative, NaN, infinite or
+// so fine that a motion's states would not fit an int).
+inline constexpr double kMaxStatesPerUnit = 1e4;
+absl::Status CheckStatesPerUnit(double states_per_unit);
+
 struct MotionTiming {
   int valid = 0;              // motions the backend found valid
   double mean_states = 0;     // states per motion on the grid validated
@@ -87,7 +94,7 @@ struct MotionTiming {
 // equal steps and validated as a path: the work of a planner that validates
 // at that resolution (VAMP validates at 32 states per unit), for a
 // like-for-like comparison. Errors as for TimeRrtConnect, and
-// kInvalidArgument for a negative or non-finite states_per_unit.
+// CheckStatesPerUnit's.
 absl::StatusOr<MotionTiming> TimeMotions(
     const std::shared_ptr<const Team>& team,
     const std::vector<std::pair<std::vector<float>, std::vector<float>>>& motions,

@@ -138,6 +138,10 @@ TEST(TimeMotionsTest, RejectsBadInput) {
             absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(TimeMotions(q.team, q.motions, "vamrmp", 1, std::nan("")).status().code(),
             absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(TimeMotions(q.team, q.motions, "vamrmp", 1, 1e12).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(TimeMotions(q.team, q.motions, "vamrmp", 1, HUGE_VAL).status().code(),
+            absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(TimeRrtConnect(q.problems, {.range = 0}, {}, "vamrmp", 1).status().code(),
             absl::StatusCode::kInvalidArgument);
 }
