@@ -7,6 +7,9 @@
 #include "primitives/motion_validation.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "hwy/highway.h"
@@ -143,6 +146,18 @@ class BatchWork {
     if (early_exit && hit.AnyTrue()) return hit;
     hit |= SelfCollisionKernel(*r.layout, s, early_exit);
     return hit;
+  }
+
+  // Lanes where robot i's spheres, grown for a certified window (ctx.grown,
+  // ctx.pair_pad: GrowForWindows), touch an obstacle or each other: a
+  // lane not set is free at every timestep of its window.
+  MB Uncertified(std::size_t i) {
+    const RobotRuntime& r = ctx_.robots[i];
+    const SphereBatch& s = Local(i);
+    MB near = EnvironmentCollisionKernel(ctx_.grown, s, r.env_B, /*early_exit=*/false);
+    if (near.AllTrue()) return near;
+    near |= PaddedSelfCollisionKernel(*r.layout, s, ctx_.pair_pad.data(), /*early_exit=*/false);
+    return near;
   }
 
   MB Pair(std::size_t i, std::size_t j, bool early_exit) {
@@ -320,11 +335,129 @@ bool RobotMotionImpl(MvContext& ctx, std::size_t robot, const RobotPath& path,
   return ValidateRobotBatches(work, robot, path.size(), effort);
 }
 
+// Certified windows. The timesteps of a straight motion are cut into
+// windows of kWindow consecutive ones; each window's middle timestep is
+// checked with every sphere grown by how far it can move within the window
+// (robots/internal/motion_bound.h) and each self pair's spheres kept apart
+// by their relative reach. A window whose grown check is clear is free at
+// all its timesteps, so they are not checked; the others are checked
+// exactly (the middle one at once, on the same spheres; the rest in
+// batches of their own). The windows are raked like timesteps. So the
+// answer is the exact answer on every timestep (the growth has margins far
+// above float rounding), while a motion with room to spare costs about one
+// state in kWindow (README, "Certified windows").
+constexpr std::size_t kWindowHalf = 1;
+constexpr std::size_t kWindow = 2 * kWindowHalf + 1;
+// Shorter motions are raked state by state: a batch or two either way.
+constexpr std::size_t kMinCertifiedStates = 3 * kBatchWidth;
+// Added to every growth (metres of C-space units of a point robot): covers
+// the rounding of the states (~1e-6) and of the FK and the tests (~1e-6).
+constexpr float kGrowthPad = 1e-4f;
+
+// Sets ctx.grown and ctx.pair_pad for windows of robot i's straight motion
+// a -> b over `timesteps`.
+void GrowForWindows(MvContext& ctx, std::size_t i, const float* a, const float* b,
+                    int timesteps) {
+  const RobotLayout& L = *ctx.robots[i].layout;
+  const std::size_t dof = L.dof;
+  // Per joint, how far two timesteps of one window are apart: the ideal
+  // kWindowHalf / T of the motion, plus the rounding of each state.
+  float reach[kMaxRobotDof];
+  const float per_step = static_cast<float>(kWindowHalf) / static_cast<float>(timesteps);
+  for (std::size_t j = 0; j < dof; ++j) {
+    reach[j] = std::abs(b[j] - a[j]) * per_step * 1.0001f + 2e-6f;
+  }
+  auto growth = [&](const float* coef) {
+    float g = 0;
+    for (std::size_t j = 0; j < dof; ++j) g += coef[j] * reach[j];
+    return g * 1.001f + kGrowthPad;
+  };
+  ctx.grown = L;
+  ctx.grown.sphere_radius = ctx.grown_sphere_radius.data();
+  ctx.grown.group_radius = ctx.grown_group_radius.data();
+  for (std::size_t g = 0; g < L.num_groups; ++g) {
+    const float grow = growth(L.group_motion + g * dof);
+    ctx.grown_group_radius[g] = L.group_radius[g] + grow;
+    for (uint32_t k = L.group_begin[g]; k < L.group_begin[g + 1]; ++k) {
+      ctx.grown_sphere_radius[k] = L.sphere_radius[k] + grow;
+    }
+  }
+  for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
+    ctx.pair_pad[p] = growth(L.pair_motion + p * dof);
+  }
+}
+
+// Robot `robot` along its straight motion (set in work) of n_states
+// timesteps, by certified windows (ctx.grown set).
+bool ValidateRobotWindows(BatchWork& work, std::size_t robot, std::size_t n_states,
+                          Effort* effort) {
+  const std::size_t last = n_states - 1;
+  const std::size_t windows = (n_states + kWindow - 1) / kWindow;
+  const std::size_t num_batches = NumBatches(windows);
+  uint64_t executed = 0;
+  BatchTimesteps pending;  // timesteps of uncertified windows to check exactly
+  std::size_t num_pending = 0;
+  auto pending_free = [&]() {
+    for (std::size_t lane = num_pending; lane < kBatchWidth; ++lane) {
+      pending.t[lane] = pending.t[num_pending - 1];
+    }
+    pending.real_lanes = num_pending;
+    executed += num_pending;
+    num_pending = 0;
+    work.Begin(pending);
+    return work.EnvironmentAndSelf(robot, /*early_exit=*/true).NoneTrue();
+  };
+  bool valid = true;
+  for (std::size_t b = 0; b < num_batches && valid; ++b) {
+    const BatchTimesteps w = PackTimesteps(Packing::kRake, b, windows);
+    BatchTimesteps middle = w;
+    for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
+      middle.t[lane] = std::min(w.t[lane] * kWindow + kWindowHalf, last);
+    }
+    work.Begin(middle);
+    executed += middle.real_lanes;
+    // The first batch's middles are checked exactly first: most failing
+    // motions fail there, and the exact check stops at the first hit where
+    // the grown one computes every lane.
+    if (b == 0 && work.EnvironmentAndSelf(robot, /*early_exit=*/true).AnyTrue()) {
+      valid = false;
+      break;
+    }
+    uint64_t open = work.Uncertified(robot).Bits() & ((uint64_t{1} << middle.real_lanes) - 1);
+    if (open == 0) continue;
+    if (b != 0 && work.EnvironmentAndSelf(robot, /*early_exit=*/true).AnyTrue()) {
+      valid = false;
+      break;
+    }
+    for (; open != 0 && valid; open &= open - 1) {
+      const std::size_t lane = static_cast<std::size_t>(__builtin_ctzll(open));
+      const std::size_t first = w.t[lane] * kWindow;
+      const std::size_t end = std::min(first + kWindow, n_states);
+      for (std::size_t t = first; t < end && valid; ++t) {
+        if (t == middle.t[lane]) continue;
+        pending.t[num_pending++] = t;
+        if (num_pending == kBatchWidth) valid = pending_free();
+      }
+    }
+  }
+  if (valid && num_pending > 0) valid = pending_free();
+  if (effort != nullptr) {
+    effort->executed += executed;
+    effort->available += n_states;
+  }
+  return valid;
+}
+
 bool RobotMotionFromEndpointsImpl(MvContext& ctx, std::size_t robot, const float* q_a,
                                   const float* q_b, int timesteps, Effort* effort) {
   BatchWork work(ctx);
   work.SetMotion(robot, q_a, q_b, timesteps);
-  return ValidateRobotBatches(work, robot, static_cast<std::size_t>(timesteps) + 1, effort);
+  const std::size_t n_states = static_cast<std::size_t>(timesteps) + 1;
+  if (n_states >= kMinCertifiedStates && CertifiedWindows()) {
+    GrowForWindows(ctx, robot, q_a, q_b, timesteps);
+    return ValidateRobotWindows(work, robot, n_states, effort);
+  }
+  return ValidateRobotBatches(work, robot, n_states, effort);
 }
 
 // Prioritized MV: `robot`'s segment (its state k at timestep t0 + k) against
@@ -372,6 +505,13 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace vamrmp {
+
+namespace {
+std::atomic<bool> certified_windows{true};
+}  // namespace
+
+void SetCertifiedWindows(bool on) { certified_windows.store(on, std::memory_order_relaxed); }
+bool CertifiedWindows() { return certified_windows.load(std::memory_order_relaxed); }
 
 HWY_EXPORT(MotionValidationImpl);
 HWY_EXPORT(FindFirstConflictImpl);

@@ -16,6 +16,14 @@
 // FK, so a motion that fails early never has its later states computed. The
 // answers are those of a brute-force check of every relation at every
 // timestep, bit for bit, and identical to the "ss" backend's (tested).
+//
+// One robot's straight motion from its endpoints (RobotMotionValid(robot,
+// q_a, q_b), what single-robot planners check) goes by certified windows:
+// one check with the spheres grown by how far they can move within three
+// timesteps stands for all three where there is room, and only the
+// windows near an obstacle or near the robot itself are checked timestep by
+// timestep. The same answers; fewer states checked (the effort says how
+// many).
 #ifndef VAMRMP_PRIMITIVES_MOTION_VALIDATION_H_
 #define VAMRMP_PRIMITIVES_MOTION_VALIDATION_H_
 
@@ -27,6 +35,13 @@
 namespace vamrmp {
 
 std::unique_ptr<ValidationBackend> MakeVamrmpBackend(std::shared_ptr<const Team> team);
+
+// Certified windows on (the default) or off (every timestep checked, as a
+// path), for every vamrmp backend of the process: for A/B benchmarks and
+// tests; the answers are the same either way. Set it before the calls it
+// governs.
+void SetCertifiedWindows(bool on);
+bool CertifiedWindows();
 
 }  // namespace vamrmp
 

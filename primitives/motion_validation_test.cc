@@ -2,11 +2,13 @@
 // of the "vamrmp" and "ss" backends against a brute-force evaluation of
 // every relation at every timestep, on random motions of random teams; a
 // straight motion is also validated from its endpoints, which must give the
-// path form's answer and effort exactly.
+// path form's answer and effort exactly (a single robot's, with certified
+// windows, the answer and at most the effort).
 
 #include "primitives/motion_validation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
 #include <string>
@@ -233,10 +235,52 @@ bool ExpectRobotEndpointFormAgrees(const Team& team, Backends& b, const Endpoint
     EXPECT_TRUE(p.ok() && e.ok()) << what << " " << backend->name();
     EXPECT_EQ(*p, expected) << what << " " << backend->name() << " robot path";
     EXPECT_EQ(*e, expected) << what << " " << backend->name() << " robot endpoints";
-    EXPECT_EQ(from_ends.executed, from_path.executed) << what << " " << backend->name();
     EXPECT_EQ(from_ends.available, from_path.available) << what << " " << backend->name();
+    // Certified windows skip states (and check them in another order).
+    if (backend == b.vamrmp.get() && CertifiedWindows()) {
+      EXPECT_LE(from_ends.executed, from_ends.available) << what;
+    } else {
+      EXPECT_EQ(from_ends.executed, from_path.executed) << what << " " << backend->name();
+    }
   }
   return expected;
+}
+
+// Certified windows (the default) against every timestep checked, on
+// single-robot straight motions of every robot kind, short and long,
+// through the test environment: the same answers as the brute force; and
+// windows are certified (states skipped) on some valid motions.
+TEST(MotionValidationTest, CertifiedWindowsGiveTheExactAnswer) {
+  std::mt19937 rng(11);
+  for (const TeamKind kind : {TeamKind::kPandas, TeamKind::kMobile, TeamKind::kFlying}) {
+    const std::shared_ptr<const Team> team = MakeTeam(kind, 2);
+    auto backend = MakeVamrmpBackend(team);
+    int valid = 0, invalid = 0, skipping = 0;
+    for (int c = 0; c < 3000 / kScale; ++c) {
+      const int robot = c % 2;
+      const RobotModel& m = team->model(robot);
+      const std::vector<float> a = RandomConfig(m, rng);
+      // Lengths from a few timesteps to the whole range.
+      const float scale = std::uniform_real_distribution<float>(-3, 1.5f)(rng);
+      const float step = Step(m) * std::pow(4.0f, scale);
+      const std::vector<float> b = Near(m, a, step, rng);
+      const RobotPath path = (*DiscretiseCompositeMotion({a}, {b}))[0];
+      Effort certified, every;
+      SetCertifiedWindows(false);
+      const bool exact = *backend->RobotMotionValid(robot, a, b, &every);
+      SetCertifiedWindows(true);
+      const bool got = *backend->RobotMotionValid(robot, a, b, &certified);
+      ASSERT_EQ(got, exact) << "case " << c << ", " << path.size() << " timesteps";
+      if (c % 3 == 0) ASSERT_EQ(got, RobotPathFree(*team, robot, path)) << "case " << c;
+      ASSERT_EQ(certified.available, every.available);
+      ASSERT_LE(certified.executed, certified.available);
+      (got ? valid : invalid)++;
+      if (got && certified.executed < every.executed) ++skipping;
+    }
+    EXPECT_GT(valid, 100) << static_cast<int>(kind);
+    EXPECT_GT(invalid, 100) << static_cast<int>(kind);
+    EXPECT_GT(skipping, valid / 4) << static_cast<int>(kind);
+  }
 }
 
 // Single-robot motion validity and the prioritized variant, against the

@@ -35,6 +35,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
+#include <vector>
 
 #include "geometry/collision-inl.h"
 #include "geometry/environment_view.h"
@@ -116,17 +117,17 @@ HWY_INLINE uint64_t NotApartBits(uint32_t begin, uint32_t end, const ApartFn& ap
   return bits;
 }
 
-// The spheres [begin, end) of batch s that some lane has touching the bound
-// of group g of batch o, into idx; returns how many.
+// The spheres [begin, end) of batch s that some lane has within `pad` of
+// the bound of group g of batch o, into idx; returns how many.
 HWY_INLINE uint32_t NearBound(const RobotLayout& Ls, const SphereBatch& s, uint32_t begin,
                               uint32_t end, const RobotLayout& Lo, const SphereBatch& o,
-                              std::size_t g, uint32_t* idx) {
+                              std::size_t g, float pad, uint32_t* idx) {
   const std::size_t og = g * kBatchWidth;
   const FB cx = FB::Load(o.gx() + og), cy = FB::Load(o.gy() + og), cz = FB::Load(o.gz() + og);
   return ListNotApart(begin, end, idx, [&](uint32_t i) {
     const std::size_t os = i * kBatchWidth;
     return Apart(FB::Load(s.x() + os), FB::Load(s.y() + os), FB::Load(s.z() + os), cx, cy, cz,
-                 FB::Broadcast(Ls.sphere_radius[i] + Lo.group_radius[g]));
+                 FB::Broadcast(Ls.sphere_radius[i] + Lo.group_radius[g] + pad));
   });
 }
 
@@ -136,20 +137,32 @@ HWY_INLINE uint32_t NearBound(const RobotLayout& Ls, const SphereBatch& s, uint3
 // the other group's bound in every lane: first the spheres of each group
 // near the other's bound, then only those rows against those columns.
 // early_exit: as SphereSetsOverlap.
+// kPadded: lanes where some pair of them is closer than `pad` (their
+// surfaces less than pad apart), for the certified checks of
+// primitives/motion_validation.cc; without it, pad is 0.
+template <bool kPadded = false>
 HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std::size_t ga,
                                const RobotLayout& Lb, const SphereBatch& b, std::size_t gb,
-                               bool early_exit) {
+                               bool early_exit, float pad = 0.0f) {
   const uint32_t a0 = La.group_begin[ga], a1 = La.group_begin[ga + 1];
   const uint32_t b0 = Lb.group_begin[gb], b1 = Lb.group_begin[gb + 1];
   const uint32_t na = a1 - a0, nb = b1 - b0;
   // Small pairs are tested whole, and so are groups of more than kMaxNear
   // spheres (the index lists below live on the stack).
   constexpr uint32_t kMaxNear = 64;
-  if (na * nb < kFilterMinPairs || na > kMaxNear || nb > kMaxNear) {
-    return SphereSetsOverlap(a.Spheres(La, a0, a1), b.Spheres(Lb, b0, b1), early_exit);
+  if (na > kMaxNear || nb > kMaxNear || (!kPadded && na * nb < kFilterMinPairs)) {
+    if constexpr (kPadded) {  // (only groups of more than kMaxNear: rare, so a heap copy)
+      std::vector<float> grown(La.sphere_radius + a0, La.sphere_radius + a1);
+      for (float& r : grown) r += pad;
+      SphereSetLanes sa = a.Spheres(La, a0, a1);
+      sa.r = grown.data();
+      return SphereSetsOverlap(sa, b.Spheres(Lb, b0, b1), early_exit);
+    } else {
+      return SphereSetsOverlap(a.Spheres(La, a0, a1), b.Spheres(Lb, b0, b1), early_exit);
+    }
   }
   uint32_t rows[kMaxNear], cols[kMaxNear];
-  const uint32_t nr = NearBound(La, a, a0, a1, Lb, b, gb, rows);
+  const uint32_t nr = NearBound(La, a, a0, a1, Lb, b, gb, pad, rows);
   if (nr == 0) return MB::None();
   // Filtering the columns costs nb tests and saves nr per column dropped:
   // with one or two rows left, testing them against every column is cheaper
@@ -158,7 +171,7 @@ HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std:
   if (nr <= 2) {
     for (uint32_t j = b0; j < b1; ++j) cols[nc++] = j;
   } else {
-    nc = NearBound(Lb, b, b0, b1, La, a, ga, cols);
+    nc = NearBound(Lb, b, b0, b1, La, a, ga, pad, cols);
   }
   // The same tests, in the same order, as SphereSetsOverlap on the kept
   // spheres (the others are apart from every sphere of the other group).
@@ -169,7 +182,8 @@ HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std:
     const float ra = La.sphere_radius[rows[r]];
     for (uint32_t c = 0; c < nc; ++c) {
       const std::size_t oj = cols[c] * kBatchWidth;
-      const float rr = ra + Lb.sphere_radius[cols[c]];
+      const float rb = Lb.sphere_radius[cols[c]];
+      const float rr = kPadded ? ra + rb + pad : ra + rb;
       const FB d2 = collision_internal::SquaredNorm3(
           ax - FB::Load(b.x() + oj), ay - FB::Load(b.y() + oj), az - FB::Load(b.z() + oj));
       apart &= d2 > FB::Broadcast(rr * rr);
@@ -181,12 +195,14 @@ HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std:
 
 }  // namespace robots_collision_internal
 
-// Self-collision over the model's group pairs.
-HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, const SphereBatch& s,
-                                                      bool early_exit) {
-  namespace rci = robots_collision_internal;
-  using FB = rci::FB;
-  rci::MB hit = rci::MB::None();
+namespace robots_collision_internal {
+
+// Self-collision over the model's group pairs; kPadded: pair p's spheres
+// closer than pair_pad[p] count as touching.
+template <bool kPadded>
+HWY_INLINE MB SelfCollision(const RobotLayout& L, const SphereBatch& s, bool early_exit,
+                            const float* pair_pad) {
+  MB hit = MB::None();
   const float* gx = s.gx();
   const float* gy = s.gy();
   const float* gz = s.gz();
@@ -199,21 +215,40 @@ HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, cons
   constexpr uint32_t kChunk = 64;  // pairs listed at a time (bits of a word)
   const uint32_t num_pairs = static_cast<uint32_t>(L.num_self_pairs);
   for (uint32_t p0 = 0; p0 < num_pairs; p0 += kChunk) {
-    uint64_t bits = rci::NotApartBits(p0, std::min(num_pairs, p0 + kChunk), [&](uint32_t p) {
+    uint64_t bits = NotApartBits(p0, std::min(num_pairs, p0 + kChunk), [&](uint32_t p) {
       const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
       const std::size_t oa = a * kBatchWidth, ob = b * kBatchWidth;
-      return rci::Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa),
-                        FB::Load(gx + ob), FB::Load(gy + ob), FB::Load(gz + ob),
-                        FB::Broadcast(L.group_radius[a] + L.group_radius[b]));
+      const float rr = L.group_radius[a] + L.group_radius[b];
+      return Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa), FB::Load(gx + ob),
+                   FB::Load(gy + ob), FB::Load(gz + ob),
+                   FB::Broadcast(kPadded ? rr + pair_pad[p] : rr));
     });
     for (; bits != 0; bits &= bits - 1) {
       const uint32_t p = p0 + static_cast<uint32_t>(__builtin_ctzll(bits));
-      hit |= rci::GroupPairOverlap(L, s, L.self_pairs[2 * p], L, s, L.self_pairs[2 * p + 1],
-                                   early_exit);
-      if (rci::Done(hit, early_exit)) return hit;
+      hit |= GroupPairOverlap<kPadded>(L, s, L.self_pairs[2 * p], L, s, L.self_pairs[2 * p + 1],
+                                       early_exit, kPadded ? pair_pad[p] : 0.0f);
+      if (Done(hit, early_exit)) return hit;
     }
   }
   return hit;
+}
+
+}  // namespace robots_collision_internal
+
+// Self-collision over the model's group pairs.
+HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, const SphereBatch& s,
+                                                      bool early_exit) {
+  return robots_collision_internal::SelfCollision<false>(L, s, early_exit, nullptr);
+}
+
+// Lanes where some self pair p's spheres are closer than pair_pad[p] (>= 0;
+// [L.num_self_pairs]): a conservative test for certified windows
+// (primitives/motion_validation.cc), a superset of SelfCollisionKernel's.
+HWY_INLINE MaskBatch<kBatchWidth> PaddedSelfCollisionKernel(const RobotLayout& L,
+                                                            const SphereBatch& s,
+                                                            const float* pair_pad,
+                                                            bool early_exit) {
+  return robots_collision_internal::SelfCollision<true>(L, s, early_exit, pair_pad);
 }
 
 namespace robots_collision_internal {

@@ -19,6 +19,10 @@ namespace {
 uint32_t SelfImpl(const RobotLayout& L, const SphereBatch& s, bool early_exit) {
   return SelfCollisionKernel(L, s, early_exit).Bits();
 }
+uint32_t PaddedSelfImpl(const RobotLayout& L, const SphereBatch& s, const float* pair_pad,
+                        bool early_exit) {
+  return PaddedSelfCollisionKernel(L, s, pair_pad, early_exit).Bits();
+}
 uint32_t EnvironmentImpl(const RobotLayout& L, const SphereBatch& s, const EnvironmentView& env,
                          bool early_exit) {
   return EnvironmentCollisionKernel(L, s, env, early_exit).Bits();
@@ -59,6 +63,7 @@ HWY_AFTER_NAMESPACE();
 namespace vamrmp {
 
 HWY_EXPORT(SelfImpl);
+HWY_EXPORT(PaddedSelfImpl);
 HWY_EXPORT(EnvironmentImpl);
 HWY_EXPORT(RobotRobotImpl);
 HWY_EXPORT(StateImpl);
@@ -68,6 +73,12 @@ uint32_t SelfCollisionMask(const RobotModel& model, const SphereBatch& spheres,
                            bool early_exit) noexcept {
   if (model.layout().num_self_pairs == 0) return 0;
   return HWY_DYNAMIC_DISPATCH(SelfImpl)(model.layout(), spheres, early_exit);
+}
+
+uint32_t PaddedSelfCollisionMask(const RobotModel& model, const SphereBatch& spheres,
+                                 const float* pair_pad, bool early_exit) noexcept {
+  if (model.layout().num_self_pairs == 0) return 0;
+  return HWY_DYNAMIC_DISPATCH(PaddedSelfImpl)(model.layout(), spheres, pair_pad, early_exit);
 }
 
 uint32_t EnvironmentCollisionMask(const RobotModel& model, const SphereBatch& spheres_B,

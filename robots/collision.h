@@ -31,6 +31,13 @@ namespace vamrmp {
 uint32_t SelfCollisionMask(const RobotModel& model, const SphereBatch& spheres,
                            bool early_exit) noexcept;
 
+// Lanes where the spheres of some self pair p are closer than pair_pad[p]
+// ([num_self_pairs], each >= 0; touching at that distance counts): a
+// superset of SelfCollisionMask's, equal to it with pads of 0. For the
+// certified windows of the motion checks (primitives/motion_validation.h).
+uint32_t PaddedSelfCollisionMask(const RobotModel& model, const SphereBatch& spheres,
+                                 const float* pair_pad, bool early_exit) noexcept;
+
 // Spheres in the base frame vs obstacles in the base frame.
 uint32_t EnvironmentCollisionMask(const RobotModel& model, const SphereBatch& spheres_B,
                                   const EnvironmentView& env_B, bool early_exit) noexcept;

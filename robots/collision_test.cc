@@ -133,6 +133,59 @@ void TestArmSelfAndCageMatchReference() {
   }
 }
 
+// The padded self mask: with pads of 0 the brute force's bits; with random
+// pads (0 to 3 cm per pair) a double-precision brute force's, except in
+// lanes where some distance is within 1e-5 m of its padded threshold
+// (rounding decides those); always a superset of the exact mask.
+void TestPaddedSelfMatchesBruteForce() {
+  std::mt19937 rng(23);
+  for (const RobotModel& arm : test_models::Arms()) {
+    const RobotLayout& L = arm.layout();
+    const RobotDescription& d = arm.description();
+    SphereBatch s(arm);
+    std::vector<float> qv(arm.dof() * kW);
+    const std::vector<float> zero(L.num_self_pairs, 0.0f);
+    std::vector<float> pad(L.num_self_pairs);
+    long padded_hits = 0, exact_hits = 0, compared = 0;
+    for (int n = 0; n < kBatches / 4; ++n) {
+      RandomBatch(arm, rng, qv.data());
+      ComputeSpheres(arm, qv.data(), &s);
+      const uint32_t exact = reference::SelfCollisionBruteForce(arm, s);
+      ASSERT_EQ(PaddedSelfCollisionMask(arm, s, zero.data(), false), exact) << arm.name();
+      for (float& p : pad) p = std::uniform_real_distribution<float>(0.0f, 0.03f)(rng);
+      const uint32_t got = PaddedSelfCollisionMask(arm, s, pad.data(), false);
+      ASSERT_EQ(got & exact, exact) << arm.name() << ": not a superset";
+      const uint32_t early = PaddedSelfCollisionMask(arm, s, pad.data(), true);
+      ASSERT_EQ(early != 0, got != 0) << arm.name();
+      ASSERT_EQ(early & ~got, 0u) << arm.name();
+      for (std::size_t lane = 0; lane < kW; ++lane) {
+        bool near = false, ambiguous = false;
+        for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
+          const uint32_t ga = L.self_pairs[2 * p], gb = L.self_pairs[2 * p + 1];
+          for (uint32_t i = d.groups[ga].begin; i < d.groups[ga].end; ++i) {
+            for (uint32_t j = d.groups[gb].begin; j < d.groups[gb].end; ++j) {
+              const Vector3 a = s.sphere(i, lane), b = s.sphere(j, lane);
+              const double dx = double(a.x) - b.x, dy = double(a.y) - b.y, dz = double(a.z) - b.z;
+              const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) -
+                                 (double(d.spheres[i].radius) + d.spheres[j].radius + pad[p]);
+              near |= gap <= 0;
+              ambiguous |= std::abs(gap) < 1e-5;
+            }
+          }
+        }
+        if (ambiguous) continue;
+        ++compared;
+        ASSERT_EQ((got >> lane) & 1u, near ? 1u : 0u) << arm.name() << " lane " << lane;
+        padded_hits += near;
+        exact_hits += (exact >> lane) & 1u;
+      }
+    }
+    // The pads matter: more lanes are near than collide.
+    EXPECT_GT(padded_hits, exact_hits) << arm.name();
+    EXPECT_LT(padded_hits, compared) << arm.name();
+  }
+}
+
 void TestPandaNearTouchingObstacles() {
   const RobotModel panda = PandaModel();
   std::mt19937 rng(22);
@@ -340,6 +393,7 @@ namespace vamrmp {
 namespace {
 HWY_BEFORE_TEST(CollisionTest);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestArmSelfAndCageMatchReference);
+HWY_EXPORT_AND_TEST_P(CollisionTest, TestPaddedSelfMatchesBruteForce);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestPandaNearTouchingObstacles);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestArmPairsMatchReference);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestPointRobotsMatchReference);

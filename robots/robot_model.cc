@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "robots/internal/chain_program.h"
+#include "robots/internal/motion_bound.h"
 #include "simd/width.h"
 
 namespace vamrmp {
@@ -129,6 +130,11 @@ void RobotModel::BuildLayout() {
   layout_.self_pairs = self_pairs_.data();
   layout_.num_box_groups = box_begin_.size() - 1;
   layout_.box_begin = box_begin_.data();
+  robots_internal::MotionBoundCoefficients motion = robots_internal::ComputeMotionBounds(desc_);
+  group_motion_ = std::move(motion.group);
+  pair_motion_ = std::move(motion.pair);
+  layout_.group_motion = group_motion_.data();
+  layout_.pair_motion = pair_motion_.data();
 }
 
 absl::Status RobotModel::Validate(const RobotDescription& d) {

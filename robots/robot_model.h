@@ -151,6 +151,12 @@ struct RobotLayout {
   // [box_begin[k], box_begin[k + 1]).
   std::size_t num_box_groups = 0;
   const uint32_t* box_begin = nullptr;  // [num_box_groups + 1]
+  // How far the spheres can move along a straight motion q -> q + dq (base
+  // frame): group g's by at most sum_j group_motion[g * dof + j] |dq_j|,
+  // self pair p's relative to each other by sum_j pair_motion[p * dof + j]
+  // |dq_j| (robots/internal/motion_bound.h).
+  const float* group_motion = nullptr;  // [num_groups * dof]
+  const float* pair_motion = nullptr;   // [num_self_pairs * dof]
 };
 
 // At most this many joints per model (Validate refuses more): kernels and
@@ -209,6 +215,7 @@ class RobotModel {
   std::shared_ptr<const robots_internal::ChainProgram> chain_;
   std::vector<float> sphere_radius_, group_radius_;
   std::vector<uint32_t> group_begin_, self_pairs_, box_begin_;
+  std::vector<float> group_motion_, pair_motion_;
   RobotLayout layout_;
 };
 

@@ -51,6 +51,11 @@ struct MvContext {
   std::vector<std::size_t> t_offset;
   std::vector<const float*> motion_a, motion_b;
   int motion_timesteps = 0;
+  // Certified windows of one robot's straight motion (motion_validation.cc):
+  // its layout with every sphere and group bound grown by how far it can
+  // move within a window, and each self pair's relative reach.
+  RobotLayout grown;
+  std::vector<float> grown_sphere_radius, grown_group_radius, pair_pad;
 };
 
 // Whether the vamrmp backend pairs the FK of consecutive batches
