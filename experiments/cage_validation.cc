@@ -33,7 +33,8 @@ ABSL_FLAG(std::string, obstacles, "both", "cage cylinders: on, off or both");
 ABSL_FLAG(int, motions, 100, "random motions per setting (the paper: 500)");
 ABSL_FLAG(uint64_t, seed, 1, "seed of the random motions");
 ABSL_FLAG(std::string, methods,
-          "combined-rake,combined-linear,hierarchical-rake,hierarchical-linear,ss,fcl",
+          "combined-rake,combined-linear,hierarchical-rake,hierarchical-linear,"
+          "combined-rake-windows,ss,fcl",
           "methods to run: vamrmp variants, ss and fcl");
 ABSL_FLAG(std::string, modes, "early,exhaustive", "early, exhaustive or both");
 ABSL_FLAG(int, fcl_exhaustive_every, 4,

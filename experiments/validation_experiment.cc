@@ -13,6 +13,7 @@
 #include "io/report_writer.h"
 #include "experiments/scenarios.h"
 #include "primitives/backends.h"
+#include "primitives/motion_validation.h"
 #include "simd/peak.h"
 #include "simd/width.h"
 
@@ -50,7 +51,8 @@ double NominalPairChecks(const Team& team, std::size_t timesteps) {
 
 std::string ValidationMethod::Name() const {
   if (backend != "vamrmp") return backend;
-  return absl::StrFormat("%s-%s", MvOrderName(order), PackingName(packing));
+  return absl::StrFormat("%s-%s%s", MvOrderName(order), PackingName(packing),
+                         windows ? "-windows" : "");
 }
 
 std::vector<ValidationMethod> AllValidationMethods() {
@@ -58,6 +60,7 @@ std::vector<ValidationMethod> AllValidationMethods() {
   for (const MvOrder o : {MvOrder::kCombined, MvOrder::kHierarchical}) {
     for (const Packing p : {Packing::kRake, Packing::kLinear}) m.push_back({"vamrmp", o, p});
   }
+  m.push_back({"vamrmp", MvOrder::kCombined, Packing::kRake, /*windows=*/true});
   m.push_back({"ss"});
   m.push_back({"fcl"});
   return m;
@@ -69,7 +72,7 @@ absl::StatusOr<ValidationMethod> ParseValidationMethod(const std::string& name) 
   }
   return absl::InvalidArgumentError(absl::StrFormat(
       "unknown method '%s' (known: combined-rake, combined-linear, hierarchical-rake, "
-      "hierarchical-linear, ss, fcl)",
+      "hierarchical-linear, combined-rake-windows, ss, fcl)",
       name));
 }
 
@@ -152,6 +155,8 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
             if (!skip) {
               ValidationBackend& backend = *backends.at(m.backend);
               const MvOptions mv{m.order, m.packing, /*check_environment=*/true, early};
+              // Process-wide; every vamrmp run sets it (and it is put back below).
+              SetCertifiedWindows(m.windows);
               const absl::StatusOr<bool> valid_run =
                   backend.MotionValidation(*paths, mv, &run.effort);
               if (!valid_run.ok()) return valid_run.status();
@@ -169,6 +174,7 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
               }
               run.seconds =
                   MedianSeconds([&] { (void)backend.MotionValidation(*paths, mv); }, o.timing);
+              SetCertifiedWindows(true);
             }
             runs.push_back(run);
           }

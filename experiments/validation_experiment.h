@@ -33,12 +33,17 @@ struct ValidationMethod {
   std::string backend;  // "vamrmp", "ss" or "fcl"
   MvOrder order = MvOrder::kCombined;
   Packing packing = Packing::kRake;
-  std::string Name() const;  // "combined-rake", ..., "ss", "fcl"
+  // Certified windows (primitives/motion_validation.h; combined rake only,
+  // and only with early termination: exhaustive runs check every state).
+  // The four variants without them are the paper's Alg. 1.
+  bool windows = false;
+  std::string Name() const;  // "combined-rake", ..., "combined-rake-windows", "ss", "fcl"
 };
 
-// The four vamrmp variants and the two baselines.
+// The four vamrmp variants of Alg. 1, combined rake with certified windows,
+// and the two baselines.
 std::vector<ValidationMethod> AllValidationMethods();
-// Parses "combined-rake", "hierarchical-linear", "ss", "fcl", ...
+// Parses "combined-rake", "hierarchical-linear", "combined-rake-windows", "ss", "fcl", ...
 absl::StatusOr<ValidationMethod> ParseValidationMethod(const std::string& name);
 
 struct ValidationExperimentOptions {

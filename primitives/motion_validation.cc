@@ -128,7 +128,10 @@ class BatchWork {
   // wasted; the mapped ones have ToWorldKernel's bits).
   LazyWorldSpheres World(std::size_t i) {
     const RobotRuntime& r = ctx_.robots[i];
-    LazyWorldSpheres w(r.X_WB, *r.layout, Local(i), r.world, ctx_.world_group_ready[i].data());
+    // With grown bounds the lane bounds hold the grown spheres (bounds are
+    // only culling, so larger ones serve the exact tests as well).
+    const RobotLayout& L = grown_bounds_ ? ctx_.grown[i] : *r.layout;
+    LazyWorldSpheres w(r.X_WB, L, Local(i), r.world, ctx_.world_group_ready[i].data());
     if (!ctx_.world_ready[i]) {
       w.Compute();
       ctx_.world_ready[i] = 1;
@@ -148,16 +151,29 @@ class BatchWork {
     return hit;
   }
 
-  // Lanes where robot i's spheres, grown for a certified window (ctx.grown,
-  // ctx.pair_pad: GrowForWindows), touch an obstacle or each other: a
-  // lane not set is free at every timestep of its window.
+  // Certified windows: from now on World() computes lane bounds for the
+  // grown spheres (ctx.grown, set for every robot the call involves),
+  // starting with the current batch's.
+  void UseGrownBounds() {
+    grown_bounds_ = true;
+    std::fill(ctx_.world_ready.begin(), ctx_.world_ready.end(), 0);
+  }
+
+  // Lanes where robot i's spheres, grown (ctx.grown, ctx.pair_pad), touch
+  // an obstacle or each other; a lane not set is free throughout its window.
   MB Uncertified(std::size_t i) {
     const RobotRuntime& r = ctx_.robots[i];
     const SphereBatch& s = Local(i);
-    MB near = EnvironmentCollisionKernel(ctx_.grown, s, r.env_B, /*early_exit=*/false);
+    MB near = EnvironmentCollisionKernel(ctx_.grown[i], s, r.env_B, /*early_exit=*/false);
     if (near.AllTrue()) return near;
-    near |= PaddedSelfCollisionKernel(*r.layout, s, ctx_.pair_pad.data(), /*early_exit=*/false);
+    near |= PaddedSelfCollisionKernel(*r.layout, s, ctx_.pair_pad[i].data(), /*early_exit=*/false);
     return near;
+  }
+  // The same for robots i < j, both grown.
+  MB UncertifiedPair(std::size_t i, std::size_t j) {
+    LazyWorldSpheres a = World(i);
+    LazyWorldSpheres b = World(j);
+    return RobotRobotCollisionKernel(ctx_.grown[i], a, ctx_.grown[j], b, /*early_exit=*/false);
   }
 
   MB Pair(std::size_t i, std::size_t j, bool early_exit) {
@@ -172,6 +188,7 @@ class BatchWork {
   const bool pair_fk_;
   const BatchTimesteps* bt_ = nullptr;
   const BatchTimesteps* next_ = nullptr;
+  bool grown_bounds_ = false;
 };
 
 // Batches are checked one by one, with the FK of batches 1 and 2, 3 and 4,
@@ -186,6 +203,226 @@ const BatchTimesteps* PairedNext(Packing packing, std::size_t b, std::size_t num
 }
 
 uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
+
+// Certified windows. The timesteps are cut into windows of a few
+// consecutive ones; each window's middle timestep is checked with every
+// sphere grown by how far it can move within the window (the motion bounds
+// of robots/internal/motion_bound.h times the joints' reach there), each
+// self pair kept apart by its spheres' relative reach, and robot pairs by
+// both robots' growth. A window whose grown checks are all clear is free at
+// all its timesteps, so they are not checked; the others are checked
+// exactly (the middles at once, on the same spheres; the rest in batches of
+// their own). The windows are raked like timesteps, and the first batch's
+// middles are checked exactly before anything is grown: most failing
+// motions fail there, and the exact check stops at the first hit where the
+// grown one computes every lane. The growth carries margins far above
+// float rounding, so the answer is the one of checking every timestep; a
+// motion with room to spare costs about one state per window (README,
+// "Certified windows").
+//
+// Half-widths (a window holds 2 h + 1 timesteps), chosen by measurement
+// (README): one robot alone, where obstacles are close and a wider window
+// is certified less often, and a team, whose robot pairs have room to spare
+// more often and cost more per batch.
+constexpr std::size_t kRobotWindowHalf = 1;
+constexpr std::size_t kTeamWindowHalf = 2;
+// Shorter motions are raked state by state: a batch or two either way.
+constexpr std::size_t kMinCertifiedStates = 3 * kBatchWidth;
+// Added to every growth (metres; C-space units of a point robot): covers
+// the rounding of the states (~1e-6) and of the FK and the tests (~1e-6).
+constexpr float kGrowthPad = 1e-4f;
+
+bool UseWindows(std::size_t t_max) { return t_max >= kMinCertifiedStates && CertifiedWindows(); }
+
+void ClearRelations(MvContext& ctx) {
+  ctx.window_env.clear();
+  ctx.window_pairs.clear();
+}
+
+// Per joint of a straight motion a -> b over `timesteps`, how far two
+// timesteps of a window of half-width `half` are apart: half / T of the
+// motion, plus the rounding of each state.
+void ReachFromEndpoints(const float* a, const float* b, std::size_t dof, int timesteps,
+                        std::size_t half, float* reach) {
+  const float per_step = static_cast<float>(half) / static_cast<float>(timesteps);
+  for (std::size_t j = 0; j < dof; ++j) {
+    reach[j] = std::abs(b[j] - a[j]) * per_step * 1.0001f + 2e-6f;
+  }
+}
+
+// The same from robot i's path (its state source in ctx): per joint, the
+// largest difference between a window's middle and its other timesteps,
+// over the batch's windows `w` (middles `middle`, `width` timesteps each,
+// t_max in all), raised into reach[] (so the growth never shrinks within a
+// call). Returns whether any entry rose.
+bool RaiseReachFromPath(const MvContext& ctx, std::size_t i, const BatchTimesteps& w,
+                        const BatchTimesteps& middle, std::size_t width, std::size_t t_max,
+                        float* reach) {
+  const std::size_t dof = static_cast<std::size_t>(ctx.robots[i].dof);
+  const RobotPath& path = *ctx.path[i];
+  const std::size_t off = ctx.t_offset[i];
+  bool rose = false;
+  for (std::size_t lane = 0; lane < middle.real_lanes; ++lane) {
+    const std::size_t first = w.t[lane] * width;
+    const std::size_t end = std::min(first + width, t_max);
+    const float* m = path.StateAt(off + middle.t[lane]);
+    for (std::size_t t = first; t < end; ++t) {
+      const float* q = path.StateAt(off + t);
+      for (std::size_t j = 0; j < dof; ++j) {
+        const float d = std::abs(q[j] - m[j]);
+        if (d > reach[j]) {
+          reach[j] = d;
+          rose = true;
+        }
+      }
+    }
+  }
+  return rose;
+}
+
+// Sets ctx.grown[i] and ctx.pair_pad[i] for windows whose timesteps are at
+// most reach[j] apart in joint j.
+void Grow(MvContext& ctx, std::size_t i, const float* reach) {
+  const RobotLayout& L = *ctx.robots[i].layout;
+  const std::size_t dof = L.dof;
+  auto growth = [&](const float* coef) {
+    float g = 0;
+    for (std::size_t j = 0; j < dof; ++j) g += coef[j] * reach[j];
+    return g * 1.001f + kGrowthPad;
+  };
+  float* sphere_radius = ctx.grown_sphere_radius[i].data();
+  float* group_radius = ctx.grown_group_radius[i].data();
+  for (std::size_t g = 0; g < L.num_groups; ++g) {
+    const float grow = growth(L.group_motion + g * dof);
+    group_radius[g] = L.group_radius[g] + grow;
+    for (uint32_t k = L.group_begin[g]; k < L.group_begin[g + 1]; ++k) {
+      sphere_radius[k] = L.sphere_radius[k] + grow;
+    }
+  }
+  float* pad = ctx.pair_pad[i].data();
+  for (std::size_t p = 0; p < L.num_self_pairs; ++p) pad[p] = growth(L.pair_motion + p * dof);
+}
+
+// Early-terminating validation of t_max timesteps by certified windows:
+// the relations in ctx.window_env (robot vs environment and itself) and
+// ctx.window_pairs (robot pairs), the robots' state sources set in work.
+// Effort: each (timestep, relation) counts once, whether checked grown or
+// exactly.
+bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort* effort) {
+  const std::size_t num_env = ctx.window_env.size();
+  const std::size_t relations = num_env + ctx.window_pairs.size();
+  const std::size_t half = ctx.window_pairs.empty() ? kRobotWindowHalf : kTeamWindowHalf;
+  const std::size_t width = 2 * half + 1;
+  uint64_t executed = 0;
+  auto finish = [&](bool valid) {
+    if (effort != nullptr) {
+      effort->executed += executed;
+      effort->available += t_max * relations;
+    }
+    return valid;
+  };
+  // Exact checks of the batch begun, relation by relation in order (the
+  // first `counted` already counted as effort): true at the first hit.
+  auto hit = [&](std::size_t lanes, std::size_t counted) {
+    for (std::size_t r = 0; r < relations; ++r) {
+      if (r >= counted) executed += lanes;
+      const bool h = r < num_env
+                         ? work.EnvironmentAndSelf(ctx.window_env[r], true).AnyTrue()
+                         : work.Pair(ctx.window_pairs[r - num_env].first,
+                                     ctx.window_pairs[r - num_env].second, true)
+                               .AnyTrue();
+      if (h) return true;
+    }
+    return false;
+  };
+  BatchTimesteps pending;  // timesteps of uncertified windows
+  std::size_t num_pending = 0;
+  auto pending_hit = [&]() {
+    for (std::size_t lane = num_pending; lane < kBatchWidth; ++lane) {
+      pending.t[lane] = pending.t[num_pending - 1];
+    }
+    pending.real_lanes = num_pending;
+    num_pending = 0;
+    work.Begin(pending);
+    return hit(pending.real_lanes, 0);
+  };
+  // Straight motions grow once; paths as their batches need, from their
+  // states (ctx.window_reach holds each path robot's reach so far).
+  bool grown = false, straight = true;
+  auto grow_all = [&]() {
+    ctx.window_robots = ctx.window_env;
+    for (const auto& [i, j] : ctx.window_pairs) {
+      ctx.window_robots.push_back(i);
+      ctx.window_robots.push_back(j);
+    }
+    std::sort(ctx.window_robots.begin(), ctx.window_robots.end());
+    ctx.window_robots.erase(std::unique(ctx.window_robots.begin(), ctx.window_robots.end()),
+                            ctx.window_robots.end());
+    for (const std::size_t i : ctx.window_robots) {
+      float* reach = ctx.window_reach[i].data();
+      if (ctx.motion_a[i] != nullptr) {
+        ReachFromEndpoints(ctx.motion_a[i], ctx.motion_b[i], ctx.robots[i].dof,
+                           ctx.motion_timesteps, half, reach);
+      } else {
+        straight = false;
+        std::fill(ctx.window_reach[i].begin(), ctx.window_reach[i].end(), 0.0f);
+      }
+      Grow(ctx, i, reach);
+    }
+    work.UseGrownBounds();
+    grown = true;
+  };
+  const std::size_t windows = (t_max + width - 1) / width;
+  const std::size_t num_batches = NumBatches(windows);
+  for (std::size_t b = 0; b < num_batches; ++b) {
+    const BatchTimesteps w = PackTimesteps(Packing::kRake, b, windows);
+    BatchTimesteps middle = w;
+    for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
+      middle.t[lane] = std::min(w.t[lane] * width + half, t_max - 1);
+    }
+    work.Begin(middle);
+    const std::size_t lanes = middle.real_lanes;
+    std::size_t counted = 0;  // relations of the middles counted as effort
+    if (b == 0) {
+      if (hit(lanes, 0)) return finish(false);
+      counted = relations;
+    }
+    if (!grown) grow_all();
+    if (!straight) {
+      for (const std::size_t i : ctx.window_robots) {
+        float* reach = ctx.window_reach[i].data();
+        if (ctx.motion_a[i] == nullptr &&
+            RaiseReachFromPath(ctx, i, w, middle, width, t_max, reach)) {
+          Grow(ctx, i, reach);
+        }
+      }
+    }
+    const uint32_t real = (uint32_t{1} << lanes) - 1;
+    uint32_t open = 0;
+    for (std::size_t r = 0; r < relations && open != real; ++r) {
+      if (r >= counted) executed += lanes, ++counted;
+      open |= (r < num_env ? work.Uncertified(ctx.window_env[r])
+                           : work.UncertifiedPair(ctx.window_pairs[r - num_env].first,
+                                                  ctx.window_pairs[r - num_env].second))
+                  .Bits() &
+              real;
+    }
+    if (open == 0) continue;
+    if (b != 0 && hit(lanes, counted)) return finish(false);
+    for (; open != 0; open &= open - 1) {
+      const std::size_t lane = static_cast<std::size_t>(__builtin_ctz(open));
+      const std::size_t first = w.t[lane] * width;
+      const std::size_t end = std::min(first + width, t_max);
+      for (std::size_t t = first; t < end; ++t) {
+        if (t == middle.t[lane]) continue;
+        pending.t[num_pending++] = t;
+        if (num_pending == kBatchWidth && pending_hit()) return finish(false);
+      }
+    }
+  }
+  if (num_pending > 0 && pending_hit()) return finish(false);
+  return finish(true);
+}
 
 // Alg. 1 over t_max timesteps of n robots whose state sources are set.
 bool ValidateBatches(BatchWork& work, std::size_t n, std::size_t t_max, const MvOptions& o,
@@ -244,11 +481,28 @@ bool ValidateBatches(BatchWork& work, std::size_t n, std::size_t t_max, const Mv
   return finish(valid);
 }
 
+// Alg. 1 by certified windows where the options allow it (combined, rake,
+// early-terminating: what the planners ask), else ValidateBatches.
+bool Validate(BatchWork& work, MvContext& ctx, std::size_t t_max, const MvOptions& o,
+              Effort* effort) {
+  const std::size_t n = ctx.robots.size();
+  if (o.order == MvOrder::kCombined && o.packing == Packing::kRake && o.early_termination &&
+      UseWindows(t_max)) {
+    ClearRelations(ctx);
+    for (std::size_t i = 0; i < n && o.check_environment; ++i) ctx.window_env.push_back(i);
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) ctx.window_pairs.emplace_back(i, j);
+    }
+    return ValidateWindows(work, ctx, t_max, effort);
+  }
+  return ValidateBatches(work, n, t_max, o, effort);
+}
+
 bool MotionValidationImpl(MvContext& ctx, const PathSet& paths, const MvOptions& o,
                           Effort* effort) {
   BatchWork work(ctx);
   for (std::size_t i = 0; i < paths.size(); ++i) work.SetPath(i, &paths[i], 0);
-  return ValidateBatches(work, paths.size(), MaxTimesteps(paths), o, effort);
+  return Validate(work, ctx, MaxTimesteps(paths), o, effort);
 }
 
 // q_a, q_b: composite configurations (robot i at the sum of the dofs before it).
@@ -261,7 +515,7 @@ bool MotionValidationFromEndpointsImpl(MvContext& ctx, const float* q_a, const f
     work.SetMotion(i, q_a + offset, q_b + offset, timesteps);
     offset += static_cast<std::size_t>(ctx.robots[i].dof);
   }
-  return ValidateBatches(work, n, static_cast<std::size_t>(timesteps) + 1, o, effort);
+  return Validate(work, ctx, static_cast<std::size_t>(timesteps) + 1, o, effort);
 }
 
 // Alg. 2. Linear packing: batch b holds timesteps bW .. bW + W - 1, and a
@@ -332,132 +586,25 @@ bool RobotMotionImpl(MvContext& ctx, std::size_t robot, const RobotPath& path,
                      Effort* effort) {
   BatchWork work(ctx);
   work.SetPath(robot, &path, 0);
+  if (UseWindows(path.size())) {
+    ClearRelations(ctx);
+    ctx.window_env.push_back(robot);
+    return ValidateWindows(work, ctx, path.size(), effort);
+  }
   return ValidateRobotBatches(work, robot, path.size(), effort);
-}
-
-// Certified windows. The timesteps of a straight motion are cut into
-// windows of kWindow consecutive ones; each window's middle timestep is
-// checked with every sphere grown by how far it can move within the window
-// (robots/internal/motion_bound.h) and each self pair's spheres kept apart
-// by their relative reach. A window whose grown check is clear is free at
-// all its timesteps, so they are not checked; the others are checked
-// exactly (the middle one at once, on the same spheres; the rest in
-// batches of their own). The windows are raked like timesteps. So the
-// answer is the exact answer on every timestep (the growth has margins far
-// above float rounding), while a motion with room to spare costs about one
-// state in kWindow (README, "Certified windows").
-constexpr std::size_t kWindowHalf = 1;
-constexpr std::size_t kWindow = 2 * kWindowHalf + 1;
-// Shorter motions are raked state by state: a batch or two either way.
-constexpr std::size_t kMinCertifiedStates = 3 * kBatchWidth;
-// Added to every growth (metres of C-space units of a point robot): covers
-// the rounding of the states (~1e-6) and of the FK and the tests (~1e-6).
-constexpr float kGrowthPad = 1e-4f;
-
-// Sets ctx.grown and ctx.pair_pad for windows of robot i's straight motion
-// a -> b over `timesteps`.
-void GrowForWindows(MvContext& ctx, std::size_t i, const float* a, const float* b,
-                    int timesteps) {
-  const RobotLayout& L = *ctx.robots[i].layout;
-  const std::size_t dof = L.dof;
-  // Per joint, how far two timesteps of one window are apart: the ideal
-  // kWindowHalf / T of the motion, plus the rounding of each state.
-  float reach[kMaxRobotDof];
-  const float per_step = static_cast<float>(kWindowHalf) / static_cast<float>(timesteps);
-  for (std::size_t j = 0; j < dof; ++j) {
-    reach[j] = std::abs(b[j] - a[j]) * per_step * 1.0001f + 2e-6f;
-  }
-  auto growth = [&](const float* coef) {
-    float g = 0;
-    for (std::size_t j = 0; j < dof; ++j) g += coef[j] * reach[j];
-    return g * 1.001f + kGrowthPad;
-  };
-  ctx.grown = L;
-  ctx.grown.sphere_radius = ctx.grown_sphere_radius.data();
-  ctx.grown.group_radius = ctx.grown_group_radius.data();
-  for (std::size_t g = 0; g < L.num_groups; ++g) {
-    const float grow = growth(L.group_motion + g * dof);
-    ctx.grown_group_radius[g] = L.group_radius[g] + grow;
-    for (uint32_t k = L.group_begin[g]; k < L.group_begin[g + 1]; ++k) {
-      ctx.grown_sphere_radius[k] = L.sphere_radius[k] + grow;
-    }
-  }
-  for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
-    ctx.pair_pad[p] = growth(L.pair_motion + p * dof);
-  }
-}
-
-// Robot `robot` along its straight motion (set in work) of n_states
-// timesteps, by certified windows (ctx.grown set).
-bool ValidateRobotWindows(BatchWork& work, std::size_t robot, std::size_t n_states,
-                          Effort* effort) {
-  const std::size_t last = n_states - 1;
-  const std::size_t windows = (n_states + kWindow - 1) / kWindow;
-  const std::size_t num_batches = NumBatches(windows);
-  uint64_t executed = 0;
-  BatchTimesteps pending;  // timesteps of uncertified windows to check exactly
-  std::size_t num_pending = 0;
-  auto pending_free = [&]() {
-    for (std::size_t lane = num_pending; lane < kBatchWidth; ++lane) {
-      pending.t[lane] = pending.t[num_pending - 1];
-    }
-    pending.real_lanes = num_pending;
-    executed += num_pending;
-    num_pending = 0;
-    work.Begin(pending);
-    return work.EnvironmentAndSelf(robot, /*early_exit=*/true).NoneTrue();
-  };
-  bool valid = true;
-  for (std::size_t b = 0; b < num_batches && valid; ++b) {
-    const BatchTimesteps w = PackTimesteps(Packing::kRake, b, windows);
-    BatchTimesteps middle = w;
-    for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
-      middle.t[lane] = std::min(w.t[lane] * kWindow + kWindowHalf, last);
-    }
-    work.Begin(middle);
-    executed += middle.real_lanes;
-    // The first batch's middles are checked exactly first: most failing
-    // motions fail there, and the exact check stops at the first hit where
-    // the grown one computes every lane.
-    if (b == 0 && work.EnvironmentAndSelf(robot, /*early_exit=*/true).AnyTrue()) {
-      valid = false;
-      break;
-    }
-    uint64_t open = work.Uncertified(robot).Bits() & ((uint64_t{1} << middle.real_lanes) - 1);
-    if (open == 0) continue;
-    if (b != 0 && work.EnvironmentAndSelf(robot, /*early_exit=*/true).AnyTrue()) {
-      valid = false;
-      break;
-    }
-    for (; open != 0 && valid; open &= open - 1) {
-      const std::size_t lane = static_cast<std::size_t>(__builtin_ctzll(open));
-      const std::size_t first = w.t[lane] * kWindow;
-      const std::size_t end = std::min(first + kWindow, n_states);
-      for (std::size_t t = first; t < end && valid; ++t) {
-        if (t == middle.t[lane]) continue;
-        pending.t[num_pending++] = t;
-        if (num_pending == kBatchWidth) valid = pending_free();
-      }
-    }
-  }
-  if (valid && num_pending > 0) valid = pending_free();
-  if (effort != nullptr) {
-    effort->executed += executed;
-    effort->available += n_states;
-  }
-  return valid;
 }
 
 bool RobotMotionFromEndpointsImpl(MvContext& ctx, std::size_t robot, const float* q_a,
                                   const float* q_b, int timesteps, Effort* effort) {
   BatchWork work(ctx);
   work.SetMotion(robot, q_a, q_b, timesteps);
-  const std::size_t n_states = static_cast<std::size_t>(timesteps) + 1;
-  if (n_states >= kMinCertifiedStates && CertifiedWindows()) {
-    GrowForWindows(ctx, robot, q_a, q_b, timesteps);
-    return ValidateRobotWindows(work, robot, n_states, effort);
+  const std::size_t t_max = static_cast<std::size_t>(timesteps) + 1;
+  if (UseWindows(t_max)) {
+    ClearRelations(ctx);
+    ctx.window_env.push_back(robot);
+    return ValidateWindows(work, ctx, t_max, effort);
   }
-  return ValidateRobotBatches(work, robot, n_states, effort);
+  return ValidateRobotBatches(work, robot, t_max, effort);
 }
 
 // Prioritized MV: `robot`'s segment (its state k at timestep t0 + k) against
@@ -469,6 +616,15 @@ bool PrioritizedImpl(MvContext& ctx, std::size_t robot, const RobotPath& segment
   BatchWork work(ctx);
   work.SetPath(robot, &segment, 0);
   for (std::size_t k = 0; k < num_others; ++k) work.SetPath(others[k], others_paths[k], t0);
+  if (UseWindows(t_max)) {
+    ClearRelations(ctx);
+    if (check_environment) ctx.window_env.push_back(robot);
+    for (std::size_t k = 0; k < num_others; ++k) {
+      const std::size_t j = others[k];
+      ctx.window_pairs.emplace_back(std::min(robot, j), std::max(robot, j));
+    }
+    return ValidateWindows(work, ctx, t_max, effort);
+  }
   uint64_t executed = 0;
   bool valid = true;
   const std::size_t num_batches = NumBatches(t_max);

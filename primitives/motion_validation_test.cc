@@ -156,8 +156,16 @@ void ExpectEndpointFormAgrees(ValidationBackend& backend, const Endpoints& ends,
                                << MvOrderName(o.order) << "/" << PackingName(o.packing)
                                << " env=" << o.check_environment
                                << " early=" << o.early_termination;
-  ASSERT_EQ(e.executed, path_effort.executed) << what << " " << backend.name() << " endpoints";
   ASSERT_EQ(e.available, path_effort.available) << what << " " << backend.name() << " endpoints";
+  // Certified windows (vamrmp; combined, rake, early) grow from the
+  // endpoints, the path form from the states: the same answer, not always
+  // the same states skipped.
+  if (backend.name() == "vamrmp" && CertifiedWindows() && o.order == MvOrder::kCombined &&
+      o.packing == Packing::kRake && o.early_termination) {
+    ASSERT_LE(e.executed, e.available) << what << " endpoints";
+  } else {
+    ASSERT_EQ(e.executed, path_effort.executed) << what << " " << backend.name() << " endpoints";
+  }
 }
 
 void ExpectAgreesWithBruteForce(const Team& team, Backends& b, const PathSet& paths,
@@ -279,6 +287,59 @@ TEST(MotionValidationTest, CertifiedWindowsGiveTheExactAnswer) {
     }
     EXPECT_GT(valid, 100) << static_cast<int>(kind);
     EXPECT_GT(invalid, 100) << static_cast<int>(kind);
+    EXPECT_GT(skipping, valid / 4) << static_cast<int>(kind);
+  }
+}
+
+// The same for teams: composite motions (from endpoints and as paths, the
+// path form growing from the states) with robot pairs grown on both sides,
+// and prioritized motions, windows on against off and the brute force.
+TEST(MotionValidationTest, CertifiedWindowsGiveTheExactAnswerForTeams) {
+  std::mt19937 rng(12);
+  for (const auto& [kind, n] : {std::pair{TeamKind::kPandas, 3}, std::pair{TeamKind::kMixed, 4},
+                                std::pair{TeamKind::kMobile, 6}}) {
+    const std::shared_ptr<const Team> team = MakeTeam(kind, n);
+    auto backend = MakeVamrmpBackend(team);
+    int valid = 0, invalid = 0, skipping = 0;
+    for (int c = 0; c < 1500 / kScale; ++c) {
+      Endpoints ends;
+      const PathSet paths = RandomPaths(*team, rng, c % 2, &ends);
+      const bool check_env = c % 3 != 0;
+      const MvOptions o{MvOrder::kCombined, Packing::kRake, check_env, true};
+      Effort every, certified;
+      SetCertifiedWindows(false);
+      const bool exact = *backend->MotionValidation(paths, o, &every);
+      SetCertifiedWindows(true);
+      const bool got = *backend->MotionValidation(paths, o, &certified);
+      ASSERT_EQ(got, exact) << "case " << c << ", " << MaxTimesteps(paths) << " timesteps";
+      if (c % 4 == 0) ASSERT_EQ(got, BruteForce(*team, paths).valid(check_env)) << "case " << c;
+      ASSERT_EQ(certified.available, every.available);
+      ASSERT_LE(certified.executed, certified.available);
+      if (!ends.empty()) {
+        const std::vector<float> a = Endpoints::Concatenated(ends.a);
+        const std::vector<float> b = Endpoints::Concatenated(ends.b);
+        ASSERT_EQ(*backend->MotionValidation(a, b, o), exact) << "case " << c << " endpoints";
+      }
+      // Robot 0 against the others' paths, from a later timestep.
+      std::vector<int> others;
+      std::vector<const RobotPath*> others_paths;
+      for (int j = 1; j < n; ++j) {
+        others.push_back(j);
+        others_paths.push_back(&paths[j]);
+      }
+      SetCertifiedWindows(false);
+      const bool prio_exact =
+          *backend->PrioritizedMotionValid(0, paths[0], c % 7, others, others_paths, check_env);
+      SetCertifiedWindows(true);
+      ASSERT_EQ(*backend->PrioritizedMotionValid(0, paths[0], c % 7, others, others_paths,
+                                                 check_env),
+                prio_exact)
+          << "case " << c << " prioritized";
+      (got ? valid : invalid)++;
+      if (got && certified.executed < every.executed) ++skipping;
+    }
+    EXPECT_GT(valid, 50) << static_cast<int>(kind);
+    EXPECT_GT(invalid, 50) << static_cast<int>(kind);
     EXPECT_GT(skipping, valid / 4) << static_cast<int>(kind);
   }
 }

@@ -30,7 +30,7 @@ bool UsePairedFk() {
 
 MvContext::MvContext(const Team& team) {
   const std::size_t n = team.size();
-  std::size_t max_dof = 0, max_spheres = 0, max_groups = 0, max_pairs = 0;
+  std::size_t max_dof = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const RobotModel& m = team.model(i);
     for (int k = 0; k < 3; ++k) storage.push_back(std::make_unique<SphereBatch>(m));
@@ -38,9 +38,11 @@ MvContext::MvContext(const Team& team) {
                       team.environment_in_base(i).view(), storage[3 * i].get(),
                       storage[3 * i + 1].get(), storage[3 * i + 2].get()});
     max_dof = std::max(max_dof, m.dof());
-    max_spheres = std::max(max_spheres, m.num_spheres());
-    max_groups = std::max(max_groups, m.num_groups());
-    max_pairs = std::max(max_pairs, m.layout().num_self_pairs);
+    grown.push_back(m.layout());
+    grown_sphere_radius.emplace_back(m.num_spheres());
+    grown_group_radius.emplace_back(m.num_groups());
+    pair_pad.emplace_back(m.layout().num_self_pairs);
+    window_reach.emplace_back(m.dof());
     world_group_ready.emplace_back(m.num_groups(), 0);
   }
   q_soa.resize(max_dof * kBatchWidth);
@@ -52,9 +54,13 @@ MvContext::MvContext(const Team& team) {
   t_offset.resize(n);
   motion_a.resize(n);
   motion_b.resize(n);
-  grown_sphere_radius.resize(max_spheres);
-  grown_group_radius.resize(max_groups);
-  pair_pad.resize(max_pairs);
+  for (std::size_t i = 0; i < n; ++i) {
+    grown[i].sphere_radius = grown_sphere_radius[i].data();
+    grown[i].group_radius = grown_group_radius[i].data();
+  }
+  window_env.reserve(n);
+  window_robots.reserve(n * n);  // every robot of env and pairs, before duplicates go
+  window_pairs.reserve(n * (n - 1) / 2);
 }
 
 }  // namespace primitives_internal

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "geometry/environment_view.h"
@@ -51,11 +52,17 @@ struct MvContext {
   std::vector<std::size_t> t_offset;
   std::vector<const float*> motion_a, motion_b;
   int motion_timesteps = 0;
-  // Certified windows of one robot's straight motion (motion_validation.cc):
-  // its layout with every sphere and group bound grown by how far it can
-  // move within a window, and each self pair's relative reach.
-  RobotLayout grown;
-  std::vector<float> grown_sphere_radius, grown_group_radius, pair_pad;
+  // Certified windows (motion_validation.cc), per robot: its layout with
+  // every sphere and group bound grown by how far it can move within a
+  // window, and each self pair's relative reach; the relations a call
+  // checks (robots against the environment and themselves, robot pairs
+  // (lower, higher)) and the robots they involve; how far apart a window's
+  // timesteps are per joint.
+  std::vector<RobotLayout> grown;
+  std::vector<std::vector<float>> grown_sphere_radius, grown_group_radius, pair_pad;
+  std::vector<std::size_t> window_env, window_robots;
+  std::vector<std::pair<std::size_t, std::size_t>> window_pairs;
+  std::vector<std::vector<float>> window_reach;  // per robot and joint
 };
 
 // Whether the vamrmp backend pairs the FK of consecutive batches
