@@ -237,6 +237,7 @@ bool UseWindows(std::size_t t_max) { return t_max >= kMinCertifiedStates && Cert
 void ClearRelations(MvContext& ctx) {
   ctx.window_env.clear();
   ctx.window_pairs.clear();
+  ctx.window_relations = MvContext::kWindowRelationsOther;
 }
 
 // Per joint of a straight motion a -> b over `timesteps`, how far two
@@ -488,10 +489,16 @@ bool Validate(BatchWork& work, MvContext& ctx, std::size_t t_max, const MvOption
   const std::size_t n = ctx.robots.size();
   if (o.order == MvOrder::kCombined && o.packing == Packing::kRake && o.early_termination &&
       UseWindows(t_max)) {
-    ClearRelations(ctx);
-    for (std::size_t i = 0; i < n && o.check_environment; ++i) ctx.window_env.push_back(i);
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-      for (std::size_t j = i + 1; j < n; ++j) ctx.window_pairs.emplace_back(i, j);
+    // The whole team's relations, listed once for the calls that follow.
+    const auto wanted = o.check_environment ? MvContext::kWindowRelationsTeam
+                                            : MvContext::kWindowRelationsTeamPairs;
+    if (ctx.window_relations != wanted) {
+      ClearRelations(ctx);
+      for (std::size_t i = 0; i < n && o.check_environment; ++i) ctx.window_env.push_back(i);
+      for (std::size_t i = 0; i + 1 < n; ++i) {
+        for (std::size_t j = i + 1; j < n; ++j) ctx.window_pairs.emplace_back(i, j);
+      }
+      ctx.window_relations = wanted;
     }
     return ValidateWindows(work, ctx, t_max, effort);
   }

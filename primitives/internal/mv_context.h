@@ -62,6 +62,10 @@ struct MvContext {
   std::vector<std::vector<float>> grown_sphere_radius, grown_group_radius, pair_pad;
   std::vector<std::size_t> window_env, window_robots;
   std::vector<std::pair<std::size_t, std::size_t>> window_pairs;
+  // What window_env and window_pairs hold: a team call's relations are kept
+  // for the next team call (most calls are), others are listed per call.
+  enum WindowRelations { kWindowRelationsOther, kWindowRelationsTeam, kWindowRelationsTeamPairs };
+  WindowRelations window_relations = kWindowRelationsOther;
   std::vector<std::vector<float>> window_reach;  // per robot and joint
 };
 
