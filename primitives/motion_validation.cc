@@ -225,7 +225,7 @@ uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
 // is certified less often, and a team, whose robot pairs have room to spare
 // more often and cost more per batch.
 constexpr std::size_t kRobotWindowHalf = 1;
-constexpr std::size_t kTeamWindowHalf = 2;
+constexpr std::size_t kTeamWindowHalf = 3;
 // Shorter motions are raked state by state: a batch or two either way.
 constexpr std::size_t kMinCertifiedStates = 3 * kBatchWidth;
 // Added to every growth (metres; C-space units of a point robot): covers
@@ -262,22 +262,20 @@ bool RaiseReachFromPath(const MvContext& ctx, std::size_t i, const BatchTimestep
   const std::size_t dof = static_cast<std::size_t>(ctx.robots[i].dof);
   const RobotPath& path = *ctx.path[i];
   const std::size_t off = ctx.t_offset[i];
-  bool rose = false;
+  float before[kMaxRobotDof];
+  std::copy(reach, reach + dof, before);
   for (std::size_t lane = 0; lane < middle.real_lanes; ++lane) {
     const std::size_t first = w.t[lane] * width;
     const std::size_t end = std::min(first + width, t_max);
     const float* m = path.StateAt(off + middle.t[lane]);
     for (std::size_t t = first; t < end; ++t) {
       const float* q = path.StateAt(off + t);
-      for (std::size_t j = 0; j < dof; ++j) {
-        const float d = std::abs(q[j] - m[j]);
-        if (d > reach[j]) {
-          reach[j] = d;
-          rose = true;
-        }
-      }
+      // No branch per entry: whether it rose is asked once, below.
+      for (std::size_t j = 0; j < dof; ++j) reach[j] = std::max(reach[j], std::abs(q[j] - m[j]));
     }
   }
+  bool rose = false;
+  for (std::size_t j = 0; j < dof; ++j) rose |= reach[j] > before[j];
   return rose;
 }
 

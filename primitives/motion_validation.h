@@ -17,13 +17,14 @@
 // answers are those of a brute-force check of every relation at every
 // timestep, bit for bit, and identical to the "ss" backend's (tested).
 //
-// One robot's straight motion from its endpoints (RobotMotionValid(robot,
-// q_a, q_b), what single-robot planners check) goes by certified windows:
-// one check with the spheres grown by how far they can move within three
-// timesteps stands for all three where there is room, and only the
-// windows near an obstacle or near the robot itself are checked timestep by
-// timestep. The same answers; fewer states checked (the effort says how
-// many).
+// Certified windows: early-terminating combined rake MV (what planners ask,
+// of paths and from endpoints), the prioritized MV and one robot's motion
+// (RobotMotionValid) check a window of timesteps (3 for one robot, 7 for a
+// team) by one check of its middle with the spheres grown by how far they
+// can move within it, where that check is clear, and timestep by timestep
+// only near an obstacle, the robot itself or another robot. The same
+// answers; fewer states checked (the effort says how many). FFC and the
+// other variants check every timestep, as Alg. 1 and 2 do.
 #ifndef VAMRMP_PRIMITIVES_MOTION_VALIDATION_H_
 #define VAMRMP_PRIMITIVES_MOTION_VALIDATION_H_
 
