@@ -211,8 +211,8 @@ uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
 // self pair kept apart by its spheres' relative reach, and robot pairs by
 // both robots' growth. A window whose grown checks are all clear is free at
 // all its timesteps, so they are not checked; the others are checked
-// exactly (the middles at once, on the same spheres; the rest in batches of
-// their own). The windows are raked like timesteps, and the first batch's
+// exactly for the relations their grown checks left open (the middles at
+// once, on the same spheres; the rest in batches of their own). The windows are raked like timesteps, and the first batch's
 // middles are checked exactly before anything is grown: most failing
 // motions fail there, and the exact check stops at the first hit where the
 // grown one computes every lane. The growth carries margins far above
@@ -225,7 +225,8 @@ uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
 // is certified less often, and a team, whose robot pairs have room to spare
 // more often and cost more per batch.
 constexpr std::size_t kRobotWindowHalf = 1;
-constexpr std::size_t kTeamWindowHalf = 3;
+constexpr std::size_t kTeamWindowHalf = 4;
+constexpr std::size_t kMaxWindow = 2 * std::max(kRobotWindowHalf, kTeamWindowHalf) + 1;
 // Shorter motions are raked state by state: a batch or two either way.
 constexpr std::size_t kMinCertifiedStates = 3 * kBatchWidth;
 // Added to every growth (metres; C-space units of a point robot): covers
@@ -235,9 +236,8 @@ constexpr float kGrowthPad = 1e-4f;
 bool UseWindows(std::size_t t_max) { return t_max >= kMinCertifiedStates && CertifiedWindows(); }
 
 void ClearRelations(MvContext& ctx) {
-  ctx.window_env.clear();
-  ctx.window_pairs.clear();
-  ctx.window_relations = MvContext::kWindowRelationsOther;
+  ctx.window_relations.clear();
+  ctx.window_relations_of = MvContext::kWindowOther;
 }
 
 // Per joint of a straight motion a -> b over `timesteps`, how far two
@@ -262,20 +262,31 @@ bool RaiseReachFromPath(const MvContext& ctx, std::size_t i, const BatchTimestep
   const std::size_t dof = static_cast<std::size_t>(ctx.robots[i].dof);
   const RobotPath& path = *ctx.path[i];
   const std::size_t off = ctx.t_offset[i];
-  float before[kMaxRobotDof];
-  std::copy(reach, reach + dof, before);
+  // The window states' pointers first, then joint by joint with the
+  // maximum in a register (through reach[] in memory, every step waited for
+  // the previous one's store).
+  const float* q[kMaxWindow * kBatchWidth];
+  const float* m[kBatchWidth];
+  std::size_t count[kBatchWidth];
+  std::size_t n = 0;
   for (std::size_t lane = 0; lane < middle.real_lanes; ++lane) {
     const std::size_t first = w.t[lane] * width;
     const std::size_t end = std::min(first + width, t_max);
-    const float* m = path.StateAt(off + middle.t[lane]);
-    for (std::size_t t = first; t < end; ++t) {
-      const float* q = path.StateAt(off + t);
-      // No branch per entry: whether it rose is asked once, below.
-      for (std::size_t j = 0; j < dof; ++j) reach[j] = std::max(reach[j], std::abs(q[j] - m[j]));
-    }
+    count[lane] = end - first;
+    m[lane] = path.StateAt(off + middle.t[lane]);
+    for (std::size_t t = first; t < end; ++t) q[n++] = path.StateAt(off + t);
   }
   bool rose = false;
-  for (std::size_t j = 0; j < dof; ++j) rose |= reach[j] > before[j];
+  for (std::size_t j = 0; j < dof; ++j) {
+    float r = reach[j];
+    std::size_t k = 0;
+    for (std::size_t lane = 0; lane < middle.real_lanes; ++lane) {
+      const float mj = m[lane][j];
+      for (std::size_t c = 0; c < count[lane]; ++c) r = std::max(r, std::abs(q[k++][j] - mj));
+    }
+    rose |= r > reach[j];
+    reach[j] = r;
+  }
   return rose;
 }
 
@@ -303,14 +314,15 @@ void Grow(MvContext& ctx, std::size_t i, const float* reach) {
 }
 
 // Early-terminating validation of t_max timesteps by certified windows:
-// the relations in ctx.window_env (robot vs environment and itself) and
-// ctx.window_pairs (robot pairs), the robots' state sources set in work.
-// Effort: each (timestep, relation) counts once, whether checked grown or
-// exactly.
+// the relations in ctx.window_relations, in their order; the robots' state
+// sources set in work. Effort: each (timestep, relation) counts once,
+// whether checked grown or exactly.
 bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort* effort) {
-  const std::size_t num_env = ctx.window_env.size();
-  const std::size_t relations = num_env + ctx.window_pairs.size();
-  const std::size_t half = ctx.window_pairs.empty() ? kRobotWindowHalf : kTeamWindowHalf;
+  const std::vector<std::pair<std::size_t, std::size_t>>& rel = ctx.window_relations;
+  const std::size_t relations = rel.size();
+  bool team = false;
+  for (const auto& [i, j] : rel) team |= i != j;
+  const std::size_t half = team ? kTeamWindowHalf : kRobotWindowHalf;
   const std::size_t width = 2 * half + 1;
   uint64_t executed = 0;
   auto finish = [&](bool valid) {
@@ -320,22 +332,33 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
     }
     return valid;
   };
-  // Exact checks of the batch begun, relation by relation in order (the
-  // first `counted` already counted as effort): true at the first hit.
-  auto hit = [&](std::size_t lanes, std::size_t counted) {
+  // Per relation: the lanes of the current middles its grown check left
+  // open, and whether the pending batch must check it.
+  std::vector<uint32_t>& rel_open = ctx.window_open;
+  std::vector<uint8_t>& need = ctx.window_need;
+  rel_open.assign(relations, 0);
+  need.assign(relations, 0);
+  // Exact checks of the batch begun, relation by relation in order, of the
+  // relations `wanted` says (those from `counted` on are counted as
+  // effort): true at the first hit.
+  auto hit = [&](std::size_t lanes, std::size_t counted, auto wanted) {
     for (std::size_t r = 0; r < relations; ++r) {
+      if (!wanted(r)) continue;
       if (r >= counted) executed += lanes;
-      const bool h = r < num_env
-                         ? work.EnvironmentAndSelf(ctx.window_env[r], true).AnyTrue()
-                         : work.Pair(ctx.window_pairs[r - num_env].first,
-                                     ctx.window_pairs[r - num_env].second, true)
-                               .AnyTrue();
-      if (h) return true;
+      const auto [i, j] = rel[r];
+      if ((i == j ? work.EnvironmentAndSelf(i, true) : work.Pair(i, j, true)).AnyTrue()) {
+        return true;
+      }
     }
     return false;
   };
+  auto every = [](std::size_t) { return true; };
   BatchTimesteps pending;  // timesteps of uncertified windows
   std::size_t num_pending = 0;
+  // The pending batch also checks the relations lane `lane`'s window left open.
+  auto add_need = [&](std::size_t lane) {
+    for (std::size_t r = 0; r < relations; ++r) need[r] |= (rel_open[r] >> lane) & 1u;
+  };
   auto pending_hit = [&]() {
     for (std::size_t lane = num_pending; lane < kBatchWidth; ++lane) {
       pending.t[lane] = pending.t[num_pending - 1];
@@ -343,14 +366,16 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
     pending.real_lanes = num_pending;
     num_pending = 0;
     work.Begin(pending);
-    return hit(pending.real_lanes, 0);
+    const bool h = hit(pending.real_lanes, 0, [&](std::size_t r) { return need[r] != 0; });
+    std::fill(need.begin(), need.end(), 0);
+    return h;
   };
   // Straight motions grow once; paths as their batches need, from their
   // states (ctx.window_reach holds each path robot's reach so far).
   bool grown = false, straight = true;
   auto grow_all = [&]() {
-    ctx.window_robots = ctx.window_env;
-    for (const auto& [i, j] : ctx.window_pairs) {
+    ctx.window_robots.clear();
+    for (const auto& [i, j] : rel) {
       ctx.window_robots.push_back(i);
       ctx.window_robots.push_back(j);
     }
@@ -383,7 +408,7 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
     const std::size_t lanes = middle.real_lanes;
     std::size_t counted = 0;  // relations of the middles counted as effort
     if (b == 0) {
-      if (hit(lanes, 0)) return finish(false);
+      if (hit(lanes, 0, every)) return finish(false);
       counted = relations;
     }
     if (!grown) grow_all();
@@ -398,24 +423,32 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
     }
     const uint32_t real = (uint32_t{1} << lanes) - 1;
     uint32_t open = 0;
-    for (std::size_t r = 0; r < relations && open != real; ++r) {
+    std::size_t r = 0;
+    for (; r < relations && open != real; ++r) {
       if (r >= counted) executed += lanes, ++counted;
-      open |= (r < num_env ? work.Uncertified(ctx.window_env[r])
-                           : work.UncertifiedPair(ctx.window_pairs[r - num_env].first,
-                                                  ctx.window_pairs[r - num_env].second))
-                  .Bits() &
-              real;
+      const auto [i, j] = rel[r];
+      rel_open[r] = (i == j ? work.Uncertified(i) : work.UncertifiedPair(i, j)).Bits() & real;
+      open |= rel_open[r];
     }
+    for (; r < relations; ++r) rel_open[r] = real;  // every lane open already: not grown
     if (open == 0) continue;
-    if (b != 0 && hit(lanes, counted)) return finish(false);
+    // Only what a grown check left open needs an exact one: the middles
+    // (b = 0: done above) and the other timesteps of the open windows.
+    if (b != 0 && hit(lanes, counted, [&](std::size_t q) { return rel_open[q] != 0; })) {
+      return finish(false);
+    }
     for (; open != 0; open &= open - 1) {
       const std::size_t lane = static_cast<std::size_t>(__builtin_ctz(open));
       const std::size_t first = w.t[lane] * width;
       const std::size_t end = std::min(first + width, t_max);
+      add_need(lane);
       for (std::size_t t = first; t < end; ++t) {
         if (t == middle.t[lane]) continue;
         pending.t[num_pending++] = t;
-        if (num_pending == kBatchWidth && pending_hit()) return finish(false);
+        if (num_pending == kBatchWidth) {
+          if (pending_hit()) return finish(false);
+          add_need(lane);  // the window's remaining timesteps
+        }
       }
     }
   }
@@ -487,16 +520,20 @@ bool Validate(BatchWork& work, MvContext& ctx, std::size_t t_max, const MvOption
   const std::size_t n = ctx.robots.size();
   if (o.order == MvOrder::kCombined && o.packing == Packing::kRake && o.early_termination &&
       UseWindows(t_max)) {
-    // The whole team's relations, listed once for the calls that follow.
-    const auto wanted = o.check_environment ? MvContext::kWindowRelationsTeam
-                                            : MvContext::kWindowRelationsTeamPairs;
-    if (ctx.window_relations != wanted) {
+    // The whole team's relations, listed once for the calls that follow,
+    // robot by robot: robot j against the environment, then against each
+    // robot before it. So a failing first batch stops after the FK of the
+    // robots it reached (Alg. 1 would compute every robot's FK and
+    // environment check first; in a crowded team a pair of the first robots
+    // usually collides).
+    const auto wanted = o.check_environment ? MvContext::kWindowTeam : MvContext::kWindowTeamPairs;
+    if (ctx.window_relations_of != wanted) {
       ClearRelations(ctx);
-      for (std::size_t i = 0; i < n && o.check_environment; ++i) ctx.window_env.push_back(i);
-      for (std::size_t i = 0; i + 1 < n; ++i) {
-        for (std::size_t j = i + 1; j < n; ++j) ctx.window_pairs.emplace_back(i, j);
+      for (std::size_t j = 0; j < n; ++j) {
+        if (o.check_environment) ctx.window_relations.emplace_back(j, j);
+        for (std::size_t i = 0; i < j; ++i) ctx.window_relations.emplace_back(i, j);
       }
-      ctx.window_relations = wanted;
+      ctx.window_relations_of = wanted;
     }
     return ValidateWindows(work, ctx, t_max, effort);
   }
@@ -593,7 +630,7 @@ bool RobotMotionImpl(MvContext& ctx, std::size_t robot, const RobotPath& path,
   work.SetPath(robot, &path, 0);
   if (UseWindows(path.size())) {
     ClearRelations(ctx);
-    ctx.window_env.push_back(robot);
+    ctx.window_relations.emplace_back(robot, robot);
     return ValidateWindows(work, ctx, path.size(), effort);
   }
   return ValidateRobotBatches(work, robot, path.size(), effort);
@@ -606,7 +643,7 @@ bool RobotMotionFromEndpointsImpl(MvContext& ctx, std::size_t robot, const float
   const std::size_t t_max = static_cast<std::size_t>(timesteps) + 1;
   if (UseWindows(t_max)) {
     ClearRelations(ctx);
-    ctx.window_env.push_back(robot);
+    ctx.window_relations.emplace_back(robot, robot);
     return ValidateWindows(work, ctx, t_max, effort);
   }
   return ValidateRobotBatches(work, robot, t_max, effort);
@@ -623,10 +660,10 @@ bool PrioritizedImpl(MvContext& ctx, std::size_t robot, const RobotPath& segment
   for (std::size_t k = 0; k < num_others; ++k) work.SetPath(others[k], others_paths[k], t0);
   if (UseWindows(t_max)) {
     ClearRelations(ctx);
-    if (check_environment) ctx.window_env.push_back(robot);
+    if (check_environment) ctx.window_relations.emplace_back(robot, robot);
     for (std::size_t k = 0; k < num_others; ++k) {
       const std::size_t j = others[k];
-      ctx.window_pairs.emplace_back(std::min(robot, j), std::max(robot, j));
+      ctx.window_relations.emplace_back(std::min(robot, j), std::max(robot, j));
     }
     return ValidateWindows(work, ctx, t_max, effort);
   }

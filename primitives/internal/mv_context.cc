@@ -58,9 +58,10 @@ MvContext::MvContext(const Team& team) {
     grown[i].sphere_radius = grown_sphere_radius[i].data();
     grown[i].group_radius = grown_group_radius[i].data();
   }
-  window_env.reserve(n);
+  window_relations.reserve(n + n * (n - 1) / 2);
+  window_open.reserve(n + n * (n - 1) / 2);
+  window_need.reserve(n + n * (n - 1) / 2);
   window_robots.reserve(n * n);  // every robot of env and pairs, before duplicates go
-  window_pairs.reserve(n * (n - 1) / 2);
 }
 
 }  // namespace primitives_internal

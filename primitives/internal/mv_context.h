@@ -54,18 +54,21 @@ struct MvContext {
   int motion_timesteps = 0;
   // Certified windows (motion_validation.cc), per robot: its layout with
   // every sphere and group bound grown by how far it can move within a
-  // window, and each self pair's relative reach; the relations a call
-  // checks (robots against the environment and themselves, robot pairs
-  // (lower, higher)) and the robots they involve; how far apart a window's
-  // timesteps are per joint.
+  // window, and each self pair's relative reach. The relations a call
+  // checks, in the order it checks them: {i, i} is robot i against the
+  // environment and itself, {i, j} (i < j) a robot pair; the robots they
+  // involve; how far apart a window's timesteps are per robot and joint.
   std::vector<RobotLayout> grown;
   std::vector<std::vector<float>> grown_sphere_radius, grown_group_radius, pair_pad;
-  std::vector<std::size_t> window_env, window_robots;
-  std::vector<std::pair<std::size_t, std::size_t>> window_pairs;
-  // What window_env and window_pairs hold: a team call's relations are kept
-  // for the next team call (most calls are), others are listed per call.
-  enum WindowRelations { kWindowRelationsOther, kWindowRelationsTeam, kWindowRelationsTeamPairs };
-  WindowRelations window_relations = kWindowRelationsOther;
+  std::vector<std::pair<std::size_t, std::size_t>> window_relations;
+  std::vector<std::size_t> window_robots;
+  // Per relation: lanes its grown check left open; the pending batch checks it.
+  std::vector<uint32_t> window_open;
+  std::vector<uint8_t> window_need;
+  // What window_relations holds: a team call's are kept for the next team
+  // call (most calls are), others are listed per call.
+  enum WindowRelationsOf { kWindowOther, kWindowTeam, kWindowTeamPairs };
+  WindowRelationsOf window_relations_of = kWindowOther;
   std::vector<std::vector<float>> window_reach;  // per robot and joint
 };
 
