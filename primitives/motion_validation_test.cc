@@ -279,7 +279,9 @@ TEST(MotionValidationTest, CertifiedWindowsGiveTheExactAnswer) {
       SetCertifiedWindows(true);
       const bool got = *backend->RobotMotionValid(robot, a, b, &certified);
       ASSERT_EQ(got, exact) << "case " << c << ", " << path.size() << " timesteps";
-      if (c % 3 == 0) ASSERT_EQ(got, RobotPathFree(*team, robot, path)) << "case " << c;
+      if (c % 3 == 0) {
+        ASSERT_EQ(got, RobotPathFree(*team, robot, path)) << "case " << c;
+      }
       ASSERT_EQ(certified.available, every.available);
       ASSERT_LE(certified.executed, certified.available);
       (got ? valid : invalid)++;
@@ -312,7 +314,9 @@ TEST(MotionValidationTest, CertifiedWindowsGiveTheExactAnswerForTeams) {
       SetCertifiedWindows(true);
       const bool got = *backend->MotionValidation(paths, o, &certified);
       ASSERT_EQ(got, exact) << "case " << c << ", " << MaxTimesteps(paths) << " timesteps";
-      if (c % 4 == 0) ASSERT_EQ(got, BruteForce(*team, paths).valid(check_env)) << "case " << c;
+      if (c % 4 == 0) {
+        ASSERT_EQ(got, BruteForce(*team, paths).valid(check_env)) << "case " << c;
+      }
       ASSERT_EQ(certified.available, every.available);
       ASSERT_LE(certified.executed, certified.available);
       if (!ends.empty()) {

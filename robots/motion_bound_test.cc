@@ -61,7 +61,9 @@ void CheckModel(const RobotModel& m) {
   const RobotDescription& d = m.description();
   const std::size_t dof = m.dof();
   ASSERT_NE(L.group_motion, nullptr);
-  if (L.num_self_pairs > 0) ASSERT_NE(L.pair_motion, nullptr);
+  if (L.num_self_pairs > 0) {
+    ASSERT_NE(L.pair_motion, nullptr);
+  }
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   // The largest ratio of a displacement to its bound, per group and pair.
@@ -117,7 +119,9 @@ void CheckModel(const RobotModel& m) {
   for (std::size_t g = 0; g < L.num_groups; ++g) {
     double sum = 0;
     for (std::size_t j = 0; j < dof; ++j) sum += L.group_motion[g * dof + j];
-    if (sum > 0) EXPECT_GT(group_ratio[g], 0.15) << "group " << g;
+    if (sum > 0) {
+      EXPECT_GT(group_ratio[g], 0.15) << "group " << g;
+    }
   }
   for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
     EXPECT_GT(pair_ratio[p], 0.1) << "pair " << p;
