@@ -65,8 +65,8 @@ ABSL_FLAG(double, coarse_motion_resolution, 32,
           "and validated as paths: the work of a planner validating at that resolution (VAMP: "
           "32; ours: the paper's 128); 0: off");
 ABSL_FLAG(bool, certified_windows, true,
-          "vamrmp: single-robot straight motions by certified windows (false: every timestep "
-          "checked; the same answers)");
+          "vamrmp: validate by certified windows (primitives/motion_validation.h; false: every "
+          "timestep checked, the paper's Alg. 1; the same answers)");
 ABSL_FLAG(std::string, families, "", "MotionBenchMaker family folders, comma-separated");
 ABSL_FLAG(int, max_problems, 0, "the first N problems of each family (0: all)");
 

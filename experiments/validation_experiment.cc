@@ -20,6 +20,22 @@
 namespace vamrmp {
 namespace {
 
+// The process-wide certified-windows switch (primitives/motion_validation.h)
+// for one method's runs, put back as it was when they end (an error return
+// included).
+class ScopedCertifiedWindows {
+ public:
+  explicit ScopedCertifiedWindows(bool on) : before_(CertifiedWindows()) {
+    SetCertifiedWindows(on);
+  }
+  ~ScopedCertifiedWindows() { SetCertifiedWindows(before_); }
+  ScopedCertifiedWindows(const ScopedCertifiedWindows&) = delete;
+  ScopedCertifiedWindows& operator=(const ScopedCertifiedWindows&) = delete;
+
+ private:
+  const bool before_;
+};
+
 // A 64-bit mix (SplitMix64's finaliser) so that every (setting, motion) gets
 // an independent, reproducible seed.
 uint64_t Mix(uint64_t x) {
@@ -155,8 +171,7 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
             if (!skip) {
               ValidationBackend& backend = *backends.at(m.backend);
               const MvOptions mv{m.order, m.packing, /*check_environment=*/true, early};
-              // Process-wide; every vamrmp run sets it (and it is put back below).
-              SetCertifiedWindows(m.windows);
+              const ScopedCertifiedWindows windows(m.windows);
               const absl::StatusOr<bool> valid_run =
                   backend.MotionValidation(*paths, mv, &run.effort);
               if (!valid_run.ok()) return valid_run.status();
@@ -174,7 +189,6 @@ absl::StatusOr<ValidationExperimentResult> RunValidationExperiment(
               }
               run.seconds =
                   MedianSeconds([&] { (void)backend.MotionValidation(*paths, mv); }, o.timing);
-              SetCertifiedWindows(true);
             }
             runs.push_back(run);
           }

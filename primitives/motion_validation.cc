@@ -212,8 +212,9 @@ uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
 // both robots' growth. A window whose grown checks are all clear is free at
 // all its timesteps, so they are not checked; the others are checked
 // exactly for the relations their grown checks left open (the middles at
-// once, on the same spheres; the rest in batches of their own). The windows are raked like timesteps, and the first batch's
-// middles are checked exactly before anything is grown: most failing
+// once, on the same spheres; the rest in batches of their own). The
+// windows are raked like timesteps, and the first batch's middles are
+// checked exactly before anything is grown: most failing
 // motions fail there, and the exact check stops at the first hit where the
 // grown one computes every lane. The growth carries margins far above
 // float rounding, so the answer is the one of checking every timestep; a
@@ -624,29 +625,30 @@ bool ValidateRobotBatches(BatchWork& work, std::size_t robot, std::size_t t_max,
   return valid;
 }
 
-bool RobotMotionImpl(MvContext& ctx, std::size_t robot, const RobotPath& path,
-                     Effort* effort) {
-  BatchWork work(ctx);
-  work.SetPath(robot, &path, 0);
-  if (UseWindows(path.size())) {
-    ClearRelations(ctx);
-    ctx.window_relations.emplace_back(robot, robot);
-    return ValidateWindows(work, ctx, path.size(), effort);
-  }
-  return ValidateRobotBatches(work, robot, path.size(), effort);
-}
-
-bool RobotMotionFromEndpointsImpl(MvContext& ctx, std::size_t robot, const float* q_a,
-                                  const float* q_b, int timesteps, Effort* effort) {
-  BatchWork work(ctx);
-  work.SetMotion(robot, q_a, q_b, timesteps);
-  const std::size_t t_max = static_cast<std::size_t>(timesteps) + 1;
+// One robot's t_max timesteps (its state source set in work): by certified
+// windows where they apply, else raked state by state.
+bool ValidateRobot(BatchWork& work, MvContext& ctx, std::size_t robot, std::size_t t_max,
+                   Effort* effort) {
   if (UseWindows(t_max)) {
     ClearRelations(ctx);
     ctx.window_relations.emplace_back(robot, robot);
     return ValidateWindows(work, ctx, t_max, effort);
   }
   return ValidateRobotBatches(work, robot, t_max, effort);
+}
+
+bool RobotMotionImpl(MvContext& ctx, std::size_t robot, const RobotPath& path,
+                     Effort* effort) {
+  BatchWork work(ctx);
+  work.SetPath(robot, &path, 0);
+  return ValidateRobot(work, ctx, robot, path.size(), effort);
+}
+
+bool RobotMotionFromEndpointsImpl(MvContext& ctx, std::size_t robot, const float* q_a,
+                                  const float* q_b, int timesteps, Effort* effort) {
+  BatchWork work(ctx);
+  work.SetMotion(robot, q_a, q_b, timesteps);
+  return ValidateRobot(work, ctx, robot, static_cast<std::size_t>(timesteps) + 1, effort);
 }
 
 // Prioritized MV: `robot`'s segment (its state k at timestep t0 + k) against

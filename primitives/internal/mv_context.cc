@@ -13,7 +13,6 @@ namespace {
 std::atomic<PairedFk> paired_fk{PairedFk::kAsCpu};
 }  // namespace
 
-
 void SetPairedFkForTest(PairedFk mode) { paired_fk.store(mode, std::memory_order_relaxed); }
 
 bool UsePairedFk() {
