@@ -31,10 +31,19 @@ absl::Status PlanRobotRrtConnect(const SearchContext& ctx, int robot,
   absl::Status s = planners_internal::RunRrtConnect(ctx, space, start.data(), goal.data(),
                                                     params.range, edge_valid, &waypoints);
   if (!s.ok()) return s;
+  // Sized once, as Composite RRT-C does: growing the path edge by edge
+  // copied it (a tenth of a single-robot plan's time in the profile).
+  std::vector<int> timesteps(waypoints.size(), 0);
+  std::size_t total = 1;
+  for (std::size_t k = 1; k < waypoints.size(); ++k) {
+    timesteps[k] = MotionTimesteps(waypoints[k - 1], waypoints[k]);
+    total += static_cast<std::size_t>(timesteps[k]);
+  }
   RobotPath result(dim);
+  result.Reserve(total);
   result.Append(waypoints[0].data());
   for (std::size_t k = 1; k < waypoints.size(); ++k) {
-    result.AppendMotion(waypoints[k].data(), MotionTimesteps(waypoints[k - 1], waypoints[k]));
+    result.AppendMotion(waypoints[k].data(), timesteps[k]);
   }
   *path = std::move(result);
   return absl::OkStatus();

@@ -70,7 +70,7 @@ absl::Status RobotPath::CheckStates(int dimension, absl::Span<const float> state
 absl::StatusOr<RobotPath> RobotPath::FromStates(int dimension, std::vector<float> states) {
   if (absl::Status s = CheckStates(dimension, states); !s.ok()) return s;
   RobotPath path(dimension);
-  path.states_ = std::move(states);
+  path.states_.assign(states.begin(), states.end());  // (another allocator: a copy)
   path.Sync();
   return path;
 }
@@ -102,17 +102,52 @@ void RobotPath::Append(const float* q) {
   Sync();
 }
 
+namespace {
+
+// States t = 1..timesteps-1 of a -> b: a[j] + s (b[j] - a[j]), s = t / T.
+// For kDim > 0 (= dim), a and b - a are held in registers for the whole
+// motion: the solution paths a planner builds (thousands of states per
+// plan) took a tenth of a Composite RRT-C plan with a load per operand.
+// The same float operations either way. (Vectorised over runs of 8
+// timesteps, it was no faster.)
+template <int kDim>
+void Interpolate(const float* a, const float* b, int timesteps, int dim, float* out) {
+  const float steps = static_cast<float>(timesteps);
+  if constexpr (kDim > 0) {
+    float a_j[kDim], d_j[kDim];
+    for (int j = 0; j < kDim; ++j) {
+      a_j[j] = a[j];
+      d_j[j] = b[j] - a[j];
+    }
+    for (int t = 1; t < timesteps; ++t, out += kDim) {
+      const float s = static_cast<float>(t) / steps;
+#pragma GCC unroll 8
+      for (int j = 0; j < kDim; ++j) out[j] = a_j[j] + s * d_j[j];
+    }
+  } else {
+    for (int t = 1; t < timesteps; ++t, out += dim) {
+      const float s = static_cast<float>(t) / steps;
+      for (int j = 0; j < dim; ++j) out[j] = a[j] + s * (b[j] - a[j]);
+    }
+  }
+}
+
+}  // namespace
+
 void RobotPath::AppendMotion(const float* q_b, int timesteps) {
   Own();
   const std::size_t first = states_.size();
   states_.resize(first + static_cast<std::size_t>(timesteps) * dimension_);
   const float* a = states_.data() + first - dimension_;
   float* out = states_.data() + first;
-  const float steps = static_cast<float>(timesteps);
-  for (int t = 1; t < timesteps; ++t, out += dimension_) {
-    const float s = static_cast<float>(t) / steps;
-    for (int j = 0; j < dimension_; ++j) out[j] = a[j] + s * (q_b[j] - a[j]);
+  switch (dimension_) {  // the robots' dimensions, unrolled (see Interpolate)
+    case 2: Interpolate<2>(a, q_b, timesteps, dimension_, out); break;
+    case 3: Interpolate<3>(a, q_b, timesteps, dimension_, out); break;
+    case 6: Interpolate<6>(a, q_b, timesteps, dimension_, out); break;
+    case 7: Interpolate<7>(a, q_b, timesteps, dimension_, out); break;
+    default: Interpolate<0>(a, q_b, timesteps, dimension_, out); break;
   }
+  out += static_cast<std::size_t>(timesteps - 1) * dimension_;
   // The last state is q_b exactly, not q_a + 1.0 * (q_b - q_a).
   std::copy(q_b, q_b + dimension_, out);
   Sync();
@@ -147,7 +182,9 @@ void RobotPath::Reserve(std::size_t timesteps) {
 
 void RobotPath::Resize(std::size_t timesteps) {
   Own();
+  const std::size_t before = states_.size();
   states_.resize(timesteps * dimension_);
+  if (states_.size() > before) std::fill(states_.begin() + before, states_.end(), 0.0f);
   Sync();
 }
 

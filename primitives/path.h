@@ -12,6 +12,9 @@
 #define VAMRMP_PRIMITIVES_PATH_H_
 
 #include <cstddef>
+#include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -22,6 +25,31 @@ namespace vamrmp {
 
 // Timesteps per unit of C-space distance (the paper's 1/128 rule).
 inline constexpr double kTimestepsPerUnit = 128.0;
+
+namespace path_internal {
+// std::allocator, except that a vector's resize leaves new floats
+// unwritten: AppendMotion writes every new state at once, and zeroing the
+// storage first was a fiftieth of a Composite RRT-C plan.
+template <class T>
+class UninitializedAllocator : public std::allocator<T> {
+ public:
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <class U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+}  // namespace path_internal
 
 // The configurations of one robot at consecutive timesteps 0, 1, 2, ...
 // A path shorter than the others is padded with its last state: a robot that
@@ -110,7 +138,7 @@ class RobotPath {
   }
 
   int dimension_;
-  std::vector<float> states_;  // unused by a view
+  std::vector<float, path_internal::UninitializedAllocator<float>> states_;  // unused by a view
   // The states read: states_'s, or a view's. Kept in step with states_ so
   // the accessors have no branch.
   const float* data_ = nullptr;

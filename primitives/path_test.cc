@@ -252,6 +252,13 @@ TEST(RobotPathTest, ClearReserveResizeAndAppendPath) {
   EXPECT_EQ(q.size(), 5u);
   q.Resize(1);
   EXPECT_EQ(q.size(), 1u);
+  // Grown again within the capacity, where states 1..4 held 7 and p's
+  // states: the new states are zero all the same.
+  q.Resize(5);
+  for (std::size_t t = 1; t < 5; ++t) {
+    EXPECT_EQ(q.StateAt(t)[0], 0.0f) << t;
+    EXPECT_EQ(q.StateAt(t)[1], 0.0f) << t;
+  }
 }
 
 TEST(ValidatePathSetTest, NamesTheOffendingRobot) {
