@@ -39,6 +39,29 @@ absl::Status CheckConfigurationFree(const char* which, const CompositeConfig& q,
   return absl::OkStatus();
 }
 
+// True if the start and the goal are both free, checked together: each
+// robot's two configurations as one two-state path (one batch), the pairs
+// by one FindFirstConflict over both. A plan of a few hundred microseconds
+// spent a twentieth of its time checking them one configuration at a time.
+// False means "some check failed": CheckConfigurationFree then says which.
+absl::StatusOr<bool> EndpointsFree(const PlanningProblem& problem, ValidationBackend& backend) {
+  const Team& team = backend.team();
+  PathSet endpoints;
+  endpoints.reserve(team.size());
+  for (std::size_t i = 0; i < team.size(); ++i) {
+    RobotPath p(team.dimensions()[i]);
+    p.Append(problem.start[i].data());
+    p.Append(problem.goal[i].data());
+    absl::StatusOr<bool> free = backend.RobotMotionValid(static_cast<int>(i), p);
+    if (!free.ok() || !*free) return free;
+    endpoints.push_back(std::move(p));
+  }
+  if (team.size() < 2) return true;
+  absl::StatusOr<std::optional<Conflict>> conflict = backend.FindFirstConflict(endpoints);
+  if (!conflict.ok()) return conflict.status();
+  return !conflict->has_value();
+}
+
 // Plan's contract with its caller, checked on what DoPlan returned (after
 // padding, so the lengths agree): cheap, shape and endpoints only;
 // CheckSolution checks the rest.
@@ -78,8 +101,15 @@ absl::Status ValidateProblem(const PlanningProblem& problem, ValidationBackend& 
   if (absl::Status s = team.CheckComposite(problem.goal); !s.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("goal: ", s.message()));
   }
+  absl::StatusOr<bool> free = EndpointsFree(problem, backend);
+  if (!free.ok()) return free.status();
+  if (*free) return absl::OkStatus();
   if (absl::Status s = CheckConfigurationFree("start", problem.start, backend); !s.ok()) return s;
-  return CheckConfigurationFree("goal", problem.goal, backend);
+  if (absl::Status s = CheckConfigurationFree("goal", problem.goal, backend); !s.ok()) return s;
+  return absl::InternalError(absl::StrFormat(
+      "the '%s' backend found the start or the goal in collision checked together, but neither "
+      "checked alone",
+      backend.name()));
 }
 
 PlanResult Planner::Plan(const PlanningProblem& problem, const PlannerOptions& options,

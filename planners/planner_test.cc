@@ -43,19 +43,35 @@ TEST(ValidateProblemTest, RejectsWrongDimensionNanAndBounds) {
   EXPECT_EQ(ValidateProblem(bad, *mv).code(), absl::StatusCode::kInvalidArgument);
 }
 
+// Start and goal are checked together first (ValidateProblem's fast path);
+// the message still names the first failure in the order start (robots,
+// then pairs), goal (robots, then pairs), on every backend.
 TEST(ValidateProblemTest, RejectsCollisions) {
   PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
-  std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
-  PlanningProblem bad = p;
-  bad.start[1] = {0.1f, 0.0f};  // inside the obstacle at the origin
-  absl::Status s = ValidateProblem(bad, *mv);
-  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_NE(s.message().find("start: robot 1"), absl::string_view::npos) << s;
-  bad = p;
-  bad.goal[3] = bad.goal[2];  // two discs on the same spot
-  s = ValidateProblem(bad, *mv);
-  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_NE(s.message().find("goal: robots 2 and 3 collide"), absl::string_view::npos) << s;
+  for (const char* backend : {"vamrmp", "ss"}) {
+    SCOPED_TRACE(backend);
+    std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend(backend, p.team);
+    EXPECT_TRUE(ValidateProblem(p, *mv).ok());
+    auto expect_error = [&](const PlanningProblem& bad, const std::string& text) {
+      const absl::Status s = ValidateProblem(bad, *mv);
+      EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << text;
+      EXPECT_NE(s.message().find(text), absl::string_view::npos) << s;
+    };
+    PlanningProblem bad = p;
+    bad.start[1] = {0.1f, 0.0f};  // inside the obstacle at the origin
+    expect_error(bad, "start: robot 1");
+    bad = p;
+    bad.goal[3] = bad.goal[2];  // two discs on the same spot
+    expect_error(bad, "goal: robots 2 and 3 collide");
+    bad = p;
+    bad.goal[0] = {0.0f, 0.1f};
+    expect_error(bad, "goal: robot 0");
+    bad = p;
+    bad.start[1] = bad.start[0];
+    expect_error(bad, "start: robots 0 and 1 collide");
+    bad.goal[2] = {0.1f, 0.0f};  // the start's pair is still reported first
+    expect_error(bad, "start: robots 0 and 1 collide");
+  }
 }
 
 TEST(ValidateProblemTest, RejectsABackendOfAnotherTeam) {
