@@ -1,7 +1,5 @@
 #include "planners/composite_rrt_connect.h"
 
-#include <algorithm>
-#include <utility>
 #include <vector>
 
 #include "absl/strings/str_format.h"
@@ -24,10 +22,8 @@ absl::Status PlanCompositeRrtConnect(const SearchContext& ctx, const CompositeCo
                                      const CompositeRrtConnectParams& params, PathSet* paths) {
   const Team& team = ctx.team();
   const std::vector<int>& dims = team.dimensions();
-  std::vector<int> offsets(dims.size());
   std::vector<float> q_start, q_goal;
   for (std::size_t i = 0; i < team.size(); ++i) {
-    offsets[i] = static_cast<int>(q_start.size());
     q_start.insert(q_start.end(), start[i].begin(), start[i].end());
     q_goal.insert(q_goal.end(), goal[i].begin(), goal[i].end());
   }
@@ -45,29 +41,8 @@ absl::Status PlanCompositeRrtConnect(const SearchContext& ctx, const CompositeCo
   absl::Status s = planners_internal::RunRrtConnect(ctx, space, q_start.data(), q_goal.data(),
                                                     params.range, edge_valid, &waypoints);
   if (!s.ok()) return s;
-  // The solution is exactly the concatenation of the validated edges: the
-  // grid and states MotionValidation(q_a, q_b) checked (primitives/
-  // composite_motion.h gives the same T and the same floats as AppendMotion).
-  // Sized once: growing the paths edge by edge copied them (the profile's
-  // largest planner cost after the edges themselves).
-  std::vector<int> timesteps(waypoints.size(), 0);
-  std::size_t total = 1;
-  for (std::size_t k = 1; k < waypoints.size(); ++k) {
-    timesteps[k] = CompositeMotionTimesteps(dims, waypoints[k - 1].data(), waypoints[k].data());
-    total += static_cast<std::size_t>(timesteps[k]);
-  }
-  PathSet result;
-  for (std::size_t i = 0; i < dims.size(); ++i) {
-    result.emplace_back(dims[i]);
-    result[i].Reserve(total);
-    result[i].Append(waypoints[0].data() + offsets[i]);
-  }
-  for (std::size_t k = 1; k < waypoints.size(); ++k) {
-    for (std::size_t i = 0; i < dims.size(); ++i) {
-      result[i].AppendMotion(waypoints[k].data() + offsets[i], timesteps[k]);
-    }
-  }
-  *paths = std::move(result);
+  // The solution is exactly the concatenation of the validated edges.
+  *paths = PathsThroughWaypoints(dims, waypoints);
   return absl::OkStatus();
 }
 

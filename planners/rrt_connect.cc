@@ -6,6 +6,7 @@
 #include "absl/strings/str_format.h"
 #include "planners/internal/rrt_connect_core.h"
 #include "planners/sampler.h"
+#include "primitives/composite_motion.h"
 
 namespace vamrmp {
 
@@ -31,21 +32,9 @@ absl::Status PlanRobotRrtConnect(const SearchContext& ctx, int robot,
   absl::Status s = planners_internal::RunRrtConnect(ctx, space, start.data(), goal.data(),
                                                     params.range, edge_valid, &waypoints);
   if (!s.ok()) return s;
-  // Sized once, as Composite RRT-C does: growing the path edge by edge
-  // copied it (a tenth of a single-robot plan's time in the profile).
-  std::vector<int> timesteps(waypoints.size(), 0);
-  std::size_t total = 1;
-  for (std::size_t k = 1; k < waypoints.size(); ++k) {
-    timesteps[k] = MotionTimesteps(waypoints[k - 1], waypoints[k]);
-    total += static_cast<std::size_t>(timesteps[k]);
-  }
-  RobotPath result(dim);
-  result.Reserve(total);
-  result.Append(waypoints[0].data());
-  for (std::size_t k = 1; k < waypoints.size(); ++k) {
-    result.AppendMotion(waypoints[k].data(), timesteps[k]);
-  }
-  *path = std::move(result);
+  // The validated edges, on the grid RobotMotionValid(a, b) checked them
+  // (one robot's composite grid is its own MotionTimesteps).
+  *path = std::move(PathsThroughWaypoints({dim}, waypoints)[0]);
   return absl::OkStatus();
 }
 

@@ -12,8 +12,10 @@
 #define VAMRMP_PRIMITIVES_COMPOSITE_MOTION_H_
 
 #include <cstddef>
+#include <vector>
 
 #include "absl/types/span.h"
+#include "primitives/path.h"
 
 namespace vamrmp {
 
@@ -22,6 +24,16 @@ namespace vamrmp {
 // DiscretiseCompositeMotion computes it.
 int CompositeMotionTimesteps(absl::Span<const int> dimensions, const float* q_a,
                              const float* q_b);
+
+// The robots' paths through `waypoints` (composite configurations, at
+// least one): robot i's part of each waypoint, joined by the composite
+// straight motions between consecutive ones on their grid
+// (CompositeMotionTimesteps): the states MotionValidation(q_a, q_b) checks
+// for each edge, so a planner's solution is exactly its validated edges.
+// Each path is sized once (grown edge by edge, the paths were copied at
+// every growth: a planner's largest cost after the edges themselves).
+PathSet PathsThroughWaypoints(absl::Span<const int> dimensions,
+                              const std::vector<std::vector<float>>& waypoints);
 
 // The state at timestep t (0 <= t <= timesteps) of one robot's motion a -> b
 // over `timesteps`, bit for bit what DiscretiseCompositeMotion stores: a at

@@ -54,6 +54,50 @@ TEST(CompositeMotionTest, MatchesDiscretiseCompositeMotionBitForBit) {
   EXPECT_GT(longest_not_first, 0) << "T must come from the longest robot, not the first";
 }
 
+// Against DiscretiseCompositeMotion edge by edge: each robot's path is the
+// first waypoint, then every edge's states after its first, bit for bit.
+TEST(CompositeMotionTest, PathsThroughWaypointsJoinTheEdgesGrids) {
+  std::mt19937 rng(11);
+  for (int c = 0; c < 200; ++c) {
+    const int n = std::uniform_int_distribution<int>(1, 4)(rng);
+    std::vector<int> dims;
+    for (int i = 0; i < n; ++i) dims.push_back(std::uniform_int_distribution<int>(1, 8)(rng));
+    const int num_waypoints = std::uniform_int_distribution<int>(1, 5)(rng);
+    std::vector<std::vector<float>> waypoints;  // composite
+    std::vector<std::vector<std::vector<float>>> per_robot(num_waypoints);
+    for (int k = 0; k < num_waypoints; ++k) {
+      std::vector<float> w;
+      for (int i = 0; i < n; ++i) {
+        std::vector<float> q(dims[i]);
+        for (float& x : q) x = std::uniform_real_distribution<float>(-2, 2)(rng);
+        if (k > 0 && rng() % 4 == 0) q = per_robot[k - 1][i];  // a robot that waits
+        per_robot[k].push_back(q);
+        w.insert(w.end(), q.begin(), q.end());
+      }
+      waypoints.push_back(w);
+    }
+    std::vector<std::vector<float>> expected(n);
+    for (int i = 0; i < n; ++i) expected[i] = per_robot[0][i];
+    for (int k = 1; k < num_waypoints; ++k) {
+      const PathSet edge = *DiscretiseCompositeMotion(per_robot[k - 1], per_robot[k]);
+      for (int i = 0; i < n; ++i) {
+        expected[i].insert(expected[i].end(), edge[i].states().begin() + dims[i],
+                           edge[i].states().end());
+      }
+    }
+    const PathSet paths = PathsThroughWaypoints(dims, waypoints);
+    ASSERT_EQ(paths.size(), static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      ASSERT_EQ(paths[i].dimension(), dims[i]);
+      ASSERT_EQ(paths[i].states().size(), expected[i].size()) << "case " << c << " robot " << i;
+      EXPECT_EQ(std::memcmp(paths[i].states().data(), expected[i].data(),
+                            expected[i].size() * sizeof(float)),
+                0)
+          << "case " << c << " robot " << i;
+    }
+  }
+}
+
 TEST(CompositeMotionTest, ZeroLengthMotionHasOneTimestep) {
   const std::vector<float> q = {0.5f, -1.0f, 2.0f};
   EXPECT_EQ(CompositeMotionTimesteps({1, 2}, q.data(), q.data()), 1);
