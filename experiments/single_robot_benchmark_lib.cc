@@ -161,12 +161,7 @@ absl::StatusOr<MotionTiming> TimeMotions(
     const double d = std::sqrt(d2);
     const int steps = std::max(1, static_cast<int>(std::ceil(states_per_unit * d)));
     RobotPath p(static_cast<int>(a.size()));
-    std::vector<float> q(a.size());
-    for (int t = 0; t <= steps; ++t) {
-      const float s = static_cast<float>(t) / static_cast<float>(steps);
-      for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + s * (b[j] - a[j]);
-      p.Append(q.data());
-    }
+    p.AssignMotion(a.data(), b.data(), steps);
     states += steps + 1;
     paths.push_back(std::move(p));
   }

@@ -91,7 +91,8 @@ struct MotionTiming {
 // states_per_unit = 0, on the paper's 1/128 grid from the endpoints
 // (RobotMotionValid(0, q_a, q_b)). With states_per_unit = r > 0, each motion
 // is discretised beforehand (untimed) into T = max(1, ceil(r |q_b - q_a|))
-// equal steps and validated as a path: the work of a planner that validates
+// equal steps (RobotPath::AssignMotion: the paper's grid's operations, q_b
+// exactly at the end) and validated as a path: the work of a planner that validates
 // at that resolution (VAMP validates at 32 states per unit), for a
 // like-for-like comparison. Errors as for TimeRrtConnect, and
 // CheckStatesPerUnit's.

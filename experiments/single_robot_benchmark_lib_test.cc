@@ -100,7 +100,8 @@ TEST(TimeMotionsTest, ACoarserGridChecksThePathsItNames) {
   const SingleRobotQueries q = *CageQueries(5, 3, 4);
   absl::StatusOr<MotionTiming> v = TimeMotions(q.team, q.motions, "vamrmp", 1, 32);
   ASSERT_TRUE(v.ok()) << v.status();
-  // Reference: the scalar checker state by state on the 32-per-unit grid.
+  // Reference: the scalar checker state by state on the 32-per-unit grid
+  // (a + (t / T)(b - a) in float, b itself at t = T).
   std::unique_ptr<ValidationBackend> ss = *MakeValidationBackend("ss", q.team);
   int valid = 0;
   double states = 0;
@@ -112,7 +113,9 @@ TEST(TimeMotionsTest, ACoarserGridChecksThePathsItNames) {
     std::vector<float> s(a.size());
     for (int t = 0; t <= steps && free; ++t) {
       const float f = static_cast<float>(t) / static_cast<float>(steps);
-      for (std::size_t j = 0; j < a.size(); ++j) s[j] = a[j] + f * (b[j] - a[j]);
+      for (std::size_t j = 0; j < a.size(); ++j) {
+        s[j] = t == steps ? b[j] : a[j] + f * (b[j] - a[j]);
+      }
       free = *ss->StateValid(0, s);
     }
     valid += free;
