@@ -22,16 +22,13 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "experiments/certified_windows_flag.h"
 #include "experiments/mbm_benchmark_lib.h"
 #include "experiments/ompl_benchmark_log.h"
 #include "experiments/planner_benchmark_lib.h"
 #include "io/report_writer.h"
-#include "primitives/motion_validation.h"
 #include "problems/mbm_problems.h"
 
-ABSL_FLAG(bool, certified_windows, true,
-          "vamrmp: validate by certified windows (primitives/motion_validation.h; false: every "
-          "timestep checked, the paper's Alg. 1; the same answers)");
 ABSL_FLAG(std::string, families, "",
           "problem family folders, comma-separated (default: every family in --problems_root)");
 ABSL_FLAG(std::string, problems_root, "third_party/mbm_panda",
@@ -69,7 +66,7 @@ std::vector<std::string> List(const std::string& s) {
 }
 
 int Main() {
-  SetCertifiedWindows(absl::GetFlag(FLAGS_certified_windows));
+  ApplyCertifiedWindowsFlag();
   MbmBenchmarkOptions o;
   o.families = List(absl::GetFlag(FLAGS_families));
   if (o.families.empty()) {

@@ -45,18 +45,15 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "experiments/certified_windows_flag.h"
 #include "experiments/ompl_benchmark_log.h"
 #include "experiments/planner_benchmark_lib.h"
 #include "io/report_writer.h"
 #include "experiments/trial_log.h"
 #include "experiments/trial_pages.h"
 #include "planners/planner_registry.h"
-#include "primitives/motion_validation.h"
 #include "problems/problem_file.h"
 
-ABSL_FLAG(bool, certified_windows, true,
-          "vamrmp: validate by certified windows (primitives/motion_validation.h; false: every "
-          "timestep checked, the paper's Alg. 1; the same answers)");
 ABSL_FLAG(std::string, planners, absl::StrJoin(vamrmp::DefaultBenchmarkPlanners(), ","),
           "planners to run (registry names: also rrt_connect for one robot and the "
           "ompl_rrt_connect baseline), comma-separated");
@@ -259,7 +256,7 @@ int PlanProblemFile(const std::string& file, const PlannerBenchmarkOptions& o) {
 }
 
 int Main(const std::vector<std::string>& args) {
-  SetCertifiedWindows(absl::GetFlag(FLAGS_certified_windows));
+  ApplyCertifiedWindowsFlag();
   if (absl::GetFlag(FLAGS_merge)) return Merge(args);
   if (!args.empty()) {
     return Fail(

@@ -40,12 +40,12 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "experiments/certified_windows_flag.h"
 #include "experiments/markdown_table.h"
 #include "experiments/single_robot_benchmark_lib.h"
 #include "experiments/summary_stats.h"
 #include "planners/solution_checker.h"
 #include "primitives/backends.h"
-#include "primitives/motion_validation.h"
 #include "problems/mbm_problems.h"
 #include "robots/panda.h"
 
@@ -64,9 +64,6 @@ ABSL_FLAG(double, coarse_motion_resolution, 32,
           "also time the motions discretised at this many states per unit of C-space distance "
           "and validated as paths: the work of a planner validating at that resolution (VAMP: "
           "32; ours: the paper's 128); 0: off");
-ABSL_FLAG(bool, certified_windows, true,
-          "vamrmp: validate by certified windows (primitives/motion_validation.h; false: every "
-          "timestep checked, the paper's Alg. 1; the same answers)");
 ABSL_FLAG(std::string, families, "", "MotionBenchMaker family folders, comma-separated");
 ABSL_FLAG(int, max_problems, 0, "the first N problems of each family (0: all)");
 
@@ -172,7 +169,7 @@ int Main() {
     s.ranges.push_back(v);
   }
   if (s.ranges.empty()) s.ranges.push_back(RrtConnectParams().range);
-  SetCertifiedWindows(absl::GetFlag(FLAGS_certified_windows));
+  ApplyCertifiedWindowsFlag();
   s.options.seed = absl::GetFlag(FLAGS_seed);
   s.options.time_limit_seconds = absl::GetFlag(FLAGS_time_limit);
   s.repeats = absl::GetFlag(FLAGS_repeats);
