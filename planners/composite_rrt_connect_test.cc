@@ -53,7 +53,7 @@ TEST(CompositeRrtConnectTest, TriesTheDirectEdgeFirst) {
   std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   const PlanResult r = CompositeRrtConnectPlanner().Plan(p, Options(1), *mv);
   ASSERT_TRUE(r.solved()) << r.status;
-  EXPECT_EQ(r.stats.primitives.mv_calls, 1u);
+  EXPECT_EQ(r.stats.primitives.mv_calls, 2u);  // Plan's endpoint check and the direct edge
   EXPECT_EQ(r.paths[0].size(), 129u);  // |(-1, 0)| = 1 unit = 128 timesteps
   EXPECT_TRUE(IdenticalPaths(r.paths, *DiscretiseCompositeMotion(p.start, p.goal)));
 }

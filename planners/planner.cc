@@ -39,27 +39,27 @@ absl::Status CheckConfigurationFree(const char* which, const CompositeConfig& q,
   return absl::OkStatus();
 }
 
-// True if the start and the goal are both free, checked together: each
-// robot's two configurations as one two-state path (one batch), the pairs
-// by one FindFirstConflict over both. A plan of a few hundred microseconds
-// spent a twentieth of its time checking them one configuration at a time.
-// False means "some check failed": CheckConfigurationFree then says which.
-absl::StatusOr<bool> EndpointsFree(const PlanningProblem& problem, ValidationBackend& backend) {
-  const Team& team = backend.team();
+// True if the start and the goal are both free: one MotionValidation of
+// the two-timestep paths (start, goal), which checks every robot against
+// the environment and itself and every pair, at both, in one batch per
+// robot. A plan of a few hundred microseconds spent a twentieth of its time
+// checking them one configuration at a time, and still 7% with a check per
+// robot and a FindFirstConflict for the pairs. Metered like the search's
+// calls (Plan counts it in the result's statistics). False means "some check
+// failed": CheckConfigurationFree then says which; a backend error is
+// metered's sticky error.
+bool EndpointsFree(const PlanningProblem& problem, MeteredBackend& metered) {
+  const Team& team = metered.team();
   PathSet endpoints;
   endpoints.reserve(team.size());
   for (std::size_t i = 0; i < team.size(); ++i) {
     RobotPath p(team.dimensions()[i]);
+    p.Reserve(2);
     p.Append(problem.start[i].data());
     p.Append(problem.goal[i].data());
-    absl::StatusOr<bool> free = backend.RobotMotionValid(static_cast<int>(i), p);
-    if (!free.ok() || !*free) return free;
     endpoints.push_back(std::move(p));
   }
-  if (team.size() < 2) return true;
-  absl::StatusOr<std::optional<Conflict>> conflict = backend.FindFirstConflict(endpoints);
-  if (!conflict.ok()) return conflict.status();
-  return !conflict->has_value();
+  return metered.MotionValidation(endpoints);
 }
 
 // Plan's contract with its caller, checked on what DoPlan returned (after
@@ -86,9 +86,9 @@ absl::Status CheckReturnedPaths(const std::string& planner, const PlanningProble
   return absl::OkStatus();
 }
 
-}  // namespace
-
-absl::Status ValidateProblem(const PlanningProblem& problem, ValidationBackend& backend) {
+// ValidateProblem with the endpoint check metered into `metered`'s statistics.
+absl::Status ValidateProblemMetered(const PlanningProblem& problem, MeteredBackend& metered) {
+  ValidationBackend& backend = metered.backend();
   if (problem.team == nullptr) return absl::InvalidArgumentError("the problem has no team");
   if (&backend.team() != problem.team.get()) {
     return absl::InvalidArgumentError(absl::StrFormat(
@@ -101,15 +101,23 @@ absl::Status ValidateProblem(const PlanningProblem& problem, ValidationBackend& 
   if (absl::Status s = team.CheckComposite(problem.goal); !s.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("goal: ", s.message()));
   }
-  absl::StatusOr<bool> free = EndpointsFree(problem, backend);
-  if (!free.ok()) return free.status();
-  if (*free) return absl::OkStatus();
+  const bool free = EndpointsFree(problem, metered);
+  if (!metered.ok()) return metered.error();
+  if (free) return absl::OkStatus();
   if (absl::Status s = CheckConfigurationFree("start", problem.start, backend); !s.ok()) return s;
   if (absl::Status s = CheckConfigurationFree("goal", problem.goal, backend); !s.ok()) return s;
   return absl::InternalError(absl::StrFormat(
       "the '%s' backend found the start or the goal in collision checked together, but neither "
       "checked alone",
       backend.name()));
+}
+
+}  // namespace
+
+absl::Status ValidateProblem(const PlanningProblem& problem, ValidationBackend& backend) {
+  PrimitiveStats unused;
+  MeteredBackend metered(backend, &unused);
+  return ValidateProblemMetered(problem, metered);
 }
 
 PlanResult Planner::Plan(const PlanningProblem& problem, const PlannerOptions& options,
@@ -119,9 +127,10 @@ PlanResult Planner::Plan(const PlanningProblem& problem, const PlannerOptions& o
   result.status = ValidateOptions(options);
   if (result.status.ok()) result.status = CheckParams();
   if (result.status.ok() && problem.team != nullptr) result.status = DoCheckSupported(problem);
-  if (result.status.ok()) result.status = ValidateProblem(problem, backend);
+  // Metered from the endpoint check on: every backend call Plan makes.
+  MeteredBackend metered(backend, &result.stats.primitives);
+  if (result.status.ok()) result.status = ValidateProblemMetered(problem, metered);
   if (result.status.ok()) {
-    MeteredBackend metered(backend, &result.stats.primitives);
     Rng rng(options.seed);
     SearchContext ctx(options, deadline, metered, rng, result.stats);
     result.status = DoPlan(problem, ctx, &result.paths);

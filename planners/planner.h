@@ -62,8 +62,9 @@ struct PlanResult {
 // (ValidateOptions), the planner's parameters (DoCheckParams), that it
 // handles the problem (DoCheckSupported) and the problem itself
 // (ValidateProblem), starts the deadline, seeds the generator with options.seed, meters the
-// backend into the result's statistics, runs DoPlan, pads the paths to a
-// common length and records the wall time. A planner implements only the
+// backend into the result's statistics (from the start and goal check on:
+// one MotionValidation of the two-timestep paths start, goal), runs DoPlan,
+// pads the paths to a common length and records the wall time. A planner implements only the
 // private hooks:
 //
 //   class MyPlanner : public Planner {

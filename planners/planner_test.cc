@@ -204,13 +204,16 @@ TEST(PlannerPlanTest, EveryRegisteredPlannerRejectsBadInputBeforeAnySearch) {
     const PlanningProblem p = ProblemFor(name);
     std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
     std::unique_ptr<Planner> planner = *MakePlanner(name);
+    // `calls`: the metered backend calls before the rejection (a collision
+    // is found by Plan's endpoint MotionValidation; the rest before it).
     auto expect_rejected = [&](const PlanningProblem& q, const PlannerOptions& o,
-                               const std::string& needle) {
+                               const std::string& needle, uint64_t calls = 0) {
       const PlanResult r = planner->Plan(q, o, *mv);
       EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument) << name << r.status;
       EXPECT_NE(r.status.message().find(needle), absl::string_view::npos) << name << r.status;
       EXPECT_EQ(r.stats.iterations, 0u) << name;
-      EXPECT_EQ(r.stats.primitives.total_calls(), 0u) << name;
+      EXPECT_EQ(r.stats.primitives.total_calls(), calls) << name << " " << needle;
+      EXPECT_EQ(r.stats.primitives.mv_calls, calls) << name << " " << needle;
     };
     PlannerOptions o;
     o.time_limit_seconds = -1;
@@ -221,7 +224,7 @@ TEST(PlannerPlanTest, EveryRegisteredPlannerRejectsBadInputBeforeAnySearch) {
     o = {};
     PlanningProblem bad = p;
     bad.start[0] = {0.1f, 0.0f};  // inside the obstacle
-    expect_rejected(bad, o, "start: robot 0");
+    expect_rejected(bad, o, "start: robot 0", 1);
     bad = p;
     bad.goal[0][1] = std::numeric_limits<float>::quiet_NaN();
     expect_rejected(bad, o, "goal");

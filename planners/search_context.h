@@ -51,7 +51,8 @@ struct PlannerOptions {
 absl::Status ValidateOptions(const PlannerOptions& options);
 
 // Wall time and call counts of each primitive, measured around every
-// backend call the planner makes.
+// backend call the planner makes (Planner::Plan's check of the start and
+// the goal, one MotionValidation, included).
 struct PrimitiveStats {
   uint64_t mv_calls = 0, ffc_calls = 0, prioritized_calls = 0, robot_motion_calls = 0,
            state_calls = 0;

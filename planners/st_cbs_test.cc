@@ -258,7 +258,9 @@ TEST(StCbsTest, RejectsInvalidInputBeforeAnySearch) {
   EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(r.status.message().find("start: robot 2"), absl::string_view::npos) << r.status;
   EXPECT_EQ(r.stats.iterations, 0u);
-  EXPECT_EQ(r.stats.primitives.total_calls(), 0u);  // checked before any metered search
+  // Found by Plan's endpoint check, one MotionValidation, before any search.
+  EXPECT_EQ(r.stats.primitives.total_calls(), 1u);
+  EXPECT_EQ(r.stats.primitives.mv_calls, 1u);
   bad = p;
   bad.goal[0] = {1, 2, 3};
   r = StCbsPlanner().Plan(bad, Options(1), *mv);

@@ -164,26 +164,35 @@ inline PlannerOptions CappedOptions(uint64_t seed, uint64_t max_iterations) {
 // The boundary checks every planner must make before any search, on
 // DiscSwap(4, /*obstacle=*/true): a goal in the obstacle, a start out of
 // bounds, a configuration of the wrong dimension, two robots in one place.
-// Each is kInvalidArgument naming what is wrong, with no iteration and no
-// metered backend call.
+// Each is kInvalidArgument naming what is wrong, with no iteration; the
+// shape and bounds are checked before any backend call, a collision by one
+// metered call (Plan's endpoint MotionValidation).
 inline void ExpectRejectsBadStartAndGoal(Planner& planner, const PlannerOptions& options) {
   const PlanningProblem p = DiscSwap(4, /*obstacle=*/true);
   std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
-  std::vector<std::pair<PlanningProblem, std::string>> bad(4, {p, ""});
-  bad[0].first.goal[0] = {0.2f, 0.1f};  // in the obstacle
-  bad[0].second = "goal: robot 0";
-  bad[1].first.start[3] = {6, 0};  // out of bounds
-  bad[1].second = "start";
-  bad[2].first.start[3] = {1};  // wrong dimension
-  bad[2].second = "start";
-  bad[3].first.start[1] = p.start[0];  // two robots in one place
-  bad[3].second = "start: robots 0 and 1";
-  for (const auto& [problem, message] : bad) {
-    const PlanResult r = planner.Plan(problem, options, *mv);
+  struct Bad {
+    PlanningProblem problem;
+    std::string message;
+    uint64_t calls = 0;  // metered backend calls before the rejection
+  };
+  std::vector<Bad> bad(4, {p, ""});
+  bad[0].problem.goal[0] = {0.2f, 0.1f};  // in the obstacle
+  bad[0].message = "goal: robot 0";
+  bad[0].calls = 1;
+  bad[1].problem.start[3] = {6, 0};  // out of bounds
+  bad[1].message = "start";
+  bad[2].problem.start[3] = {1};  // wrong dimension
+  bad[2].message = "start";
+  bad[3].problem.start[1] = p.start[0];  // two robots in one place
+  bad[3].message = "start: robots 0 and 1";
+  bad[3].calls = 1;
+  for (const Bad& b : bad) {
+    const PlanResult r = planner.Plan(b.problem, options, *mv);
     EXPECT_EQ(r.status.code(), absl::StatusCode::kInvalidArgument) << r.status;
-    EXPECT_NE(r.status.message().find(message), absl::string_view::npos) << r.status;
+    EXPECT_NE(r.status.message().find(b.message), absl::string_view::npos) << r.status;
     EXPECT_EQ(r.stats.iterations, 0u);
-    EXPECT_EQ(r.stats.primitives.total_calls(), 0u);
+    EXPECT_EQ(r.stats.primitives.total_calls(), b.calls) << b.message;
+    EXPECT_EQ(r.stats.primitives.mv_calls, b.calls) << b.message;
   }
 }
 
