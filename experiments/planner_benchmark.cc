@@ -205,7 +205,8 @@ void PrintSummary(const PlannerBenchmarkResult& r, const std::string& intro) {
   std::cout << "# Planner benchmark\n\n"
             << intro
             << " Runtime = median wall time of solved trials; MV+FFC % = median share of it "
-               "inside MotionValidation, FindFirstConflict and the prioritized MV; speedups are "
+               "inside MotionValidation (the start and goal check included), FindFirstConflict "
+               "and the prioritized MV; speedups are "
                "paired geometric means of the reference's time over this backend's, total and "
                "primitive (all backend calls), on trials both solved (pairs in parentheses).";
   std::cout << "\n\n" << PlannerSummaryTable(r).ToString();
