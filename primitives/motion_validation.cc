@@ -222,10 +222,11 @@ uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
 // "Certified windows").
 //
 // Half-widths (a window holds 2 h + 1 timesteps), chosen by measurement
-// (README): one robot alone, where obstacles are close and a wider window
-// is certified less often, and a team, whose robot pairs have room to spare
-// more often and cost more per batch.
-constexpr std::size_t kRobotWindowHalf = 1;
+// (README, "Certified windows"): 7 for one robot alone, where obstacles are
+// close and a wider window is certified less often (9 checked more states
+// on the MotionBenchMaker shelves and boxes), 9 for a team, whose robot
+// pairs have room to spare more often and cost more per batch.
+constexpr std::size_t kRobotWindowHalf = 3;
 constexpr std::size_t kTeamWindowHalf = 4;
 constexpr std::size_t kMaxWindow = 2 * std::max(kRobotWindowHalf, kTeamWindowHalf) + 1;
 // Shorter motions are raked state by state: a batch or two either way.

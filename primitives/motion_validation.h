@@ -19,7 +19,7 @@
 //
 // Certified windows: early-terminating combined rake MV (what planners ask,
 // of paths and from endpoints), the prioritized MV and one robot's motion
-// (RobotMotionValid) check a window of timesteps (3 for one robot, 9 for a
+// (RobotMotionValid) check a window of timesteps (7 for one robot, 9 for a
 // team) by one check of its middle with the spheres grown by how far they
 // can move within it, where that check is clear, and timestep by timestep
 // only near an obstacle, the robot itself or another robot. The same
