@@ -42,12 +42,13 @@ absl::Status CheckConfigurationFree(const char* which, const CompositeConfig& q,
 // True if the start and the goal are both free: one MotionValidation of
 // the two-timestep paths (start, goal), which checks every robot against
 // the environment and itself and every pair, at both, in one batch per
-// robot. A plan of a few hundred microseconds spent a twentieth of its time
-// checking them one configuration at a time, and still 7% with a check per
-// robot and a FindFirstConflict for the pairs. Metered like the search's
-// calls (Plan counts it in the result's statistics). False means "some check
-// failed": CheckConfigurationFree then says which; a backend error is
-// metered's sticky error.
+// robot. One configuration at a time, the check took a twentieth of a
+// plan of a few hundred microseconds; as a check per robot and a
+// FindFirstConflict for the pairs, it took a third longer than this one
+// (4 Pandas: 5.9 against 4.3 us), 7% of a plan solved by its direct edge.
+// Metered like the search's calls (Plan counts it in the result's
+// statistics). False means "some check failed": CheckConfigurationFree then
+// says which; a backend error is metered's sticky error.
 bool EndpointsFree(const PlanningProblem& problem, MeteredBackend& metered) {
   const Team& team = metered.team();
   PathSet endpoints;
