@@ -59,23 +59,25 @@ void StraightMotionBatch(const BatchTimesteps& bt, int dof, const float* a, cons
 // when the loop names it, and that batch then starts with it.
 class BatchWork {
  public:
-  // A new number first, so a next batch an earlier call computed (and then
-  // stopped before) never passes for this call's first.
-  explicit BatchWork(MvContext& ctx) : ctx_(ctx), pair_fk_(primitives_internal::UsePairedFk()) {
-    ++ctx_.batch_serial;
-  }
+  // A call's own number, so a next batch an earlier call computed (and
+  // then stopped before) never passes for one of this call's.
+  explicit BatchWork(MvContext& ctx)
+      : ctx_(ctx), pair_fk_(primitives_internal::UsePairedFk()), call_(++ctx.call_serial) {}
 
   // Starts a batch: robot i takes its states at `t_offset[i] + bt.t[lane]`
   // from `paths[i]` (padded). Nothing is computed until asked for. `next`:
-  // the batch the loop checks after this one, if its FK may be paired with
-  // this one's (the same bits either way).
+  // a batch the loop checks later, if its FK may be paired with this one's
+  // (the same bits either way); batches begun in between (the certified
+  // windows' exact checks) compute their own.
   void Begin(const BatchTimesteps& bt, const BatchTimesteps* next = nullptr) {
     bt_ = &bt;
     next_ = pair_fk_ ? next : nullptr;
-    const uint64_t serial = ++ctx_.batch_serial;
     for (std::size_t i = 0; i < ctx_.robots.size(); ++i) {
-      const bool ready = ctx_.next_batch[i] == serial;
-      if (ready) std::swap(ctx_.robots[i].local, ctx_.robots[i].next);
+      const bool ready = ctx_.next_call[i] == call_ && SameTimesteps(ctx_.next_timesteps[i], bt);
+      if (ready) {
+        std::swap(ctx_.robots[i].local, ctx_.robots[i].next);
+        ctx_.next_call[i] = 0;  // used up: `next` holds old spheres now
+      }
       ctx_.local_ready[i] = ready;
     }
     std::fill(ctx_.world_ready.begin(), ctx_.world_ready.end(), 0);
@@ -101,7 +103,8 @@ class BatchWork {
         float* q_next = ctx_.q_soa_next.data();
         PackStates(i, *next_, q_next);
         ComputeSpheresPair(*r.layout, q, q_next, r.local, r.next);
-        ctx_.next_batch[i] = ctx_.batch_serial + 1;
+        ctx_.next_call[i] = call_;
+        ctx_.next_timesteps[i] = *next_;
       } else {
         RobotSpheresKernel(*r.layout, q, r.local->view());
       }
@@ -184,8 +187,13 @@ class BatchWork {
   }
 
  private:
+  static bool SameTimesteps(const BatchTimesteps& a, const BatchTimesteps& b) {
+    return a.real_lanes == b.real_lanes && a.t == b.t;
+  }
+
   MvContext& ctx_;
   const bool pair_fk_;
+  const uint64_t call_;
   const BatchTimesteps* bt_ = nullptr;
   const BatchTimesteps* next_ = nullptr;
   bool grown_bounds_ = false;
@@ -400,13 +408,21 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
   };
   const std::size_t windows = (t_max + width - 1) / width;
   const std::size_t num_batches = NumBatches(windows);
-  for (std::size_t b = 0; b < num_batches; ++b) {
-    const BatchTimesteps w = PackTimesteps(Packing::kRake, b, windows);
+  auto middles_of = [&](const BatchTimesteps& w) {
     BatchTimesteps middle = w;
     for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
       middle.t[lane] = std::min(w.t[lane] * width + half, t_max - 1);
     }
-    work.Begin(middle);
+    return middle;
+  };
+  // The middles' FK is paired as ValidateBatches pairs batches.
+  BatchTimesteps next_windows, next_middles;
+  for (std::size_t b = 0; b < num_batches; ++b) {
+    const BatchTimesteps w = PackTimesteps(Packing::kRake, b, windows);
+    const BatchTimesteps middle = middles_of(w);
+    const BatchTimesteps* next = PairedNext(Packing::kRake, b, num_batches, windows, &next_windows);
+    if (next != nullptr) next_middles = middles_of(*next);
+    work.Begin(middle, next != nullptr ? &next_middles : nullptr);
     const std::size_t lanes = middle.real_lanes;
     std::size_t counted = 0;  // relations of the middles counted as effort
     if (b == 0) {

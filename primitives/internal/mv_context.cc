@@ -47,7 +47,8 @@ MvContext::MvContext(const Team& team) {
   q_soa.resize(max_dof * kBatchWidth);
   q_soa_next.resize(max_dof * kBatchWidth);
   local_ready.resize(n);
-  next_batch.resize(n);
+  next_call.resize(n);
+  next_timesteps.resize(n);
   world_ready.resize(n);
   path.resize(n);
   t_offset.resize(n);

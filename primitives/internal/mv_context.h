@@ -11,6 +11,7 @@
 
 #include "geometry/environment_view.h"
 #include "geometry/pose.h"
+#include "primitives/packing.h"
 #include "primitives/path.h"
 #include "primitives/team.h"
 #include "robots/robot_model.h"
@@ -38,10 +39,12 @@ struct MvContext {
   std::vector<float> q_soa, q_soa_next;  // one robot's batch of configurations, SoA
   // Per robot, for the batch being checked.
   std::vector<char> local_ready, world_ready;
-  // Batches are numbered across calls (BatchWork::Begin); next_batch[i] is
-  // the number of the batch robot i's `next` spheres belong to (0: none).
-  uint64_t batch_serial = 0;
-  std::vector<uint64_t> next_batch;
+  // Calls are numbered (BatchWork); robot i's `next` spheres belong to the
+  // timesteps next_timesteps[i] of call next_call[i] (0: none), and are
+  // used by the first later batch of that call with those timesteps.
+  uint64_t call_serial = 0;
+  std::vector<uint64_t> next_call;
+  std::vector<BatchTimesteps> next_timesteps;
   // Per robot and group: its world-frame spheres are mapped for this batch
   // (valid while world_ready).
   std::vector<std::vector<uint8_t>> world_group_ready;
