@@ -265,37 +265,44 @@ void ReachFromEndpoints(const float* a, const float* b, std::size_t dof, int tim
 // largest difference between a window's middle and its other timesteps,
 // over the batch's windows `w` (middles `middle`, `width` timesteps each,
 // t_max in all), raised into reach[] (so the growth never shrinks within a
-// call). Returns whether any entry rose.
+// call). Returns whether any entry rose. Vectorised over the joints,
+// kBatchWidth at a time (|a - b| and max are exact, so the values are the
+// scalar loop's): read state by state, it had cost about as much as the FK
+// of the window's middle.
 bool RaiseReachFromPath(const MvContext& ctx, std::size_t i, const BatchTimesteps& w,
                         const BatchTimesteps& middle, std::size_t width, std::size_t t_max,
                         float* reach) {
   const std::size_t dof = static_cast<std::size_t>(ctx.robots[i].dof);
   const RobotPath& path = *ctx.path[i];
   const std::size_t off = ctx.t_offset[i];
-  // The window states' pointers first, then joint by joint with the
-  // maximum in a register (through reach[] in memory, every step waited for
-  // the previous one's store).
-  const float* q[kMaxWindow * kBatchWidth];
-  const float* m[kBatchWidth];
-  std::size_t count[kBatchWidth];
-  std::size_t n = 0;
-  for (std::size_t lane = 0; lane < middle.real_lanes; ++lane) {
-    const std::size_t first = w.t[lane] * width;
-    const std::size_t end = std::min(first + width, t_max);
-    count[lane] = end - first;
-    m[lane] = path.StateAt(off + middle.t[lane]);
-    for (std::size_t t = first; t < end; ++t) q[n++] = path.StateAt(off + t);
-  }
+  const float* const end_of_states = path.states().data() + path.states().size();
   bool rose = false;
-  for (std::size_t j = 0; j < dof; ++j) {
-    float r = reach[j];
-    std::size_t k = 0;
+  for (std::size_t j0 = 0; j0 < dof; j0 += kBatchWidth) {
+    const std::size_t n = std::min(kBatchWidth, dof - j0);  // real joints in this chunk
+    // Joints j0.. of a state; the lanes past n hold the next state's (or,
+    // past the path's storage, zeros) and are never stored.
+    auto joints = [&](const float* state) {
+      if (state + j0 + kBatchWidth <= end_of_states) return FB::Load(state + j0);
+      HWY_ALIGN float tmp[kBatchWidth] = {};
+      std::copy(state + j0, end_of_states, tmp);
+      return FB::Load(tmp);
+    };
+    HWY_ALIGN float before[kBatchWidth] = {};
+    std::copy(reach + j0, reach + j0 + n, before);
+    const FB r0 = FB::Load(before);
+    FB r = r0;
     for (std::size_t lane = 0; lane < middle.real_lanes; ++lane) {
-      const float mj = m[lane][j];
-      for (std::size_t c = 0; c < count[lane]; ++c) r = std::max(r, std::abs(q[k++][j] - mj));
+      const FB m = joints(path.StateAt(off + middle.t[lane]));
+      const std::size_t first = w.t[lane] * width;
+      const std::size_t last = std::min(first + width, t_max);
+      for (std::size_t t = first; t < last; ++t) r = Max(r, Abs(joints(path.StateAt(off + t)) - m));
     }
-    rose |= r > reach[j];
-    reach[j] = r;
+    HWY_ALIGN float after[kBatchWidth];
+    r.Store(after);
+    for (std::size_t k = 0; k < n; ++k) {
+      rose |= after[k] > before[k];
+      reach[j0 + k] = after[k];
+    }
   }
   return rose;
 }
