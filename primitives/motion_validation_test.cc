@@ -26,7 +26,8 @@ namespace {
 using testing_internal::BruteForce;
 using testing_internal::BruteForceResult;
 
-// Sanitizer builds run a tenth of the cases.
+// Sanitizer builds run a tenth of the cases (and expect a tenth of the
+// counts that show both answers occur).
 #if defined(__SANITIZE_ADDRESS__)
 constexpr int kScale = 10;
 #else
@@ -287,8 +288,8 @@ TEST(MotionValidationTest, CertifiedWindowsGiveTheExactAnswer) {
       (got ? valid : invalid)++;
       if (got && certified.executed < every.executed) ++skipping;
     }
-    EXPECT_GT(valid, 100) << static_cast<int>(kind);
-    EXPECT_GT(invalid, 100) << static_cast<int>(kind);
+    EXPECT_GT(valid, 100 / kScale) << static_cast<int>(kind);
+    EXPECT_GT(invalid, 100 / kScale) << static_cast<int>(kind);
     EXPECT_GT(skipping, valid / 4) << static_cast<int>(kind);
   }
 }
@@ -342,8 +343,8 @@ TEST(MotionValidationTest, CertifiedWindowsGiveTheExactAnswerForTeams) {
       (got ? valid : invalid)++;
       if (got && certified.executed < every.executed) ++skipping;
     }
-    EXPECT_GT(valid, 50) << static_cast<int>(kind);
-    EXPECT_GT(invalid, 50) << static_cast<int>(kind);
+    EXPECT_GT(valid, 50 / kScale) << static_cast<int>(kind);
+    EXPECT_GT(invalid, 50 / kScale) << static_cast<int>(kind);
     EXPECT_GT(skipping, valid / 4) << static_cast<int>(kind);
   }
 }
