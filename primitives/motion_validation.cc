@@ -236,7 +236,6 @@ uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
 // pairs have room to spare more often and cost more per batch.
 constexpr std::size_t kRobotWindowHalf = 3;
 constexpr std::size_t kTeamWindowHalf = 4;
-constexpr std::size_t kMaxWindow = 2 * std::max(kRobotWindowHalf, kTeamWindowHalf) + 1;
 // Shorter motions are raked state by state: a batch or two either way.
 constexpr std::size_t kMinCertifiedStates = 3 * kBatchWidth;
 // Added to every growth (metres; C-space units of a point robot): covers
