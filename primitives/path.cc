@@ -182,9 +182,7 @@ void RobotPath::Reserve(std::size_t timesteps) {
 
 void RobotPath::Resize(std::size_t timesteps) {
   Own();
-  const std::size_t before = states_.size();
-  states_.resize(timesteps * dimension_);
-  if (states_.size() > before) std::fill(states_.begin() + before, states_.end(), 0.0f);
+  states_.resize(timesteps * dimension_, 0.0f);  // new states zero, not left unwritten
   Sync();
 }
 
