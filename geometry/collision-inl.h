@@ -176,22 +176,40 @@ HWY_INLINE MaskBatch<W> ApartFromCuboid(const FloatBatch<W>& x, const FloatBatch
   return CuboidApart(qx, qy, qz, r2, o, i);
 }
 
-// The same tests for an upright obstacle (EnvironmentView's `upright`): the
-// products with the zero entries of its axis or rotation are left out.
-// Those products are +-0, which change a sum at most in the sign of a zero,
-// and every such sum is then squared or passed through Abs, so the masks
-// are the general tests' bit for bit (robots/collision_test checks it on
-// obstacles that graze a sphere to a few ulps).
-template <std::size_t W>
-HWY_INLINE MaskBatch<W> ApartFromUprightCylinder(const FloatBatch<W>& x, const FloatBatch<W>& y,
+// The same tests for an axis-aligned cylinder (EnvironmentView's `axis`)
+// and an upright cuboid (`upright`): the products with the zero entries of
+// the axis or rotation are left out. Those products are +-0, which change a
+// sum at most in the sign of a zero, and every such sum is then squared or
+// passed through Abs, so the masks are the general tests' bit for bit
+// (robots/collision_test checks it on obstacles that graze a sphere to a
+// few ulps).
+//
+// Of a cylinder along axis kAxis (0, 1, 2 for x, y, z): the distance along
+// it is |v_kAxis|, and across it the other two coordinates in their order
+// (the general test's (w_x^2 + w_y^2) + w_z^2 with w_kAxis = 0).
+template <int kAxis, std::size_t W>
+HWY_INLINE void SplitAtAxis(const FloatBatch<W>& vx, const FloatBatch<W>& vy,
+                            const FloatBatch<W>& vz, FloatBatch<W>& along, FloatBatch<W>& a,
+                            FloatBatch<W>& b) {
+  static_assert(kAxis >= 0 && kAxis < 3, "axis 0, 1 or 2");
+  if constexpr (kAxis == 0) {
+    along = vx, a = vy, b = vz;
+  } else if constexpr (kAxis == 1) {
+    along = vy, a = vx, b = vz;
+  } else {
+    along = vz, a = vx, b = vy;
+  }
+}
+
+template <int kAxis, std::size_t W>
+HWY_INLINE MaskBatch<W> ApartFromAlignedCylinder(const FloatBatch<W>& x, const FloatBatch<W>& y,
                                                  const FloatBatch<W>& z, const FloatBatch<W>& r2,
                                                  const CylinderObstacles& o, std::size_t i) {
   using FB = FloatBatch<W>;
-  const FB vx = x - FB::Broadcast(o.cx[i]);
-  const FB vy = y - FB::Broadcast(o.cy[i]);
-  const FB vz = z - FB::Broadcast(o.cz[i]);
-  // Along the axis |h| = |vz|; across it (vx, vy, 0).
-  return CylinderApart(Abs(vz), Sqrt(Mul(vx, vx) + Mul(vy, vy)), r2, o, i);
+  FB along, a, b;
+  SplitAtAxis<kAxis>(x - FB::Broadcast(o.cx[i]), y - FB::Broadcast(o.cy[i]),
+                     z - FB::Broadcast(o.cz[i]), along, a, b);
+  return CylinderApart(Abs(along), Sqrt(Mul(a, a) + Mul(b, b)), r2, o, i);
 }
 
 template <std::size_t W>

@@ -103,11 +103,15 @@ void Environment::PushCylinder(const Cylinder& c) {
   a.uz.push_back(p.axis.z);
   a.half_length.push_back(p.half_length);
   a.radius.push_back(p.radius);
-  a.upright.push_back(p.axis.x == 0 && p.axis.y == 0 && (p.axis.z == 1 || p.axis.z == -1));
+  const float u[3] = {p.axis.x, p.axis.y, p.axis.z};
+  uint8_t axis = kNoAlignedAxis;
+  for (uint8_t k = 0; k < 3; ++k) {
+    if ((u[k] == 1 || u[k] == -1) && u[(k + 1) % 3] == 0 && u[(k + 2) % 3] == 0) axis = k;
+  }
+  a.axis.push_back(axis);
   // Along axis k the caps reach half_length |u_k| and the rim r sqrt(1 -
   // u_k^2) <= r (no root needed).
   const float m[3] = {p.center.x, p.center.y, p.center.z};
-  const float u[3] = {p.axis.x, p.axis.y, p.axis.z};
   float e[3];
   for (int k = 0; k < 3; ++k) e[k] = p.half_length * std::abs(u[k]) + p.radius;
   a.box.Push(m, e);
@@ -182,7 +186,7 @@ EnvironmentView Environment::view() const {
   const CylinderArrays& y = cylinder_soa_;
   v.cylinders = {y.cx.data(), y.cy.data(),          y.cz.data(),     y.ux.data(),      y.uy.data(),
                  y.uz.data(), y.half_length.data(), y.radius.data(), cylinders_.size(),
-                 y.box.view(), y.upright.data()};
+                 y.box.view(), y.axis.data()};
   const CuboidArrays& b = cuboid_soa_;
   for (int k = 0; k < 9; ++k) v.cuboids.rot[k] = b.rot[k].data();
   v.cuboids.tx = b.tx.data();

@@ -104,7 +104,7 @@ class Environment {
   struct CylinderArrays {
     std::vector<float> cx, cy, cz, ux, uy, uz, half_length, radius;
     BoxArrays box;
-    std::vector<uint8_t> upright;
+    std::vector<uint8_t> axis;
   } cylinder_soa_;
   struct CuboidArrays {
     std::vector<float> rot[9];

@@ -64,10 +64,14 @@ struct CylinderObstacles {
   const float* radius;
   std::size_t count;
   ObstacleBoxes box;
-  // 1 iff the axis is exactly (0, 0, +-1): the kernels then drop the
-  // products with its zero entries (geometry/collision-inl.h).
-  const uint8_t* upright;
+  // k in 0..2 iff the axis is exactly +-e_k (its other two entries exactly
+  // 0), else kNoAlignedAxis: the kernels then drop the products with the
+  // zero entries (geometry/collision-inl.h).
+  const uint8_t* axis;
 };
+
+// CylinderObstacles::axis of a cylinder not along a coordinate axis.
+inline constexpr uint8_t kNoAlignedAxis = 3;
 
 // Pose X_WC of the box frame C: rotation r[i][j] (row i, column j of R_WC)
 // is `rot[3 * i + j]`; translation t. Half extents hx, hy, hz in C.

@@ -53,6 +53,16 @@ struct Rotation3 {
     const float c = std::cos(a), s = std::sin(a);
     return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
   }
+  // k quarter turns about z (any sign), with exact entries 0 and +-1:
+  // RotZ(k * kPi / 2) is ~4e-8 off them in float, which is enough to make
+  // an axis-aligned obstacle a general one in a robot's frame (the
+  // kernels' aligned arithmetic needs exact zeros).
+  static Rotation3 QuarterTurnsZ(int k) {
+    static constexpr float kCos[4] = {1, 0, -1, 0}, kSin[4] = {0, 1, 0, -1};
+    const int i = ((k % 4) + 4) % 4;
+    const float c = kCos[i], s = kSin[i];
+    return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
+  }
   // Extrinsic roll-pitch-yaw: RotZ(yaw) * RotY(pitch) * RotX(roll).
   static Rotation3 FromRpy(float roll, float pitch, float yaw) {
     return RotZ(yaw) * RotY(pitch) * RotX(roll);

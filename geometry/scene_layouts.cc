@@ -1,6 +1,5 @@
 #include "geometry/scene_layouts.h"
 
-#include <cmath>
 #include <cstdlib>
 #include <utility>
 
@@ -16,10 +15,18 @@ std::vector<float> Linspace(float half_span, int n) {
   return v;
 }
 
-// A base at (x, y, z) looking along the horizontal direction yaw; hanging
-// (base z down) on the ceiling.
-Pose Mount(float x, float y, float z, float yaw, bool ceiling) {
-  const Rotation3 R = ceiling ? Rotation3::RotZ(yaw) * Rotation3::RotX(kPi) : Rotation3::RotZ(yaw);
+// A base at (x, y, z) looking along the horizontal direction of
+// `quarter_turns` x 90 degrees; hanging (base z down) on the ceiling. The
+// rotations' entries are exactly 0 and +-1 (Rotation3::QuarterTurnsZ), so
+// the scenes' axis-aligned obstacles stay axis-aligned in every base frame.
+Pose Mount(float x, float y, float z, int quarter_turns, bool ceiling) {
+  Rotation3 R = Rotation3::QuarterTurnsZ(quarter_turns);
+  if (ceiling) {  // a half turn about x: y and z flip
+    Rotation3 flip;
+    flip.r[1][1] = -1.0f;
+    flip.r[2][2] = -1.0f;
+    R = R * flip;
+  }
   return Pose(R, {x, y, z});
 }
 
@@ -27,12 +34,13 @@ Pose Mount(float x, float y, float z, float yaw, bool ceiling) {
 
 Pose CageSideMount(int side, float along, bool ceiling) {
   side = ((side % 4) + 4) % 4;
-  const float normal_yaw = side * kPi / 2;  // outward normal direction
-  const float c = std::cos(normal_yaw), s = std::sin(normal_yaw);
+  // The outward normal n, `side` quarter turns from +x (exact entries).
+  const Rotation3 normal = Rotation3::QuarterTurnsZ(side);
+  const float c = normal.r[0][0], s = normal.r[1][0];
   // Position: d * n + along * t, with t the side's tangent (n rotated +90).
   const float x = kCageMountDistance * c - along * s;
   const float y = kCageMountDistance * s + along * c;
-  return Mount(x, y, ceiling ? kCageCeilingHeight : 0.0f, normal_yaw + kPi, ceiling);
+  return Mount(x, y, ceiling ? kCageCeilingHeight : 0.0f, side + 2, ceiling);  // faces -n
 }
 
 AxisAlignedBox CageInterior() {
@@ -123,10 +131,10 @@ absl::StatusOr<std::vector<Pose>> HeteroPandaMounts(int num_pandas) {
   }
   std::vector<Pose> mounts;
   for (const float x : Linspace(kHeteroRowHalfSpan, num_pandas / 2)) {
-    mounts.push_back(Mount(x, kHeteroRowY, 0.0f, -kPi / 2, false));  // faces -y
+    mounts.push_back(Mount(x, kHeteroRowY, 0.0f, -1, false));  // faces -y
   }
   for (const float x : Linspace(kHeteroRowHalfSpan, num_pandas / 2)) {
-    mounts.push_back(Mount(x, -kHeteroRowY, 0.0f, kPi / 2, false));  // faces +y
+    mounts.push_back(Mount(x, -kHeteroRowY, 0.0f, 1, false));  // faces +y
   }
   return mounts;
 }

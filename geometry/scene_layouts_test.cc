@@ -98,6 +98,36 @@ TEST(CageTest, MountsFaceTheCentreFromTheSideMidlines) {
   EXPECT_FALSE(CageMounts(5).ok());
 }
 
+// The bases' rotations have exact entries 0 and +-1, so in every base frame
+// each post and rail lies exactly along a coordinate axis (the kernels'
+// aligned arithmetic, geometry/environment_view.h). With RotZ(k * pi / 2)
+// they would be ~4e-8 off and every rail a general cylinder.
+TEST(CageTest, EveryCylinderIsAxisAlignedInEveryBaseFrame) {
+  for (const int n : {4, 8, 16}) {
+    const std::vector<Pose> mounts = *CageMounts(n);
+    for (const Pose& X_WB : mounts) {
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          const float e = std::fabs(X_WB.rotation().r[i][j]);
+          EXPECT_TRUE(e == 0.0f || e == 1.0f) << "entry " << i << ", " << j << " is " << e;
+        }
+      }
+      const Environment env_B = CageObstacles().InFrame(X_WB.Inverse());
+      const EnvironmentView view = env_B.view();
+      int along[3] = {0, 0, 0};
+      for (std::size_t k = 0; k < view.cylinders.count; ++k) {
+        ASSERT_LT(view.cylinders.axis[k], 3) << "cylinder " << k << " of a team of " << n;
+        ++along[view.cylinders.axis[k]];
+      }
+      // 4 posts along the base's z (up or, hanging, down), 4 rails along each
+      // horizontal axis.
+      EXPECT_EQ(along[0], 4);
+      EXPECT_EQ(along[1], 4);
+      EXPECT_EQ(along[2], 4);
+    }
+  }
+}
+
 TEST(CrossTest, RowsSwapHeadOnWithoutTouchingAtTheStart) {
   for (const int n : {4, 8, 16, 32}) {
     auto robots = CrossStartsAndGoals(n);

@@ -72,5 +72,19 @@ TEST(ShapesTest, RigidPoseToleratesRounding) {
   ExpectInvalid(ValidateRigidPose(Pose(R, {}), "X_AB"), {"X_AB"});
 }
 
+TEST(Rotation3Test, QuarterTurnsAreRotZWithExactEntries) {
+  for (int k = -5; k <= 5; ++k) {
+    const Rotation3 exact = Rotation3::QuarterTurnsZ(k);
+    const Rotation3 trig = Rotation3::RotZ(k * kPi / 2);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        EXPECT_NEAR(exact.r[i][j], trig.r[i][j], 1e-6) << k << " turns, entry " << i << j;
+        const float e = exact.r[i][j];
+        EXPECT_TRUE(e == 0.0f || e == 1.0f || e == -1.0f) << k << " turns: " << e;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vamrmp

@@ -283,28 +283,30 @@ HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const Cu
   return collision_internal::ApartFromCuboid(x, y, z, FB::Broadcast(R * R), o, i);
 }
 
-// The upright ones of a type (EnvironmentView's `upright` flags), tested
-// with geometry's upright arithmetic: the same masks, fewer operations.
-template <class Obstacles>
-struct Upright {
-  const Obstacles& all;
+// The axis-aligned cylinders (EnvironmentView's `axis`: along x, y or z
+// in the robot's frame) and upright cuboids (`upright`), tested with
+// geometry's aligned arithmetic: the same masks, fewer operations.
+template <int kAxis>
+struct Aligned {
+  const CylinderObstacles& all;
 };
-template <class Obstacles>
-inline constexpr bool kHasUpright = std::is_same_v<Obstacles, CylinderObstacles> ||
-                                    std::is_same_v<Obstacles, CuboidObstacles>;
+struct Upright {
+  const CuboidObstacles& all;
+};
 
-HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R,
-                        const Upright<CylinderObstacles>& u, std::size_t i) {
-  const CylinderObstacles& o = u.all;
-  const FB vx = x - FB::Broadcast(o.cx[i]);
-  const FB vy = y - FB::Broadcast(o.cy[i]);
-  const FB vz = z - FB::Broadcast(o.cz[i]);
+template <int kAxis>
+HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const Aligned<kAxis>& a,
+                        std::size_t i) {
+  const CylinderObstacles& o = a.all;
+  FB along, u, v;
+  collision_internal::SplitAtAxis<kAxis>(x - FB::Broadcast(o.cx[i]), y - FB::Broadcast(o.cy[i]),
+                                         z - FB::Broadcast(o.cz[i]), along, u, v);
   const float rr = o.radius[i] + R;
-  return (Abs(vz) > FB::Broadcast(o.half_length[i] + R)) |
-         (MulAdd(vx, vx, vy * vy) > FB::Broadcast(rr * rr));
+  return (Abs(along) > FB::Broadcast(o.half_length[i] + R)) |
+         (MulAdd(u, u, v * v) > FB::Broadcast(rr * rr));
 }
-HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R,
-                        const Upright<CuboidObstacles>& u, std::size_t i) {
+HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const Upright& u,
+                        std::size_t i) {
   return collision_internal::ApartFromUprightCuboid(x, y, z, FB::Broadcast(R * R), u.all, i);
 }
 
@@ -325,12 +327,14 @@ HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const C
                          std::size_t i) {
   return collision_internal::ApartFromCuboid(x, y, z, FB::Broadcast(r * r), o, i);
 }
-HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r,
-                         const Upright<CylinderObstacles>& u, std::size_t i) {
-  return collision_internal::ApartFromUprightCylinder(x, y, z, FB::Broadcast(r * r), u.all, i);
+template <int kAxis>
+HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const Aligned<kAxis>& a,
+                         std::size_t i) {
+  return collision_internal::ApartFromAlignedCylinder<kAxis>(x, y, z, FB::Broadcast(r * r), a.all,
+                                                             i);
 }
-HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r,
-                         const Upright<CuboidObstacles>& u, std::size_t i) {
+HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const Upright& u,
+                         std::size_t i) {
   return collision_internal::ApartFromUprightCuboid(x, y, z, FB::Broadcast(r * r), u.all, i);
 }
 
@@ -349,8 +353,9 @@ HWY_INLINE MB BoxesApart(const FB* lo, const FB* hi, const ObstacleBoxes& box, s
 // exact one pay. For the others the two are the same arithmetic, so a
 // padded pass would only repeat the exact one.
 template <class Obstacles>
-inline constexpr bool kCheaperCull = std::is_same_v<Obstacles, CylinderObstacles> ||
-                                     std::is_same_v<Obstacles, Upright<CylinderObstacles>>;
+inline constexpr bool kCheaperCull =
+    std::is_same_v<Obstacles, CylinderObstacles> || std::is_same_v<Obstacles, Aligned<0>> ||
+    std::is_same_v<Obstacles, Aligned<1>> || std::is_same_v<Obstacles, Aligned<2>>;
 
 // Lanes where a sphere of group g touches obstacle i: the group bound by the
 // cheap test, then (where it is cheaper, kCheaperCull) its spheres by the
@@ -431,8 +436,8 @@ HWY_INLINE bool AccumulateObstacle(const RobotLayout& L, const SphereBatch& s,
 }
 
 // Obstacle by obstacle: skipped if its box misses every lane's box of the
-// robot; else AccumulateObstacle, with the upright arithmetic where the
-// obstacle is upright. Returns true when done.
+// robot; else AccumulateObstacle, with the aligned arithmetic where the
+// obstacle is axis-aligned or upright. Returns true when done.
 template <class Obstacles>
 HWY_INLINE bool AccumulateObstacles(const RobotLayout& L, const SphereBatch& s,
                                     const LaneBoxes& boxes, const Obstacles& all, bool early_exit,
@@ -440,10 +445,23 @@ HWY_INLINE bool AccumulateObstacles(const RobotLayout& L, const SphereBatch& s,
   for (std::size_t i = 0; i < all.count; ++i) {
     if (BoxesApart(boxes.lo[0], boxes.hi[0], all.box, i).AllTrue()) continue;
     bool done;
-    if constexpr (kHasUpright<Obstacles>) {
+    if constexpr (std::is_same_v<Obstacles, CylinderObstacles>) {
+      switch (all.axis[i]) {
+        case 0:
+          done = AccumulateObstacle(L, s, boxes, all.box, Aligned<0>{all}, i, early_exit, hit);
+          break;
+        case 1:
+          done = AccumulateObstacle(L, s, boxes, all.box, Aligned<1>{all}, i, early_exit, hit);
+          break;
+        case 2:
+          done = AccumulateObstacle(L, s, boxes, all.box, Aligned<2>{all}, i, early_exit, hit);
+          break;
+        default:
+          done = AccumulateObstacle(L, s, boxes, all.box, all, i, early_exit, hit);
+      }
+    } else if constexpr (std::is_same_v<Obstacles, CuboidObstacles>) {
       done = all.upright[i] != 0
-                 ? AccumulateObstacle(L, s, boxes, all.box, Upright<Obstacles>{all}, i, early_exit,
-                                      hit)
+                 ? AccumulateObstacle(L, s, boxes, all.box, Upright{all}, i, early_exit, hit)
                  : AccumulateObstacle(L, s, boxes, all.box, all, i, early_exit, hit);
     } else {
       done = AccumulateObstacle(L, s, boxes, all.box, all, i, early_exit, hit);

@@ -232,11 +232,28 @@ void TestPandaNearTouchingObstacles() {
     ASSERT_TRUE(env_B.AddCylinder({cap + 0.3f * up, cap, r}).ok());
     const Vector3 face = s.sphere(i, lane) + NearlyTouching(ri + h, rng) * across;
     ASSERT_TRUE(env_B.AddCuboid({Pose::FromRpy(0, 0, yaw, face), {h, 2 * h, h}}).ok());
+    // Rails along x and y (the aligned arithmetic of those axes): one whose
+    // side grazes it from a random direction across the rail, one whose cap
+    // does.
+    for (int k = 0; k < 2; ++k) {
+      const Vector3 along = k == 0 ? Vector3{1.0f, 0.0f, 0.0f} : Vector3{0.0f, 1.0f, 0.0f};
+      Vector3 dir = RandomDirection(rng);
+      dir = dir - dir.Dot(along) * along;
+      dir = (1.0f / dir.Norm()) * dir;
+      const Vector3 rail = s.sphere(i, lane) + NearlyTouching(ri + r, rng) * dir;
+      ASSERT_TRUE(env_B.AddCylinder({rail - 0.3f * along, rail + 0.2f * along, r}).ok());
+      const Vector3 end = s.sphere(i, lane) - NearlyTouching(ri, rng) * along;
+      ASSERT_TRUE(env_B.AddCylinder({end, end - 0.3f * along, r}).ok());
+    }
     const EnvironmentView env = env_B.view();
-    ASSERT_EQ(env.cylinders.count, 3u);
-    EXPECT_EQ(env.cylinders.upright[0], 0) << "a random axis";
-    EXPECT_EQ(env.cylinders.upright[1], 1);
-    EXPECT_EQ(env.cylinders.upright[2], 1);
+    ASSERT_EQ(env.cylinders.count, 7u);
+    EXPECT_EQ(env.cylinders.axis[0], kNoAlignedAxis) << "a random axis";
+    EXPECT_EQ(env.cylinders.axis[1], 2);
+    EXPECT_EQ(env.cylinders.axis[2], 2);
+    EXPECT_EQ(env.cylinders.axis[3], 0);
+    EXPECT_EQ(env.cylinders.axis[4], 0);
+    EXPECT_EQ(env.cylinders.axis[5], 1);
+    EXPECT_EQ(env.cylinders.axis[6], 1);
     EXPECT_EQ(env.cuboids.upright[0], 1);
     EXPECT_EQ(env.cuboids.upright[1], 1);
     ExpectMasks(
