@@ -63,6 +63,9 @@ struct Rotation3 {
     const float c = kCos[i], s = kSin[i];
     return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
   }
+  // A half turn about x (y and z flip), with exact entries: RotX(kPi) is
+  // ~9e-8 off them in float (and std::cos(kPi) is not -1 in every libm).
+  static Rotation3 HalfTurnX() { return {{{1, 0, 0}, {0, -1, 0}, {0, 0, -1}}}; }
   // Extrinsic roll-pitch-yaw: RotZ(yaw) * RotY(pitch) * RotX(roll).
   static Rotation3 FromRpy(float roll, float pitch, float yaw) {
     return RotZ(yaw) * RotY(pitch) * RotX(roll);

@@ -20,14 +20,8 @@ std::vector<float> Linspace(float half_span, int n) {
 // rotations' entries are exactly 0 and +-1 (Rotation3::QuarterTurnsZ), so
 // the scenes' axis-aligned obstacles stay axis-aligned in every base frame.
 Pose Mount(float x, float y, float z, int quarter_turns, bool ceiling) {
-  Rotation3 R = Rotation3::QuarterTurnsZ(quarter_turns);
-  if (ceiling) {  // a half turn about x: y and z flip
-    Rotation3 flip;
-    flip.r[1][1] = -1.0f;
-    flip.r[2][2] = -1.0f;
-    R = R * flip;
-  }
-  return Pose(R, {x, y, z});
+  const Rotation3 yaw = Rotation3::QuarterTurnsZ(quarter_turns);
+  return Pose(ceiling ? yaw * Rotation3::HalfTurnX() : yaw, {x, y, z});
 }
 
 }  // namespace

@@ -72,6 +72,17 @@ TEST(ShapesTest, RigidPoseToleratesRounding) {
   ExpectInvalid(ValidateRigidPose(Pose(R, {}), "X_AB"), {"X_AB"});
 }
 
+TEST(Rotation3Test, HalfTurnXIsRotXOfPiWithExactEntries) {
+  const Rotation3 exact = Rotation3::HalfTurnX(), trig = Rotation3::RotX(kPi);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(exact.r[i][j], trig.r[i][j], 1e-6) << "entry " << i << j;
+      const float e = exact.r[i][j];
+      EXPECT_TRUE(e == 0.0f || e == 1.0f || e == -1.0f) << e;
+    }
+  }
+}
+
 TEST(Rotation3Test, QuarterTurnsAreRotZWithExactEntries) {
   for (int k = -5; k <= 5; ++k) {
     const Rotation3 exact = Rotation3::QuarterTurnsZ(k);

@@ -11,12 +11,7 @@ Mount Mount::Floor(const Vector3& p_WB, float yaw) {
 }
 
 Mount Mount::Ceiling(const Vector3& p_WB, float yaw) {
-  // RotX(pi) flips y and z; written out so the entries are exact 0 and +-1
-  // (std::cos(kPi) in float is not exactly -1 in every libm).
-  Rotation3 flip;
-  flip.r[1][1] = -1.0f;
-  flip.r[2][2] = -1.0f;
-  return Mount(Pose(Rotation3::RotZ(yaw) * flip, p_WB));
+  return Mount(Pose(Rotation3::RotZ(yaw) * Rotation3::HalfTurnX(), p_WB));
 }
 
 absl::StatusOr<Mount> Mount::FromPose(const Pose& X_WB) {
