@@ -18,6 +18,7 @@
 
 using robots_internal::ChainPoint;
 using robots_internal::ChainProgram;
+using robots_internal::ChainRow;
 using robots_internal::ChainStep;
 using robots_internal::ChainValue;
 using robots_internal::kMaxChainSteps;
@@ -64,6 +65,58 @@ CHAIN_INLINE void ChainEmit(const ChainFrame& F, const ChainPoint* p, const Chai
   }
 }
 
+// The step's rows (ChainRow): the first point as in ChainEmit (its zero
+// coordinates skipped by a branch, the same on every call), the next ones
+// each the one before plus D, the frame applied to d (all three terms: a
+// row's D is computed once).
+template <class Sink>
+CHAIN_INLINE void ChainEmitRows(const ChainProgram& prog, const ChainStep& st,
+                                const ChainFrame& F, Sink& sink) {
+  if (st.row_begin == st.row_end) return;
+  const Real o0 = F.o[0], o1 = F.o[1], o2 = F.o[2];
+  const Real x0 = F.ax[0][0], x1 = F.ax[0][1], x2 = F.ax[0][2];
+  const Real y0 = F.ax[1][0], y1 = F.ax[1][1], y2 = F.ax[1][2];
+  const Real z0 = F.ax[2][0], z1 = F.ax[2][1], z2 = F.ax[2][2];
+  Real d0 = K(0.0f), d1 = K(0.0f), d2 = K(0.0f);
+  for (uint32_t r = st.row_begin; r != st.row_end; ++r) {
+    const ChainRow& row = prog.rows[r];
+    if (!row.reuse_delta) {
+      const Real dx = K(row.d[0]), dy = K(row.d[1]), dz = K(row.d[2]);
+      d0 = (dx * x0 + dy * y0) + dz * z0;
+      d1 = (dx * x1 + dy * y1) + dz * z1;
+      d2 = (dx * x2 + dy * y2) + dz * z2;
+    }
+    const ChainPoint* p = prog.points.data() + row.begin;
+    const ChainPoint* const end = prog.points.data() + row.end;
+    Real v0 = o0, v1 = o1, v2 = o2;
+    if (p->x != 0.0f) {
+      const Real px = K(p->x);
+      v0 = v0 + px * x0;
+      v1 = v1 + px * x1;
+      v2 = v2 + px * x2;
+    }
+    if (p->y != 0.0f) {
+      const Real py = K(p->y);
+      v0 = v0 + py * y0;
+      v1 = v1 + py * y1;
+      v2 = v2 + py * y2;
+    }
+    if (p->z != 0.0f) {
+      const Real pz = K(p->z);
+      v0 = v0 + pz * z0;
+      v1 = v1 + pz * z1;
+      v2 = v2 + pz * z2;
+    }
+    sink.Store(*p, v0, v1, v2);
+    for (++p; p != end; ++p) {
+      v0 = v0 + d0;
+      v1 = v1 + d1;
+      v2 = v2 + d2;
+      sink.Store(*p, v0, v1, v2);
+    }
+  }
+}
+
 template <class Sink>
 CHAIN_INLINE void ChainEmitStep(const ChainProgram& prog, const ChainStep& st, const ChainFrame& F,
                           Sink& sink) {
@@ -77,6 +130,7 @@ CHAIN_INLINE void ChainEmitStep(const ChainProgram& prog, const ChainStep& st, c
   ChainEmit<5>(F, pts + b[5], pts + b[6], sink);
   ChainEmit<6>(F, pts + b[6], pts + b[7], sink);
   ChainEmit<7>(F, pts + b[7], pts + b[8], sink);
+  ChainEmitRows(prog, st, F, sink);
 }
 
 // o_P + sum_k t[k] P_k over the non-zero t[k] (bit k of kMask).

@@ -86,12 +86,107 @@ ChainPoint MakePoint(const LinkPose& X_FL, const Vector3& p_L, uint32_t dest, ui
   return p;
 }
 
-// Operations (multiplies and adds) to emit these points in a moving frame.
-int PointsCost(const std::vector<ChainPoint>& pts) {
-  int ops = 0;
-  for (const ChainPoint& p : pts) ops += 6 * Nonzeros(p);
-  return ops;
+// Operations (multiplies and adds) of the kernel's ways to emit a point: on
+// its own (3 multiplies and 3 adds per non-zero coordinate), or as the next
+// of a row (3 adds) after the row's first; a row's base-frame step is 9
+// multiplies and 6 adds unless it reuses the previous row's.
+int PointCost(const ChainPoint& p) { return 6 * Nonzeros(p); }
+constexpr int kRowPointCost = 3;
+constexpr int kRowDeltaCost = 15;
+
+// A step's points as the kernel emits them: single points, then rows.
+struct PointPlan {
+  std::vector<ChainPoint> singles;
+  struct Row {
+    Vec d;
+    std::vector<ChainPoint> points;
+  };
+  std::vector<Row> rows;  // rows with the same d next to each other
+  int cost = 0;
+};
+
+bool Near(const Vec& a, const Vec& b) {
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(a[k] - b[k]) > kRowTolerance) return false;
+  }
+  return true;
 }
+Vec Coords(const ChainPoint& p) { return {p.x, p.y, p.z}; }
+
+// Rows chosen greedily, the one that saves most first, while one saves
+// anything: for every ordered pair (i, j) of points not yet in a row,
+// d = p_j - p_i, and the row holds p_i + m d for as long as such points are
+// left (p_i - d must not be one, or the row would start later than it
+// could). A step has at most a few tens of points, so the search is cheap.
+PointPlan PlanPoints(const std::vector<ChainPoint>& pts) {
+  const std::size_t n = pts.size();
+  std::vector<bool> used(n, false);
+  auto find = [&](const Vec& at) -> int {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!used[k] && Near(Coords(pts[k]), at)) return static_cast<int>(k);
+    }
+    return -1;
+  };
+  PointPlan plan;
+  for (;;) {
+    int best_saving = 0;
+    std::vector<int> best;
+    Vec best_d{};
+    for (std::size_t i = 0; i < n; ++i) {
+      if (used[i]) continue;
+      const Vec a = Coords(pts[i]);
+      for (std::size_t j = 0; j < n; ++j) {
+        if (used[j] || j == i) continue;
+        const Vec b = Coords(pts[j]);
+        const Vec d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        if (find({a[0] - d[0], a[1] - d[1], a[2] - d[2]}) >= 0) continue;
+        auto after = [&](int k) {
+          const Vec p = Coords(pts[k]);
+          return find({p[0] + d[0], p[1] + d[1], p[2] + d[2]});
+        };
+        std::vector<int> row{static_cast<int>(i)};
+        used[i] = true;
+        for (int k = after(row.back()); k >= 0; k = after(row.back())) {
+          row.push_back(k);
+          used[k] = true;
+        }
+        for (int k : row) used[k] = false;
+        bool reuse = false;
+        for (const PointPlan::Row& r : plan.rows) reuse = reuse || Near(r.d, d);
+        int saving = -(PointCost(pts[i]) + (reuse ? 0 : kRowDeltaCost));
+        for (std::size_t k = 0; k < row.size(); ++k) {
+          saving += PointCost(pts[row[k]]) - (k == 0 ? 0 : kRowPointCost);
+        }
+        if (saving > best_saving) best_saving = saving, best = row, best_d = d;
+      }
+    }
+    if (best.empty()) break;
+    PointPlan::Row row{best_d, {}};
+    for (int k : best) {
+      row.points.push_back(pts[k]);
+      used[k] = true;
+    }
+    // Next to a row with the same d, so the kernel can reuse its vector.
+    auto at = plan.rows.end();
+    for (auto r = plan.rows.begin(); r != plan.rows.end(); ++r) {
+      if (Near(r->d, best_d)) at = r + 1;
+    }
+    plan.rows.insert(at, std::move(row));
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!used[k]) plan.singles.push_back(pts[k]);
+  }
+  for (const ChainPoint& p : plan.singles) plan.cost += PointCost(p);
+  for (std::size_t r = 0; r < plan.rows.size(); ++r) {
+    const PointPlan::Row& row = plan.rows[r];
+    const bool reuse = r > 0 && Near(plan.rows[r - 1].d, row.d);
+    plan.cost += PointCost(row.points[0]) + (reuse ? 0 : kRowDeltaCost) +
+                 kRowPointCost * static_cast<int>(row.points.size() - 1);
+  }
+  return plan;
+}
+
+int PointsCost(const std::vector<ChainPoint>& pts) { return PlanPoints(pts).cost; }
 
 // Operations of a step's constant part, as the kernel does them: the axes
 // sum_k A[k][j] P_k (9 multiplies by +-1 for a signed permutation, else 45
@@ -233,7 +328,8 @@ absl::StatusOr<ChainProgram> CompileChain(const RobotDescription& d) {
     }
   }
   for (std::size_t s = 0; s < prog.steps.size(); ++s) {
-    std::vector<ChainPoint>& pts = step_points[s];
+    PointPlan plan = PlanPoints(step_points[s]);
+    std::vector<ChainPoint>& pts = plan.singles;
     std::stable_sort(pts.begin(), pts.end(), [](const ChainPoint& a, const ChainPoint& b) {
       return PointClass(a) < PointClass(b);
     });
@@ -248,8 +344,38 @@ absl::StatusOr<ChainProgram> CompileChain(const RobotDescription& d) {
       }
     }
     st.point_begin[kNumPointClasses] = at;
+    st.row_begin = static_cast<uint32_t>(prog.rows.size());
+    for (std::size_t r = 0; r < plan.rows.size(); ++r) {
+      const PointPlan::Row& pr = plan.rows[r];
+      ChainRow row;
+      row.reuse_delta = r > 0 && Near(plan.rows[r - 1].d, pr.d);
+      for (int c = 0; c < 3; ++c) {
+        // A reused d is the previous row's, the vector the kernel adds.
+        row.d[c] = row.reuse_delta ? prog.rows.back().d[c] : static_cast<float>(pr.d[c]);
+      }
+      row.begin = static_cast<uint32_t>(prog.points.size());
+      prog.points.insert(prog.points.end(), pr.points.begin(), pr.points.end());
+      row.end = static_cast<uint32_t>(prog.points.size());
+      prog.rows.push_back(row);
+    }
+    st.row_end = static_cast<uint32_t>(prog.rows.size());
   }
   return prog;
+}
+
+int PointOperations(const ChainProgram& prog) {
+  int ops = 0;
+  for (const ChainStep& st : prog.steps) {
+    for (uint32_t p = st.point_begin[0]; p < st.point_begin[kNumPointClasses]; ++p) {
+      ops += PointCost(prog.points[p]);
+    }
+    for (uint32_t r = st.row_begin; r < st.row_end; ++r) {
+      const ChainRow& row = prog.rows[r];
+      ops += PointCost(prog.points[row.begin]) + (row.reuse_delta ? 0 : kRowDeltaCost) +
+             kRowPointCost * static_cast<int>(row.end - row.begin - 1);
+    }
+  }
+  return ops;
 }
 
 }  // namespace robots_internal

@@ -14,7 +14,9 @@
 //  * every joint axis becomes z of its step's frame (a constant rotation
 //    folded into the step's `A` and into the coordinates of its points);
 //  * entries of A, t and point coordinates that are 0 (or A's that are
-//    +-1) cost no multiply.
+//    +-1) cost no multiply;
+//  * evenly spaced points of a step (a row of spheres) are emitted as the
+//    row's first point plus multiples of one vector, 3 adds each.
 #ifndef VAMRMP_ROBOTS_INTERNAL_CHAIN_PROGRAM_H_
 #define VAMRMP_ROBOTS_INTERNAL_CHAIN_PROGRAM_H_
 
@@ -59,7 +61,23 @@ struct ChainStep {
   uint8_t t_mask = 0;
   // The step's points, in frame F: class c is [point_begin[c], point_begin[c + 1]).
   uint32_t point_begin[kNumPointClasses + 1] = {};
+  // Its rows: ChainProgram::rows[row_begin, row_end).
+  uint32_t row_begin = 0, row_end = 0;
 };
+
+// Points p_0 + m d (m = 0, 1, ...) of one step, d in the step's frame:
+// the first is emitted as any point, each next one as the one before plus
+// the frame applied to d. The Panda's hand holds three rows of six spheres
+// and its forearm two of four, which then cost 3 adds a sphere instead of
+// 12 or 18 operations. The points' own coordinates are the row's to within
+// kRowTolerance.
+struct ChainRow {
+  float d[3];
+  // d is the previous row's (of the same step): its base-frame vector is reused.
+  bool reuse_delta = false;
+  uint32_t begin = 0, end = 0;  // ChainProgram::points[begin, end), begin the first point
+};
+inline constexpr double kRowTolerance = 1e-7;  // metres
 
 // A point to emit: coordinates in its step's frame and where it goes:
 // dest < num_spheres: sphere dest; otherwise group dest - num_spheres.
@@ -78,7 +96,8 @@ struct ChainProgram {
   uint32_t num_spheres = 0, num_groups = 0;
   std::vector<ChainValue> values;
   std::vector<ChainStep> steps;
-  std::vector<ChainPoint> points;  // by step, then by class
+  std::vector<ChainPoint> points;  // by step, then by class, then the rows' points
+  std::vector<ChainRow> rows;      // by step
   // Points that never move (on the base link or fixed to it): base-frame
   // coordinates, stored as constants.
   std::vector<ChainPoint> constant_points;
@@ -87,6 +106,10 @@ struct ChainProgram {
 // Compiles the tree, spheres and groups of an arm description. Fails only
 // on an inconsistent description (RobotModel::Validate catches those first).
 absl::StatusOr<ChainProgram> CompileChain(const RobotDescription& desc);
+
+// Multiplies and adds the program's FK performs for its points (not the
+// frames): what the rows save is visible here (robots/internal/chain_program_test).
+int PointOperations(const ChainProgram& prog);
 
 }  // namespace robots_internal
 }  // namespace vamrmp
