@@ -105,32 +105,52 @@ struct PointPlan {
   int cost = 0;
 };
 
-bool Near(const Vec& a, const Vec& b) {
+Vec Coords(const ChainPoint& p) { return {p.x, p.y, p.z}; }
+
+// Whether q is within kRowTolerance of p + m d in every coordinate.
+bool Fits(const Vec& p, const Vec& d, double m, const Vec& q) {
   for (int k = 0; k < 3; ++k) {
-    if (std::abs(a[k] - b[k]) > kRowTolerance) return false;
+    if (std::abs(p[k] + m * d[k] - q[k]) > kRowTolerance) return false;
   }
   return true;
 }
-Vec Coords(const ChainPoint& p) { return {p.x, p.y, p.z}; }
+
+// Whether the points of `row` are its first plus multiples of d.
+bool RowFits(const std::vector<ChainPoint>& row, const Vec& d) {
+  for (std::size_t m = 1; m < row.size(); ++m) {
+    if (!Fits(Coords(row[0]), d, static_cast<double>(m), Coords(row[m]))) return false;
+  }
+  return true;
+}
 
 // Rows chosen greedily, the one that saves most first, while one saves
 // anything: for every ordered pair (i, j) of points not yet in a row,
-// d = p_j - p_i, and the row holds p_i + m d for as long as such points are
-// left (p_i - d must not be one, or the row would start later than it
-// could). A step has at most a few tens of points, so the search is cheap.
+// d = p_j - p_i, and the row holds p_i + m d for m = 0, 1, ... for as long
+// as such points are left (p_i - d must not be one, or the row would start
+// later than it could). A row reuses the d of an earlier one when its
+// points fit that d too. A step has at most a few tens of points, so the
+// search is cheap.
 PointPlan PlanPoints(const std::vector<ChainPoint>& pts) {
   const std::size_t n = pts.size();
   std::vector<bool> used(n, false);
-  auto find = [&](const Vec& at) -> int {
+  // An unused point within kRowTolerance of p + m d, or -1.
+  auto find = [&](const Vec& p, const Vec& d, double m) -> int {
     for (std::size_t k = 0; k < n; ++k) {
-      if (!used[k] && Near(Coords(pts[k]), at)) return static_cast<int>(k);
+      if (!used[k] && Fits(p, d, m, Coords(pts[k]))) return static_cast<int>(k);
     }
     return -1;
   };
   PointPlan plan;
+  // The earlier row whose d these points fit (its vector is then reused).
+  auto reusable = [&](const std::vector<ChainPoint>& row) -> const PointPlan::Row* {
+    for (const PointPlan::Row& r : plan.rows) {
+      if (RowFits(row, r.d)) return &r;
+    }
+    return nullptr;
+  };
   for (;;) {
     int best_saving = 0;
-    std::vector<int> best;
+    std::vector<ChainPoint> best;
     Vec best_d{};
     for (std::size_t i = 0; i < n; ++i) {
       if (used[i]) continue;
@@ -139,39 +159,37 @@ PointPlan PlanPoints(const std::vector<ChainPoint>& pts) {
         if (used[j] || j == i) continue;
         const Vec b = Coords(pts[j]);
         const Vec d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-        if (find({a[0] - d[0], a[1] - d[1], a[2] - d[2]}) >= 0) continue;
-        auto after = [&](int k) {
-          const Vec p = Coords(pts[k]);
-          return find({p[0] + d[0], p[1] + d[1], p[2] + d[2]});
-        };
-        std::vector<int> row{static_cast<int>(i)};
+        if (find(a, d, -1.0) >= 0) continue;
+        std::vector<int> members{static_cast<int>(i)};
         used[i] = true;
-        for (int k = after(row.back()); k >= 0; k = after(row.back())) {
-          row.push_back(k);
+        auto next = [&] { return find(a, d, static_cast<double>(members.size())); };
+        for (int k = next(); k >= 0; k = next()) {
+          members.push_back(k);
           used[k] = true;
         }
-        for (int k : row) used[k] = false;
-        bool reuse = false;
-        for (const PointPlan::Row& r : plan.rows) reuse = reuse || Near(r.d, d);
-        int saving = -(PointCost(pts[i]) + (reuse ? 0 : kRowDeltaCost));
+        std::vector<ChainPoint> row;
+        for (int k : members) {
+          used[k] = false;
+          row.push_back(pts[k]);
+        }
+        int saving = -(PointCost(row[0]) + (reusable(row) != nullptr ? 0 : kRowDeltaCost));
         for (std::size_t k = 0; k < row.size(); ++k) {
-          saving += PointCost(pts[row[k]]) - (k == 0 ? 0 : kRowPointCost);
+          saving += PointCost(row[k]) - (k == 0 ? 0 : kRowPointCost);
         }
         if (saving > best_saving) best_saving = saving, best = row, best_d = d;
       }
     }
     if (best.empty()) break;
-    PointPlan::Row row{best_d, {}};
-    for (int k : best) {
-      row.points.push_back(pts[k]);
-      used[k] = true;
+    for (const ChainPoint& p : best) {
+      for (std::size_t k = 0; k < n; ++k) used[k] = used[k] || pts[k].dest == p.dest;
     }
-    // Next to a row with the same d, so the kernel can reuse its vector.
+    // Right after the row whose d it reuses (the kernel keeps one vector).
     auto at = plan.rows.end();
-    for (auto r = plan.rows.begin(); r != plan.rows.end(); ++r) {
-      if (Near(r->d, best_d)) at = r + 1;
+    if (const PointPlan::Row* r = reusable(best); r != nullptr) {
+      best_d = r->d;
+      at = plan.rows.begin() + (r - plan.rows.data()) + 1;
     }
-    plan.rows.insert(at, std::move(row));
+    plan.rows.insert(at, PointPlan::Row{best_d, std::move(best)});
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (!used[k]) plan.singles.push_back(pts[k]);
@@ -179,7 +197,7 @@ PointPlan PlanPoints(const std::vector<ChainPoint>& pts) {
   for (const ChainPoint& p : plan.singles) plan.cost += PointCost(p);
   for (std::size_t r = 0; r < plan.rows.size(); ++r) {
     const PointPlan::Row& row = plan.rows[r];
-    const bool reuse = r > 0 && Near(plan.rows[r - 1].d, row.d);
+    const bool reuse = r > 0 && plan.rows[r - 1].d == row.d;
     plan.cost += PointCost(row.points[0]) + (reuse ? 0 : kRowDeltaCost) +
                  kRowPointCost * static_cast<int>(row.points.size() - 1);
   }
@@ -348,11 +366,8 @@ absl::StatusOr<ChainProgram> CompileChain(const RobotDescription& d) {
     for (std::size_t r = 0; r < plan.rows.size(); ++r) {
       const PointPlan::Row& pr = plan.rows[r];
       ChainRow row;
-      row.reuse_delta = r > 0 && Near(plan.rows[r - 1].d, pr.d);
-      for (int c = 0; c < 3; ++c) {
-        // A reused d is the previous row's, the vector the kernel adds.
-        row.d[c] = row.reuse_delta ? prog.rows.back().d[c] : static_cast<float>(pr.d[c]);
-      }
+      row.reuse_delta = r > 0 && plan.rows[r - 1].d == pr.d;
+      for (int c = 0; c < 3; ++c) row.d[c] = static_cast<float>(pr.d[c]);
       row.begin = static_cast<uint32_t>(prog.points.size());
       prog.points.insert(prog.points.end(), pr.points.begin(), pr.points.end());
       row.end = static_cast<uint32_t>(prog.points.size());

@@ -69,8 +69,9 @@ struct ChainStep {
 // the first is emitted as any point, each next one as the one before plus
 // the frame applied to d. The Panda's hand holds three rows of six spheres
 // and its forearm two of four, which then cost 3 adds a sphere instead of
-// 12 or 18 operations. The points' own coordinates are the row's to within
-// kRowTolerance.
+// 12 or 18 operations. Each point's own coordinates are within
+// kRowTolerance of p_0 + m d (in double; the float d and the kernel's sums
+// add their rounding).
 struct ChainRow {
   float d[3];
   // d is the previous row's (of the same step): its base-frame vector is reused.

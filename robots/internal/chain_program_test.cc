@@ -52,7 +52,8 @@ TEST(ChainProgramTest, EveryPointOnceAndRowsReproduceTheirPoints) {
           const double got[3] = {p0.x + m_k * row.d[0], p0.y + m_k * row.d[1],
                                  p0.z + m_k * row.d[2]};
           for (int c = 0; c < 3; ++c) {
-            EXPECT_NEAR(got[c], want[c], 2 * kRowTolerance * (m_k + 1)) << "point " << p.dest;
+            // (the float d rounds by ~1e-9 m, times m)
+            EXPECT_NEAR(got[c], want[c], kRowTolerance + 1e-8 * m_k) << "point " << p.dest;
           }
         }
       }
