@@ -73,7 +73,7 @@ struct ChainStep {
 // kRowTolerance of p_0 + m d (in double; the float d and the kernel's sums
 // add their rounding).
 struct ChainRow {
-  float d[3];
+  float d[3] = {0, 0, 0};
   // d is the previous row's (of the same step): its base-frame vector is reused.
   bool reuse_delta = false;
   uint32_t begin = 0, end = 0;  // ChainProgram::points[begin, end), begin the first point
