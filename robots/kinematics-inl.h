@@ -48,23 +48,21 @@ HWY_INLINE void SinCosR(const Real& x, Real* s, Real* c) { SinCos(x, s, c); }
 // Stores at the offsets the program precomputed for a SphereBatch.
 struct BatchSink {
   float* base;  // SphereBatchView::x: the start of the batch's storage
+  std::size_t stride;  // ChainProgram::coordinate_stride
   HWY_INLINE void Store(const ChainPoint& p, const Real& x, const Real& y, const Real& z) {
-    x.Store(base + p.offset[0]);
-    y.Store(base + p.offset[1]);
-    z.Store(base + p.offset[2]);
+    float* at = base + p.offset;
+    x.Store(at);
+    y.Store(at + stride);
+    z.Store(at + 2 * stride);
   }
-  HWY_INLINE void StoreConstant(const ChainPoint& p) {
-    K(p.x).Store(base + p.offset[0]);
-    K(p.y).Store(base + p.offset[1]);
-    K(p.z).Store(base + p.offset[2]);
-  }
+  HWY_INLINE void StoreConstant(const ChainPoint& p) { Store(p, K(p.x), K(p.y), K(p.z)); }
 };
 }  // namespace chain_fk
 
 // An arm's FK program over kBatchWidth configurations q[j * W + lane].
 HWY_INLINE void ChainSpheresKernel(const robots_internal::ChainProgram& prog,
                                    const float* HWY_RESTRICT q, const SphereBatchView& out) {
-  chain_fk::BatchSink sink{out.x};
+  chain_fk::BatchSink sink{out.x, prog.coordinate_stride};
   chain_fk::ChainRun(prog, q, sink);
 }
 

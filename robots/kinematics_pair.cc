@@ -59,6 +59,7 @@ template <class R>
 struct PairSink {
   float* base0;
   float* base1;
+  uint32_t stride;  // ChainProgram::coordinate_stride
   HWY_INLINE void Halves(const R& v, uint32_t offset) {
     using D = typename R::D;
     const hn::Half<D> dh;
@@ -66,9 +67,9 @@ struct PairSink {
     hn::StoreU(hn::UpperHalf(dh, v.vec(0)), dh, base1 + offset);
   }
   HWY_INLINE void Store(const ChainPoint& p, const R& x, const R& y, const R& z) {
-    Halves(x, p.offset[0]);
-    Halves(y, p.offset[1]);
-    Halves(z, p.offset[2]);
+    Halves(x, p.offset);
+    Halves(y, p.offset + stride);
+    Halves(z, p.offset + 2 * stride);
   }
   HWY_INLINE void StoreConstant(const ChainPoint& p) {
     Store(p, R::Broadcast(p.x), R::Broadcast(p.y), R::Broadcast(p.z));
@@ -92,7 +93,7 @@ HWY_INLINE bool ChainPairOnePass(const robots_internal::ChainProgram& prog, std:
         q[j * kPairWidth + kBatchWidth + lane] = q1[j * kBatchWidth + lane];
       }
     }
-    chain_fk_pair::PairSink<chain_fk_pair::Real> sink{out0.x, out1.x};
+    chain_fk_pair::PairSink<chain_fk_pair::Real> sink{out0.x, out1.x, prog.coordinate_stride};
     chain_fk_pair::ChainRun(prog, q, sink);
     return true;
   }

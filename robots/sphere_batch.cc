@@ -9,17 +9,17 @@ SphereBatch::SphereBatch(std::size_t num_spheres, std::size_t num_groups)
 
 SphereBatchView SphereBatch::view() {
   float* p = data_.data();
-  const std::size_t s = num_spheres_ * kBatchWidth, g = num_groups_ * kBatchWidth;
+  const std::size_t s = num_spheres_ * kBatchWidth, c = coordinate_stride();
   return {p,
+          p + c,
+          p + 2 * c,
           p + s,
-          p + 2 * s,
-          p + 3 * s,
-          p + 3 * s + g,
-          p + 3 * s + 2 * g,
-          p + 3 * s + 3 * g,
-          p + 3 * s + 3 * g + kBatchWidth,
-          p + 3 * s + 3 * g + 2 * kBatchWidth,
-          p + 3 * s + 3 * g + 3 * kBatchWidth};
+          p + c + s,
+          p + 2 * c + s,
+          p + 3 * c,
+          p + 3 * c + kBatchWidth,
+          p + 3 * c + 2 * kBatchWidth,
+          p + 3 * c + 3 * kBatchWidth};
 }
 
 }  // namespace vamrmp

@@ -44,13 +44,17 @@ class SphereBatch {
   std::size_t num_groups() const { return num_groups_; }
 
   SphereBatchView view();
+  // Storage: for x, then y, then z, the spheres' rows followed by the
+  // groups' (so every point's y is one stride after its x: the FK stores
+  // through one offset per point), then the lane bounds.
+  std::size_t coordinate_stride() const { return (num_spheres_ + num_groups_) * kBatchWidth; }
   const float* x() const { return data_.data(); }
-  const float* y() const { return x() + num_spheres_ * kBatchWidth; }
-  const float* z() const { return y() + num_spheres_ * kBatchWidth; }
-  const float* gx() const { return z() + num_spheres_ * kBatchWidth; }
-  const float* gy() const { return gx() + num_groups_ * kBatchWidth; }
-  const float* gz() const { return gy() + num_groups_ * kBatchWidth; }
-  const float* bx() const { return gz() + num_groups_ * kBatchWidth; }
+  const float* y() const { return x() + coordinate_stride(); }
+  const float* z() const { return y() + coordinate_stride(); }
+  const float* gx() const { return x() + num_spheres_ * kBatchWidth; }
+  const float* gy() const { return y() + num_spheres_ * kBatchWidth; }
+  const float* gz() const { return z() + num_spheres_ * kBatchWidth; }
+  const float* bx() const { return z() + coordinate_stride(); }
   const float* by() const { return bx() + kBatchWidth; }
   const float* bz() const { return by() + kBatchWidth; }
   const float* br() const { return bz() + kBatchWidth; }

@@ -73,17 +73,13 @@ int PointClass(const ChainPoint& p) {
 }
 int Nonzeros(const ChainPoint& p) { return __builtin_popcount(PointClass(p)); }
 
-// SphereBatch's storage: x, y, z of the spheres, then of the groups.
-ChainPoint MakePoint(const LinkPose& X_FL, const Vector3& p_L, uint32_t dest, uint32_t ns,
-                     uint32_t ng) {
+// SphereBatch's storage: per coordinate, the spheres' rows then the groups',
+// so point dest's x is row dest.
+ChainPoint MakePoint(const LinkPose& X_FL, const Vector3& p_L, uint32_t dest) {
   const Vec v = X_FL * Vec{p_L.x, p_L.y, p_L.z};
-  ChainPoint p{static_cast<float>(Snap(v[0])), static_cast<float>(Snap(v[1])),
-               static_cast<float>(Snap(v[2])), dest, {0, 0, 0}};
-  const uint32_t w = static_cast<uint32_t>(kBatchWidth);
-  for (uint32_t k = 0; k < 3; ++k) {
-    p.offset[k] = dest < ns ? (k * ns + dest) * w : (3 * ns + k * ng + (dest - ns)) * w;
-  }
-  return p;
+  return {static_cast<float>(Snap(v[0])), static_cast<float>(Snap(v[1])),
+          static_cast<float>(Snap(v[2])), dest,
+          dest * static_cast<uint32_t>(kBatchWidth)};
 }
 
 // Operations (multiplies and adds) of the kernel's ways to emit a point: on
@@ -261,6 +257,7 @@ absl::StatusOr<ChainProgram> CompileChain(const RobotDescription& d) {
   ChainProgram prog;
   prog.num_spheres = static_cast<uint32_t>(d.spheres.size());
   prog.num_groups = static_cast<uint32_t>(d.groups.size());
+  prog.coordinate_stride = (prog.num_spheres + prog.num_groups) * static_cast<uint32_t>(kBatchWidth);
   const std::size_t n = d.links.size();
   if (n == 0) return absl::InvalidArgumentError(absl::StrCat(d.name, ": no links"));
 
@@ -276,7 +273,7 @@ absl::StatusOr<ChainProgram> CompileChain(const RobotDescription& d) {
   auto points_in = [&](std::size_t link, const LinkPose& X_FL) {
     std::vector<ChainPoint> pts;
     for (const auto& [p, dest] : link_points[link]) {
-      pts.push_back(MakePoint(X_FL, p, dest, prog.num_spheres, prog.num_groups));
+      pts.push_back(MakePoint(X_FL, p, dest));
     }
     return pts;
   };

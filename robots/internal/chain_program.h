@@ -82,12 +82,13 @@ inline constexpr double kRowTolerance = 1e-7;  // metres
 
 // A point to emit: coordinates in its step's frame and where it goes:
 // dest < num_spheres: sphere dest; otherwise group dest - num_spheres.
-// `offset` is where its x, y, z go in a SphereBatch's storage (in floats
-// from SphereBatchView::x; the SIMD kernel stores there without branching).
+// `offset` is where its x goes in a SphereBatch's storage (in floats from
+// SphereBatchView::x; y and z follow at ChainProgram::coordinate_stride and
+// twice that), so the kernels store without branching.
 struct ChainPoint {
   float x, y, z;
   uint32_t dest;
-  uint32_t offset[3];
+  uint32_t offset;
 };
 
 // Steps a program may have (the kernels keep their frames on the stack).
@@ -95,6 +96,9 @@ inline constexpr std::size_t kMaxChainSteps = 64;
 
 struct ChainProgram {
   uint32_t num_spheres = 0, num_groups = 0;
+  // Floats from a point's x to its y (and y to z) in a SphereBatch
+  // (SphereBatch::coordinate_stride).
+  uint32_t coordinate_stride = 0;
   std::vector<ChainValue> values;
   std::vector<ChainStep> steps;
   std::vector<ChainPoint> points;  // by step, then by class, then the rows' points
