@@ -89,6 +89,10 @@ ChainPoint MakePoint(const LinkPose& X_FL, const Vector3& p_L, uint32_t dest) {
 int PointCost(const ChainPoint& p) { return 6 * Nonzeros(p); }
 constexpr int kRowPointCost = 3;
 constexpr int kRowDeltaCost = 15;
+int RowCost(const ChainPoint& first, std::size_t size, bool reuse_delta) {
+  return PointCost(first) + (reuse_delta ? 0 : kRowDeltaCost) +
+         kRowPointCost * static_cast<int>(size - 1);
+}
 
 // A step's points as the kernel emits them: single points, then rows.
 struct PointPlan {
@@ -99,6 +103,8 @@ struct PointPlan {
   };
   std::vector<Row> rows;  // rows with the same d next to each other
   int cost = 0;
+  // Whether row r adds the vector of row r - 1 (the kernel keeps one).
+  bool ReusesDelta(std::size_t r) const { return r > 0 && rows[r - 1].d == rows[r].d; }
 };
 
 Vec Coords(const ChainPoint& p) { return {p.x, p.y, p.z}; }
@@ -146,7 +152,8 @@ PointPlan PlanPoints(const std::vector<ChainPoint>& pts) {
   };
   for (;;) {
     int best_saving = 0;
-    std::vector<ChainPoint> best;
+    std::vector<int> best;  // indices into pts
+    std::vector<ChainPoint> best_row;
     Vec best_d{};
     for (std::size_t i = 0; i < n; ++i) {
       if (used[i]) continue;
@@ -168,24 +175,23 @@ PointPlan PlanPoints(const std::vector<ChainPoint>& pts) {
           used[k] = false;
           row.push_back(pts[k]);
         }
-        int saving = -(PointCost(row[0]) + (reusable(row) != nullptr ? 0 : kRowDeltaCost));
-        for (std::size_t k = 0; k < row.size(); ++k) {
-          saving += PointCost(row[k]) - (k == 0 ? 0 : kRowPointCost);
+        // The first point costs the same either way.
+        int saving = reusable(row) != nullptr ? 0 : -kRowDeltaCost;
+        for (std::size_t k = 1; k < row.size(); ++k) saving += PointCost(row[k]) - kRowPointCost;
+        if (saving > best_saving) {
+          best_saving = saving, best = members, best_row = std::move(row), best_d = d;
         }
-        if (saving > best_saving) best_saving = saving, best = row, best_d = d;
       }
     }
     if (best.empty()) break;
-    for (const ChainPoint& p : best) {
-      for (std::size_t k = 0; k < n; ++k) used[k] = used[k] || pts[k].dest == p.dest;
-    }
+    for (int k : best) used[k] = true;
     // Right after the row whose d it reuses (the kernel keeps one vector).
     auto at = plan.rows.end();
-    if (const PointPlan::Row* r = reusable(best); r != nullptr) {
+    if (const PointPlan::Row* r = reusable(best_row); r != nullptr) {
       best_d = r->d;
       at = plan.rows.begin() + (r - plan.rows.data()) + 1;
     }
-    plan.rows.insert(at, PointPlan::Row{best_d, std::move(best)});
+    plan.rows.insert(at, PointPlan::Row{best_d, std::move(best_row)});
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (!used[k]) plan.singles.push_back(pts[k]);
@@ -193,9 +199,7 @@ PointPlan PlanPoints(const std::vector<ChainPoint>& pts) {
   for (const ChainPoint& p : plan.singles) plan.cost += PointCost(p);
   for (std::size_t r = 0; r < plan.rows.size(); ++r) {
     const PointPlan::Row& row = plan.rows[r];
-    const bool reuse = r > 0 && plan.rows[r - 1].d == row.d;
-    plan.cost += PointCost(row.points[0]) + (reuse ? 0 : kRowDeltaCost) +
-                 kRowPointCost * static_cast<int>(row.points.size() - 1);
+    plan.cost += RowCost(row.points[0], row.points.size(), plan.ReusesDelta(r));
   }
   return plan;
 }
@@ -364,7 +368,7 @@ absl::StatusOr<ChainProgram> CompileChain(const RobotDescription& d) {
     for (std::size_t r = 0; r < plan.rows.size(); ++r) {
       const PointPlan::Row& pr = plan.rows[r];
       ChainRow row;
-      row.reuse_delta = r > 0 && plan.rows[r - 1].d == pr.d;
+      row.reuse_delta = plan.ReusesDelta(r);
       for (int c = 0; c < 3; ++c) row.d[c] = static_cast<float>(pr.d[c]);
       row.begin = static_cast<uint32_t>(prog.points.size());
       prog.points.insert(prog.points.end(), pr.points.begin(), pr.points.end());
@@ -384,8 +388,7 @@ int PointOperations(const ChainProgram& prog) {
     }
     for (uint32_t r = st.row_begin; r < st.row_end; ++r) {
       const ChainRow& row = prog.rows[r];
-      ops += PointCost(prog.points[row.begin]) + (row.reuse_delta ? 0 : kRowDeltaCost) +
-             kRowPointCost * static_cast<int>(row.end - row.begin - 1);
+      ops += RowCost(prog.points[row.begin], row.end - row.begin, row.reuse_delta);
     }
   }
   return ops;
