@@ -117,38 +117,60 @@ HWY_INLINE uint64_t NotApartBits(uint32_t begin, uint32_t end, const ApartFn& ap
   return bits;
 }
 
-// The spheres [begin, end) of batch s that some lane has within `pad` of
-// the bound of group g of batch o, into idx; returns how many.
-HWY_INLINE uint32_t NearBound(const RobotLayout& Ls, const SphereBatch& s, uint32_t begin,
-                              uint32_t end, const RobotLayout& Lo, const SphereBatch& o,
-                              std::size_t g, float pad, uint32_t* idx) {
-  const std::size_t og = g * kBatchWidth;
-  const FB cx = FB::Load(o.gx() + og), cy = FB::Load(o.gy() + og), cz = FB::Load(o.gz() + og);
-  return ListNotApart(begin, end, idx, [&](uint32_t i) {
-    const std::size_t os = i * kBatchWidth;
-    return Apart(FB::Load(s.x() + os), FB::Load(s.y() + os), FB::Load(s.z() + os), cx, cy, cz,
-                 FB::Broadcast(Ls.sphere_radius[i] + Lo.group_radius[g] + pad));
-  });
+// The sphere pairs a group pair's test visits: all of them (AllSpherePairs:
+// robot pairs, padded checks) or those of a self pair that can touch
+// somewhere within the joint bounds (ListedSpherePairs:
+// RobotLayout::pair_rows, robots/internal/self_pair_spheres.h). Row r is
+// a sphere of the first group; Cols(r), bit k, sphere k of the second.
+struct AllSpherePairs {
+  uint32_t a0, na;
+  HWY_INLINE uint32_t NumRows() const { return na; }
+  HWY_INLINE uint32_t Row(uint32_t r) const { return a0 + r; }
+  HWY_INLINE uint64_t Cols(uint32_t) const { return ~uint64_t{0}; }
+};
+struct ListedSpherePairs {
+  const uint32_t* rows;
+  const uint64_t* cols;
+  uint32_t n;
+  HWY_INLINE uint32_t NumRows() const { return n; }
+  HWY_INLINE uint32_t Row(uint32_t r) const { return rows[r]; }
+  HWY_INLINE uint64_t Cols(uint32_t r) const { return cols[r]; }
+};
+HWY_INLINE ListedSpherePairs SelfPairSpheres(const RobotLayout& L, std::size_t p) {
+  const uint32_t r0 = L.pair_row_begin[p];
+  return {L.pair_rows + r0, L.pair_row_cols + r0, L.pair_row_begin[p + 1] - r0};
+}
+
+// Lanes where sphere i of batch s lies within `pad` of the bound of group g
+// of batch o, with their surfaces touching (culling: the bound's margin
+// absorbs rounding).
+HWY_INLINE MB NearGroupBound(const RobotLayout& Ls, const SphereBatch& s, uint32_t i,
+                             const RobotLayout& Lo, const FB& cx, const FB& cy, const FB& cz,
+                             std::size_t g, float pad) {
+  const std::size_t os = i * kBatchWidth;
+  return Apart(FB::Load(s.x() + os), FB::Load(s.y() + os), FB::Load(s.z() + os), cx, cy, cz,
+               FB::Broadcast(Ls.sphere_radius[i] + Lo.group_radius[g] + pad));
 }
 
 // Lanes where some sphere of group ga (of batch a) overlaps or touches some
-// sphere of group gb (of batch b). Exact (the sphere tests are
+// sphere of group gb (of batch b), over the sphere pairs `pairs` lists (the
+// others are apart in every configuration). Exact (the sphere tests are
 // geometry's); the culling inside only skips spheres that are apart from
-// the other group's bound in every lane: first the spheres of each group
-// near the other's bound, then only those rows against those columns.
+// the other group's bound in every lane: first the rows near gb's bound,
+// then only those rows against the columns near ga's bound.
 // early_exit: as SphereSetsOverlap.
 // kPadded: lanes where some pair of them is closer than `pad` (their
 // surfaces less than pad apart), for the certified checks of
 // primitives/motion_validation.cc; without it, pad is 0.
-template <bool kPadded = false>
+template <bool kPadded = false, class Pairs>
 HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std::size_t ga,
                                const RobotLayout& Lb, const SphereBatch& b, std::size_t gb,
-                               bool early_exit, float pad = 0.0f) {
+                               const Pairs& pairs, bool early_exit, float pad = 0.0f) {
   const uint32_t a0 = La.group_begin[ga], a1 = La.group_begin[ga + 1];
   const uint32_t b0 = Lb.group_begin[gb], b1 = Lb.group_begin[gb + 1];
   const uint32_t na = a1 - a0, nb = b1 - b0;
   // Small pairs are tested whole, and so are groups of more than kMaxNear
-  // spheres (the index lists below live on the stack).
+  // spheres (the row list lives on the stack, the columns in a word).
   constexpr uint32_t kMaxNear = 64;
   if (na > kMaxNear || nb > kMaxNear || (!kPadded && na * nb < kFilterMinPairs)) {
     if constexpr (kPadded) {  // (only groups of more than kMaxNear: rare, so a heap copy)
@@ -161,28 +183,36 @@ HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std:
       return SphereSetsOverlap(a.Spheres(La, a0, a1), b.Spheres(Lb, b0, b1), early_exit);
     }
   }
-  uint32_t rows[kMaxNear], cols[kMaxNear];
-  const uint32_t nr = NearBound(La, a, a0, a1, Lb, b, gb, pad, rows);
+  uint32_t rows[kMaxNear];  // indices into pairs' rows
+  const std::size_t og = gb * kBatchWidth;
+  const FB gbx = FB::Load(b.gx() + og), gby = FB::Load(b.gy() + og), gbz = FB::Load(b.gz() + og);
+  const uint32_t nr = ListNotApart(0, pairs.NumRows(), rows, [&](uint32_t r) {
+    return NearGroupBound(La, a, pairs.Row(r), Lb, gbx, gby, gbz, gb, pad);
+  });
   if (nr == 0) return MB::None();
   // Filtering the columns costs nb tests and saves nr per column dropped:
   // with one or two rows left, testing them against every column is cheaper
   // (a Panda's forearm row against its hand's 18 spheres, the common case).
-  uint32_t nc = 0;
-  if (nr <= 2) {
-    for (uint32_t j = b0; j < b1; ++j) cols[nc++] = j;
-  } else {
-    nc = NearBound(Lb, b, b0, b1, La, a, ga, pad, cols);
+  uint64_t near_cols = nb == 64 ? ~uint64_t{0} : (uint64_t{1} << nb) - 1;
+  if (nr > 2) {
+    const std::size_t oa = ga * kBatchWidth;
+    const FB gax = FB::Load(a.gx() + oa), gay = FB::Load(a.gy() + oa), gaz = FB::Load(a.gz() + oa);
+    near_cols = NotApartBits(b0, b1, [&](uint32_t j) {
+      return NearGroupBound(Lb, b, j, La, gax, gay, gaz, ga, pad);
+    });
   }
   // The same tests, in the same order, as SphereSetsOverlap on the kept
-  // spheres (the others are apart from every sphere of the other group).
+  // pairs (the others are apart from every sphere of the other group).
   MB apart = MB::All();
-  for (uint32_t r = 0; r < nr; ++r) {
-    const std::size_t oi = rows[r] * kBatchWidth;
+  for (uint32_t k = 0; k < nr; ++k) {
+    const uint32_t i = pairs.Row(rows[k]);
+    const std::size_t oi = i * kBatchWidth;
     const FB ax = FB::Load(a.x() + oi), ay = FB::Load(a.y() + oi), az = FB::Load(a.z() + oi);
-    const float ra = La.sphere_radius[rows[r]];
-    for (uint32_t c = 0; c < nc; ++c) {
-      const std::size_t oj = cols[c] * kBatchWidth;
-      const float rb = Lb.sphere_radius[cols[c]];
+    const float ra = La.sphere_radius[i];
+    for (uint64_t cols = near_cols & pairs.Cols(rows[k]); cols != 0; cols &= cols - 1) {
+      const uint32_t j = b0 + static_cast<uint32_t>(__builtin_ctzll(cols));
+      const std::size_t oj = j * kBatchWidth;
+      const float rb = Lb.sphere_radius[j];
       const float rr = kPadded ? ra + rb + pad : ra + rb;
       const FB d2 = collision_internal::SquaredNorm3(
           ax - FB::Load(b.x() + oj), ay - FB::Load(b.y() + oj), az - FB::Load(b.z() + oj));
@@ -225,8 +255,15 @@ HWY_INLINE MB SelfCollision(const RobotLayout& L, const SphereBatch& s, bool ear
     });
     for (; bits != 0; bits &= bits - 1) {
       const uint32_t p = p0 + static_cast<uint32_t>(__builtin_ctzll(bits));
-      hit |= GroupPairOverlap<kPadded>(L, s, L.self_pairs[2 * p], L, s, L.self_pairs[2 * p + 1],
-                                       early_exit, kPadded ? pair_pad[p] : 0.0f);
+      const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
+      if constexpr (kPadded) {
+        // The list leaves out pairs whose gap stays above kSelfPairMargin,
+        // which a pad may bridge: every pair.
+        const AllSpherePairs all{L.group_begin[a], L.group_begin[a + 1] - L.group_begin[a]};
+        hit |= GroupPairOverlap<true>(L, s, a, L, s, b, all, early_exit, pair_pad[p]);
+      } else {
+        hit |= GroupPairOverlap(L, s, a, L, s, b, SelfPairSpheres(L, p), early_exit);
+      }
       if (Done(hit, early_exit)) return hit;
     }
   }
@@ -537,7 +574,8 @@ HWY_INLINE MB RobotRobotCollision(const RobotLayout& La, SourceA& src_a, const R
           const uint32_t gb = b0 + static_cast<uint32_t>(__builtin_ctzll(near_b));
           src_a.Need(ga);
           src_b.Need(gb);
-          hit |= GroupPairOverlap(La, a, ga, Lb, b, gb, early_exit);
+          const AllSpherePairs all{La.group_begin[ga], La.group_begin[ga + 1] - La.group_begin[ga]};
+          hit |= GroupPairOverlap(La, a, ga, Lb, b, gb, all, early_exit);
           if (Done(hit, early_exit)) return hit;
         }
       }

@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "robots/internal/chain_program.h"
 #include "robots/internal/motion_bound.h"
+#include "robots/internal/self_pair_spheres.h"
 #include "simd/width.h"
 
 namespace vamrmp {
@@ -20,6 +21,10 @@ absl::StatusOr<RobotModel> Factory::Make(RobotDescription desc) {
   }
   RobotModel m(std::move(desc));
   m.chain_ = std::move(chain);
+  m.BuildLayout();
+  // Needs the layout's pair motion bounds, then goes into the layout.
+  m.self_pair_spheres_ = std::make_shared<const robots_internal::SelfPairSpheres>(
+      robots_internal::FindSelfPairSpheres(m));
   m.BuildLayout();
   return m;
 }
@@ -71,13 +76,15 @@ int RobotDescription::FindLink(const std::string& link) const {
 RobotModel::RobotModel(RobotDescription desc) : desc_(std::move(desc)) { BuildLayout(); }
 
 // The layout points into this object's own vectors, so copies rebuild it.
-RobotModel::RobotModel(const RobotModel& other) : desc_(other.desc_), chain_(other.chain_) {
+RobotModel::RobotModel(const RobotModel& other)
+    : desc_(other.desc_), chain_(other.chain_), self_pair_spheres_(other.self_pair_spheres_) {
   BuildLayout();
 }
 RobotModel& RobotModel::operator=(const RobotModel& other) {
   if (this != &other) {
     desc_ = other.desc_;
     chain_ = other.chain_;
+    self_pair_spheres_ = other.self_pair_spheres_;
     BuildLayout();
   }
   return *this;
@@ -135,6 +142,11 @@ void RobotModel::BuildLayout() {
   pair_motion_ = std::move(motion.pair);
   layout_.group_motion = group_motion_.data();
   layout_.pair_motion = pair_motion_.data();
+  if (self_pair_spheres_ != nullptr) {
+    layout_.pair_row_begin = self_pair_spheres_->row_begin.data();
+    layout_.pair_rows = self_pair_spheres_->rows.data();
+    layout_.pair_row_cols = self_pair_spheres_->cols.data();
+  }
 }
 
 absl::Status RobotModel::Validate(const RobotDescription& d) {

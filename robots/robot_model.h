@@ -30,7 +30,8 @@ namespace vamrmp {
 class RobotModel;
 struct RobotDescription;
 namespace robots_internal {
-struct ChainProgram;  // robots/internal/chain_program.h
+struct ChainProgram;     // robots/internal/chain_program.h
+struct SelfPairSpheres;  // robots/internal/self_pair_spheres.h
 }  // namespace robots_internal
 namespace robot_model_internal {
 // Used by the model factories only (robot_loader.cc, point_robots.cc).
@@ -157,6 +158,14 @@ struct RobotLayout {
   // |dq_j| (robots/internal/motion_bound.h).
   const float* group_motion = nullptr;  // [num_groups * dof]
   const float* pair_motion = nullptr;   // [num_self_pairs * dof]
+  // The sphere pairs of each self pair that can touch somewhere within the
+  // joint bounds (robots/internal/self_pair_spheres.h): self pair p's rows
+  // are pair_rows[pair_row_begin[p] .. pair_row_begin[p + 1]) (spheres of
+  // its first group), and pair_row_cols[r] has bit k set iff row r can touch
+  // sphere k of its second group.
+  const uint32_t* pair_row_begin = nullptr;  // [num_self_pairs + 1]
+  const uint32_t* pair_rows = nullptr;
+  const uint64_t* pair_row_cols = nullptr;
 };
 
 // At most this many joints per model (Validate refuses more): kernels and
@@ -213,6 +222,8 @@ class RobotModel {
 
   RobotDescription desc_;
   std::shared_ptr<const robots_internal::ChainProgram> chain_;
+  // Found once per model (it splits joint boxes: too slow to redo per copy).
+  std::shared_ptr<const robots_internal::SelfPairSpheres> self_pair_spheres_;
   std::vector<float> sphere_radius_, group_radius_;
   std::vector<uint32_t> group_begin_, self_pairs_, box_begin_;
   std::vector<float> group_motion_, pair_motion_;
