@@ -19,8 +19,10 @@
 // that bound over the box's half-widths plus kSelfPairMargin is apart in
 // the whole box. Boxes of the pair's joints are split until every sphere
 // pair is proved apart in each, or found within kSelfPairNear at a box's
-// centre, or the split budget runs out: then it is kept. A kept pair may never touch;
-// a dropped one never does. Pairs that depend on more than
+// centre, or the split budget runs out: then it is kept. A kept pair may
+// never touch; a dropped one never does. Self pairs moved by the same
+// joints share their boxes (one FK per box for all of them), so models with
+// many small groups load about as fast. Pairs that depend on more than
 // kMaxSelfPairJoints joints, or whose second group has more than 64
 // spheres, keep every sphere pair.
 #ifndef VAMRMP_ROBOTS_INTERNAL_SELF_PAIR_SPHERES_H_
@@ -52,7 +54,8 @@ inline constexpr double kSelfPairNear = 5e-3;
 // have 2; link2 and the forearm, with 3, ran out of boxes).
 inline constexpr int kMaxSelfPairJoints = 2;
 
-// Boxes a pair may split into before its open sphere pairs are kept.
+// Boxes the pairs of one set of joints may split into before their open
+// sphere pairs are kept.
 inline constexpr int kMaxSelfPairBoxes = 1 << 12;
 
 struct SelfPairSpheres {
