@@ -45,7 +45,7 @@ inline constexpr double kSelfPairMargin = 1e-3;
 // A sphere pair this close (gap, metres) at a box's centre is kept at once:
 // proving apart the pairs that come nearly this close would take very small
 // boxes. Chosen with kMaxSelfPairBoxes by the sphere pairs kept and the
-// time taken (the Panda: 423 of 690 kept in 9 ms; 1 mm: over 90 ms and the
+// time taken (the Panda: 423 of 690 kept in 10-12 ms; 1 mm: over 90 ms and the
 // budget runs out on the forearm and the hand, keeping all 216).
 inline constexpr double kSelfPairNear = 5e-3;
 
