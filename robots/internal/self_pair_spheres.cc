@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <deque>
 #include <map>
 #include <utility>
 #include <vector>
@@ -64,15 +65,17 @@ void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
   }
   root.open.resize(items.size());
   for (uint32_t t = 0; t < root.open.size(); ++t) root.open[t] = t;
-  std::vector<Box> stack;
-  stack.push_back(std::move(root));
+  // Breadth first, so that a budget run out leaves the sphere pairs open in
+  // boxes of one size everywhere, not all those beside one deep corner.
+  std::deque<Box> queue;
+  queue.push_back(std::move(root));
   std::vector<float> q(d.lower.begin(), d.lower.end());  // the other joints do not matter
   std::vector<std::array<double, 3>> c(d.spheres.size());
   std::vector<double> slack(pairs.size());
   int boxes = 0;
-  while (!stack.empty()) {
-    Box box = std::move(stack.back());
-    stack.pop_back();
+  while (!queue.empty()) {
+    Box box = std::move(queue.front());
+    queue.pop_front();
     box.open.erase(std::remove_if(box.open.begin(), box.open.end(),
                                   [&](uint32_t t) { return close[t] != 0; }),
                    box.open.end());
@@ -131,8 +134,8 @@ void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
     const double mid = 0.5 * (box.lo[split] + box.hi[split]);
     box.hi[split] = mid;
     upper.lo[split] = mid;
-    stack.push_back(std::move(box));
-    stack.push_back(std::move(upper));
+    queue.push_back(std::move(box));
+    queue.push_back(std::move(upper));
   }
   for (std::size_t t = 0; t < items.size(); ++t) {
     if (close[t] != 0) continue;
