@@ -141,12 +141,12 @@ HWY_INLINE ListedSpherePairs SelfPairSpheres(const RobotLayout& L, std::size_t p
   return {L.pair_rows + r0, L.pair_row_cols + r0, L.pair_row_begin[p + 1] - r0};
 }
 
-// Lanes where sphere i of batch s lies within `pad` of the bound of group g
-// of batch o, with their surfaces touching (culling: the bound's margin
-// absorbs rounding).
-HWY_INLINE MB NearGroupBound(const RobotLayout& Ls, const SphereBatch& s, uint32_t i,
-                             const RobotLayout& Lo, const FB& cx, const FB& cy, const FB& cz,
-                             std::size_t g, float pad) {
+// Lanes where sphere i of batch s is provably farther than `pad` from the
+// bound of group g of batch o (centre cx, cy, cz), surface to surface.
+// Culling only: the bound's margin absorbs the rounding.
+HWY_INLINE MB ApartFromGroupBound(const RobotLayout& Ls, const SphereBatch& s, uint32_t i,
+                                  const RobotLayout& Lo, const FB& cx, const FB& cy,
+                                  const FB& cz, std::size_t g, float pad) {
   const std::size_t os = i * kBatchWidth;
   return Apart(FB::Load(s.x() + os), FB::Load(s.y() + os), FB::Load(s.z() + os), cx, cy, cz,
                FB::Broadcast(Ls.sphere_radius[i] + Lo.group_radius[g] + pad));
@@ -187,7 +187,7 @@ HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std:
   const std::size_t og = gb * kBatchWidth;
   const FB gbx = FB::Load(b.gx() + og), gby = FB::Load(b.gy() + og), gbz = FB::Load(b.gz() + og);
   const uint32_t nr = ListNotApart(0, pairs.NumRows(), rows, [&](uint32_t r) {
-    return NearGroupBound(La, a, pairs.Row(r), Lb, gbx, gby, gbz, gb, pad);
+    return ApartFromGroupBound(La, a, pairs.Row(r), Lb, gbx, gby, gbz, gb, pad);
   });
   if (nr == 0) return MB::None();
   // Filtering the columns costs nb tests and saves nr per column dropped:
@@ -198,7 +198,7 @@ HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std:
     const std::size_t oa = ga * kBatchWidth;
     const FB gax = FB::Load(a.gx() + oa), gay = FB::Load(a.gy() + oa), gaz = FB::Load(a.gz() + oa);
     near_cols = NotApartBits(b0, b1, [&](uint32_t j) {
-      return NearGroupBound(Lb, b, j, La, gax, gay, gaz, ga, pad);
+      return ApartFromGroupBound(Lb, b, j, La, gax, gay, gaz, ga, pad);
     });
   }
   // The same tests, in the same order, as SphereSetsOverlap on the kept

@@ -162,7 +162,8 @@ struct RobotLayout {
   // joint bounds (robots/internal/self_pair_spheres.h): self pair p's rows
   // are pair_rows[pair_row_begin[p] .. pair_row_begin[p + 1]) (spheres of
   // its first group), and pair_row_cols[r] has bit k set iff row r can touch
-  // sphere k of its second group.
+  // sphere k of its second group. Set for every model (the factories find
+  // them); the self-collision kernel reads them.
   const uint32_t* pair_row_begin = nullptr;  // [num_self_pairs + 1]
   const uint32_t* pair_rows = nullptr;
   const uint64_t* pair_row_cols = nullptr;
