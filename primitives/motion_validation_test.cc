@@ -258,13 +258,14 @@ bool ExpectRobotEndpointFormAgrees(const Team& team, Backends& b, const Endpoint
 // Certified windows (the default) against every timestep checked, on
 // single-robot straight motions of every robot kind, short and long,
 // through the test environment: the same answers as the brute force; and
-// windows are certified (states skipped) on some valid motions.
+// windows are certified (states skipped) on most valid motions longer than
+// two batches.
 TEST(MotionValidationTest, CertifiedWindowsGiveTheExactAnswer) {
   std::mt19937 rng(11);
   for (const TeamKind kind : {TeamKind::kPandas, TeamKind::kMobile, TeamKind::kFlying}) {
     const std::shared_ptr<const Team> team = MakeTeam(kind, 2);
     auto backend = MakeVamrmpBackend(team);
-    int valid = 0, invalid = 0, skipping = 0;
+    int valid = 0, invalid = 0, valid_long = 0, skipping = 0;
     for (int c = 0; c < 3000 / kScale; ++c) {
       const int robot = c % 2;
       const RobotModel& m = team->model(robot);
@@ -286,11 +287,18 @@ TEST(MotionValidationTest, CertifiedWindowsGiveTheExactAnswer) {
       ASSERT_EQ(certified.available, every.available);
       ASSERT_LE(certified.executed, certified.available);
       (got ? valid : invalid)++;
-      if (got && certified.executed < every.executed) ++skipping;
+      // Only a motion longer than two batches has states to skip (the first
+      // batch is checked whole), so the share is taken over those: at both
+      // widths, 78-87% of them skip (kBatchWidth 8 and 16).
+      if (got && path.size() > 2 * kBatchWidth) {
+        ++valid_long;
+        if (certified.executed < every.executed) ++skipping;
+      }
     }
     EXPECT_GT(valid, 100 / kScale) << static_cast<int>(kind);
     EXPECT_GT(invalid, 100 / kScale) << static_cast<int>(kind);
-    EXPECT_GT(skipping, valid / 4) << static_cast<int>(kind);
+    EXPECT_GT(valid_long, 50 / kScale) << static_cast<int>(kind);
+    EXPECT_GT(skipping, valid_long / 2) << static_cast<int>(kind);
   }
 }
 
