@@ -48,7 +48,7 @@ HWY_INLINE void SinCosR(const Real& x, Real* s, Real* c) { SinCos(x, s, c); }
 // Stores at the offsets the program precomputed for a SphereBatch.
 struct BatchSink {
   float* base;  // SphereBatchView::x: the start of the batch's storage
-  std::size_t stride;  // ChainProgram::coordinate_stride
+  std::size_t stride;  // x to y (and y to z): SphereBatch::coordinate_stride
   HWY_INLINE void Store(const ChainPoint& p, const Real& x, const Real& y, const Real& z) {
     float* at = base + p.offset;
     x.Store(at);
@@ -62,7 +62,7 @@ struct BatchSink {
 // An arm's FK program over kBatchWidth configurations q[j * W + lane].
 HWY_INLINE void ChainSpheresKernel(const robots_internal::ChainProgram& prog,
                                    const float* HWY_RESTRICT q, const SphereBatchView& out) {
-  chain_fk::BatchSink sink{out.x, prog.coordinate_stride};
+  chain_fk::BatchSink sink{out.x, static_cast<std::size_t>(out.y - out.x)};
   chain_fk::ChainRun(prog, q, sink);
 }
 

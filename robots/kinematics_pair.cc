@@ -59,7 +59,7 @@ template <class R>
 struct PairSink {
   float* base0;
   float* base1;
-  uint32_t stride;  // ChainProgram::coordinate_stride
+  uint32_t stride;  // x to y (and y to z): SphereBatch::coordinate_stride
   HWY_INLINE void Halves(const R& v, uint32_t offset) {
     using D = typename R::D;
     const hn::Half<D> dh;
@@ -93,7 +93,9 @@ HWY_INLINE bool ChainPairOnePass(const robots_internal::ChainProgram& prog, std:
         q[j * kPairWidth + kBatchWidth + lane] = q1[j * kBatchWidth + lane];
       }
     }
-    chain_fk_pair::PairSink<chain_fk_pair::Real> sink{out0.x, out1.x, prog.coordinate_stride};
+    // Both batches are the same model's, so they share their layout.
+    chain_fk_pair::PairSink<chain_fk_pair::Real> sink{out0.x, out1.x,
+                                                      static_cast<uint32_t>(out0.y - out0.x)};
     chain_fk_pair::ChainRun(prog, q, sink);
     return true;
   }

@@ -34,7 +34,7 @@ struct ArraySink {
 struct LaneSink {
   float* base;
   std::size_t lane;
-  std::size_t stride;  // ChainProgram::coordinate_stride
+  std::size_t stride;  // x to y (and y to z): SphereBatch::coordinate_stride
   void Store(const ChainPoint& p, float x, float y, float z) {
     base[p.offset + lane] = x;
     base[p.offset + stride + lane] = y;
@@ -65,7 +65,7 @@ void RobotSpheresBatchScalar(const RobotModel& model, const float* q_soa,
   for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
     for (std::size_t j = 0; j < L.dof; ++j) q[j] = q_soa[j * kBatchWidth + lane];
     if (L.kind == RobotKind::kArm) {
-      scalar_chain::LaneSink sink{v.x, lane, L.chain->coordinate_stride};
+      scalar_chain::LaneSink sink{v.x, lane, static_cast<std::size_t>(v.y - v.x)};
       scalar_chain::ChainRun(*L.chain, q, sink);
     } else {
       v.x[lane] = v.gx[lane] = q[0];

@@ -261,8 +261,6 @@ absl::StatusOr<ChainProgram> CompileChain(const RobotDescription& d) {
   ChainProgram prog;
   prog.num_spheres = static_cast<uint32_t>(d.spheres.size());
   prog.num_groups = static_cast<uint32_t>(d.groups.size());
-  prog.coordinate_stride =
-      (prog.num_spheres + prog.num_groups) * static_cast<uint32_t>(kBatchWidth);
   const std::size_t n = d.links.size();
   if (n == 0) return absl::InvalidArgumentError(absl::StrCat(d.name, ": no links"));
 

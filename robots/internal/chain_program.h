@@ -83,7 +83,7 @@ inline constexpr double kRowTolerance = 1e-7;  // metres
 // A point to emit: coordinates in its step's frame and where it goes:
 // dest < num_spheres: sphere dest; otherwise group dest - num_spheres.
 // `offset` is where its x goes in a SphereBatch's storage (in floats from
-// SphereBatchView::x; y and z follow at ChainProgram::coordinate_stride and
+// SphereBatchView::x; y and z follow at SphereBatch::coordinate_stride and
 // twice that), so the kernels store without branching.
 struct ChainPoint {
   float x, y, z;
@@ -96,9 +96,6 @@ inline constexpr std::size_t kMaxChainSteps = 64;
 
 struct ChainProgram {
   uint32_t num_spheres = 0, num_groups = 0;
-  // Floats from a point's x to its y (and y to z) in a SphereBatch
-  // (SphereBatch::coordinate_stride).
-  uint32_t coordinate_stride = 0;
   std::vector<ChainValue> values;
   std::vector<ChainStep> steps;
   std::vector<ChainPoint> points;  // by step, then by class, then the rows' points
