@@ -7,6 +7,7 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
+#include "geometry/overlap.h"
 #include "geometry/overlap_internal.h"
 
 namespace vamrmp {
@@ -172,6 +173,28 @@ Environment Environment::InFrame(const Pose& X_FW) const {
   absl::StatusOr<Environment> env = TryInFrame(X_FW);
   if (!env.ok()) Die(absl::StrCat("InFrame: ", env.status().message()));
   return *std::move(env);
+}
+
+Environment Environment::Near(const Sphere& region) const {
+  if (absl::Status s = Validate(region); !s.ok()) Die(absl::StrCat("Near: ", s.message()));
+  // The kernels' own scalar tests (overlap.h) against the region grown by
+  // the margin, which covers their float rounding. Obstacles already in
+  // this environment are valid: Push, not Add.
+  const Sphere grown{region.center, region.radius + kNearMargin};
+  Environment out;
+  for (const Sphere& s : spheres_) {
+    if (Overlap(grown, s)) out.PushSphere(s);
+  }
+  for (const Capsule& c : capsules_) {
+    if (Overlap(grown, c)) out.PushCapsule(c);
+  }
+  for (const Cylinder& c : cylinders_) {
+    if (Overlap(grown, c)) out.PushCylinder(c);
+  }
+  for (const Cuboid& c : cuboids_) {
+    if (Overlap(grown, c)) out.PushCuboid(c);
+  }
+  return out;
 }
 
 EnvironmentView Environment::view() const {

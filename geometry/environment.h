@@ -52,6 +52,15 @@ class Environment {
   Environment InFrame(const Pose& X_FW) const;
   absl::StatusOr<Environment> TryInFrame(const Pose& X_FW) const;
 
+  // The obstacles that overlap `region` (a ball) grown by kNearMargin, by
+  // the scalar tests of overlap.h, in their order; the others are dropped.
+  // For a robot's reach (RobotModel::reach()) in its base frame, the
+  // dropped ones can never touch it, so every collision answer stays the
+  // same. An invalid region (Validate in shapes.h) aborts with the reason,
+  // like InFrame.
+  static constexpr float kNearMargin = 1e-3f;  // metres: far above float rounding
+  Environment Near(const Sphere& region) const;
+
   bool empty() const { return size() == 0; }
   std::size_t size() const {
     return num_spheres() + num_capsules() + num_cylinders() + num_cuboids();

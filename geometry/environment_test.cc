@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <string>
 
@@ -278,6 +279,66 @@ TEST(EnvironmentTest, InFrameRejectsNonRigidPoses) {
   EXPECT_NE(bad.status().message().find("InFrame X_FW"), std::string::npos) << bad.status();
   EXPECT_TRUE(env.TryInFrame(Pose::FromRpy(0, 0, 1, {1, 2, 3})).ok());
   EXPECT_DEATH(env.InFrame(Pose(scaled, {})), "InFrame X_FW rotation must be orthonormal");
+}
+
+// Near keeps the obstacles within the region (to its margin): the
+// reference is the exact scalar overlap test of each obstacle alone. A
+// dropped one must be apart from the region's ball; a kept one must touch
+// the ball grown by twice the margin.
+TEST(EnvironmentTest, NearKeepsTheObstaclesWithinTheRegionInOrder) {
+  std::mt19937 rng(11);
+  const Environment env = RandomEnvironment(rng, 40);
+  int dropped = 0, kept = 0;
+  auto alone = [](auto add) {
+    Environment one;
+    EXPECT_TRUE(add(one).ok());
+    return one;
+  };
+  for (int trial = 0; trial < 60; ++trial) {
+    const Sphere region{RandomPoint(rng, 1.5f), Uniform(rng, 0, 1)};
+    const Sphere grown{region.center, region.radius + 2 * Environment::kNearMargin};
+    const Environment near = env.Near(region);
+    // overlaps(ball, obstacle) for the dropped ones, kept_overlaps for the kept.
+    auto check = [&](const auto& all, const auto& got, auto overlaps, auto kept_overlaps,
+                     const char* what) {
+      std::size_t next = 0;  // kept ones come in the original order
+      for (std::size_t i = 0; i < all.size(); ++i) {
+        if (next < got.size() && std::memcmp(&got[next], &all[i], sizeof(all[i])) == 0) {
+          ++next, ++kept;
+          EXPECT_TRUE(kept_overlaps(grown, all[i])) << what << " " << i << " kept but far";
+        } else {
+          ++dropped;
+          EXPECT_FALSE(overlaps(region, all[i])) << what << " " << i << " dropped but near";
+        }
+      }
+      EXPECT_EQ(next, got.size()) << what;
+    };
+    auto sphere = [&](const Sphere& b, const Sphere& x) {
+      return SphereOverlapsSpheresScalar(
+          b, alone([&](Environment& e) { return e.AddSphere(x); }).view().spheres);
+    };
+    auto capsule = [&](const Sphere& b, const Capsule& x) {
+      return SphereOverlapsCapsulesScalar(
+          b, alone([&](Environment& e) { return e.AddCapsule(x); }).view().capsules);
+    };
+    auto cylinder = [&](const Sphere& b, const Cylinder& x) {
+      return SphereOverlapsCylindersScalar(
+          b, alone([&](Environment& e) { return e.AddCylinder(x); }).view().cylinders);
+    };
+    auto cuboid = [&](const Sphere& b, const Cuboid& x) {
+      return SphereOverlapsCuboidsScalar(
+          b, alone([&](Environment& e) { return e.AddCuboid(x); }).view().cuboids);
+    };
+    check(env.spheres(), near.spheres(), sphere, sphere, "sphere");
+    check(env.capsules(), near.capsules(), capsule, capsule, "capsule");
+    check(env.cylinders(), near.cylinders(), cylinder, cylinder, "cylinder");
+    check(env.cuboids(), near.cuboids(), cuboid, cuboid, "cuboid");
+  }
+  // Both outcomes were exercised (of 60 x 160).
+  EXPECT_GT(dropped, 1000);
+  EXPECT_GT(kept, 500);
+  EXPECT_DEATH(env.Near({{0, 0, kNaN}, 1}), "Near: Sphere center");
+  EXPECT_DEATH(env.Near({{0, 0, 0}, -1}), "Near: Sphere radius");
 }
 
 TEST(EnvironmentTest, CopiesOwnTheirArrays) {

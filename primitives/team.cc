@@ -16,8 +16,10 @@ Team::Team(std::vector<TeamMember> robots, Environment world)
     : robots_(std::move(robots)), world_(std::move(world)) {
   in_base_.reserve(robots_.size());
   for (const TeamMember& r : robots_) {
-    // Mounts are rigid by construction (robots/mount.h), so InFrame cannot fail.
-    in_base_.push_back(world_.InFrame(r.mount.X_WB().Inverse()));
+    // Mounts are rigid by construction (robots/mount.h), so InFrame cannot
+    // fail. Obstacles out of the robot's reach can never touch it: dropped,
+    // so the checks do not visit them (the answers stay the same).
+    in_base_.push_back(world_.InFrame(r.mount.X_WB().Inverse()).Near(r.model.reach()));
     dimensions_.push_back(static_cast<int>(r.model.dof()));
     composite_dimension_ += dimensions_.back();
   }

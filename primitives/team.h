@@ -1,6 +1,7 @@
 // A team of robots sharing a workspace: models, mounts and the static
 // environment, with the environment pre-expressed in every robot's base frame
-// (computed once here, as Alg. 1 of the paper assumes).
+// (computed once here, as Alg. 1 of the paper assumes), without the
+// obstacles the robot cannot reach.
 //
 //   absl::StatusOr<std::shared_ptr<const Team>> team = Team::Create(
 //       {{PandaModel(), Mount::Floor({0.6f, 0, 0}, kPi)}, {PandaModel(), Mount::Floor({-0.6f, 0, 0})}},
@@ -38,7 +39,8 @@ class Team {
   const RobotModel& model(std::size_t i) const { return robots_[i].model; }
   const Mount& mount(std::size_t i) const { return robots_[i].mount; }
   const Environment& world() const { return world_; }
-  // The obstacles in robot i's base frame.
+  // The obstacles robot i can reach (Environment::Near of its
+  // RobotModel::reach()), in its base frame; world() has them all.
   const Environment& environment_in_base(std::size_t i) const { return in_base_[i]; }
   // Degrees of freedom of every robot, in team order.
   const std::vector<int>& dimensions() const { return dimensions_; }

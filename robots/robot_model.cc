@@ -1,5 +1,6 @@
 #include "robots/robot_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -95,6 +96,77 @@ namespace {
 // chosen by measurement (robots_benchmark BM_PandaCageOnly_Simd, README
 // "Kernels").
 constexpr std::size_t kBoxGroupSpheres = 12;
+
+// RobotModel::reach's margin: far above the FK's float rounding.
+constexpr double kReachMargin = 1e-3;
+
+double Norm(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
+
+// The point robots' sphere is centred at q: the box of the bounds.
+Sphere PointReach(const RobotDescription& d) {
+  double c[3] = {0, 0, 0}, h2 = 0;
+  for (std::size_t j = 0; j < d.dof() && j < 3; ++j) {
+    c[j] = 0.5 * (static_cast<double>(d.lower[j]) + d.upper[j]);
+    const double h = 0.5 * (static_cast<double>(d.upper[j]) - d.lower[j]);
+    h2 += h * h;
+  }
+  const double r = std::sqrt(h2) + d.spheres[0].radius + kReachMargin;
+  return {{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])},
+          static_cast<float>(r)};
+}
+
+// An arm's program: a step's origin is its parent's plus t (in the parent's
+// orthonormal axes, so |t| away) plus, for a prismatic step, at most the
+// joint's largest |value| along its axis; a point is |p| from its step's
+// origin. The ball is centred at the origin of the one revolute root step
+// when all steps descend from it (it never moves: the Panda's shoulder),
+// else at the base origin.
+Sphere ArmReach(const RobotDescription& d, const robots_internal::ChainProgram& prog) {
+  using robots_internal::StepKind;
+  const std::size_t n = prog.steps.size();
+  int roots = 0, root = -1;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (prog.steps[s].parent < 0) ++roots, root = static_cast<int>(s);
+  }
+  double c[3] = {0, 0, 0};
+  if (roots == 1 && prog.steps[root].kind == StepKind::kRevolute) {
+    for (int k = 0; k < 3; ++k) c[k] = prog.steps[root].t[k];
+  }
+  std::vector<double> from_c(n);  // bound on |origin of step s - c|
+  for (std::size_t s = 0; s < n; ++s) {
+    const robots_internal::ChainStep& st = prog.steps[s];
+    double v = 0;
+    if (st.kind == StepKind::kPrismatic) {
+      const robots_internal::ChainValue& cv = prog.values[st.value];
+      const double m = cv.multiplier, o = cv.offset;
+      v = std::max(std::abs(d.lower[cv.dof] * m + o), std::abs(d.upper[cv.dof] * m + o));
+    }
+    from_c[s] = st.parent < 0 ? Norm(st.t[0] - c[0], st.t[1] - c[1], st.t[2] - c[2]) + v
+                              : from_c[st.parent] + Norm(st.t[0], st.t[1], st.t[2]) + v;
+  }
+  double r = 0;
+  auto add = [&](const robots_internal::ChainPoint& p, double from_origin) {
+    if (p.dest < prog.num_spheres) r = std::max(r, from_origin + d.spheres[p.dest].radius);
+  };
+  for (const robots_internal::ChainPoint& p : prog.constant_points) {
+    add(p, Norm(p.x - c[0], p.y - c[1], p.z - c[2]));
+  }
+  for (std::size_t s = 0; s < n; ++s) {
+    const robots_internal::ChainStep& st = prog.steps[s];
+    auto add_range = [&](uint32_t begin, uint32_t end) {
+      for (uint32_t k = begin; k < end; ++k) {
+        const robots_internal::ChainPoint& p = prog.points[k];
+        add(p, from_c[s] + Norm(p.x, p.y, p.z));
+      }
+    };
+    add_range(st.point_begin[0], st.point_begin[robots_internal::kNumPointClasses]);
+    for (uint32_t w = st.row_begin; w < st.row_end; ++w) {
+      add_range(prog.rows[w].begin, prog.rows[w].end);
+    }
+  }
+  return {{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])},
+          static_cast<float>(r + kReachMargin)};
+}
 }  // namespace
 
 void RobotModel::BuildLayout() {
@@ -124,6 +196,11 @@ void RobotModel::BuildLayout() {
   for (const auto& [a, b] : desc_.self_collision_pairs) {
     self_pairs_.push_back(a);
     self_pairs_.push_back(b);
+  }
+  if (desc_.kind != RobotKind::kArm) {
+    reach_ = PointReach(desc_);
+  } else if (chain_ != nullptr) {  // (the factory compiles it, then builds again)
+    reach_ = ArmReach(desc_, *chain_);
   }
   layout_.kind = desc_.kind;
   layout_.dof = desc_.dof();

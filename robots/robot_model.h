@@ -24,6 +24,7 @@
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
 #include "geometry/pose.h"
+#include "geometry/shapes.h"
 
 namespace vamrmp {
 
@@ -190,6 +191,11 @@ class RobotModel {
   std::size_t num_spheres() const { return desc_.spheres.size(); }
   std::size_t num_groups() const { return desc_.groups.size(); }
   const RobotLayout& layout() const { return layout_; }
+  // A ball in the base frame that holds every sphere of the model in every
+  // configuration within the joint bounds (by the triangle inequality along
+  // the kinematic tree, with 1 mm to spare): obstacles outside it can never
+  // touch the robot (Environment::Near; Team drops them).
+  const Sphere& reach() const { return reach_; }
 
   // OK iff q has dof() entries, all finite and within the joint bounds
   // (inclusive). The error names the joint and the value.
@@ -228,6 +234,7 @@ class RobotModel {
   std::vector<float> sphere_radius_, group_radius_;
   std::vector<uint32_t> group_begin_, self_pairs_, box_begin_;
   std::vector<float> group_motion_, pair_motion_;
+  Sphere reach_;
   RobotLayout layout_;
 };
 

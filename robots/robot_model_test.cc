@@ -1,14 +1,19 @@
 // Models' descriptions and the input checks at the API boundary.
 #include "robots/robot_model.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "robots/internal/test_models.h"
 #include "robots/kinematics.h"
 #include "robots/panda.h"
 #include "robots/point_robots.h"
+#include "robots/scalar_kinematics.h"
 #include "simd/width.h"
 
 namespace vamrmp {
@@ -100,6 +105,45 @@ TEST(RobotModelTest, CopiesKeepTheirOwnLayout) {
   EXPECT_EQ(b.layout().num_self_pairs, a.layout().num_self_pairs);
   EXPECT_EQ(b.layout().chain, a.layout().chain);  // the FK program is shared, immutable
   EXPECT_EQ(b.layout().sphere_radius[0], a.layout().sphere_radius[0]);
+}
+
+// RobotModel::reach holds every sphere of the float FK (what the kernels
+// compute) in random configurations, half of the joints at a bound (where
+// an arm reaches farthest), on every test model; and it is tight enough to
+// drop obstacles: the Panda's is within 20 cm of the farthest sphere seen.
+TEST(RobotModelTest, ReachHoldsEverySphere) {
+  std::vector<RobotModel> models = test_models::Arms();
+  for (RobotModel& m : test_models::PointRobots()) models.push_back(std::move(m));
+  std::mt19937 rng(5);
+  for (const RobotModel& m : models) {
+    SCOPED_TRACE(m.name());
+    const Sphere& reach = m.reach();
+    ASSERT_TRUE(Validate(reach).ok());
+    const RobotDescription& d = m.description();
+    std::vector<float> q(m.dof());
+    std::vector<Vector3> s(m.num_spheres()), g(m.num_groups());
+    double farthest = 0;
+    for (int n = 0; n < 20000; ++n) {
+      for (std::size_t j = 0; j < m.dof(); ++j) {
+        const int pick = std::uniform_int_distribution<int>(0, 3)(rng);
+        q[j] = pick == 0   ? d.lower[j]
+               : pick == 1 ? d.upper[j]
+                           : std::uniform_real_distribution<float>(d.lower[j], d.upper[j])(rng);
+      }
+      RobotSpheresScalar(m, q.data(), s.data(), g.data());
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        const double far = (s[k] - reach.center).Norm() + d.spheres[k].radius;
+        farthest = std::max(farthest, far);
+        ASSERT_LE(far, reach.radius) << "sphere " << k << " at configuration " << n;
+      }
+    }
+    std::printf("%s: reach %.3f m about (%.3f, %.3f, %.3f), farthest sphere surface seen %.3f m\n",
+                m.name().c_str(), reach.radius, reach.center.x, reach.center.y, reach.center.z,
+                farthest);
+    if (m.name() == PandaModel().name() && m.num_groups() == PandaModel().num_groups()) {
+      EXPECT_LT(reach.radius, farthest + 0.2) << "farthest sphere surface seen " << farthest;
+    }
+  }
 }
 
 }  // namespace

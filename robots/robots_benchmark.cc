@@ -47,9 +47,11 @@ const Mount& MountB() {  // facing A across the cage
   static const Mount m = test_scenes::CageMount(2, false);
   return m;
 }
+// The cage's obstacles within the arm's reach, in its base frame: what a
+// Team checks (primitives/team.h).
 const Environment& CageInBaseFrame() {
-  static const Environment* const env =
-      new Environment(test_scenes::CageCylinders().InFrame(MountA().X_WB().Inverse()));
+  static const Environment* const env = new Environment(
+      test_scenes::CageCylinders().InFrame(MountA().X_WB().Inverse()).Near(Panda().reach()));
   return *env;
 }
 

@@ -1,6 +1,7 @@
 #include "primitives/testing/brute_force.h"
 
 #include "geometry/collision_scalar.h"
+#include "geometry/environment.h"
 #include "geometry/overlap.h"
 #include "robots/scalar_kinematics.h"
 
@@ -30,7 +31,10 @@ bool EnvironmentOrSelfCollides(const Team& team, std::size_t i, const RobotSpher
       }
     }
   }
-  const EnvironmentView env = team.environment_in_base(i).view();
+  // Every obstacle of the world (not Team's reachable ones), in the base
+  // frame as the kernels see them (the same floats, so the same answers).
+  const Environment env_B = team.world().InFrame(team.mount(i).X_WB().Inverse());
+  const EnvironmentView env = env_B.view();
   for (const Sphere& sphere : s.base) {
     if (SphereOverlapsEnvironmentScalar(sphere, env)) return true;
   }
