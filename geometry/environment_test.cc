@@ -281,6 +281,11 @@ TEST(EnvironmentTest, InFrameRejectsNonRigidPoses) {
   EXPECT_DEATH(env.InFrame(Pose(scaled, {})), "InFrame X_FW rotation must be orthonormal");
 }
 
+absl::Status AddTo(Environment& e, const Sphere& x) { return e.AddSphere(x); }
+absl::Status AddTo(Environment& e, const Capsule& x) { return e.AddCapsule(x); }
+absl::Status AddTo(Environment& e, const Cylinder& x) { return e.AddCylinder(x); }
+absl::Status AddTo(Environment& e, const Cuboid& x) { return e.AddCuboid(x); }
+
 // Near keeps the obstacles within the region (to its margin): the
 // reference is the exact scalar overlap test of each obstacle alone. A
 // dropped one must be apart from the region's ball; a kept one must touch
@@ -288,24 +293,22 @@ TEST(EnvironmentTest, InFrameRejectsNonRigidPoses) {
 TEST(EnvironmentTest, NearKeepsTheObstaclesWithinTheRegionInOrder) {
   std::mt19937 rng(11);
   const Environment env = RandomEnvironment(rng, 40);
-  int dropped = 0, kept = 0;
-  auto alone = [](auto add) {
+  auto overlaps = [](const Sphere& ball, const auto& obstacle) {
     Environment one;
-    EXPECT_TRUE(add(one).ok());
-    return one;
+    EXPECT_TRUE(AddTo(one, obstacle).ok());
+    return SphereOverlapsEnvironmentScalar(ball, one.view());
   };
+  int dropped = 0, kept = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const Sphere region{RandomPoint(rng, 1.5f), Uniform(rng, 0, 1)};
     const Sphere grown{region.center, region.radius + 2 * Environment::kNearMargin};
     const Environment near = env.Near(region);
-    // overlaps(ball, obstacle) for the dropped ones, kept_overlaps for the kept.
-    auto check = [&](const auto& all, const auto& got, auto overlaps, auto kept_overlaps,
-                     const char* what) {
+    auto check = [&](const auto& all, const auto& got, const char* what) {
       std::size_t next = 0;  // kept ones come in the original order
       for (std::size_t i = 0; i < all.size(); ++i) {
         if (next < got.size() && std::memcmp(&got[next], &all[i], sizeof(all[i])) == 0) {
           ++next, ++kept;
-          EXPECT_TRUE(kept_overlaps(grown, all[i])) << what << " " << i << " kept but far";
+          EXPECT_TRUE(overlaps(grown, all[i])) << what << " " << i << " kept but far";
         } else {
           ++dropped;
           EXPECT_FALSE(overlaps(region, all[i])) << what << " " << i << " dropped but near";
@@ -313,26 +316,10 @@ TEST(EnvironmentTest, NearKeepsTheObstaclesWithinTheRegionInOrder) {
       }
       EXPECT_EQ(next, got.size()) << what;
     };
-    auto sphere = [&](const Sphere& b, const Sphere& x) {
-      return SphereOverlapsSpheresScalar(
-          b, alone([&](Environment& e) { return e.AddSphere(x); }).view().spheres);
-    };
-    auto capsule = [&](const Sphere& b, const Capsule& x) {
-      return SphereOverlapsCapsulesScalar(
-          b, alone([&](Environment& e) { return e.AddCapsule(x); }).view().capsules);
-    };
-    auto cylinder = [&](const Sphere& b, const Cylinder& x) {
-      return SphereOverlapsCylindersScalar(
-          b, alone([&](Environment& e) { return e.AddCylinder(x); }).view().cylinders);
-    };
-    auto cuboid = [&](const Sphere& b, const Cuboid& x) {
-      return SphereOverlapsCuboidsScalar(
-          b, alone([&](Environment& e) { return e.AddCuboid(x); }).view().cuboids);
-    };
-    check(env.spheres(), near.spheres(), sphere, sphere, "sphere");
-    check(env.capsules(), near.capsules(), capsule, capsule, "capsule");
-    check(env.cylinders(), near.cylinders(), cylinder, cylinder, "cylinder");
-    check(env.cuboids(), near.cuboids(), cuboid, cuboid, "cuboid");
+    check(env.spheres(), near.spheres(), "sphere");
+    check(env.capsules(), near.capsules(), "capsule");
+    check(env.cylinders(), near.cylinders(), "cylinder");
+    check(env.cuboids(), near.cuboids(), "cuboid");
   }
   // Both outcomes were exercised (of 60 x 160).
   EXPECT_GT(dropped, 1000);
