@@ -708,6 +708,15 @@ void DefineModule(py::module_& m) {
                            {(py::ssize_t)r.num_spheres()});
           },
           "Radii of the collision spheres, float32 array of shape (num_spheres,).")
+      .def_property_readonly(
+          "reach",
+          [](const RobotModel& r) {
+            const Sphere& b = r.reach();
+            return py::make_tuple(ToArray({b.center.x, b.center.y, b.center.z}, {3}), b.radius);
+          },
+          "(center, radius): a ball in the base frame holding every collision sphere in every "
+          "configuration within the joint bounds (RobotModel::reach); a team checks only the "
+          "obstacles that touch it.")
       .def(
           "check_configuration",
           [](const RobotModel& r, const py::handle& q) {

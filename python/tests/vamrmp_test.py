@@ -171,6 +171,21 @@ class FkTest(unittest.TestCase):
         self.assertGreater(np.abs(base[0] - base[1]).max(), 1e-3)
 
 
+class ReachTest(unittest.TestCase):
+    def test_every_sphere_lies_inside_the_reach(self):
+        rng = np.random.default_rng(RNG_SEED + 2)
+        for robot in (vamrmp.panda(), vamrmp.ur5()):
+            center, radius = robot.reach
+            self.assertEqual(center.shape, (3,))
+            identity = vamrmp.Team([(robot, vamrmp.Mount())])
+            q = np.stack([uniform_config(rng, robot) for _ in range(500)])
+            spheres, radii = identity.fk(0, q)
+            far = np.linalg.norm(spheres - center, axis=2) + radii
+            self.assertLessEqual(far.max(), radius)
+            # Not vacuous: the farthest sphere seen is well out towards it.
+            self.assertGreater(far.max(), 0.6 * radius)
+
+
 def fmt(v):
     """A float as absl::StrCat prints it (6 significant digits)."""
     return f"{float(v):g}"
