@@ -3,8 +3,6 @@
 // InFrame + distance check finds them.
 #include "primitives/team.h"
 
-#include <cmath>
-
 #include "gtest/gtest.h"
 #include "robots/panda.h"
 
