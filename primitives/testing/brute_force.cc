@@ -21,8 +21,15 @@ RobotSpheres SpheresAt(const Team& team, std::size_t i, const float* q) {
   return s;
 }
 
-bool EnvironmentOrSelfCollides(const Team& team, std::size_t i, const RobotSpheres& s) {
-  const RobotLayout& L = team.model(i).layout();
+namespace {
+// Every obstacle of the world (not Team's reachable ones), in robot i's base
+// frame as the kernels see them (the same floats, so the same answers).
+Environment WorldInBase(const Team& team, std::size_t i) {
+  return team.world().InFrame(team.mount(i).X_WB().Inverse());
+}
+
+bool EnvironmentOrSelfCollides(const RobotLayout& L, const Environment& env_B,
+                               const RobotSpheres& s) {
   for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
     const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
     for (uint32_t x = L.group_begin[a]; x < L.group_begin[a + 1]; ++x) {
@@ -31,14 +38,16 @@ bool EnvironmentOrSelfCollides(const Team& team, std::size_t i, const RobotSpher
       }
     }
   }
-  // Every obstacle of the world (not Team's reachable ones), in the base
-  // frame as the kernels see them (the same floats, so the same answers).
-  const Environment env_B = team.world().InFrame(team.mount(i).X_WB().Inverse());
   const EnvironmentView env = env_B.view();
   for (const Sphere& sphere : s.base) {
     if (SphereOverlapsEnvironmentScalar(sphere, env)) return true;
   }
   return false;
+}
+}  // namespace
+
+bool EnvironmentOrSelfCollides(const Team& team, std::size_t i, const RobotSpheres& s) {
+  return EnvironmentOrSelfCollides(team.model(i).layout(), WorldInBase(team, i), s);
 }
 
 bool RobotsCollide(const RobotSpheres& a, const RobotSpheres& b) {
@@ -53,11 +62,15 @@ bool RobotsCollide(const RobotSpheres& a, const RobotSpheres& b) {
 BruteForceResult BruteForce(const Team& team, const PathSet& paths) {
   BruteForceResult r;
   const std::size_t n = paths.size();
+  std::vector<Environment> env_B;  // once per robot, not per timestep
+  for (std::size_t i = 0; i < n; ++i) env_B.push_back(WorldInBase(team, i));
   for (std::size_t t = 0; t < MaxTimesteps(paths); ++t) {
     std::vector<RobotSpheres> s;
     for (std::size_t i = 0; i < n; ++i) s.push_back(SpheresAt(team, i, paths[i].StateAt(t)));
     for (std::size_t i = 0; i < n; ++i) {
-      if (EnvironmentOrSelfCollides(team, i, s[i])) r.environment_free = false;
+      if (EnvironmentOrSelfCollides(team.model(i).layout(), env_B[i], s[i])) {
+        r.environment_free = false;
+      }
     }
     for (std::size_t i = 0; i + 1 < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) {
