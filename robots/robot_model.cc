@@ -11,92 +11,7 @@
 #include "simd/width.h"
 
 namespace vamrmp {
-namespace robot_model_internal {
-absl::StatusOr<RobotModel> Factory::Make(RobotDescription desc) {
-  if (absl::Status s = RobotModel::Validate(desc); !s.ok()) return s;
-  std::shared_ptr<const robots_internal::ChainProgram> chain;
-  if (desc.kind == RobotKind::kArm) {
-    absl::StatusOr<robots_internal::ChainProgram> p = robots_internal::CompileChain(desc);
-    if (!p.ok()) return p.status();
-    chain = std::make_shared<const robots_internal::ChainProgram>(*std::move(p));
-  }
-  RobotModel m(std::move(desc));
-  m.chain_ = std::move(chain);
-  m.BuildLayout();
-  // Needs the layout's pair motion bounds, then goes into the layout.
-  m.self_pair_spheres_ = std::make_shared<const robots_internal::SelfPairSpheres>(
-      robots_internal::FindSelfPairSpheres(m));
-  m.BuildLayout();
-  return m;
-}
-}  // namespace robot_model_internal
-
-LinkPose LinkPose::operator*(const LinkPose& b) const {
-  LinkPose c;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      c.R[i][j] = R[i][0] * b.R[0][j] + R[i][1] * b.R[1][j] + R[i][2] * b.R[2][j];
-    }
-    c.p[i] = R[i][0] * b.p[0] + R[i][1] * b.p[1] + R[i][2] * b.p[2] + p[i];
-  }
-  return c;
-}
-
-std::array<double, 3> LinkPose::operator*(const std::array<double, 3>& v) const {
-  std::array<double, 3> r;
-  for (int i = 0; i < 3; ++i) r[i] = R[i][0] * v[0] + R[i][1] * v[1] + R[i][2] * v[2] + p[i];
-  return r;
-}
-
-Pose LinkPose::ToFloat() const {
-  Rotation3 r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r.r[i][j] = static_cast<float>(R[i][j]);
-  }
-  return Pose(r, {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
-}
-
-LinkPose LinkPose::FromFloat(const Pose& X) {
-  LinkPose P;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) P.R[i][j] = X.rotation().r[i][j];
-  }
-  P.p[0] = X.translation().x;
-  P.p[1] = X.translation().y;
-  P.p[2] = X.translation().z;
-  return P;
-}
-
-int RobotDescription::FindLink(const std::string& link) const {
-  for (std::size_t i = 0; i < links.size(); ++i) {
-    if (links[i].name == link) return static_cast<int>(i);
-  }
-  return -1;
-}
-
-RobotModel::RobotModel(RobotDescription desc) : desc_(std::move(desc)) { BuildLayout(); }
-
-// The layout points into this object's own vectors, so copies rebuild it.
-RobotModel::RobotModel(const RobotModel& other)
-    : desc_(other.desc_), chain_(other.chain_), self_pair_spheres_(other.self_pair_spheres_) {
-  BuildLayout();
-}
-RobotModel& RobotModel::operator=(const RobotModel& other) {
-  if (this != &other) {
-    desc_ = other.desc_;
-    chain_ = other.chain_;
-    self_pair_spheres_ = other.self_pair_spheres_;
-    BuildLayout();
-  }
-  return *this;
-}
-
 namespace {
-// Box groups gather consecutive groups until they hold this many spheres:
-// chosen by measurement (robots_benchmark BM_PandaCageOnly_Simd, README
-// "Kernels").
-constexpr std::size_t kBoxGroupSpheres = 12;
-
 // RobotModel::reach's margin: far above the FK's float rounding.
 constexpr double kReachMargin = 1e-3;
 
@@ -169,6 +84,98 @@ Sphere ArmReach(const RobotDescription& d, const robots_internal::ChainProgram& 
 }
 }  // namespace
 
+namespace robot_model_internal {
+absl::StatusOr<RobotModel> Factory::Make(RobotDescription desc) {
+  if (absl::Status s = RobotModel::Validate(desc); !s.ok()) return s;
+  std::shared_ptr<const robots_internal::ChainProgram> chain;
+  if (desc.kind == RobotKind::kArm) {
+    absl::StatusOr<robots_internal::ChainProgram> p = robots_internal::CompileChain(desc);
+    if (!p.ok()) return p.status();
+    chain = std::make_shared<const robots_internal::ChainProgram>(*std::move(p));
+  }
+  RobotModel m(std::move(desc));
+  m.chain_ = std::move(chain);
+  m.reach_ = m.chain_ != nullptr ? ArmReach(m.desc_, *m.chain_) : PointReach(m.desc_);
+  m.BuildLayout();
+  // Needs the layout's pair motion bounds, then goes into the layout.
+  m.self_pair_spheres_ = std::make_shared<const robots_internal::SelfPairSpheres>(
+      robots_internal::FindSelfPairSpheres(m));
+  m.BuildLayout();
+  return m;
+}
+}  // namespace robot_model_internal
+
+LinkPose LinkPose::operator*(const LinkPose& b) const {
+  LinkPose c;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      c.R[i][j] = R[i][0] * b.R[0][j] + R[i][1] * b.R[1][j] + R[i][2] * b.R[2][j];
+    }
+    c.p[i] = R[i][0] * b.p[0] + R[i][1] * b.p[1] + R[i][2] * b.p[2] + p[i];
+  }
+  return c;
+}
+
+std::array<double, 3> LinkPose::operator*(const std::array<double, 3>& v) const {
+  std::array<double, 3> r;
+  for (int i = 0; i < 3; ++i) r[i] = R[i][0] * v[0] + R[i][1] * v[1] + R[i][2] * v[2] + p[i];
+  return r;
+}
+
+Pose LinkPose::ToFloat() const {
+  Rotation3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r.r[i][j] = static_cast<float>(R[i][j]);
+  }
+  return Pose(r, {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+}
+
+LinkPose LinkPose::FromFloat(const Pose& X) {
+  LinkPose P;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) P.R[i][j] = X.rotation().r[i][j];
+  }
+  P.p[0] = X.translation().x;
+  P.p[1] = X.translation().y;
+  P.p[2] = X.translation().z;
+  return P;
+}
+
+int RobotDescription::FindLink(const std::string& link) const {
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (links[i].name == link) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+RobotModel::RobotModel(RobotDescription desc) : desc_(std::move(desc)) { BuildLayout(); }
+
+// The layout points into this object's own vectors, so copies rebuild it.
+RobotModel::RobotModel(const RobotModel& other)
+    : desc_(other.desc_),
+      chain_(other.chain_),
+      self_pair_spheres_(other.self_pair_spheres_),
+      reach_(other.reach_) {
+  BuildLayout();
+}
+RobotModel& RobotModel::operator=(const RobotModel& other) {
+  if (this != &other) {
+    desc_ = other.desc_;
+    chain_ = other.chain_;
+    self_pair_spheres_ = other.self_pair_spheres_;
+    reach_ = other.reach_;
+    BuildLayout();
+  }
+  return *this;
+}
+
+namespace {
+// Box groups gather consecutive groups until they hold this many spheres:
+// chosen by measurement (robots_benchmark BM_PandaCageOnly_Simd, README
+// "Kernels").
+constexpr std::size_t kBoxGroupSpheres = 12;
+}  // namespace
+
 void RobotModel::BuildLayout() {
   sphere_radius_.clear();
   group_radius_.clear();
@@ -196,11 +203,6 @@ void RobotModel::BuildLayout() {
   for (const auto& [a, b] : desc_.self_collision_pairs) {
     self_pairs_.push_back(a);
     self_pairs_.push_back(b);
-  }
-  if (desc_.kind != RobotKind::kArm) {
-    reach_ = PointReach(desc_);
-  } else if (chain_ != nullptr) {  // (the factory compiles it, then builds again)
-    reach_ = ArmReach(desc_, *chain_);
   }
   layout_.kind = desc_.kind;
   layout_.dof = desc_.dof();

@@ -234,7 +234,7 @@ class RobotModel {
   std::vector<float> sphere_radius_, group_radius_;
   std::vector<uint32_t> group_begin_, self_pairs_, box_begin_;
   std::vector<float> group_motion_, pair_motion_;
-  Sphere reach_;
+  Sphere reach_;  // found once, by the factory
   RobotLayout layout_;
 };
 
