@@ -136,6 +136,9 @@ struct ListedSpherePairs {
   HWY_INLINE uint32_t Row(uint32_t r) const { return rows[r]; }
   HWY_INLINE uint64_t Cols(uint32_t r) const { return cols[r]; }
 };
+HWY_INLINE AllSpherePairs AllSpherePairsOf(const RobotLayout& L, std::size_t g) {
+  return {L.group_begin[g], L.group_begin[g + 1] - L.group_begin[g]};
+}
 HWY_INLINE ListedSpherePairs SelfPairSpheres(const RobotLayout& L, std::size_t p) {
   const uint32_t r0 = L.pair_row_begin[p];
   return {L.pair_rows + r0, L.pair_row_cols + r0, L.pair_row_begin[p + 1] - r0};
@@ -259,8 +262,8 @@ HWY_INLINE MB SelfCollision(const RobotLayout& L, const SphereBatch& s, bool ear
       if constexpr (kPadded) {
         // The list leaves out pairs whose gap stays above kSelfPairMargin,
         // which a pad may bridge: every pair.
-        const AllSpherePairs all{L.group_begin[a], L.group_begin[a + 1] - L.group_begin[a]};
-        hit |= GroupPairOverlap<true>(L, s, a, L, s, b, all, early_exit, pair_pad[p]);
+        hit |= GroupPairOverlap<true>(L, s, a, L, s, b, AllSpherePairsOf(L, a), early_exit,
+                                      pair_pad[p]);
       } else {
         hit |= GroupPairOverlap(L, s, a, L, s, b, SelfPairSpheres(L, p), early_exit);
       }
@@ -574,8 +577,7 @@ HWY_INLINE MB RobotRobotCollision(const RobotLayout& La, SourceA& src_a, const R
           const uint32_t gb = b0 + static_cast<uint32_t>(__builtin_ctzll(near_b));
           src_a.Need(ga);
           src_b.Need(gb);
-          const AllSpherePairs all{La.group_begin[ga], La.group_begin[ga + 1] - La.group_begin[ga]};
-          hit |= GroupPairOverlap(La, a, ga, Lb, b, gb, all, early_exit);
+          hit |= GroupPairOverlap(La, a, ga, Lb, b, gb, AllSpherePairsOf(La, ga), early_exit);
           if (Done(hit, early_exit)) return hit;
         }
       }
