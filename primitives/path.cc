@@ -1,14 +1,107 @@
-#include "primitives/path.h"
+// clang-format off
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "primitives/path.cc"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <utility>
 
 #include "absl/strings/str_format.h"
+#include "hwy/highway.h"
+#include "primitives/path.h"
 
+// The states of a straight motion, once per SIMD target (AppendMotion).
+HWY_BEFORE_NAMESPACE();
 namespace vamrmp {
+namespace HWY_NAMESPACE {
+
+namespace hn = hwy::HWY_NAMESPACE;
+
+// States t = 1..timesteps-1 of a -> b into out (timestep-major): a[j] +
+// s (b[j] - a[j]) with s = float(t) / float(timesteps), the same IEEE
+// operations in every lane as in the scalar loop, so the same bits on every
+// target. The solution paths a planner builds hold thousands of states per
+// plan, and one scalar operation per coordinate took 3% of a Composite
+// RRT-C plan on the 4-Panda cage. Here each state is one vector store (more
+// for dimensions above the lanes) that runs past the state into the next
+// one, which the next store overwrites; s is divided for a vector of
+// timesteps at once and spread to each state in registers (through memory,
+// the reload stalled every block). For the Panda's 7 coordinates on AVX2
+// that is 1.5 and 1.8 times faster for motions of 160 and 400 steps. The
+// last states, whose stores would run past out's end, are written one
+// coordinate at a time.
+void InterpolateImpl(const float* a, const float* b, int timesteps, int dim, float* out) {
+  const hn::ScalableTag<float> df;
+  const std::size_t lanes = hn::Lanes(df);
+  const float steps = static_cast<float>(timesteps);
+  const std::size_t n = static_cast<std::size_t>(dim);
+  const std::size_t vectors = (n + lanes - 1) / lanes, width = vectors * lanes;
+  // out holds `timesteps` states (the last is b's, which the caller writes).
+  const std::size_t room = static_cast<std::size_t>(timesteps) * n;
+  constexpr std::size_t kMaxVectors = 4;  // more: scalar (32 coordinates on AVX2)
+  int t = 1;
+  if (vectors <= kMaxVectors && width <= room) {
+    // States [1, t_end) by vectors: state t's stores end at (t - 1) n + width.
+    const int t_end = static_cast<int>(std::min<std::size_t>(
+        static_cast<std::size_t>(timesteps), (room - width) / n + 2));
+    constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
+    alignas(HWY_MAX_BYTES) float a_j[kMaxVectors * kMaxLanes];
+    alignas(HWY_MAX_BYTES) float d_j[kMaxVectors * kMaxLanes];
+    for (std::size_t j = 0; j < width; ++j) {  // zero-padded to whole vectors
+      a_j[j] = j < n ? a[j] : 0.0f;
+      d_j[j] = j < n ? b[j] - a[j] : 0.0f;
+    }
+    hn::Vec<decltype(df)> av[kMaxVectors], dv[kMaxVectors];
+    for (std::size_t v = 0; v < vectors; ++v) {
+      av[v] = hn::Load(df, a_j + v * lanes);
+      dv[v] = hn::Load(df, d_j + v * lanes);
+    }
+    auto store_state = [&](const hn::Vec<decltype(df)> s_v) {
+      if (vectors == 1) {  // the robots' dimensions on AVX2: a and d in registers
+        hn::StoreU(hn::Add(av[0], hn::Mul(s_v, dv[0])), df, out);
+      } else {
+        for (std::size_t v = 0; v < vectors; ++v) {
+          hn::StoreU(hn::Add(av[v], hn::Mul(s_v, dv[v])), df, out + v * lanes);
+        }
+      }
+      out += n;
+    };
+    const auto step_count = hn::Set(df, steps);
+    const auto lane_count = hn::Set(df, static_cast<float>(lanes));
+    // t, t + 1, ... as floats, counted up (exact below 2^24), not made by
+    // Iota per block (a store and a reload, which stalled the division).
+    auto t_lanes = hn::Iota(df, 1.0f);
+    const hn::RebindToSigned<decltype(df)> di;
+    for (; t + static_cast<int>(lanes) <= t_end; t += static_cast<int>(lanes)) {
+      const auto s = hn::Div(t_lanes, step_count);
+      t_lanes = hn::Add(t_lanes, lane_count);
+      for (std::size_t l = 0; l < lanes; ++l) {
+        store_state(hn::TableLookupLanes(
+            s, hn::IndicesFromVec(df, hn::Set(di, static_cast<int32_t>(l)))));
+      }
+    }
+    for (; t < t_end; ++t) store_state(hn::Set(df, static_cast<float>(t) / steps));
+  }
+  for (; t < timesteps; ++t, out += n) {
+    const float s = static_cast<float>(t) / steps;
+    for (std::size_t j = 0; j < n; ++j) out[j] = a[j] + s * (b[j] - a[j]);
+  }
+}
+
+// NOLINTNEXTLINE(google-readability-namespace-comments)
+}  // namespace HWY_NAMESPACE
+}  // namespace vamrmp
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vamrmp {
+
+HWY_EXPORT(InterpolateImpl);
 
 RobotPath::RobotPath(int dimension) : dimension_(dimension) {}
 
@@ -102,51 +195,13 @@ void RobotPath::Append(const float* q) {
   Sync();
 }
 
-namespace {
-
-// States t = 1..timesteps-1 of a -> b: a[j] + s (b[j] - a[j]), s = t / T.
-// For kDim > 0 (= dim), a and b - a are held in registers for the whole
-// motion: the solution paths a planner builds (thousands of states per
-// plan) took a tenth of a Composite RRT-C plan with a load per operand.
-// The same float operations either way. (Vectorised over runs of 8
-// timesteps, it was no faster.)
-template <int kDim>
-void Interpolate(const float* a, const float* b, int timesteps, int dim, float* out) {
-  const float steps = static_cast<float>(timesteps);
-  if constexpr (kDim > 0) {
-    float a_j[kDim], d_j[kDim];
-    for (int j = 0; j < kDim; ++j) {
-      a_j[j] = a[j];
-      d_j[j] = b[j] - a[j];
-    }
-    for (int t = 1; t < timesteps; ++t, out += kDim) {
-      const float s = static_cast<float>(t) / steps;
-#pragma GCC unroll 8
-      for (int j = 0; j < kDim; ++j) out[j] = a_j[j] + s * d_j[j];
-    }
-  } else {
-    for (int t = 1; t < timesteps; ++t, out += dim) {
-      const float s = static_cast<float>(t) / steps;
-      for (int j = 0; j < dim; ++j) out[j] = a[j] + s * (b[j] - a[j]);
-    }
-  }
-}
-
-}  // namespace
-
 void RobotPath::AppendMotion(const float* q_b, int timesteps) {
   Own();
   const std::size_t first = states_.size();
   states_.resize(first + static_cast<std::size_t>(timesteps) * dimension_);
   const float* a = states_.data() + first - dimension_;
   float* out = states_.data() + first;
-  switch (dimension_) {  // the robots' dimensions, unrolled (see Interpolate)
-    case 2: Interpolate<2>(a, q_b, timesteps, dimension_, out); break;
-    case 3: Interpolate<3>(a, q_b, timesteps, dimension_, out); break;
-    case 6: Interpolate<6>(a, q_b, timesteps, dimension_, out); break;
-    case 7: Interpolate<7>(a, q_b, timesteps, dimension_, out); break;
-    default: Interpolate<0>(a, q_b, timesteps, dimension_, out); break;
-  }
+  HWY_DYNAMIC_DISPATCH(InterpolateImpl)(a, q_b, timesteps, dimension_, out);
   out += static_cast<std::size_t>(timesteps - 1) * dimension_;
   // The last state is q_b exactly, not q_a + 1.0 * (q_b - q_a).
   std::copy(q_b, q_b + dimension_, out);
@@ -269,3 +324,4 @@ absl::Status ValidatePathSet(const PathSet& paths, absl::Span<const int> dimensi
 }
 
 }  // namespace vamrmp
+#endif  // HWY_ONCE

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "hwy/targets.h"
 
 namespace vamrmp {
 namespace {
@@ -221,6 +223,46 @@ TEST(RobotPathTest, AssignAndAppendMotionMatchDiscretiseCompositeMotionExactly) 
     }
   }
   EXPECT_GT(inexact, 0);  // the float formula, not a more exact one
+}
+
+// AppendMotion stores whole vectors that run into the next state (and
+// writes its last states by coordinate): every dimension about the lane
+// counts and past the largest it vectorises (32), every short motion, on
+// every SIMD target this CPU runs. The storage is reserved exactly, so a
+// store past the end would show under --config=asan.
+TEST(RobotPathTest, AppendMotionMatchesTheFormulaOnEveryTarget) {
+  int targets = 0;
+  for (const int64_t target : {HWY_AVX3, HWY_AVX2, HWY_SSE4, HWY_EMU128, HWY_SCALAR}) {
+    if ((hwy::SupportedTargets() & target) == 0) continue;
+    // This target and every lesser one (lower bits are better), so a target
+    // the build lacks falls to the next it has.
+    hwy::SetSupportedTargetsForTest(target | ~(target - 1));
+    ++targets;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+    for (int dim = 1; dim <= 40; ++dim) {
+      for (const int timesteps : {1, 2, 3, 5, 8, 9, 15, 16, 17, 31, 33, 64, 100, 257}) {
+        std::vector<float> a(dim), b(dim);
+        for (int j = 0; j < dim; ++j) {
+          a[j] = u(rng);
+          b[j] = u(rng);
+        }
+        RobotPath p(dim);
+        p.Reserve(static_cast<std::size_t>(timesteps) + 1);
+        p.Append(a.data());
+        p.AppendMotion(b.data(), timesteps);
+        const std::vector<float> reference = ReferenceMotion(a, b, timesteps);
+        ASSERT_EQ(p.states().size(), reference.size());
+        for (std::size_t k = 0; k < reference.size(); ++k) {
+          ASSERT_EQ(p.states()[k], reference[k])
+              << hwy::TargetName(target) << " dim " << dim << " timesteps " << timesteps
+              << " state " << k / dim << " coordinate " << k % dim;
+        }
+      }
+    }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  EXPECT_GE(targets, 1);
 }
 
 TEST(RobotPathTest, ClearReserveResizeAndAppendPath) {
