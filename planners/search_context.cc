@@ -1,6 +1,9 @@
 #include "planners/search_context.h"
 
+#include <time.h>
+
 #include <algorithm>
+#include <chrono>
 
 #include "absl/strings/str_format.h"
 
@@ -107,6 +110,41 @@ Deadline::Deadline(SteadyClock::time_point start, double seconds)
            std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(
                // NaN and infinity become a year (ValidateOptions rejects NaN).
                seconds < kMaxSeconds ? std::max(seconds, 0.0) : kMaxSeconds))) {}
+
+// CLOCK_MONOTONIC_COARSE is CLOCK_MONOTONIC, which libstdc++'s steady_clock
+// reads on Linux, as of the last tick: at most about one tick behind it
+// (clock_getres; 4 ms with a 250 Hz tick), in 6 ns rather than 30 on the
+// virtual machines we measure on. While it is more than kCoarseMargin ticks
+// (and at least 10 ms) before the end, steady_clock is too (lags of 1.45
+// ticks were seen on a virtual machine; a lag past the margin could delay
+// the answer by the excess, no more). Elsewhere, or if the coarse clock
+// fails, steady_clock alone answers.
+#if defined(__linux__) && defined(CLOCK_MONOTONIC_COARSE)
+namespace {
+constexpr int kCoarseMargin = 3;
+SteadyClock::duration CoarseClockMargin() {
+  timespec res;
+  if (clock_getres(CLOCK_MONOTONIC_COARSE, &res) != 0) return SteadyClock::duration::max();
+  const auto tick = std::chrono::seconds(res.tv_sec) + std::chrono::nanoseconds(res.tv_nsec);
+  return std::chrono::duration_cast<SteadyClock::duration>(
+      std::max<std::chrono::nanoseconds>(kCoarseMargin * tick, std::chrono::milliseconds(10)));
+}
+}  // namespace
+
+bool Deadline::Expired() const {
+  static const SteadyClock::duration margin = CoarseClockMargin();
+  timespec now;
+  if (margin != SteadyClock::duration::max() &&
+      clock_gettime(CLOCK_MONOTONIC_COARSE, &now) == 0) {
+    const SteadyClock::time_point coarse(std::chrono::duration_cast<SteadyClock::duration>(
+        std::chrono::seconds(now.tv_sec) + std::chrono::nanoseconds(now.tv_nsec)));
+    if (coarse < end_ - margin) return false;
+  }
+  return SteadyClock::now() >= end_;
+}
+#else
+bool Deadline::Expired() const { return SteadyClock::now() >= end_; }
+#endif
 
 double Deadline::Remaining() const {
   const double left = std::chrono::duration<double>(end_ - SteadyClock::now()).count();

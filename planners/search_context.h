@@ -130,7 +130,14 @@ class Deadline {
   // Limits above a year (or infinite) are treated as a year, so the
   // conversion to clock ticks cannot overflow.
   explicit Deadline(double seconds) : Deadline(std::chrono::steady_clock::now(), seconds) {}
-  bool Expired() const { return std::chrono::steady_clock::now() >= end_; }
+  // Searches call this once per iteration or more, and an iteration can
+  // take a microsecond (an edge that fails in its first batch), where
+  // steady_clock costs 30 ns on a virtual machine's clock. So a cheaper,
+  // coarser clock (the same clock as of the kernel's last tick, where the
+  // system has one) answers while the end is well ahead of it; steady_clock
+  // answers the rest, so the answer is steady_clock's (unless the coarse
+  // clock lags by more than its margin: search_context.cc).
+  bool Expired() const;
   // Seconds since this deadline (or the one it was derived from) was made.
   double Elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

@@ -1,5 +1,6 @@
 #include "planners/search_context.h"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -102,6 +103,33 @@ TEST(DeadlineTest, TreatsHugeAndInfiniteLimitsAsAYear) {
   EXPECT_FALSE(Deadline(1e300).Expired());
   EXPECT_GT(Deadline(1e300).Remaining(), 364.0 * 24 * 3600);
   EXPECT_LT(Deadline(10).Elapsed(), 1.0);
+}
+
+// Expired() answers as steady_clock does, though a coarser clock answers
+// most calls: never before the end, always after it (checked against
+// steady_clock read just before each call), for limits below and above the
+// coarse clock's margin.
+TEST(DeadlineTest, ExpiresExactlyWhenSteadyClockPassesTheEnd) {
+  using Clock = std::chrono::steady_clock;
+  for (const double limit : {0.002, 0.03}) {
+    const Clock::time_point before = Clock::now();
+    const Deadline d(limit);
+    const Clock::time_point after = Clock::now();
+    const auto length = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(limit));
+    int early = 0, late = 0, calls = 0;
+    for (;;) {
+      const Clock::time_point t = Clock::now();
+      const bool expired = d.Expired();
+      const Clock::time_point t_after = Clock::now();
+      ++calls;
+      early += expired && t_after < before + length;  // the end is after before + length
+      late += !expired && t >= after + length;        // ... and not after after + length
+      if (t >= after + length + std::chrono::milliseconds(20)) break;
+    }
+    EXPECT_EQ(early, 0) << limit << " s, " << calls << " calls";
+    EXPECT_EQ(late, 0) << limit << " s, " << calls << " calls";
+  }
 }
 
 }  // namespace
