@@ -70,6 +70,23 @@ HWY_INLINE void AddSquares4(D df, const float* const* columns, int j_begin, int 
   }
 }
 
+// The sums of AddSquares4 for kGroups (1 to 4) consecutive groups of lanes
+// over every coordinate: the same operations per lane.
+template <int kGroups, class D>
+HWY_INLINE void AddSquares(D df, const float* const* columns, int dimension, std::size_t i,
+                           const float* q, hn::Vec<D>* d) {
+  const std::size_t lanes = hn::Lanes(df);
+  for (int j = 0; j < dimension; ++j) {
+    const float* c = columns[j] + i;
+    const auto qj = hn::Set(df, q[j]);
+#pragma GCC unroll 4
+    for (int k = 0; k < kGroups; ++k) {
+      const auto e = hn::Sub(hn::LoadU(df, c + k * lanes), qj);
+      d[k] = hn::Add(d[k], hn::Mul(e, e));
+    }
+  }
+}
+
 }  // namespace
 
 void SquaredDistancesImpl(const float* const* columns, int dimension, std::size_t n,
@@ -128,37 +145,39 @@ int64_t NearestImpl(const float* const* columns, int dimension, std::size_t n, c
     }
     bound = hn::MinOfLanes(df, best);
   }
-  for (; i + lanes <= n; i += lanes) {
-    const auto d = SquaredDistanceLanes(df, columns, dimension, i, q);
-    const auto closer = hn::Lt(d, best);
-    best = hn::IfThenElse(closer, d, best);
-    best_index = hn::IfThenElse(hn::RebindMask(di, closer), index, best_index);
-    index = hn::Add(index, step);
-  }
-  constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
-  alignas(HWY_MAX_BYTES) float lane_best[kMaxLanes];
-  alignas(HWY_MAX_BYTES) int32_t lane_index[kMaxLanes];
-  hn::Store(best, df, lane_best);
-  hn::Store(best_index, di, lane_index);
-  // A node whose distance is infinite (never, for finite coordinates) is
-  // still a candidate: the scalar scan returns node 0 then.
-  int64_t result = 0;
-  float result_d = std::numeric_limits<float>::infinity();
-  for (std::size_t k = 0; k < lanes; ++k) {
-    const int64_t ki = lane_index[k];
-    if (ki < 0) continue;
-    if (lane_best[k] < result_d || (lane_best[k] == result_d && ki < result)) {
-      result_d = lane_best[k];
-      result = ki;
+  // The last 1 to 4 groups, the last one partial, in one pass of
+  // independent add chains (one chain per group, or a node at a time, was
+  // latency-bound: 28 dependent adds each). The columns are padded to whole
+  // groups (kColumnPad below), so every load is within them; lanes at or
+  // past n never win.
+  if (i < n) {
+    const std::size_t groups = (n - i + lanes - 1) / lanes;
+    hn::Vec<decltype(df)> d[4] = {hn::Zero(df), hn::Zero(df), hn::Zero(df), hn::Zero(df)};
+    switch (groups) {
+      case 1: AddSquares<1>(df, columns, dimension, i, q, d); break;
+      case 2: AddSquares<2>(df, columns, dimension, i, q, d); break;
+      case 3: AddSquares<3>(df, columns, dimension, i, q, d); break;
+      default: AddSquares<4>(df, columns, dimension, i, q, d); break;
+    }
+    const auto count = hn::Set(di, static_cast<int32_t>(n));
+    for (std::size_t k = 0; k < groups; ++k) {
+      const auto real = hn::RebindMask(df, hn::Lt(index, count));
+      const auto closer = hn::And(real, hn::Lt(d[k], best));
+      best = hn::IfThenElse(closer, d[k], best);
+      best_index = hn::IfThenElse(hn::RebindMask(di, closer), index, best_index);
+      index = hn::Add(index, step);
     }
   }
-  for (; i < n; ++i) {
-    const float d = ScalarSquaredDistance(columns, dimension, i, q);
-    if (d < result_d) {
-      result_d = d;
-      result = static_cast<int64_t>(i);
-    }
-  }
+  // The lanes merged in registers: the smallest distance, then the lowest
+  // index among the lanes that hold it (a loop over stored lanes cost a
+  // branch misprediction or two per query). No finite distance at all
+  // (never, for finite coordinates): node 0, as the scalar scan answers.
+  const auto min_d = hn::MinOfLanes(df, best);
+  if (!(hn::GetLane(min_d) < std::numeric_limits<float>::infinity())) return 0;
+  const auto at_min = hn::RebindMask(di, hn::Eq(best, min_d));
+  const auto candidates =
+      hn::IfThenElse(at_min, best_index, hn::Set(di, std::numeric_limits<int32_t>::max()));
+  const int64_t result = hn::GetLane(hn::MinOfLanes(di, candidates));
   return result;
 }
 
@@ -173,10 +192,17 @@ namespace vamrmp {
 HWY_EXPORT(SquaredDistancesImpl);
 HWY_EXPORT(NearestImpl);
 
+// Columns grow by whole groups of this many nodes (the widest vector of
+// floats), zero until written, so the nearest-neighbour scan loads whole
+// vectors past the last node.
+constexpr std::size_t kColumnPad = HWY_MAX_BYTES / sizeof(float);
+
 void NodeStore::Init(int dimension, std::size_t reserve) {
   dimension_ = dimension;
   coords_.assign(dimension, {});
-  for (std::vector<float>& c : coords_) c.reserve(reserve);
+  const std::size_t padded = (reserve + kColumnPad - 1) / kColumnPad * kColumnPad;
+  for (std::vector<float>& c : coords_) c.reserve(padded);
+  padded_ = 0;
   parent_.clear();
   parent_.reserve(reserve);
   time_.clear();
@@ -185,7 +211,12 @@ void NodeStore::Init(int dimension, std::size_t reserve) {
 }
 
 int NodeStore::Add(const float* q, int parent, int64_t time) {
-  for (int j = 0; j < dimension_; ++j) coords_[j].push_back(q[j]);
+  const std::size_t i = parent_.size();
+  if (i == padded_) {
+    padded_ += kColumnPad;
+    for (std::vector<float>& c : coords_) c.resize(padded_, 0.0f);
+  }
+  for (int j = 0; j < dimension_; ++j) coords_[j][i] = q[j];
   parent_.push_back(parent);
   time_.push_back(time);
   return static_cast<int>(parent_.size() - 1);

@@ -82,7 +82,10 @@ class NodeStore {
   const float* const* Columns() const;
 
   int dimension_ = 0;
+  // Coordinate j of node i is coords_[j][i]; the columns hold padded_ >=
+  // size() entries, whole vectors for the scan (node_store.cc).
   std::vector<std::vector<float>> coords_;
+  std::size_t padded_ = 0;
   std::vector<int> parent_;
   std::vector<int64_t> time_;
   mutable std::vector<float> dist_;

@@ -244,13 +244,19 @@ void Sizes(benchmark::internal::Benchmark* b) {
   }
 }
 
+// The trees of a Composite RRT-C plan on the 4-Panda cage (8 or 9 nodes at
+// the median, a few dozen at the 90th percentile): the scan's tail.
+void SmallSizes(benchmark::internal::Benchmark* b) {
+  for (const int n : {9, 20, 30}) b->Args({28, n});
+}
+
 void GrowSizes(benchmark::internal::Benchmark* b) {
   for (const int dim : {28, 32}) {
     for (const int n : {100, 1000}) b->Args({dim, n});
   }
 }
 
-BENCHMARK(BM_NearestLinear)->Apply(Sizes);
+BENCHMARK(BM_NearestLinear)->Apply(Sizes)->Apply(SmallSizes);
 BENCHMARK(BM_NearestNanoflannStatic)->Apply(Sizes);
 BENCHMARK(BM_NearestNanoflannDynamic)->Apply(Sizes);
 BENCHMARK(BM_NearestGnat)->Apply(Sizes);

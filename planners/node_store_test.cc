@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 #include <limits>
 #include <vector>
 
 #include "Eigen/Core"
 #include "gtest/gtest.h"
+#include "hwy/targets.h"
 #include "planners/random.h"
 #include "planners/sampler.h"
 
@@ -75,38 +77,46 @@ int ScalarNearest(const std::vector<std::vector<float>>& nodes, const std::vecto
 }
 
 TEST(NodeStoreTest, NearestMatchesTheScalarFloatScanAtPlannerDimensionsAndLaneBoundaries) {
-  Rng rng(5);
-  int duplicates_won = 0;
-  for (const int dim : {1, 3, 8, 17, 28, 32}) {
-    for (const int n : {1, 2, 7, 15, 16, 17, 31, 33, 64, 100, 1000}) {
-      std::vector<std::vector<float>> nodes;
-      NodeStore store(dim, 8);
-      for (int k = 0; k < n; ++k) {
-        std::vector<float> q(dim);
-        // Every fifth node repeats an earlier one: an exact tie the lower index must win.
-        if (k % 5 == 4) {
-          q = nodes[static_cast<std::size_t>(rng.UniformInt(0, k - 1))];
-        } else {
-          for (float& x : q) x = rng.Uniform(-3.0f, 3.0f);
+  for (const int64_t target : {HWY_AVX3, HWY_AVX2, HWY_SSE4, HWY_EMU128, HWY_SCALAR}) {
+    if ((hwy::SupportedTargets() & target) == 0) continue;
+    // This target and every lesser one (lower bits are better), so a target
+    // the build lacks falls to the next it has.
+    hwy::SetSupportedTargetsForTest(target | ~(target - 1));
+    Rng rng(5);
+    int duplicates_won = 0;
+    for (const int dim : {1, 3, 8, 17, 28, 32}) {
+      for (const int n : {1, 2, 7, 15, 16, 17, 31, 33, 64, 100, 1000}) {
+        std::vector<std::vector<float>> nodes;
+        NodeStore store(dim, 8);
+        for (int k = 0; k < n; ++k) {
+          std::vector<float> q(dim);
+          // Every fifth node repeats an earlier one: an exact tie the lower index must win.
+          if (k % 5 == 4) {
+            q = nodes[static_cast<std::size_t>(rng.UniformInt(0, k - 1))];
+          } else {
+            for (float& x : q) x = rng.Uniform(-3.0f, 3.0f);
+          }
+          nodes.push_back(q);
+          store.Add(q.data(), -1);
         }
-        nodes.push_back(q);
-        store.Add(q.data(), -1);
-      }
-      for (int query = 0; query < 10; ++query) {
-        std::vector<float> q(dim);
-        // Half the queries sit on a repeated node, so the tie is the answer.
-        if (query % 2 == 1 && n >= 5) {
-          q = nodes[4 + 5 * static_cast<std::size_t>(rng.UniformInt(0, (n - 5) / 5))];
-        } else {
-          for (float& x : q) x = rng.Uniform(-3.0f, 3.0f);
+        for (int query = 0; query < 10; ++query) {
+          std::vector<float> q(dim);
+          // Half the queries sit on a repeated node, so the tie is the answer.
+          if (query % 2 == 1 && n >= 5) {
+            q = nodes[4 + 5 * static_cast<std::size_t>(rng.UniformInt(0, (n - 5) / 5))];
+          } else {
+            for (float& x : q) x = rng.Uniform(-3.0f, 3.0f);
+          }
+          const int expected = ScalarNearest(nodes, q);
+          duplicates_won += query % 2 == 1 && n >= 5 && nodes[expected] == q;
+          ASSERT_EQ(store.Nearest(q.data()), expected)
+              << hwy::TargetName(target) << " dim " << dim << " n " << n;
         }
-        const int expected = ScalarNearest(nodes, q);
-        duplicates_won += query % 2 == 1 && n >= 5 && nodes[expected] == q;
-        ASSERT_EQ(store.Nearest(q.data()), expected) << "dim " << dim << " n " << n;
       }
     }
+    EXPECT_GT(duplicates_won, 100);
   }
-  EXPECT_GT(duplicates_won, 100);
+  hwy::SetSupportedTargetsForTest(0);
 }
 
 TEST(NodeStoreTest, NearestKMatchesASortedBruteForceScan) {
