@@ -446,7 +446,9 @@ class DrrtSearch {
       const uint64_t key = (uint64_t(uint32_t(from[i])) << 32) | uint32_t(to[i]);
       auto it = edge_cache_[i].find(key);
       if (it != edge_cache_[i].end()) {
-        edge_[i] = it->second;
+        // Read in place (the map's values never move), not copied: a copy
+        // allocated on every try.
+        edge_[i] = RobotPath::View(it->second.dimension(), it->second.states());
         continue;
       }
       RoadmapEdgePath(roadmaps_[i], from[i], to[i], &edge_[i]);
@@ -568,10 +570,15 @@ class DrrtSearch {
       paths->emplace_back(spaces_[i].dimension());
       paths->back().Append(roadmaps_[i].vertex(0));
     }
+    // A segment's states after its first (the state before it), padded to
+    // the segment's length: one insert per robot and segment, not one per
+    // state.
     auto append = [&](const PathSet& segment) {
       const std::size_t end = MaxTimesteps(segment);
       for (int i = 0; i < robots_; ++i) {
-        for (std::size_t t = 1; t < end; ++t) (*paths)[i].Append(segment[i].StateAt(t));
+        RobotPath& path = (*paths)[i];
+        path.AppendPath(segment[i], 1);
+        for (std::size_t t = segment[i].size(); t < end; ++t) path.Append(segment[i].StateAt(t));
       }
     };
     const std::vector<int> chain = tree_.RootPath(last);
