@@ -151,10 +151,9 @@ void PadToCommonLength(PathSet* paths) {
   const std::size_t n = MaxTimesteps(*paths);
   for (RobotPath& p : *paths) {
     if (p.empty()) continue;
-    // Copy the last state first: Append may reallocate the storage it points into.
+    // Copy the last state first: appending may reallocate the storage it points into.
     std::vector<float> last(p.StateAt(p.size() - 1), p.StateAt(p.size() - 1) + p.dimension());
-    p.Reserve(n);
-    while (p.size() < n) p.Append(last.data());
+    p.AppendCopies(last.data(), n - p.size());
   }
 }
 

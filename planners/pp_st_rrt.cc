@@ -170,7 +170,7 @@ class StRrt {
 
   bool WaitValid(int64_t from, int64_t to) {
     segment_.Clear();
-    for (int64_t t = from; t <= to; ++t) segment_.Append(goal_);
+    segment_.AppendCopies(goal_, static_cast<std::size_t>(to - from + 1));
     return Validate(from);
   }
 

@@ -195,6 +195,16 @@ void RobotPath::Append(const float* q) {
   Sync();
 }
 
+void RobotPath::AppendCopies(const float* q, std::size_t count) {
+  Own();
+  const std::size_t first = states_.size(), dim = static_cast<std::size_t>(dimension_);
+  states_.resize(first + count * dim);
+  for (float* out = states_.data() + first; out != states_.data() + states_.size(); out += dim) {
+    std::copy(q, q + dim, out);
+  }
+  Sync();
+}
+
 void RobotPath::AppendMotion(const float* q_b, int timesteps) {
   Own();
   const std::size_t first = states_.size();

@@ -99,6 +99,9 @@ class RobotPath {
   // Appends one state (dimension() floats). Not validated: used by planners
   // on states they produced; use FromStates for user input.
   void Append(const float* q);
+  // Appends `count` copies of the state q (a robot waiting), growing the
+  // storage once. q must not point into this path.
+  void AppendCopies(const float* q, std::size_t count);
   // Appends the straight-line motion from the last state to q_b, sampled on
   // the time grid of `timesteps` steps (states at t = 1..timesteps): state t
   // is a + (t / T) (q_b - a) in float (s = float(t) / float(T) first), the

@@ -265,6 +265,21 @@ TEST(RobotPathTest, AppendMotionMatchesTheFormulaOnEveryTarget) {
   EXPECT_GE(targets, 1);
 }
 
+TEST(RobotPathTest, AppendCopiesIsAppendRepeated) {
+  const float a[] = {1, -0.0f, 3}, b[] = {4, 5, -6};
+  for (const std::size_t count : {0, 1, 2, 7, 100}) {
+    RobotPath copies(3), repeated(3);
+    copies.Append(a);
+    repeated.Append(a);
+    copies.AppendCopies(b, count);
+    for (std::size_t k = 0; k < count; ++k) repeated.Append(b);
+    copies.AppendCopies(a, 1);  // after the copies, not over them
+    repeated.Append(a);
+    ASSERT_EQ(copies.size(), count + 2);
+    EXPECT_TRUE(IdenticalPaths(PathSet{copies}, PathSet{repeated})) << count;
+  }
+}
+
 TEST(RobotPathTest, ClearReserveResizeAndAppendPath) {
   RobotPath p(2);
   p.Reserve(100);
