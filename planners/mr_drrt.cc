@@ -578,7 +578,7 @@ class DrrtSearch {
       for (int i = 0; i < robots_; ++i) {
         RobotPath& path = (*paths)[i];
         path.AppendPath(segment[i], 1);
-        for (std::size_t t = segment[i].size(); t < end; ++t) path.Append(segment[i].StateAt(t));
+        path.AppendCopies(segment[i].StateAt(end), end - segment[i].size());  // its last state
       }
     };
     const std::vector<int> chain = tree_.RootPath(last);

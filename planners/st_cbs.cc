@@ -132,7 +132,7 @@ class ConstraintChecker {
  private:
   bool WaitClears(const StConstraint& c, const float* q, std::size_t from) {
     window_.Clear();
-    for (std::size_t t = from; t <= c.hi(); ++t) window_.Append(q);
+    window_.AppendCopies(q, c.hi() + 1 - from);
     return Check(c, from);
   }
 
