@@ -150,9 +150,14 @@ class RoadmapBuilder {
   absl::Status Connect(int v) {
     RobotRoadmap& rm = roadmap_;
     const int dim = space_.dimension();
-    candidates_.clear();
-    for (int u = 0; u < rm.size(); ++u) {
-      if (u != v) candidates_.push_back({SquaredDistance(rm.vertex(u), rm.vertex(v), dim), u});
+    // Written field by field into storage sized once: push_back built each
+    // pair on the stack and reloaded it whole, a failed store-to-load
+    // forward per vertex (a sixth of this function's time).
+    candidates_.resize(static_cast<std::size_t>(rm.size()) - 1);
+    for (int u = 0, m = 0; u < rm.size(); ++u) {
+      if (u == v) continue;
+      candidates_[m].first = SquaredDistance(rm.vertex(u), rm.vertex(v), dim);
+      candidates_[m++].second = u;
     }
     const std::size_t k = std::min<std::size_t>(params_.k + paired_[v], candidates_.size());
     // The k smallest (distance, id) pairs, in order (a total order: ids differ).
