@@ -31,10 +31,13 @@ bool SameState(const float* a, const float* b, int dim) {
 
 // States first..last (padded) of p as a path of their own: one bulk copy of
 // the stored states, then the padding (these copies run once per repair on
-// every robot's whole path, so they are kept cheap).
-RobotPath Slice(const RobotPath& p, std::size_t first, std::size_t last) {
+// every robot's whole path, so they are kept cheap), in storage for at least
+// `capacity` states.
+RobotPath Slice(const RobotPath& p, std::size_t first, std::size_t last,
+                std::size_t capacity = 0) {
   const std::size_t dim = static_cast<std::size_t>(p.dimension());
   RobotPath out(p.dimension());
+  out.Reserve(std::max(capacity, last - first + 1));
   out.Resize(last - first + 1);
   const std::size_t stored = first < p.size() ? std::min(last + 1, p.size()) - first : 0;
   if (stored > 0) {
@@ -479,9 +482,12 @@ void SpliceLocalSolution(absl::Span<const int> robots, TimeWindow window, const 
                          PathSet* paths) {
   for (std::size_t k = 0; k < robots.size(); ++k) {
     RobotPath& p = (*paths)[robots[k]];
-    RobotPath spliced = Slice(p, 0, window.lo);
+    // Storage for the whole result up front (reserving after the prefix
+    // copied the prefix into a second allocation).
+    const std::size_t total =
+        window.lo + local[k].size() + (p.size() > window.hi ? p.size() - window.hi : 0);
+    RobotPath spliced = Slice(p, 0, window.lo, total);
     spliced.Resize(window.lo);  // the prefix before lo (padded if p is shorter)
-    spliced.Reserve(window.lo + local[k].size() + (p.size() > window.hi ? p.size() - window.hi : 0));
     spliced.AppendPath(local[k]);
     spliced.AppendPath(p, window.hi + 1);
     p = std::move(spliced);
