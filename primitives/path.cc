@@ -40,6 +40,7 @@ void InterpolateImpl(const float* a, const float* b, int timesteps, int dim, flo
   const std::size_t lanes = hn::Lanes(df);
   const float steps = static_cast<float>(timesteps);
   const std::size_t n = static_cast<std::size_t>(dim);
+  if (n == 0) return;  // no coordinates to write (and no division by n below)
   const std::size_t vectors = (n + lanes - 1) / lanes, width = vectors * lanes;
   // out holds `timesteps` states (the last is b's, which the caller writes).
   const std::size_t room = static_cast<std::size_t>(timesteps) * n;
