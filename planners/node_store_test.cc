@@ -12,6 +12,7 @@
 #include "hwy/targets.h"
 #include "planners/random.h"
 #include "planners/sampler.h"
+#include "simd/every_target.h"
 
 namespace vamrmp {
 namespace {
@@ -77,11 +78,7 @@ int ScalarNearest(const std::vector<std::vector<float>>& nodes, const std::vecto
 }
 
 TEST(NodeStoreTest, NearestMatchesTheScalarFloatScanAtPlannerDimensionsAndLaneBoundaries) {
-  for (const int64_t target : {HWY_AVX3, HWY_AVX2, HWY_SSE4, HWY_EMU128, HWY_SCALAR}) {
-    if ((hwy::SupportedTargets() & target) == 0) continue;
-    // This target and every lesser one (lower bits are better), so a target
-    // the build lacks falls to the next it has.
-    hwy::SetSupportedTargetsForTest(target | ~(target - 1));
+  ForEachSupportedTarget([](int64_t target) {
     Rng rng(5);
     int duplicates_won = 0;
     for (const int dim : {1, 3, 8, 17, 28, 32}) {
@@ -115,8 +112,7 @@ TEST(NodeStoreTest, NearestMatchesTheScalarFloatScanAtPlannerDimensionsAndLaneBo
       }
     }
     EXPECT_GT(duplicates_won, 100);
-  }
-  hwy::SetSupportedTargetsForTest(0);
+  });
 }
 
 TEST(NodeStoreTest, NearestKMatchesASortedBruteForceScan) {

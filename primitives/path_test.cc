@@ -8,6 +8,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "hwy/targets.h"
+#include "simd/every_target.h"
 
 namespace vamrmp {
 namespace {
@@ -226,18 +227,12 @@ TEST(RobotPathTest, AssignAndAppendMotionMatchDiscretiseCompositeMotionExactly) 
 }
 
 // AppendMotion stores whole vectors that run into the next state (and
-// writes its last states by coordinate): every dimension about the lane
+// writes its last states by coordinate): every dimension around the lane
 // counts and past the largest it vectorises (32), every short motion, on
 // every SIMD target this CPU runs. The storage is reserved exactly, so a
 // store past the end would show under --config=asan.
 TEST(RobotPathTest, AppendMotionMatchesTheFormulaOnEveryTarget) {
-  int targets = 0;
-  for (const int64_t target : {HWY_AVX3, HWY_AVX2, HWY_SSE4, HWY_EMU128, HWY_SCALAR}) {
-    if ((hwy::SupportedTargets() & target) == 0) continue;
-    // This target and every lesser one (lower bits are better), so a target
-    // the build lacks falls to the next it has.
-    hwy::SetSupportedTargetsForTest(target | ~(target - 1));
-    ++targets;
+  const int targets = ForEachSupportedTarget([](int64_t target) {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<float> u(-3.0f, 3.0f);
     for (int dim = 1; dim <= 40; ++dim) {
@@ -260,8 +255,7 @@ TEST(RobotPathTest, AppendMotionMatchesTheFormulaOnEveryTarget) {
         }
       }
     }
-  }
-  hwy::SetSupportedTargetsForTest(0);
+  });
   EXPECT_GE(targets, 1);
 }
 

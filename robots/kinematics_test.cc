@@ -33,6 +33,7 @@
 #include "robots/reference.h"
 #include "robots/scalar_kinematics.h"
 #include "simd/batch-inl.h"
+#include "simd/every_target.h"
 
 #ifndef VAMRMP_ROBOTS_KINEMATICS_TEST_SHARED_
 #define VAMRMP_ROBOTS_KINEMATICS_TEST_SHARED_
@@ -207,11 +208,8 @@ using namespace kinematics_test;  // NOLINT
 // one pass or in two.
 TEST(KinematicsPairTest, BothBatchesMatchScalarExactlyOnEveryTarget) {
   int one_pass_targets = 0;
-  for (const int64_t target : {HWY_AVX3, HWY_AVX2, HWY_SSE4, HWY_EMU128, HWY_SCALAR}) {
-    if ((hwy::SupportedTargets() & target) == 0) continue;
-    // This target and every lesser one (Highway: lower bits are better), so
-    // a target the pair's dispatch lacks falls to the next it has.
-    hwy::SetSupportedTargetsForTest(target | ~(target - 1));
+  // A target the pair's dispatch lacks falls to the next it has.
+  ForEachSupportedTarget([&](int64_t target) {
     one_pass_targets += ComputeSpheresPairInOnePass() ? 1 : 0;
     std::mt19937 rng(13);
     std::vector<RobotModel> models = test_models::Arms();
@@ -231,8 +229,7 @@ TEST(KinematicsPairTest, BothBatchesMatchScalarExactlyOnEveryTarget) {
             << m.name() << " on " << hwy::TargetName(target) << ", second batch";
       }
     }
-  }
-  hwy::SetSupportedTargetsForTest(0);
+  });
   // One pass needs 2 x kBatchWidth lanes: AVX-512 at 8 per batch, built in
   // the default (dynamic) build and in --config=avx512.
 #if (!defined(HWY_COMPILE_ONLY_STATIC) && !defined(HWY_COMPILE_ONLY_EMU128)) || \
