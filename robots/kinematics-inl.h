@@ -26,7 +26,7 @@
 
 #include "geometry/pose.h"
 #include "hwy/highway.h"
-#include "robots/internal/chain_program.h"
+#include "robots/internal/generated_kernels.h"
 #include "robots/robot_model.h"
 #include "robots/sphere_batch.h"
 #include "simd/batch-inl.h"
@@ -63,7 +63,7 @@ struct BatchSink {
 HWY_INLINE void ChainSpheresKernel(const robots_internal::ChainProgram& prog,
                                    const float* HWY_RESTRICT q, const SphereBatchView& out) {
   chain_fk::BatchSink sink{out.x, static_cast<std::size_t>(out.y - out.x)};
-  chain_fk::ChainRun(prog, q, sink);
+  chain_fk::ChainRunFastest(prog, q, sink);
 }
 
 // Mobile (dims = 2, z = 0) and flying (dims = 3) spheres: the centre is q.

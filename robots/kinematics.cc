@@ -36,7 +36,11 @@ HWY_EXPORT(RobotSpheresImpl);
 HWY_EXPORT(ToWorldImpl);
 
 void ComputeSpheres(const RobotModel& model, const float* q_soa, SphereBatch* out) noexcept {
-  HWY_DYNAMIC_DISPATCH(RobotSpheresImpl)(model.layout(), q_soa, out->view());
+  ComputeSpheres(model.layout(), q_soa, out);
+}
+
+void ComputeSpheres(const RobotLayout& layout, const float* q_soa, SphereBatch* out) noexcept {
+  HWY_DYNAMIC_DISPATCH(RobotSpheresImpl)(layout, q_soa, out->view());
 }
 
 void SpheresToWorld(const RobotModel& model, const Mount& mount, const SphereBatch& spheres_B,

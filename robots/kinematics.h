@@ -22,6 +22,10 @@ namespace vamrmp {
 // FK of kBatchWidth configurations q_soa[j * kBatchWidth + lane]: sphere and
 // group centres in the base frame. The whole-robot bound is left unset.
 void ComputeSpheres(const RobotModel& model, const float* q_soa, SphereBatch* out) noexcept;
+// The same on a model's layout (RobotModel::layout()), for a caller that
+// holds only the layout (robots_benchmark runs the walk over the default
+// Panda's program through it, against its generated kernel).
+void ComputeSpheres(const RobotLayout& layout, const float* q_soa, SphereBatch* out) noexcept;
 
 // ComputeSpheres of two batches at once, with the same bits. Where one SIMD
 // register holds 2 x kBatchWidth lanes (AVX-512 at 8 configurations per

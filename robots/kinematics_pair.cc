@@ -96,7 +96,7 @@ HWY_INLINE bool ChainPairOnePass(const robots_internal::ChainProgram& prog, std:
     // Both batches are the same model's, so they share their layout.
     chain_fk_pair::PairSink<chain_fk_pair::Real> sink{out0.x, out1.x,
                                                       static_cast<uint32_t>(out0.y - out0.x)};
-    chain_fk_pair::ChainRun(prog, q, sink);
+    chain_fk_pair::ChainRunFastest(prog, q, sink);
     return true;
   }
 #endif

@@ -18,6 +18,7 @@
 #include "geometry/environment.h"
 #include "hwy/targets.h"
 #include "robots/collision.h"
+#include "robots/internal/chain_program.h"
 #include "robots/internal/test_models.h"
 #include "robots/internal/test_scenes.h"
 #include "robots/kinematics.h"
@@ -123,6 +124,32 @@ void BM_Fk_Simd(benchmark::State& state, int64_t target) {
   std::size_t b = 0;
   for (auto _ : state) {
     ComputeSpheres(m, FreePool(kModel)[b].data(), &out);
+    benchmark::DoNotOptimize(out.x());
+    b = (b + 1) % kPoolBatches;
+  }
+  state.SetItemsProcessed(state.iterations() * kW);
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+// The default Panda's FK by the walk over its program (ChainRun), which it
+// would run without its generated kernel (robots/internal/chain_codegen.h):
+// BM_Fk_Simd<0> against this is what the generated kernel gains.
+void BM_FkWalk_Simd(benchmark::State& state, int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  const RobotModel& m = Model(0);
+  robots_internal::ChainProgram walk = *m.layout().chain;
+  walk.kernel = robots_internal::ChainKernel::kWalk;
+  RobotLayout layout = m.layout();
+  layout.chain = &walk;
+  SphereBatch out(m), ref(m);
+  ComputeSpheres(layout, FreePool(0)[0].data(), &out);
+  RobotSpheresBatchScalar(m, FreePool(0)[0].data(), &ref);
+  for (std::size_t i = 0; i < m.num_spheres() * kW; ++i) {
+    if (out.x()[i] != ref.x()[i]) state.SkipWithError("SIMD FK disagrees with the scalar twin");
+  }
+  std::size_t b = 0;
+  for (auto _ : state) {
+    ComputeSpheres(layout, FreePool(0)[b].data(), &out);
     benchmark::DoNotOptimize(out.x());
     b = (b + 1) % kPoolBatches;
   }
@@ -333,6 +360,7 @@ void RegisterPerTarget() {
   RegisterPerSimdTarget("BM_Fk_Simd<0>", BM_Fk_Simd<0>);
   RegisterPerSimdTarget("BM_Fk_Simd<1>", BM_Fk_Simd<1>);
   RegisterPerSimdTarget("BM_Fk_Simd<2>", BM_Fk_Simd<2>);
+  RegisterPerSimdTarget("BM_FkWalk_Simd", BM_FkWalk_Simd);
   RegisterPerSimdTarget("BM_PandaFkSelfCage_Simd", BM_PandaFkSelfCage_Simd);
   // ComputeSpheresPair also dispatches to AVX3 in the default build.
   RegisterPerSimdTarget("BM_FkPair_Simd<0>", BM_FkPair_Simd<0>, HWY_AVX3);

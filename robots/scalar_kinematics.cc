@@ -2,7 +2,7 @@
 
 #include <cstddef>
 
-#include "robots/internal/chain_program.h"
+#include "robots/internal/generated_kernels.h"
 #include "simd/scalar_batch.h"
 #include "simd/width.h"
 

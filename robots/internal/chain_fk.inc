@@ -12,7 +12,7 @@
 //   void SinCosR(const Real& x, Real* s, Real* c)
 //   +, -, *, unary - on Real
 //   CHAIN_INLINE                    forces inlining (every call is in the hot loop)
-// and after robots/internal/chain_program.h. A Sink has
+// and after robots/internal/generated_kernels.h. A Sink has
 //   void Store(const ChainPoint& p, const Real& x, const Real& y, const Real& z)
 //   void StoreConstant(const ChainPoint& p)   // p.x, p.y, p.z in the base frame
 
@@ -70,8 +70,8 @@ CHAIN_INLINE void ChainEmit(const ChainFrame& F, const ChainPoint* p, const Chai
 // each the one before plus D, the frame applied to d (all three terms: a
 // row's D is computed once).
 template <class Sink>
-CHAIN_INLINE void ChainEmitRows(const ChainProgram& prog, const ChainStep& st,
-                                const ChainFrame& F, Sink& sink) {
+CHAIN_INLINE void ChainEmitRows(const ChainPoint* points, const ChainRow* rows,
+                                const ChainStep& st, const ChainFrame& F, Sink& sink) {
   if (st.row_begin == st.row_end) return;
   const Real o0 = F.o[0], o1 = F.o[1], o2 = F.o[2];
   const Real x0 = F.ax[0][0], x1 = F.ax[0][1], x2 = F.ax[0][2];
@@ -79,15 +79,15 @@ CHAIN_INLINE void ChainEmitRows(const ChainProgram& prog, const ChainStep& st,
   const Real z0 = F.ax[2][0], z1 = F.ax[2][1], z2 = F.ax[2][2];
   Real d0 = K(0.0f), d1 = K(0.0f), d2 = K(0.0f);
   for (uint32_t r = st.row_begin; r != st.row_end; ++r) {
-    const ChainRow& row = prog.rows[r];
+    const ChainRow& row = rows[r];
     if (!row.reuse_delta) {
       const Real dx = K(row.d[0]), dy = K(row.d[1]), dz = K(row.d[2]);
       d0 = (dx * x0 + dy * y0) + dz * z0;
       d1 = (dx * x1 + dy * y1) + dz * z1;
       d2 = (dx * x2 + dy * y2) + dz * z2;
     }
-    const ChainPoint* p = prog.points.data() + row.begin;
-    const ChainPoint* const end = prog.points.data() + row.end;
+    const ChainPoint* p = points + row.begin;
+    const ChainPoint* const end = points + row.end;
     Real v0 = o0, v1 = o1, v2 = o2;
     if (p->x != 0.0f) {
       const Real px = K(p->x);
@@ -117,10 +117,11 @@ CHAIN_INLINE void ChainEmitRows(const ChainProgram& prog, const ChainStep& st,
   }
 }
 
+// Every point of one step (points and rows: ChainProgram's, or a generated
+// kernel's copies of them).
 template <class Sink>
-CHAIN_INLINE void ChainEmitStep(const ChainProgram& prog, const ChainStep& st, const ChainFrame& F,
-                          Sink& sink) {
-  const ChainPoint* pts = prog.points.data();
+CHAIN_INLINE void ChainEmitStep(const ChainPoint* pts, const ChainRow* rows, const ChainStep& st,
+                                const ChainFrame& F, Sink& sink) {
   const uint32_t* b = st.point_begin;
   ChainEmit<0>(F, pts + b[0], pts + b[1], sink);
   ChainEmit<1>(F, pts + b[1], pts + b[2], sink);
@@ -130,7 +131,7 @@ CHAIN_INLINE void ChainEmitStep(const ChainProgram& prog, const ChainStep& st, c
   ChainEmit<5>(F, pts + b[5], pts + b[6], sink);
   ChainEmit<6>(F, pts + b[6], pts + b[7], sink);
   ChainEmit<7>(F, pts + b[7], pts + b[8], sink);
-  ChainEmitRows(prog, st, F, sink);
+  ChainEmitRows(pts, rows, st, F, sink);
 }
 
 // o_P + sum_k t[k] P_k over the non-zero t[k] (bit k of kMask).
@@ -207,42 +208,72 @@ CHAIN_INLINE void ChainStepFrame(const ChainStep& st, const ChainFrame& P, const
   }
 }
 
-// Every sphere and group centre of the program, in the base frame, for the
-// configuration(s) q (the layout LoadDof reads).
-template <class Sink>
-CHAIN_INLINE void ChainRun(const ChainProgram& prog, const float* q, Sink& sink) {
-  for (const ChainPoint& p : prog.constant_points) sink.StoreConstant(p);
-  ChainFrame frames[kMaxChainSteps];
-  // The base frame (the identity), for steps whose parent is the base.
+// The base frame (the identity), for steps whose parent is the base.
+CHAIN_INLINE ChainFrame ChainBaseFrame() {
   ChainFrame base;
   for (int a = 0; a < 3; ++a) {
     for (int k = 0; k < 3; ++k) base.ax[a][k] = K(a == k ? 1.0f : 0.0f);
     base.o[a] = K(0.0f);
   }
+  return base;
+}
+
+// A step's joint value v, and its sine and cosine (revolute steps; else 0
+// and 1).
+CHAIN_INLINE void ChainJointValue(const ChainStep& st, const ChainValue* values, const float* q,
+                                  Real* v, Real* s, Real* c) {
+  if (st.kind == StepKind::kFixed) {
+    *v = *s = K(0.0f);
+    *c = K(1.0f);
+    return;
+  }
+  const ChainValue& cv = values[st.value];
+  *v = LoadDof(q, cv.dof);
+  if (!cv.identity) *v = *v * K(cv.multiplier) + K(cv.offset);
+  if (st.kind == StepKind::kRevolute) {
+    SinCosR(*v, s, c);
+  } else {
+    *s = K(0.0f);
+    *c = K(1.0f);
+  }
+}
+
+// Every sphere and group centre of the program, in the base frame, for the
+// configuration(s) q (the layout LoadDof reads), by a walk over the
+// program: the scalar twin's way, and the kernels' for a program without a
+// generated kernel (ChainRunFastest).
+template <class Sink>
+CHAIN_INLINE void ChainRun(const ChainProgram& prog, const float* q, Sink& sink) {
+  for (const ChainPoint& p : prog.constant_points) sink.StoreConstant(p);
+  ChainFrame frames[kMaxChainSteps];
+  const ChainFrame base = ChainBaseFrame();
   const std::size_t n = prog.steps.size();
   // Joint values and their sines and cosines first: independent of each
   // other, so they pipeline, where the frames below form a chain.
   Real v[kMaxChainSteps], s[kMaxChainSteps], c[kMaxChainSteps];
   for (std::size_t i = 0; i < n; ++i) {
-    const ChainStep& st = prog.steps[i];
-    if (st.kind == StepKind::kFixed) {
-      v[i] = s[i] = K(0.0f);
-      c[i] = K(1.0f);
-      continue;
-    }
-    const ChainValue& cv = prog.values[st.value];
-    v[i] = LoadDof(q, cv.dof);
-    if (!cv.identity) v[i] = v[i] * K(cv.multiplier) + K(cv.offset);
-    if (st.kind == StepKind::kRevolute) {
-      SinCosR(v[i], &s[i], &c[i]);
-    } else {
-      s[i] = K(0.0f);
-      c[i] = K(1.0f);
-    }
+    ChainJointValue(prog.steps[i], prog.values.data(), q, &v[i], &s[i], &c[i]);
   }
   for (std::size_t i = 0; i < n; ++i) {
     const ChainStep& st = prog.steps[i];
     ChainStepFrame(st, st.parent < 0 ? base : frames[st.parent], v[i], s[i], c[i], &frames[i]);
-    ChainEmitStep(prog, st, frames[i], sink);
+    ChainEmitStep(prog.points.data(), prog.rows.data(), st, frames[i], sink);
   }
+}
+
+// The generated kernels (robots/internal/chain_codegen.h).
+#include "robots/internal/generated/panda59_fk.inc"
+
+// The program's generated kernel where it has one (ChainProgram::kernel:
+// the same bits, without the walk), else ChainRun.
+template <class Sink>
+CHAIN_INLINE void ChainRunFastest(const ChainProgram& prog, const float* q, Sink& sink) {
+  switch (prog.kernel) {
+    case robots_internal::ChainKernel::kPanda59:
+      ChainRunPanda59(q, sink);
+      return;
+    case robots_internal::ChainKernel::kWalk:
+      break;
+  }
+  ChainRun(prog, q, sink);
 }

@@ -4,8 +4,11 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <iterator>
 
 #include "absl/strings/str_cat.h"
+#include "robots/internal/generated_kernels.h"
 #include "simd/width.h"
 
 namespace vamrmp {
@@ -375,7 +378,59 @@ absl::StatusOr<ChainProgram> CompileChain(const RobotDescription& d) {
     }
     st.row_end = static_cast<uint32_t>(prog.rows.size());
   }
+  prog.kernel = GeneratedKernelFor(prog);
   return prog;
+}
+
+namespace {
+
+bool Same(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+template <std::size_t N>
+bool Same(const float (&a)[N], const float (&b)[N]) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!Same(a[i], b[i])) return false;
+  }
+  return true;
+}
+bool Same(const ChainValue& a, const ChainValue& b) {
+  return a.dof == b.dof && Same(a.multiplier, b.multiplier) && Same(a.offset, b.offset) &&
+         a.identity == b.identity;
+}
+bool Same(const ChainStep& a, const ChainStep& b) {
+  for (int i = 0; i < 3; ++i) {
+    if (!Same(a.A[i], b.A[i]) || a.perm[i] != b.perm[i]) return false;
+  }
+  return a.kind == b.kind && a.parent == b.parent && a.value == b.value && Same(a.t, b.t) &&
+         a.permutation == b.permutation && Same(a.sign, b.sign) && a.t_mask == b.t_mask &&
+         std::equal(std::begin(a.point_begin), std::end(a.point_begin),
+                    std::begin(b.point_begin)) &&
+         a.row_begin == b.row_begin && a.row_end == b.row_end;
+}
+bool Same(const ChainPoint& a, const ChainPoint& b) {
+  return Same(a.x, b.x) && Same(a.y, b.y) && Same(a.z, b.z) && a.dest == b.dest &&
+         a.offset == b.offset;
+}
+bool Same(const ChainRow& a, const ChainRow& b) {
+  return Same(a.d, b.d) && a.reuse_delta == b.reuse_delta && a.begin == b.begin &&
+         a.end == b.end;
+}
+template <class T>
+bool Same(const std::vector<T>& a, const std::vector<T>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const T& x, const T& y) { return Same(x, y); });
+}
+
+}  // namespace
+
+bool SameProgram(const ChainProgram& a, const ChainProgram& b) {
+  return a.num_spheres == b.num_spheres && a.num_groups == b.num_groups &&
+         Same(a.values, b.values) && Same(a.steps, b.steps) && Same(a.points, b.points) &&
+         Same(a.rows, b.rows) && Same(a.constant_points, b.constant_points);
+}
+
+ChainKernel GeneratedKernelFor(const ChainProgram& prog) {
+  if (SameProgram(prog, generated_panda59::Program())) return ChainKernel::kPanda59;
+  return ChainKernel::kWalk;
 }
 
 int PointOperations(const ChainProgram& prog) {

@@ -91,6 +91,14 @@ struct ChainPoint {
   uint32_t offset;
 };
 
+// The kernel that runs a program: the walk over it (ChainRun), or the one
+// generated for it (robots/internal/chain_codegen.h), which gives the same
+// bits faster.
+enum class ChainKernel : uint8_t {
+  kWalk,
+  kPanda59,  // the default Panda's (robots/internal/generated/panda59_*)
+};
+
 // Steps a program may have (the kernels keep their frames on the stack).
 inline constexpr std::size_t kMaxChainSteps = 64;
 
@@ -103,7 +111,14 @@ struct ChainProgram {
   // Points that never move (on the base link or fixed to it): base-frame
   // coordinates, stored as constants.
   std::vector<ChainPoint> constant_points;
+  // Set by CompileChain: a generated kernel where this program is the one
+  // it was generated from (SameProgram), else the walk.
+  ChainKernel kernel = ChainKernel::kWalk;
 };
+
+// Whether a and b are the same program: every field but `kernel`, floats
+// bit for bit.
+bool SameProgram(const ChainProgram& a, const ChainProgram& b);
 
 // Compiles the tree, spheres and groups of an arm description. Fails only
 // on an inconsistent description (RobotModel::Validate catches those first).

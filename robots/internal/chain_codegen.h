@@ -1,0 +1,53 @@
+// Source of a generated FK kernel: one ChainProgram written out as
+// constants, and the kernel that runs it without walking it.
+//
+// The walk over a program (ChainRun, chain_fk.inc) spends about as many
+// instructions on reading the program (loop counters, point and row
+// pointers, store offsets, one broadcast per constant) as on the float
+// operations themselves. A kernel generated for one program calls the same
+// functions of chain_fk.inc on constants the compiler can see, so the walk
+// is unrolled and folded away, and the float operations, the same ones in
+// the same order, give the same bits.
+//
+//   bazel run //robots:chain_codegen --
+//   --out_dir=$PWD/robots/internal/generated
+//
+// writes the default Panda's (robots/internal/generated/, checked in);
+// chain_codegen_test fails while the checked-in files differ from what the
+// tool would write. CompileChain marks a program equal to a generated one
+// (ChainProgram::kernel), and the SIMD kernels then run the generated code.
+#ifndef VAMRMP_ROBOTS_INTERNAL_CHAIN_CODEGEN_H_
+#define VAMRMP_ROBOTS_INTERNAL_CHAIN_CODEGEN_H_
+
+#include <string>
+
+#include "absl/strings/string_view.h"
+#include "robots/internal/chain_program.h"
+
+namespace vamrmp {
+namespace robots_internal {
+
+struct ChainKernelSource {
+  // <name>_program.h: the program's constants (a normal header).
+  std::string program_header;
+  // <name>_fk.inc: the kernel, ChainRun<Name> (included by chain_fk.inc).
+  std::string kernel;
+};
+
+// `name`: lower case, used in file, namespace and function names
+// ("panda59" -> generated_panda59, ChainRunPanda59); `what`: one line
+// saying which model the program is (for the files' comments).
+ChainKernelSource GenerateChainKernel(const ChainProgram& prog, absl::string_view name,
+                                      absl::string_view what);
+
+// The kernel generated today (ChainKernel::kPanda59): the program of
+// PandaModel() (robots/panda.h).
+inline constexpr char kPanda59Name[] = "panda59";
+inline constexpr char kPanda59What[] =
+    "PandaModel(): VAMP's 59 spheres (third_party/robots/panda), default "
+    "groups";
+
+}  // namespace robots_internal
+}  // namespace vamrmp
+
+#endif  // VAMRMP_ROBOTS_INTERNAL_CHAIN_CODEGEN_H_

@@ -1,0 +1,128 @@
+// The generated FK kernel (robots/internal/chain_codegen.h): the checked-in
+// files are what the generator writes today, only the program they were
+// generated from runs them, and they give the walk's bits.
+#include "robots/internal/chain_codegen.h"
+
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "robots/internal/generated_kernels.h"
+#include "robots/internal/test_models.h"
+#include "robots/panda.h"
+#include "simd/scalar_batch.h"
+
+namespace vamrmp {
+
+// The kernels on one float per lane, as the scalar twin runs them
+// (robots/scalar_kinematics.cc), to compare the generated kernel with the
+// walk directly.
+namespace codegen_test_chain {
+using Real = float;
+inline float K(float v) { return v; }
+inline float LoadDof(const float* q, int dof) { return q[dof]; }
+inline void SinCosR(float x, float* s, float* c) { ScalarSinCos(x, s, c); }
+#define CHAIN_INLINE inline __attribute__((always_inline))
+#include "robots/internal/chain_fk.inc"
+#undef CHAIN_INLINE
+
+// Point dest's x, y, z at 3 * dest.
+struct VectorSink {
+  std::vector<float>* out;
+  void Store(const ChainPoint& p, float x, float y, float z) {
+    (*out)[3 * p.dest] = x;
+    (*out)[3 * p.dest + 1] = y;
+    (*out)[3 * p.dest + 2] = z;
+  }
+  void StoreConstant(const ChainPoint& p) { Store(p, p.x, p.y, p.z); }
+};
+}  // namespace codegen_test_chain
+
+namespace {
+
+using robots_internal::ChainKernel;
+using robots_internal::ChainProgram;
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const ChainProgram& PandaProgram() { return *PandaModel().layout().chain; }
+
+TEST(ChainCodegenTest, CheckedInFilesAreWhatTheGeneratorWrites) {
+  const robots_internal::ChainKernelSource src = robots_internal::GenerateChainKernel(
+      PandaProgram(), robots_internal::kPanda59Name, robots_internal::kPanda59What);
+  const char* const kHow =
+      "; the default Panda's program changed: regenerate with\n"
+      "  bazel run //robots:chain_codegen -- "
+      "--out_dir=$PWD/robots/internal/generated";
+  EXPECT_EQ(ReadFile("robots/internal/generated/panda59_program.h"), src.program_header) << kHow;
+  EXPECT_EQ(ReadFile("robots/internal/generated/panda59_fk.inc"), src.kernel) << kHow;
+}
+
+TEST(ChainCodegenTest, OnlyTheDefaultPandaRunsTheGeneratedKernel) {
+  EXPECT_EQ(PandaProgram().kernel, ChainKernel::kPanda59);
+  const std::vector<RobotModel> arms = test_models::Arms();
+  ASSERT_GT(arms.size(), 1u);
+  for (std::size_t i = 1; i < arms.size(); ++i) {  // arms[0] is PandaModel()
+    SCOPED_TRACE(arms[i].name());
+    EXPECT_EQ(arms[i].layout().chain->kernel, ChainKernel::kWalk);
+  }
+}
+
+// One ulp of one constant, or one store offset, and the program is not the
+// generated one any more.
+TEST(ChainCodegenTest, AnyChangeOfTheProgramFallsBackToTheWalk) {
+  ASSERT_EQ(robots_internal::GeneratedKernelFor(PandaProgram()), ChainKernel::kPanda59);
+  for (std::size_t i = 0; i < PandaProgram().points.size(); i += 7) {
+    ChainProgram p = PandaProgram();
+    uint32_t bits;
+    std::memcpy(&bits, &p.points[i].x, sizeof bits);
+    ++bits;
+    std::memcpy(&p.points[i].x, &bits, sizeof bits);
+    EXPECT_EQ(robots_internal::GeneratedKernelFor(p), ChainKernel::kWalk) << "point " << i;
+  }
+  ChainProgram moved = PandaProgram();
+  moved.points.back().offset += 1;
+  EXPECT_EQ(robots_internal::GeneratedKernelFor(moved), ChainKernel::kWalk);
+  ChainProgram turned = PandaProgram();
+  turned.steps[3].A[0][1] = 0.5f;
+  EXPECT_EQ(robots_internal::GeneratedKernelFor(turned), ChainKernel::kWalk);
+  ChainProgram shorter = PandaProgram();
+  shorter.rows.pop_back();
+  EXPECT_EQ(robots_internal::GeneratedKernelFor(shorter), ChainKernel::kWalk);
+}
+
+// Bit for bit on random configurations inside the joint limits and well
+// outside them (the kernels take any finite angle).
+TEST(ChainCodegenTest, GeneratedKernelGivesTheWalksBits) {
+  const RobotModel& m = PandaModel();
+  const ChainProgram& prog = PandaProgram();
+  const std::size_t n = 3 * (prog.num_spheres + prog.num_groups);
+  std::vector<float> walk(n), generated(n);
+  codegen_test_chain::VectorSink walk_sink{&walk}, generated_sink{&generated};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> wide(-20.0f, 20.0f);
+  std::vector<float> q(m.dof());
+  for (int trial = 0; trial < 20000; ++trial) {
+    for (std::size_t j = 0; j < m.dof(); ++j) {
+      q[j] = trial % 2 == 0 ? std::uniform_real_distribution<float>(m.description().lower[j],
+                                                                    m.description().upper[j])(rng)
+                            : wide(rng);
+    }
+    codegen_test_chain::ChainRun(prog, q.data(), walk_sink);
+    codegen_test_chain::ChainRunPanda59(q.data(), generated_sink);
+    ASSERT_EQ(std::memcmp(walk.data(), generated.data(), n * sizeof(float)), 0)
+        << "trial " << trial;
+  }
+}
+
+}  // namespace
+}  // namespace vamrmp

@@ -1,0 +1,19 @@
+// The programs of the generated FK kernels (robots/internal/chain_codegen.h)
+// and which kernel runs a program. chain_fk.inc needs this header first.
+#ifndef VAMRMP_ROBOTS_INTERNAL_GENERATED_KERNELS_H_
+#define VAMRMP_ROBOTS_INTERNAL_GENERATED_KERNELS_H_
+
+#include "robots/internal/chain_program.h"
+#include "robots/internal/generated/panda59_program.h"  // IWYU pragma: export
+
+namespace vamrmp {
+namespace robots_internal {
+
+// The generated kernel of the program equal to prog (SameProgram), or
+// ChainKernel::kWalk.
+ChainKernel GeneratedKernelFor(const ChainProgram& prog);
+
+}  // namespace robots_internal
+}  // namespace vamrmp
+
+#endif  // VAMRMP_ROBOTS_INTERNAL_GENERATED_KERNELS_H_
