@@ -1,6 +1,6 @@
-// Writes the generated FK kernel of the default Panda (VAMP's 59 spheres,
-// third_party/robots/panda) into --out_dir: panda59_program.h and
-// panda59_fk.inc (robots/internal/chain_codegen.h says why).
+// Writes the generated FK kernels (robots/internal/chain_codegen.h says
+// why) into --out_dir: <name>_program.h and <name>_fk.inc for each of
+// kGeneratedKernels (the default Panda, the UR5).
 //
 //   bazel run //robots:chain_codegen --
 //   --out_dir=$PWD/robots/internal/generated
@@ -13,7 +13,6 @@
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "robots/internal/chain_program.h"
-#include "robots/panda.h"
 
 ABSL_FLAG(std::string, out_dir, "", "the directory to write the two files into (required)");
 
@@ -40,17 +39,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "chain_codegen: --out_dir is required\n");
     return 2;
   }
-  const absl::StatusOr<vamrmp::RobotModel> panda = vamrmp::PandaModelOrError();
-  if (!panda.ok()) {
-    std::fprintf(stderr, "chain_codegen: %s\n", std::string(panda.status().message()).c_str());
-    return 1;
+  for (const vamrmp::robots_internal::GeneratedKernel& g :
+       vamrmp::robots_internal::kGeneratedKernels) {
+    const absl::StatusOr<vamrmp::RobotModel> model = g.load();
+    if (!model.ok()) {
+      std::fprintf(stderr, "chain_codegen: %s\n", std::string(model.status().message()).c_str());
+      return 1;
+    }
+    const vamrmp::robots_internal::ChainKernelSource src =
+        vamrmp::robots_internal::GenerateChainKernel(*model->layout().chain, g.name, g.what);
+    const std::string base = dir + "/" + g.name;
+    if (!Write(base + "_program.h", src.program_header) || !Write(base + "_fk.inc", src.kernel)) {
+      return 1;
+    }
   }
-  const vamrmp::robots_internal::ChainKernelSource src =
-      vamrmp::robots_internal::GenerateChainKernel(*panda->layout().chain,
-                                                   vamrmp::robots_internal::kPanda59Name,
-                                                   vamrmp::robots_internal::kPanda59What);
-  return Write(dir + "/panda59_program.h", src.program_header) &&
-                 Write(dir + "/panda59_fk.inc", src.kernel)
-             ? 0
-             : 1;
+  return 0;
 }

@@ -8,6 +8,8 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "robots/panda.h"
+#include "robots/ur5.h"
 
 namespace vamrmp {
 namespace robots_internal {
@@ -87,6 +89,13 @@ std::string Header(absl::string_view what) {
 }
 
 }  // namespace
+
+const GeneratedKernel kGeneratedKernels[2] = {
+    {"panda59", "PandaModel(): VAMP's 59 spheres (third_party/robots/panda), default groups",
+     ChainKernel::kPanda59, [] { return PandaModelOrError(); }},
+    {"ur5", "Ur5Model(): third_party/robots/ur5, default groups", ChainKernel::kUr5,
+     [] { return LoadUr5(); }},
+};
 
 ChainKernelSource GenerateChainKernel(const ChainProgram& prog, absl::string_view name,
                                       absl::string_view what) {

@@ -21,6 +21,7 @@
 
 #include <string>
 
+#include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
 #include "robots/internal/chain_program.h"
 
@@ -40,12 +41,15 @@ struct ChainKernelSource {
 ChainKernelSource GenerateChainKernel(const ChainProgram& prog, absl::string_view name,
                                       absl::string_view what);
 
-// The kernel generated today (ChainKernel::kPanda59): the program of
-// PandaModel() (robots/panda.h).
-inline constexpr char kPanda59Name[] = "panda59";
-inline constexpr char kPanda59What[] =
-    "PandaModel(): VAMP's 59 spheres (third_party/robots/panda), default "
-    "groups";
+// The kernels generated today (robots/internal/generated/), one per
+// ChainKernel but kWalk: the program of the model `load` returns.
+struct GeneratedKernel {
+  const char* name;
+  const char* what;
+  ChainKernel kernel;
+  absl::StatusOr<RobotModel> (*load)();
+};
+extern const GeneratedKernel kGeneratedKernels[2];
 
 }  // namespace robots_internal
 }  // namespace vamrmp

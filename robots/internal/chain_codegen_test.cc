@@ -1,6 +1,6 @@
-// The generated FK kernel (robots/internal/chain_codegen.h): the checked-in
-// files are what the generator writes today, only the program they were
-// generated from runs them, and they give the walk's bits.
+// The generated FK kernels (robots/internal/chain_codegen.h): the
+// checked-in files are what the generator writes today, only the programs
+// they were generated from run them, and they give the walk's bits.
 #include "robots/internal/chain_codegen.h"
 
 #include <cstring>
@@ -14,6 +14,7 @@
 #include "robots/internal/generated_kernels.h"
 #include "robots/internal/test_models.h"
 #include "robots/panda.h"
+#include "robots/ur5.h"
 #include "simd/scalar_batch.h"
 
 namespace vamrmp {
@@ -57,23 +58,37 @@ std::string ReadFile(const std::string& path) {
 const ChainProgram& PandaProgram() { return *PandaModel().layout().chain; }
 
 TEST(ChainCodegenTest, CheckedInFilesAreWhatTheGeneratorWrites) {
-  const robots_internal::ChainKernelSource src = robots_internal::GenerateChainKernel(
-      PandaProgram(), robots_internal::kPanda59Name, robots_internal::kPanda59What);
-  const char* const kHow =
-      "; the default Panda's program changed: regenerate with\n"
-      "  bazel run //robots:chain_codegen -- "
-      "--out_dir=$PWD/robots/internal/generated";
-  EXPECT_EQ(ReadFile("robots/internal/generated/panda59_program.h"), src.program_header) << kHow;
-  EXPECT_EQ(ReadFile("robots/internal/generated/panda59_fk.inc"), src.kernel) << kHow;
+  for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
+    SCOPED_TRACE(g.name);
+    const absl::StatusOr<RobotModel> m = g.load();
+    ASSERT_TRUE(m.ok()) << m.status();
+    const robots_internal::ChainKernelSource src =
+        robots_internal::GenerateChainKernel(*m->layout().chain, g.name, g.what);
+    const char* const kHow =
+        "; the model's program changed: regenerate with\n"
+        "  bazel run //robots:chain_codegen -- --out_dir=$PWD/robots/internal/generated";
+    const std::string base = std::string("robots/internal/generated/") + g.name;
+    EXPECT_EQ(ReadFile(base + "_program.h"), src.program_header) << kHow;
+    EXPECT_EQ(ReadFile(base + "_fk.inc"), src.kernel) << kHow;
+  }
 }
 
-TEST(ChainCodegenTest, OnlyTheDefaultPandaRunsTheGeneratedKernel) {
-  EXPECT_EQ(PandaProgram().kernel, ChainKernel::kPanda59);
-  const std::vector<RobotModel> arms = test_models::Arms();
-  ASSERT_GT(arms.size(), 1u);
-  for (std::size_t i = 1; i < arms.size(); ++i) {  // arms[0] is PandaModel()
-    SCOPED_TRACE(arms[i].name());
-    EXPECT_EQ(arms[i].layout().chain->kernel, ChainKernel::kWalk);
+// The default Panda and the UR5 run their kernels; the other test arms
+// (the Panda with other spheres or groups, the small test arm) the walk.
+TEST(ChainCodegenTest, OnlyTheModelsGeneratedFromRunTheirKernels) {
+  for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
+    const absl::StatusOr<RobotModel> m = g.load();
+    ASSERT_TRUE(m.ok()) << m.status();
+    EXPECT_EQ(m->layout().chain->kernel, g.kernel) << g.name;
+  }
+  for (const RobotModel& m : test_models::Arms()) {
+    SCOPED_TRACE(m.name());
+    bool generated = false;
+    for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
+      generated =
+          generated || robots_internal::SameProgram(*m.layout().chain, *g.load()->layout().chain);
+    }
+    if (!generated) EXPECT_EQ(m.layout().chain->kernel, ChainKernel::kWalk);
   }
 }
 
@@ -102,9 +117,9 @@ TEST(ChainCodegenTest, AnyChangeOfTheProgramFallsBackToTheWalk) {
 
 // Bit for bit on random configurations inside the joint limits and well
 // outside them (the kernels take any finite angle).
-TEST(ChainCodegenTest, GeneratedKernelGivesTheWalksBits) {
-  const RobotModel& m = PandaModel();
-  const ChainProgram& prog = PandaProgram();
+template <class Generated>
+void ExpectTheWalksBits(const RobotModel& m, Generated generated_run) {
+  const ChainProgram& prog = *m.layout().chain;
   const std::size_t n = 3 * (prog.num_spheres + prog.num_groups);
   std::vector<float> walk(n), generated(n);
   codegen_test_chain::VectorSink walk_sink{&walk}, generated_sink{&generated};
@@ -118,10 +133,19 @@ TEST(ChainCodegenTest, GeneratedKernelGivesTheWalksBits) {
                             : wide(rng);
     }
     codegen_test_chain::ChainRun(prog, q.data(), walk_sink);
-    codegen_test_chain::ChainRunPanda59(q.data(), generated_sink);
+    generated_run(q.data(), generated_sink);
     ASSERT_EQ(std::memcmp(walk.data(), generated.data(), n * sizeof(float)), 0)
-        << "trial " << trial;
+        << m.name() << " trial " << trial;
   }
+}
+
+TEST(ChainCodegenTest, GeneratedKernelsGiveTheWalksBits) {
+  using Sink = codegen_test_chain::VectorSink;
+  ExpectTheWalksBits(PandaModel(), [](const float* q, Sink& sink) {
+    codegen_test_chain::ChainRunPanda59(q, sink);
+  });
+  ExpectTheWalksBits(Ur5Model(),
+                     [](const float* q, Sink& sink) { codegen_test_chain::ChainRunUr5(q, sink); });
 }
 
 }  // namespace

@@ -263,6 +263,7 @@ CHAIN_INLINE void ChainRun(const ChainProgram& prog, const float* q, Sink& sink)
 
 // The generated kernels (robots/internal/chain_codegen.h).
 #include "robots/internal/generated/panda59_fk.inc"
+#include "robots/internal/generated/ur5_fk.inc"
 
 // The program's generated kernel where it has one (ChainProgram::kernel:
 // the same bits, without the walk), else ChainRun.
@@ -271,6 +272,9 @@ CHAIN_INLINE void ChainRunFastest(const ChainProgram& prog, const float* q, Sink
   switch (prog.kernel) {
     case robots_internal::ChainKernel::kPanda59:
       ChainRunPanda59(q, sink);
+      return;
+    case robots_internal::ChainKernel::kUr5:
+      ChainRunUr5(q, sink);
       return;
     case robots_internal::ChainKernel::kWalk:
       break;

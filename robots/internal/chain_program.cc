@@ -430,6 +430,7 @@ bool SameProgram(const ChainProgram& a, const ChainProgram& b) {
 
 ChainKernel GeneratedKernelFor(const ChainProgram& prog) {
   if (SameProgram(prog, generated_panda59::Program())) return ChainKernel::kPanda59;
+  if (SameProgram(prog, generated_ur5::Program())) return ChainKernel::kUr5;
   return ChainKernel::kWalk;
 }
 

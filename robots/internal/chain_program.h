@@ -97,6 +97,7 @@ struct ChainPoint {
 enum class ChainKernel : uint8_t {
   kWalk,
   kPanda59,  // the default Panda's (robots/internal/generated/panda59_*)
+  kUr5,      // the UR5's (robots/internal/generated/ur5_*)
 };
 
 // Steps a program may have (the kernels keep their frames on the stack).

@@ -5,6 +5,7 @@
 
 #include "robots/internal/chain_program.h"
 #include "robots/internal/generated/panda59_program.h"  // IWYU pragma: export
+#include "robots/internal/generated/ur5_program.h"      // IWYU pragma: export
 
 namespace vamrmp {
 namespace robots_internal {
