@@ -2,19 +2,12 @@
 
 #include <cstddef>
 
-#include "robots/internal/generated_kernels.h"
+#include "robots/internal/scalar_chain.h"
 #include "simd/scalar_batch.h"
 #include "simd/width.h"
 
 namespace vamrmp {
 namespace scalar_chain {
-using Real = float;
-inline float K(float v) { return v; }
-inline float LoadDof(const float* q, int dof) { return q[dof]; }
-inline void SinCosR(float x, float* s, float* c) { ScalarSinCos(x, s, c); }
-#define CHAIN_INLINE inline __attribute__((always_inline))
-#include "robots/internal/chain_fk.inc"
-#undef CHAIN_INLINE
 
 struct ArraySink {
   uint32_t num_spheres;

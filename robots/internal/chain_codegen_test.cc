@@ -12,24 +12,18 @@
 
 #include "gtest/gtest.h"
 #include "robots/internal/generated_kernels.h"
+#include "robots/internal/scalar_chain.h"
 #include "robots/internal/test_models.h"
 #include "robots/panda.h"
 #include "robots/ur5.h"
-#include "simd/scalar_batch.h"
 
 namespace vamrmp {
 
-// The kernels on one float per lane, as the scalar twin runs them
-// (robots/scalar_kinematics.cc), to compare the generated kernel with the
-// walk directly.
-namespace codegen_test_chain {
-using Real = float;
-inline float K(float v) { return v; }
-inline float LoadDof(const float* q, int dof) { return q[dof]; }
-inline void SinCosR(float x, float* s, float* c) { ScalarSinCos(x, s, c); }
-#define CHAIN_INLINE inline __attribute__((always_inline))
-#include "robots/internal/chain_fk.inc"
-#undef CHAIN_INLINE
+namespace {
+
+using robots_internal::ChainKernel;
+using robots_internal::ChainPoint;
+using robots_internal::ChainProgram;
 
 // Point dest's x, y, z at 3 * dest.
 struct VectorSink {
@@ -41,12 +35,6 @@ struct VectorSink {
   }
   void StoreConstant(const ChainPoint& p) { Store(p, p.x, p.y, p.z); }
 };
-}  // namespace codegen_test_chain
-
-namespace {
-
-using robots_internal::ChainKernel;
-using robots_internal::ChainProgram;
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -122,7 +110,7 @@ void ExpectTheWalksBits(const RobotModel& m, Generated generated_run) {
   const ChainProgram& prog = *m.layout().chain;
   const std::size_t n = 3 * (prog.num_spheres + prog.num_groups);
   std::vector<float> walk(n), generated(n);
-  codegen_test_chain::VectorSink walk_sink{&walk}, generated_sink{&generated};
+  VectorSink walk_sink{&walk}, generated_sink{&generated};
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> wide(-20.0f, 20.0f);
   std::vector<float> q(m.dof());
@@ -132,7 +120,7 @@ void ExpectTheWalksBits(const RobotModel& m, Generated generated_run) {
                                                                     m.description().upper[j])(rng)
                             : wide(rng);
     }
-    codegen_test_chain::ChainRun(prog, q.data(), walk_sink);
+    scalar_chain::ChainRun(prog, q.data(), walk_sink);
     generated_run(q.data(), generated_sink);
     ASSERT_EQ(std::memcmp(walk.data(), generated.data(), n * sizeof(float)), 0)
         << m.name() << " trial " << trial;
@@ -140,12 +128,11 @@ void ExpectTheWalksBits(const RobotModel& m, Generated generated_run) {
 }
 
 TEST(ChainCodegenTest, GeneratedKernelsGiveTheWalksBits) {
-  using Sink = codegen_test_chain::VectorSink;
-  ExpectTheWalksBits(PandaModel(), [](const float* q, Sink& sink) {
-    codegen_test_chain::ChainRunPanda59(q, sink);
-  });
+  using Sink = VectorSink;
+  ExpectTheWalksBits(PandaModel(),
+                     [](const float* q, Sink& sink) { scalar_chain::ChainRunPanda59(q, sink); });
   ExpectTheWalksBits(Ur5Model(),
-                     [](const float* q, Sink& sink) { codegen_test_chain::ChainRunUr5(q, sink); });
+                     [](const float* q, Sink& sink) { scalar_chain::ChainRunUr5(q, sink); });
 }
 
 }  // namespace
