@@ -125,16 +125,8 @@ ChainKernelSource GenerateChainKernel(const ChainProgram& prog, absl::string_vie
                   "// The same program as a ChainProgram (what CompileChain's output is\n"
                   "// compared with).\n"
                   "inline ChainProgram Program() {\n"
-                  "  ChainProgram p;\n"
-                  "  p.num_spheres = kNumSpheres;\n"
-                  "  p.num_groups = kNumGroups;\n"
-                  "  p.values.assign(kValues.begin(), kValues.end());\n"
-                  "  p.steps.assign(kSteps.begin(), kSteps.end());\n"
-                  "  p.points.assign(kPoints.begin(), kPoints.end());\n"
-                  "  p.rows.assign(kRows.begin(), kRows.end());\n"
-                  "  p.constant_points.assign(kConstantPoints.begin(), "
-                  "kConstantPoints.end());\n"
-                  "  return p;\n"
+                  "  return ProgramOf(kNumSpheres, kNumGroups, kValues, kSteps, kPoints, kRows,\n"
+                  "                   kConstantPoints);\n"
                   "}\n\n",
                   "}  // namespace ", ns,
                   "\n}  // namespace robots_internal\n}  // namespace vamrmp\n\n#endif  "

@@ -117,6 +117,23 @@ struct ChainProgram {
   ChainKernel kernel = ChainKernel::kWalk;
 };
 
+// A program from its parts (a generated kernel's constants,
+// robots/internal/chain_codegen.h): any containers of the element types.
+template <class Values, class Steps, class Points, class Rows, class ConstantPoints>
+ChainProgram ProgramOf(uint32_t num_spheres, uint32_t num_groups, const Values& values,
+                       const Steps& steps, const Points& points, const Rows& rows,
+                       const ConstantPoints& constant_points) {
+  ChainProgram p;
+  p.num_spheres = num_spheres;
+  p.num_groups = num_groups;
+  p.values.assign(values.begin(), values.end());
+  p.steps.assign(steps.begin(), steps.end());
+  p.points.assign(points.begin(), points.end());
+  p.rows.assign(rows.begin(), rows.end());
+  p.constant_points.assign(constant_points.begin(), constant_points.end());
+  return p;
+}
+
 // Whether a and b are the same program: every field but `kernel`, floats
 // bit for bit.
 bool SameProgram(const ChainProgram& a, const ChainProgram& b);

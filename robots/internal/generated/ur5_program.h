@@ -129,15 +129,8 @@ inline constexpr std::array<ChainPoint, 2> kConstantPoints = {{
 // The same program as a ChainProgram (what CompileChain's output is
 // compared with).
 inline ChainProgram Program() {
-  ChainProgram p;
-  p.num_spheres = kNumSpheres;
-  p.num_groups = kNumGroups;
-  p.values.assign(kValues.begin(), kValues.end());
-  p.steps.assign(kSteps.begin(), kSteps.end());
-  p.points.assign(kPoints.begin(), kPoints.end());
-  p.rows.assign(kRows.begin(), kRows.end());
-  p.constant_points.assign(kConstantPoints.begin(), kConstantPoints.end());
-  return p;
+  return ProgramOf(kNumSpheres, kNumGroups, kValues, kSteps, kPoints, kRows,
+                   kConstantPoints);
 }
 
 }  // namespace generated_ur5
