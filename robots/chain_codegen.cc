@@ -2,8 +2,7 @@
 // why) into --out_dir: <name>_program.h and <name>_fk.inc for each of
 // kGeneratedKernels (the default Panda, the UR5).
 //
-//   bazel run //robots:chain_codegen --
-//   --out_dir=$PWD/robots/internal/generated
+//   bazel run //robots:chain_codegen -- --out_dir=$PWD/robots/internal/generated
 #include "robots/internal/chain_codegen.h"
 
 #include <cstdio>
@@ -14,7 +13,7 @@
 #include "absl/flags/parse.h"
 #include "robots/internal/chain_program.h"
 
-ABSL_FLAG(std::string, out_dir, "", "the directory to write the two files into (required)");
+ABSL_FLAG(std::string, out_dir, "", "the directory to write the files into (required)");
 
 namespace {
 

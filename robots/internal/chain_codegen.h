@@ -9,13 +9,13 @@
 // is unrolled and folded away, and the float operations, the same ones in
 // the same order, give the same bits.
 //
-//   bazel run //robots:chain_codegen --
-//   --out_dir=$PWD/robots/internal/generated
+//   bazel run //robots:chain_codegen -- --out_dir=$PWD/robots/internal/generated
 //
-// writes the default Panda's (robots/internal/generated/, checked in);
-// chain_codegen_test fails while the checked-in files differ from what the
-// tool would write. CompileChain marks a program equal to a generated one
-// (ChainProgram::kernel), and the SIMD kernels then run the generated code.
+// writes those of kGeneratedKernels below (the default Panda, the UR5;
+// checked in); chain_codegen_test fails while the checked-in files differ
+// from what the tool would write. CompileChain marks a program equal to a
+// generated one (ChainProgram::kernel), and the SIMD kernels then run the
+// generated code; the scalar twin always walks.
 #ifndef VAMRMP_ROBOTS_INTERNAL_CHAIN_CODEGEN_H_
 #define VAMRMP_ROBOTS_INTERNAL_CHAIN_CODEGEN_H_
 
