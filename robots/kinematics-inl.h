@@ -63,7 +63,13 @@ struct BatchSink {
 HWY_INLINE void ChainSpheresKernel(const robots_internal::ChainProgram& prog,
                                    const float* HWY_RESTRICT q, const SphereBatchView& out) {
   chain_fk::BatchSink sink{out.x, static_cast<std::size_t>(out.y - out.x)};
+#if HWY_TARGET == HWY_SCALAR
+  // One lane per vector makes a generated kernel 8 times the code, for the
+  // CPUs without SSE4 that this target serves: the walk is enough there.
+  chain_fk::ChainRun(prog, q, sink);
+#else
   chain_fk::ChainRunFastest(prog, q, sink);
+#endif
 }
 
 // Mobile (dims = 2, z = 0) and flying (dims = 3) spheres: the centre is q.

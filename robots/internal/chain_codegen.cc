@@ -90,18 +90,26 @@ std::string Header(absl::string_view what) {
 
 }  // namespace
 
-const GeneratedKernel kGeneratedKernels[2] = {
+const GeneratedKernel kGeneratedKernels[kNumGeneratedKernels] = {
     {"panda59", "PandaModel(): VAMP's 59 spheres (third_party/robots/panda), default groups",
      ChainKernel::kPanda59, [] { return PandaModelOrError(); }},
     {"ur5", "Ur5Model(): third_party/robots/ur5, default groups", ChainKernel::kUr5,
      [] { return LoadUr5(); }},
+    {"panda50", "LoadPanda(PandaSpheres::kOwn50): panda_50.urdf, default groups",
+     ChainKernel::kPanda50, [] { return LoadPanda(PandaSpheres::kOwn50); }},
+    {"panda_covering", "LoadPanda(PandaSpheres::kCovering): panda_covering.urdf, default groups",
+     ChainKernel::kPandaCovering, [] { return LoadPanda(PandaSpheres::kCovering); }},
 };
 
 ChainKernelSource GenerateChainKernel(const ChainProgram& prog, absl::string_view name,
                                       absl::string_view what) {
   const std::string ns = absl::StrCat("generated_", name);
-  std::string camel(name.data(), name.size());
-  camel[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(camel[0])));
+  std::string camel;  // panda_covering -> PandaCovering
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    if (name[i] == '_') continue;
+    const bool first = i == 0 || name[i - 1] == '_';
+    camel += first ? static_cast<char>(std::toupper(static_cast<unsigned char>(name[i]))) : name[i];
+  }
   const std::string guard =
       absl::StrCat("VAMRMP_ROBOTS_INTERNAL_GENERATED_", absl::AsciiStrToUpper(name), "_PROGRAM_H_");
 

@@ -11,7 +11,8 @@
 //
 //   bazel run //robots:chain_codegen -- --out_dir=$PWD/robots/internal/generated
 //
-// writes those of kGeneratedKernels below (the default Panda, the UR5;
+// writes those of kGeneratedKernels below (every arm shipped in
+// third_party/robots: the Panda with each of its sphere models, the UR5;
 // checked in); chain_codegen_test fails while the checked-in files differ
 // from what the tool would write. CompileChain marks a program equal to a
 // generated one (ChainProgram::kernel), and the SIMD kernels then run the
@@ -35,8 +36,8 @@ struct ChainKernelSource {
   std::string kernel;
 };
 
-// `name`: lower case, used in file, namespace and function names
-// ("panda59" -> generated_panda59, ChainRunPanda59); `what`: one line
+// `name`: lower case with underscores, used in file, namespace and function
+// names ("panda_covering" -> generated_panda_covering, ChainRunPandaCovering); `what`: one line
 // saying which model the program is (for the files' comments).
 ChainKernelSource GenerateChainKernel(const ChainProgram& prog, absl::string_view name,
                                       absl::string_view what);
@@ -49,7 +50,8 @@ struct GeneratedKernel {
   ChainKernel kernel;
   absl::StatusOr<RobotModel> (*load)();
 };
-extern const GeneratedKernel kGeneratedKernels[2];
+inline constexpr int kNumGeneratedKernels = 4;
+extern const GeneratedKernel kGeneratedKernels[kNumGeneratedKernels];
 
 }  // namespace robots_internal
 }  // namespace vamrmp

@@ -15,7 +15,6 @@
 #include "robots/internal/scalar_chain.h"
 #include "robots/internal/test_models.h"
 #include "robots/panda.h"
-#include "robots/ur5.h"
 
 namespace vamrmp {
 
@@ -61,8 +60,8 @@ TEST(ChainCodegenTest, CheckedInFilesAreWhatTheGeneratorWrites) {
   }
 }
 
-// The default Panda and the UR5 run their kernels; the other test arms
-// (the Panda with other spheres or groups, the small test arm) the walk.
+// Each generated model runs its kernel; the other test arms (the Panda
+// with other groups, the small test arm) the walk.
 TEST(ChainCodegenTest, OnlyTheModelsGeneratedFromRunTheirKernels) {
   for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
     const absl::StatusOr<RobotModel> m = g.load();
@@ -104,35 +103,32 @@ TEST(ChainCodegenTest, AnyChangeOfTheProgramFallsBackToTheWalk) {
 }
 
 // Bit for bit on random configurations inside the joint limits and well
-// outside them (the kernels take any finite angle).
-template <class Generated>
-void ExpectTheWalksBits(const RobotModel& m, Generated generated_run) {
-  const ChainProgram& prog = *m.layout().chain;
-  const std::size_t n = 3 * (prog.num_spheres + prog.num_groups);
-  std::vector<float> walk(n), generated(n);
-  VectorSink walk_sink{&walk}, generated_sink{&generated};
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<float> wide(-20.0f, 20.0f);
-  std::vector<float> q(m.dof());
-  for (int trial = 0; trial < 20000; ++trial) {
-    for (std::size_t j = 0; j < m.dof(); ++j) {
-      q[j] = trial % 2 == 0 ? std::uniform_real_distribution<float>(m.description().lower[j],
-                                                                    m.description().upper[j])(rng)
-                            : wide(rng);
-    }
-    scalar_chain::ChainRun(prog, q.data(), walk_sink);
-    generated_run(q.data(), generated_sink);
-    ASSERT_EQ(std::memcmp(walk.data(), generated.data(), n * sizeof(float)), 0)
-        << m.name() << " trial " << trial;
-  }
-}
-
+// outside them (the kernels take any finite angle). ChainRunFastest runs
+// the model's generated kernel (the test above checks it has one).
 TEST(ChainCodegenTest, GeneratedKernelsGiveTheWalksBits) {
-  using Sink = VectorSink;
-  ExpectTheWalksBits(PandaModel(),
-                     [](const float* q, Sink& sink) { scalar_chain::ChainRunPanda59(q, sink); });
-  ExpectTheWalksBits(Ur5Model(),
-                     [](const float* q, Sink& sink) { scalar_chain::ChainRunUr5(q, sink); });
+  for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
+    const absl::StatusOr<RobotModel> m = g.load();
+    ASSERT_TRUE(m.ok()) << m.status();
+    const ChainProgram& prog = *m->layout().chain;
+    ASSERT_EQ(prog.kernel, g.kernel) << g.name;
+    const std::size_t n = 3 * (prog.num_spheres + prog.num_groups);
+    std::vector<float> walk(n), generated(n);
+    VectorSink walk_sink{&walk}, generated_sink{&generated};
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> wide(-20.0f, 20.0f);
+    std::vector<float> q(m->dof());
+    for (int trial = 0; trial < 20000; ++trial) {
+      for (std::size_t j = 0; j < m->dof(); ++j) {
+        q[j] = trial % 2 == 0 ? std::uniform_real_distribution<float>(
+                                    m->description().lower[j], m->description().upper[j])(rng)
+                              : wide(rng);
+      }
+      scalar_chain::ChainRun(prog, q.data(), walk_sink);
+      scalar_chain::ChainRunFastest(prog, q.data(), generated_sink);
+      ASSERT_EQ(std::memcmp(walk.data(), generated.data(), n * sizeof(float)), 0)
+          << g.name << " trial " << trial;
+    }
+  }
 }
 
 }  // namespace

@@ -264,6 +264,8 @@ CHAIN_INLINE void ChainRun(const ChainProgram& prog, const float* q, Sink& sink)
 // The generated kernels (robots/internal/chain_codegen.h).
 #include "robots/internal/generated/panda59_fk.inc"
 #include "robots/internal/generated/ur5_fk.inc"
+#include "robots/internal/generated/panda50_fk.inc"
+#include "robots/internal/generated/panda_covering_fk.inc"
 
 // The program's generated kernel where it has one (ChainProgram::kernel:
 // the same bits, without the walk), else ChainRun.
@@ -275,6 +277,12 @@ CHAIN_INLINE void ChainRunFastest(const ChainProgram& prog, const float* q, Sink
       return;
     case robots_internal::ChainKernel::kUr5:
       ChainRunUr5(q, sink);
+      return;
+    case robots_internal::ChainKernel::kPanda50:
+      ChainRunPanda50(q, sink);
+      return;
+    case robots_internal::ChainKernel::kPandaCovering:
+      ChainRunPandaCovering(q, sink);
       return;
     case robots_internal::ChainKernel::kWalk:
       break;

@@ -431,6 +431,8 @@ bool SameProgram(const ChainProgram& a, const ChainProgram& b) {
 ChainKernel GeneratedKernelFor(const ChainProgram& prog) {
   if (SameProgram(prog, generated_panda59::Program())) return ChainKernel::kPanda59;
   if (SameProgram(prog, generated_ur5::Program())) return ChainKernel::kUr5;
+  if (SameProgram(prog, generated_panda50::Program())) return ChainKernel::kPanda50;
+  if (SameProgram(prog, generated_panda_covering::Program())) return ChainKernel::kPandaCovering;
   return ChainKernel::kWalk;
 }
 

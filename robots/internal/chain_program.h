@@ -98,6 +98,8 @@ enum class ChainKernel : uint8_t {
   kWalk,
   kPanda59,  // the default Panda's (robots/internal/generated/panda59_*)
   kUr5,      // the UR5's (robots/internal/generated/ur5_*)
+  kPanda50,        // the Panda with our 50 spheres (panda50_*)
+  kPandaCovering,  // the Panda with the covering spheres (panda_covering_*)
 };
 
 // Steps a program may have (the kernels keep their frames on the stack).

@@ -4,8 +4,10 @@
 #define VAMRMP_ROBOTS_INTERNAL_GENERATED_KERNELS_H_
 
 #include "robots/internal/chain_program.h"
-#include "robots/internal/generated/panda59_program.h"  // IWYU pragma: export
-#include "robots/internal/generated/ur5_program.h"      // IWYU pragma: export
+#include "robots/internal/generated/panda50_program.h"         // IWYU pragma: export
+#include "robots/internal/generated/panda59_program.h"         // IWYU pragma: export
+#include "robots/internal/generated/panda_covering_program.h"  // IWYU pragma: export
+#include "robots/internal/generated/ur5_program.h"             // IWYU pragma: export
 
 namespace vamrmp {
 namespace robots_internal {
