@@ -110,20 +110,21 @@ BENCHMARK_TEMPLATE(BM_Fk_Scalar, 0);
 BENCHMARK_TEMPLATE(BM_Fk_Scalar, 1);
 BENCHMARK_TEMPLATE(BM_Fk_Scalar, 2);
 
-template <int kModel>
-void BM_Fk_Simd(benchmark::State& state, int64_t target) {
+// FK of model i's pool batches through `layout` (its own, or a copy that
+// runs another kernel), checked against the scalar twin first.
+void RunFk(benchmark::State& state, int64_t target, int i, const RobotLayout& layout) {
   hwy::SetSupportedTargetsForTest(target);
-  const RobotModel& m = Model(kModel);
+  const RobotModel& m = Model(i);
   SphereBatch out(m), ref(m);
   // Agreement check: the same bits as the scalar twin.
-  ComputeSpheres(m, FreePool(kModel)[0].data(), &out);
-  RobotSpheresBatchScalar(m, FreePool(kModel)[0].data(), &ref);
-  for (std::size_t i = 0; i < m.num_spheres() * kW; ++i) {
-    if (out.x()[i] != ref.x()[i]) state.SkipWithError("SIMD FK disagrees with the scalar twin");
+  ComputeSpheres(layout, FreePool(i)[0].data(), &out);
+  RobotSpheresBatchScalar(m, FreePool(i)[0].data(), &ref);
+  for (std::size_t k = 0; k < m.num_spheres() * kW; ++k) {
+    if (out.x()[k] != ref.x()[k]) state.SkipWithError("SIMD FK disagrees with the scalar twin");
   }
   std::size_t b = 0;
   for (auto _ : state) {
-    ComputeSpheres(m, FreePool(kModel)[b].data(), &out);
+    ComputeSpheres(layout, FreePool(i)[b].data(), &out);
     benchmark::DoNotOptimize(out.x());
     b = (b + 1) % kPoolBatches;
   }
@@ -131,30 +132,20 @@ void BM_Fk_Simd(benchmark::State& state, int64_t target) {
   hwy::SetSupportedTargetsForTest(0);
 }
 
+template <int kModel>
+void BM_Fk_Simd(benchmark::State& state, int64_t target) {
+  RunFk(state, target, kModel, Model(kModel).layout());
+}
+
 // The default Panda's FK by the walk over its program (ChainRun), which it
 // would run without its generated kernel (robots/internal/chain_codegen.h):
 // BM_Fk_Simd<0> against this is what the generated kernel gains.
 void BM_FkWalk_Simd(benchmark::State& state, int64_t target) {
-  hwy::SetSupportedTargetsForTest(target);
-  const RobotModel& m = Model(0);
-  robots_internal::ChainProgram walk = *m.layout().chain;
+  robots_internal::ChainProgram walk = *Model(0).layout().chain;
   walk.kernel = robots_internal::ChainKernel::kWalk;
-  RobotLayout layout = m.layout();
+  RobotLayout layout = Model(0).layout();
   layout.chain = &walk;
-  SphereBatch out(m), ref(m);
-  ComputeSpheres(layout, FreePool(0)[0].data(), &out);
-  RobotSpheresBatchScalar(m, FreePool(0)[0].data(), &ref);
-  for (std::size_t i = 0; i < m.num_spheres() * kW; ++i) {
-    if (out.x()[i] != ref.x()[i]) state.SkipWithError("SIMD FK disagrees with the scalar twin");
-  }
-  std::size_t b = 0;
-  for (auto _ : state) {
-    ComputeSpheres(layout, FreePool(0)[b].data(), &out);
-    benchmark::DoNotOptimize(out.x());
-    b = (b + 1) % kPoolBatches;
-  }
-  state.SetItemsProcessed(state.iterations() * kW);
-  hwy::SetSupportedTargetsForTest(0);
+  RunFk(state, target, 0, layout);
 }
 
 // ComputeSpheresPair: two pool batches per call, both checked against the

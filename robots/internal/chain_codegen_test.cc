@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gtest/gtest.h"
@@ -63,17 +64,18 @@ TEST(ChainCodegenTest, CheckedInFilesAreWhatTheGeneratorWrites) {
 // Each generated model runs its kernel; the other test arms (the Panda
 // with other groups, the small test arm) the walk.
 TEST(ChainCodegenTest, OnlyTheModelsGeneratedFromRunTheirKernels) {
+  std::vector<RobotModel> generated_models;
   for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
-    const absl::StatusOr<RobotModel> m = g.load();
+    absl::StatusOr<RobotModel> m = g.load();
     ASSERT_TRUE(m.ok()) << m.status();
     EXPECT_EQ(m->layout().chain->kernel, g.kernel) << g.name;
+    generated_models.push_back(*std::move(m));
   }
   for (const RobotModel& m : test_models::Arms()) {
     SCOPED_TRACE(m.name());
     bool generated = false;
-    for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
-      generated =
-          generated || robots_internal::SameProgram(*m.layout().chain, *g.load()->layout().chain);
+    for (const RobotModel& g : generated_models) {
+      generated = generated || robots_internal::SameProgram(*m.layout().chain, *g.layout().chain);
     }
     if (!generated) EXPECT_EQ(m.layout().chain->kernel, ChainKernel::kWalk);
   }
