@@ -1,6 +1,7 @@
-// Writes the generated FK kernels (robots/internal/chain_codegen.h says
-// why) into --out_dir: <name>_program.h and <name>_fk.inc for each of
-// kGeneratedKernels (the default Panda, the UR5).
+// Writes the generated FK kernels and self-collision layouts
+// (robots/internal/chain_codegen.h says why) into --out_dir:
+// <name>_program.h, <name>_fk.inc and <name>_self.h for each of
+// kGeneratedKernels (the Panda with each of its sphere models, the UR5).
 //
 //   bazel run //robots:chain_codegen -- --out_dir=$PWD/robots/internal/generated
 #include "robots/internal/chain_codegen.h"
@@ -46,9 +47,10 @@ int main(int argc, char** argv) {
       return 1;
     }
     const vamrmp::robots_internal::ChainKernelSource src =
-        vamrmp::robots_internal::GenerateChainKernel(*model->layout().chain, g.name, g.what);
+        vamrmp::robots_internal::GenerateChainKernel(model->layout(), g.name, g.what);
     const std::string base = dir + "/" + g.name;
-    if (!Write(base + "_program.h", src.program_header) || !Write(base + "_fk.inc", src.kernel)) {
+    if (!Write(base + "_program.h", src.program_header) || !Write(base + "_fk.inc", src.kernel) ||
+        !Write(base + "_self.h", src.self_header)) {
       return 1;
     }
   }

@@ -35,12 +35,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "geometry/collision-inl.h"
 #include "geometry/environment_view.h"
 #include "geometry/sphere_set.h"
 #include "hwy/highway.h"
+#include "robots/internal/generated_kernels.h"
 #include "robots/kinematics-inl.h"
 #include "robots/robot_model.h"
 #include "robots/sphere_batch.h"
@@ -88,6 +90,11 @@ inline constexpr uint32_t kFilterMinPairs = 8;
 // rounding of either (~1e-7 m), so "apart" there is "apart" in the exact
 // test and in the scalar reference.
 inline constexpr float kSphereCullPad = 1e-4f;
+
+// Groups of more than this many spheres are tested whole against the other
+// group (GroupPairOverlap's row list lives on the stack, its columns in a
+// word).
+inline constexpr uint32_t kMaxNear = 64;
 
 // The indices i in [begin, end) where apart(i) (a mask) is not true in
 // every lane, into idx, without a branch; returns how many. Listing first
@@ -148,8 +155,8 @@ HWY_INLINE ListedSpherePairs SelfPairSpheres(const RobotLayout& L, std::size_t p
 // bound of group g of batch o (centre cx, cy, cz), surface to surface.
 // Culling only: the bound's margin absorbs the rounding.
 HWY_INLINE MB ApartFromGroupBound(const RobotLayout& Ls, const SphereBatch& s, uint32_t i,
-                                  const RobotLayout& Lo, const FB& cx, const FB& cy,
-                                  const FB& cz, std::size_t g, float pad) {
+                                  const RobotLayout& Lo, const FB& cx, const FB& cy, const FB& cz,
+                                  std::size_t g, float pad) {
   const std::size_t os = i * kBatchWidth;
   return Apart(FB::Load(s.x() + os), FB::Load(s.y() + os), FB::Load(s.z() + os), cx, cy, cz,
                FB::Broadcast(Ls.sphere_radius[i] + Lo.group_radius[g] + pad));
@@ -174,7 +181,6 @@ HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std:
   const uint32_t na = a1 - a0, nb = b1 - b0;
   // Small pairs are tested whole, and so are groups of more than kMaxNear
   // spheres (the row list lives on the stack, the columns in a word).
-  constexpr uint32_t kMaxNear = 64;
   if (na > kMaxNear || nb > kMaxNear || (!kPadded && na * nb < kFilterMinPairs)) {
     if constexpr (kPadded) {  // (only groups of more than kMaxNear: rare, so a heap copy)
       std::vector<float> grown(La.sphere_radius + a0, La.sphere_radius + a1);
@@ -273,12 +279,137 @@ HWY_INLINE MB SelfCollision(const RobotLayout& L, const SphereBatch& s, bool ear
   return hit;
 }
 
+// Calls f(integral_constant<I>) for I = 0, 1, ... N - 1 in order while it
+// returns false: a loop unrolled at compile time, so the indices (and the
+// constants they select) are constants in each call.
+template <class F, std::size_t... I>
+HWY_INLINE bool UnrolledUntil(const F& f, std::index_sequence<I...>) {
+  return (f(std::integral_constant<std::size_t, I>{}) || ...);
+}
+template <std::size_t N, class F>
+HWY_INLINE bool UnrolledUntil(const F& f) {
+  return UnrolledUntil(f, std::make_index_sequence<N>{});
+}
+
+// GroupPairOverlap for self pair P of a layout known at compile time (Lay:
+// the RobotLayout arrays as static constexpr members): the same tests in the
+// same order, on constants.
+template <class Lay, std::size_t P>
+HWY_INLINE MB FixedSelfPairOverlap(const SphereBatch& s, bool early_exit) {
+  constexpr uint32_t ga = Lay::self_pairs[2 * P], gb = Lay::self_pairs[2 * P + 1];
+  constexpr uint32_t a0 = Lay::group_begin[ga], a1 = Lay::group_begin[ga + 1];
+  constexpr uint32_t b0 = Lay::group_begin[gb], b1 = Lay::group_begin[gb + 1];
+  constexpr uint32_t na = a1 - a0, nb = b1 - b0;
+  constexpr uint32_t r0 = Lay::pair_row_begin[P];
+  constexpr uint32_t num_rows = Lay::pair_row_begin[P + 1] - r0;
+  if constexpr (na > kMaxNear || nb > kMaxNear || na * nb < kFilterMinPairs) {
+    const std::size_t oa = a0 * kBatchWidth, ob = b0 * kBatchWidth;
+    return SphereSetsOverlap(
+        SphereSetLanes{s.x() + oa, s.y() + oa, s.z() + oa, Lay::sphere_radius.data() + a0, na},
+        SphereSetLanes{s.x() + ob, s.y() + ob, s.z() + ob, Lay::sphere_radius.data() + b0, nb},
+        early_exit);
+  } else {
+    static_assert(num_rows <= na, "a pair's rows are spheres of its first group");
+    // (The radii sums add the generic kernel's pad of 0, for its bits.)
+    constexpr std::size_t og = gb * kBatchWidth;
+    const FB gbx = FB::Load(s.gx() + og), gby = FB::Load(s.gy() + og), gbz = FB::Load(s.gz() + og);
+    uint64_t near_rows = 0;
+    UnrolledUntil<num_rows>([&](auto k) {
+      constexpr uint32_t i = Lay::pair_rows[r0 + k];
+      constexpr std::size_t oi = i * kBatchWidth;
+      const MB apart =
+          Apart(FB::Load(s.x() + oi), FB::Load(s.y() + oi), FB::Load(s.z() + oi), gbx, gby, gbz,
+                FB::Broadcast(Lay::sphere_radius[i] + Lay::group_radius[gb] + 0.0f));
+      near_rows |= static_cast<uint64_t>(apart.AllTrue() ? 0 : 1) << k;
+      return false;
+    });
+    if (near_rows == 0) return MB::None();
+    uint64_t near_cols = nb == 64 ? ~uint64_t{0} : (uint64_t{1} << nb) - 1;
+    if (__builtin_popcountll(near_rows) > 2) {
+      constexpr std::size_t oa = ga * kBatchWidth;
+      const FB gax = FB::Load(s.gx() + oa), gay = FB::Load(s.gy() + oa),
+               gaz = FB::Load(s.gz() + oa);
+      near_cols = 0;
+      UnrolledUntil<nb>([&](auto k) {
+        constexpr uint32_t j = b0 + k;
+        constexpr std::size_t oj = j * kBatchWidth;
+        const MB apart =
+            Apart(FB::Load(s.x() + oj), FB::Load(s.y() + oj), FB::Load(s.z() + oj), gax, gay, gaz,
+                  FB::Broadcast(Lay::sphere_radius[j] + Lay::group_radius[ga] + 0.0f));
+        near_cols |= static_cast<uint64_t>(apart.AllTrue() ? 0 : 1) << k;
+        return false;
+      });
+    }
+    MB apart = MB::All();
+    UnrolledUntil<num_rows>([&](auto k) {
+      if (((near_rows >> k) & 1) == 0) return false;
+      constexpr uint32_t i = Lay::pair_rows[r0 + k];
+      constexpr std::size_t oi = i * kBatchWidth;
+      const FB ax = FB::Load(s.x() + oi), ay = FB::Load(s.y() + oi), az = FB::Load(s.z() + oi);
+      constexpr float ra = Lay::sphere_radius[i];
+      for (uint64_t cols = near_cols & Lay::pair_row_cols[r0 + k]; cols != 0; cols &= cols - 1) {
+        const uint32_t j = b0 + static_cast<uint32_t>(__builtin_ctzll(cols));
+        const std::size_t oj = j * kBatchWidth;
+        const float rr = ra + Lay::sphere_radius[j];
+        const FB d2 = collision_internal::SquaredNorm3(
+            ax - FB::Load(s.x() + oj), ay - FB::Load(s.y() + oj), az - FB::Load(s.z() + oj));
+        apart &= d2 > FB::Broadcast(rr * rr);
+      }
+      return early_exit ? !apart.AllTrue() : apart.NoneTrue();
+    });
+    return ~apart;
+  }
+}
+
+// SelfCollision<false> for a layout known at compile time.
+template <class Lay>
+HWY_INLINE MB FixedSelfCollision(const SphereBatch& s, bool early_exit) {
+  static_assert(Lay::kNumPairs <= 64, "pairs are bits of a word");
+  const float* gx = s.gx();
+  const float* gy = s.gy();
+  const float* gz = s.gz();
+  uint64_t bits = 0;
+  UnrolledUntil<Lay::kNumPairs>([&](auto p) {
+    constexpr uint32_t a = Lay::self_pairs[2 * p], b = Lay::self_pairs[2 * p + 1];
+    constexpr std::size_t oa = a * kBatchWidth, ob = b * kBatchWidth;
+    const MB apart = Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa),
+                           FB::Load(gx + ob), FB::Load(gy + ob), FB::Load(gz + ob),
+                           FB::Broadcast(Lay::group_radius[a] + Lay::group_radius[b]));
+    bits |= static_cast<uint64_t>(apart.AllTrue() ? 0 : 1) << p;
+    return false;
+  });
+  MB hit = MB::None();
+  UnrolledUntil<Lay::kNumPairs>([&](auto p) {
+    if (((bits >> p) & 1) == 0) return false;
+    hit |= FixedSelfPairOverlap<Lay, p>(s, early_exit);
+    return Done(hit, early_exit);
+  });
+  return hit;
+}
+
 }  // namespace robots_collision_internal
 
-// Self-collision over the model's group pairs.
+// Self-collision over the model's group pairs; on the constants of a
+// generated model where the layout is one (RobotLayout::self_kernel).
 HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, const SphereBatch& s,
                                                       bool early_exit) {
-  return robots_collision_internal::SelfCollision<false>(L, s, early_exit, nullptr);
+  namespace rci = robots_collision_internal;
+  namespace ri = robots_internal;
+#if HWY_TARGET != HWY_SCALAR  // (as the FK: one lane per vector, one code path)
+  switch (L.self_kernel) {
+    case ri::ChainKernel::kPanda59:
+      return rci::FixedSelfCollision<ri::generated_panda59::SelfLayout>(s, early_exit);
+    case ri::ChainKernel::kUr5:
+      return rci::FixedSelfCollision<ri::generated_ur5::SelfLayout>(s, early_exit);
+    case ri::ChainKernel::kPanda50:
+      return rci::FixedSelfCollision<ri::generated_panda50::SelfLayout>(s, early_exit);
+    case ri::ChainKernel::kPandaCovering:
+      return rci::FixedSelfCollision<ri::generated_panda_covering::SelfLayout>(s, early_exit);
+    case ri::ChainKernel::kWalk:
+      break;
+  }
+#endif
+  return rci::SelfCollision<false>(L, s, early_exit, nullptr);
 }
 
 // Lanes where some self pair p's spheres are closer than pair_pad[p] (>= 0;
@@ -306,8 +437,8 @@ HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const Ca
                         std::size_t i) {
   return collision_internal::ApartFromCapsule(x, y, z, R, o, i);
 }
-HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R,
-                        const CylinderObstacles& o, std::size_t i) {
+HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const CylinderObstacles& o,
+                        std::size_t i) {
   const FB vx = x - FB::Broadcast(o.cx[i]);
   const FB vy = y - FB::Broadcast(o.cy[i]);
   const FB vz = z - FB::Broadcast(o.cz[i]);
@@ -355,12 +486,12 @@ HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const S
                          std::size_t i) {
   return collision_internal::ApartFromSphere(x, y, z, r, o, i);
 }
-HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r,
-                         const CapsuleObstacles& o, std::size_t i) {
+HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const CapsuleObstacles& o,
+                         std::size_t i) {
   return collision_internal::ApartFromCapsule(x, y, z, r, o, i);
 }
-HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r,
-                         const CylinderObstacles& o, std::size_t i) {
+HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const CylinderObstacles& o,
+                         std::size_t i) {
   return collision_internal::ApartFromCylinder(x, y, z, FB::Broadcast(r * r), o, i);
 }
 HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const CuboidObstacles& o,
@@ -405,8 +536,8 @@ template <class Obstacles>
 HWY_INLINE MB GroupVsObstacle(const RobotLayout& L, const SphereBatch& s, std::size_t g,
                               const Obstacles& all, std::size_t i) {
   const std::size_t o = g * kBatchWidth;
-  if (CullApart(FB::Load(s.gx() + o), FB::Load(s.gy() + o), FB::Load(s.gz() + o),
-                L.group_radius[g], all, i)
+  if (CullApart(FB::Load(s.gx() + o), FB::Load(s.gy() + o), FB::Load(s.gz() + o), L.group_radius[g],
+                all, i)
           .AllTrue()) {
     return MB::None();
   }

@@ -26,6 +26,7 @@
 #include "gtest/gtest.h"
 #include "hwy/highway.h"
 #include "hwy/tests/hwy_gtest.h"
+#include "robots/internal/chain_program.h"
 #include "robots/internal/test_models.h"
 #include "robots/internal/test_scenes.h"
 #include "robots/kinematics.h"
@@ -87,6 +88,8 @@ inline float NearlyTouching(float d, std::mt19937& rng) {
 }  // namespace vamrmp
 #endif  // VAMRMP_ROBOTS_COLLISION_TEST_SHARED_
 
+#include "robots/collision-inl.h"
+
 HWY_BEFORE_NAMESPACE();
 namespace vamrmp {
 namespace HWY_NAMESPACE {
@@ -114,8 +117,7 @@ void TestArmSelfAndCageMatchReference() {
       const uint32_t envm = reference::EnvironmentCollisionBruteForce(arm, s, env);
       ExpectMasks(
           envm, reference::EnvironmentCollision(arm, s, env),
-          [&](bool early) { return EnvironmentCollisionMask(arm, s, env, early); },
-          "environment");
+          [&](bool early) { return EnvironmentCollisionMask(arm, s, env, early); }, "environment");
       ExpectMasks(
           self | envm, self | envm,
           [&](bool early) { return StateCollisionMask(arm, q, env, early, &scratch); }, "state");
@@ -276,8 +278,8 @@ void TestArmPairsMatchReference() {
                           Mount::Floor({0.0f, 0.0f, 0.0f}, 0.0f)};
   const Mount mount_a = test_scenes::CageMount(0, false);
   const std::pair<const RobotModel*, const RobotModel*> teams[] = {
-      {&panda, &panda}, {&panda, &ur5}, {&ur5, &ur5}, {&split, &panda}, {&many, &many},
-      {&panda, &many}};
+      {&panda, &panda}, {&panda, &ur5}, {&ur5, &ur5},
+      {&split, &panda}, {&many, &many}, {&panda, &many}};
   for (const auto& [ma, mb] : teams) {
     SphereBatch a_B(*ma), b_B(*mb), a_W(*ma), b_W(*mb);
     std::vector<float> qa(ma->dof() * kW), qb(mb->dof() * kW);
@@ -297,8 +299,8 @@ void TestArmPairsMatchReference() {
       hits += __builtin_popcount(expected);
     }
     const long total = kBatches * static_cast<long>(kW);
-    std::printf("%s: %s-%s collision rate %.3f\n", hwy::TargetName(HWY_TARGET),
-                ma->name().c_str(), mb->name().c_str(), hits / double(total));
+    std::printf("%s: %s-%s collision rate %.3f\n", hwy::TargetName(HWY_TARGET), ma->name().c_str(),
+                mb->name().c_str(), hits / double(total));
     EXPECT_GT(hits, 0);
     EXPECT_LT(hits, total);
   }
@@ -400,6 +402,42 @@ void TestNearTouchingRobots() {
   }
 }
 
+// The self-collision kernel on a generated model's constants
+// (FixedSelfCollision, RobotLayout::self_kernel) gives the generic kernel's
+// bits, in both modes, for every generated model: the same tests in the
+// same order. (TestArmSelfAndCageMatchReference checks the dispatched
+// masks against the brute force.) Random configurations well beyond the
+// joint limits too, so many lanes collide.
+void TestGeneratedSelfLayoutsGiveTheGenericBits() {
+  const RobotModel models[] = {PandaModel(), test_models::OrDie(LoadPanda(PandaSpheres::kOwn50)),
+                               test_models::OrDie(LoadPanda(PandaSpheres::kCovering)), Ur5Model()};
+  std::mt19937 rng(8);
+  for (const RobotModel& m : models) {
+    const RobotLayout& L = m.layout();
+    ASSERT_NE(L.self_kernel, robots_internal::ChainKernel::kWalk) << m.name();
+    SphereBatch s(m);
+    std::vector<float> q(m.dof() * kW);
+    long hits = 0;
+    for (int n = 0; n < kBatches / 4; ++n) {
+      RandomBatch(m, rng, q.data());
+      if (n % 2 == 1) {
+        for (float& v : q) v *= 2.0f;
+      }
+      ComputeSpheres(m, q.data(), &s);
+      for (const bool early : {false, true}) {
+        const uint32_t fixed = SelfCollisionKernel(L, s, early).Bits();
+        const uint32_t generic =
+            robots_collision_internal::SelfCollision<false>(L, s, early, nullptr).Bits();
+        ASSERT_EQ(fixed, generic) << m.name() << " batch " << n << " early " << early;
+        if (!early) hits += __builtin_popcount(fixed);
+      }
+    }
+    // Both answers occur.
+    EXPECT_GT(hits, 0) << m.name();
+    EXPECT_LT(hits, static_cast<long>(kBatches / 4) * static_cast<long>(kW)) << m.name();
+  }
+}
+
 }  // namespace
 }  // namespace HWY_NAMESPACE
 }  // namespace vamrmp
@@ -415,6 +453,7 @@ HWY_EXPORT_AND_TEST_P(CollisionTest, TestPandaNearTouchingObstacles);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestArmPairsMatchReference);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestPointRobotsMatchReference);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestNearTouchingRobots);
+HWY_EXPORT_AND_TEST_P(CollisionTest, TestGeneratedSelfLayoutsGiveTheGenericBits);
 }  // namespace
 }  // namespace vamrmp
 #endif

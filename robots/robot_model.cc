@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "robots/internal/chain_program.h"
+#include "robots/internal/generated_kernels.h"
 #include "robots/internal/motion_bound.h"
 #include "robots/internal/self_pair_spheres.h"
 #include "simd/width.h"
@@ -190,9 +192,8 @@ void RobotModel::BuildLayout() {
   // Box groups: runs of consecutive groups (links in tree order, so near
   // links) holding at least kBoxGroupSpheres spheres, at most kMaxBoxGroups.
   box_begin_.clear();
-  const std::size_t min_spheres =
-      std::max<std::size_t>(kBoxGroupSpheres, (desc_.spheres.size() + kMaxBoxGroups - 1) /
-                                                  kMaxBoxGroups);
+  const std::size_t min_spheres = std::max<std::size_t>(
+      kBoxGroupSpheres, (desc_.spheres.size() + kMaxBoxGroups - 1) / kMaxBoxGroups);
   std::size_t run = 0;
   for (std::size_t g = 0; g < desc_.groups.size(); ++g) {
     if (run == 0) box_begin_.push_back(static_cast<uint32_t>(g));
@@ -226,6 +227,7 @@ void RobotModel::BuildLayout() {
     layout_.pair_rows = self_pair_spheres_->rows.data();
     layout_.pair_row_cols = self_pair_spheres_->cols.data();
   }
+  layout_.self_kernel = robots_internal::GeneratedSelfKernelFor(layout_);
 }
 
 absl::Status RobotModel::Validate(const RobotDescription& d) {
@@ -292,8 +294,8 @@ absl::Status RobotModel::Validate(const RobotDescription& d) {
   }
   for (const SphereGroup& g : d.groups) {
     if (g.frame < 0 || static_cast<std::size_t>(g.frame) >= d.links.size()) {
-      return absl::InvalidArgumentError(absl::StrCat(d.name, ": group ", g.name, " on link index ",
-                                                     g.frame));
+      return absl::InvalidArgumentError(
+          absl::StrCat(d.name, ": group ", g.name, " on link index ", g.frame));
     }
   }
   return absl::OkStatus();
@@ -393,4 +395,43 @@ absl::Status RobotModel::CheckBatch(absl::Span<const float> q_soa) const {
   return absl::OkStatus();
 }
 
+namespace robots_internal {
+namespace {
+
+// n elements at a equal to b, bit for bit.
+template <class T, std::size_t N>
+bool SameArray(const T* a, std::size_t n, const std::array<T, N>& b) {
+  return n == N && (n == 0 || std::memcmp(a, b.data(), n * sizeof(T)) == 0);
+}
+
+// Every array a self-collision kernel reads (SelfLayout's members).
+template <class Self>
+bool SameSelfLayout(const RobotLayout& L) {
+  if (L.num_self_pairs != Self::kNumPairs || L.pair_row_begin == nullptr) return false;
+  const std::size_t n = L.num_self_pairs, rows = L.pair_row_begin[n];
+  return SameArray(L.self_pairs, 2 * n, Self::self_pairs) &&
+         SameArray(L.sphere_radius, L.num_spheres, Self::sphere_radius) &&
+         SameArray(L.group_radius, L.num_groups, Self::group_radius) &&
+         SameArray(L.group_begin, L.num_groups + 1, Self::group_begin) &&
+         SameArray(L.pair_row_begin, n + 1, Self::pair_row_begin) &&
+         SameArray(L.pair_rows, rows, Self::pair_rows) &&
+         SameArray(L.pair_row_cols, rows, Self::pair_row_cols);
+}
+
+}  // namespace
+
+// RobotLayout::self_kernel's default (robot_model.h sees only the name).
+static_assert(static_cast<int>(ChainKernel::kWalk) == 0, "kWalk is the zero value");
+
+ChainKernel GeneratedSelfKernelFor(const RobotLayout& layout) {
+  if (SameSelfLayout<generated_panda59::SelfLayout>(layout)) return ChainKernel::kPanda59;
+  if (SameSelfLayout<generated_ur5::SelfLayout>(layout)) return ChainKernel::kUr5;
+  if (SameSelfLayout<generated_panda50::SelfLayout>(layout)) return ChainKernel::kPanda50;
+  if (SameSelfLayout<generated_panda_covering::SelfLayout>(layout)) {
+    return ChainKernel::kPandaCovering;
+  }
+  return ChainKernel::kWalk;
+}
+
+}  // namespace robots_internal
 }  // namespace vamrmp

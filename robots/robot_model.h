@@ -31,8 +31,9 @@ namespace vamrmp {
 class RobotModel;
 struct RobotDescription;
 namespace robots_internal {
-struct ChainProgram;     // robots/internal/chain_program.h
-struct SelfPairSpheres;  // robots/internal/self_pair_spheres.h
+struct ChainProgram;               // robots/internal/chain_program.h
+enum class ChainKernel : uint8_t;  // robots/internal/chain_program.h
+struct SelfPairSpheres;            // robots/internal/self_pair_spheres.h
 }  // namespace robots_internal
 namespace robot_model_internal {
 // Used by the model factories only (robot_loader.cc, point_robots.cc).
@@ -86,7 +87,7 @@ struct LinkInfo {
   int parent = -1;
   std::string joint;
   JointType joint_type = JointType::kFixed;
-  LinkPose X_PJ;                          // the joint's <origin> in the parent link frame
+  LinkPose X_PJ;                           // the joint's <origin> in the parent link frame
   std::array<double, 3> axis = {0, 0, 1};  // unit, in the joint frame
   int dof = -1;
   double multiplier = 1, offset = 0;
@@ -168,6 +169,11 @@ struct RobotLayout {
   const uint32_t* pair_row_begin = nullptr;  // [num_self_pairs + 1]
   const uint32_t* pair_rows = nullptr;
   const uint64_t* pair_row_cols = nullptr;
+  // The generated model whose self-collision arrays these are, bit for bit
+  // (robots/internal/chain_codegen.h): the SIMD self-collision kernel then
+  // runs on that model's constants. kWalk (0, the default): the generic
+  // kernel.
+  robots_internal::ChainKernel self_kernel{};
 };
 
 // At most this many joints per model (Validate refuses more): kernels and

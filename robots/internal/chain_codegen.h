@@ -1,5 +1,7 @@
 // Source of a generated FK kernel: one ChainProgram written out as
-// constants, and the kernel that runs it without walking it.
+// constants, and the kernel that runs it without walking it; and the
+// model's self-collision layout as constants, for the self-collision
+// kernel on constants (FixedSelfCollision, robots/collision-inl.h).
 //
 // The walk over a program (ChainRun, chain_fk.inc) spends about as many
 // instructions on reading the program (loop counters, point and row
@@ -16,7 +18,10 @@
 // checked in); chain_codegen_test fails while the checked-in files differ
 // from what the tool would write. CompileChain marks a program equal to a
 // generated one (ChainProgram::kernel), and the SIMD kernels then run the
-// generated code; the scalar twin always walks.
+// generated code; the scalar twin always walks. Likewise RobotModel marks a
+// layout whose self-collision arrays equal a generated one's
+// (RobotLayout::self_kernel), and the SIMD self-collision kernel then runs
+// on that model's constants, the same tests in the same order.
 #ifndef VAMRMP_ROBOTS_INTERNAL_CHAIN_CODEGEN_H_
 #define VAMRMP_ROBOTS_INTERNAL_CHAIN_CODEGEN_H_
 
@@ -25,6 +30,7 @@
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
 #include "robots/internal/chain_program.h"
+#include "robots/robot_model.h"
 
 namespace vamrmp {
 namespace robots_internal {
@@ -34,12 +40,16 @@ struct ChainKernelSource {
   std::string program_header;
   // <name>_fk.inc: the kernel, ChainRun<Name> (included by chain_fk.inc).
   std::string kernel;
+  // <name>_self.h: the self-collision layout, struct SelfLayout (a normal
+  // header).
+  std::string self_header;
 };
 
 // `name`: lower case with underscores, used in file, namespace and function
 // names ("panda_covering" -> generated_panda_covering, ChainRunPandaCovering); `what`: one line
-// saying which model the program is (for the files' comments).
-ChainKernelSource GenerateChainKernel(const ChainProgram& prog, absl::string_view name,
+// saying which model the program is (for the files' comments). The FK
+// program is *layout.chain.
+ChainKernelSource GenerateChainKernel(const RobotLayout& layout, absl::string_view name,
                                       absl::string_view what);
 
 // The kernels generated today (robots/internal/generated/), one per

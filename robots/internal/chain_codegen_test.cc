@@ -3,6 +3,7 @@
 // they were generated from run them, and they give the walk's bits.
 #include "robots/internal/chain_codegen.h"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -43,7 +44,12 @@ std::string ReadFile(const std::string& path) {
   return ss.str();
 }
 
-const ChainProgram& PandaProgram() { return *PandaModel().layout().chain; }
+// The default Panda, made once (the layout and program live in the model).
+const RobotModel& Panda() {
+  static const RobotModel* const m = new RobotModel(PandaModel());
+  return *m;
+}
+const ChainProgram& PandaProgram() { return *Panda().layout().chain; }
 
 TEST(ChainCodegenTest, CheckedInFilesAreWhatTheGeneratorWrites) {
   for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
@@ -51,13 +57,14 @@ TEST(ChainCodegenTest, CheckedInFilesAreWhatTheGeneratorWrites) {
     const absl::StatusOr<RobotModel> m = g.load();
     ASSERT_TRUE(m.ok()) << m.status();
     const robots_internal::ChainKernelSource src =
-        robots_internal::GenerateChainKernel(*m->layout().chain, g.name, g.what);
+        robots_internal::GenerateChainKernel(m->layout(), g.name, g.what);
     const char* const kHow =
         "; the model's program changed: regenerate with\n"
         "  bazel run //robots:chain_codegen -- --out_dir=$PWD/robots/internal/generated";
     const std::string base = std::string("robots/internal/generated/") + g.name;
     EXPECT_EQ(ReadFile(base + "_program.h"), src.program_header) << kHow;
     EXPECT_EQ(ReadFile(base + "_fk.inc"), src.kernel) << kHow;
+    EXPECT_EQ(ReadFile(base + "_self.h"), src.self_header) << kHow;
   }
 }
 
@@ -79,6 +86,44 @@ TEST(ChainCodegenTest, OnlyTheModelsGeneratedFromRunTheirKernels) {
     }
     if (!generated) EXPECT_EQ(m.layout().chain->kernel, ChainKernel::kWalk);
   }
+}
+
+// Likewise for the self-collision layouts: each generated model runs the
+// self-collision kernel on its constants, the other test arms the generic
+// one, and one ulp of one radius, or one pair less, falls back to it.
+TEST(ChainCodegenTest, OnlyTheLayoutsGeneratedFromRunTheirSelfKernels) {
+  for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
+    const absl::StatusOr<RobotModel> m = g.load();
+    ASSERT_TRUE(m.ok()) << m.status();
+    EXPECT_EQ(m->layout().self_kernel, g.kernel) << g.name;
+  }
+  // (The test arms' programs are generated exactly where their models are:
+  // the other groupings of the Panda change both.)
+  int walks = 0;
+  for (const RobotModel& m : test_models::Arms()) {
+    EXPECT_EQ(m.layout().self_kernel, m.layout().chain->kernel) << m.name();
+    walks += m.layout().self_kernel == ChainKernel::kWalk ? 1 : 0;
+  }
+  EXPECT_GE(walks, 3);
+  const RobotLayout& panda = Panda().layout();
+  ASSERT_EQ(robots_internal::GeneratedSelfKernelFor(panda), ChainKernel::kPanda59);
+  for (std::size_t i = 0; i < panda.num_groups; ++i) {
+    std::vector<float> radius(panda.group_radius, panda.group_radius + panda.num_groups);
+    radius[i] = std::nextafter(radius[i], 1.0f);
+    RobotLayout changed = panda;
+    changed.group_radius = radius.data();
+    EXPECT_EQ(robots_internal::GeneratedSelfKernelFor(changed), ChainKernel::kWalk)
+        << "group " << i;
+  }
+  RobotLayout fewer = panda;
+  fewer.num_self_pairs -= 1;
+  EXPECT_EQ(robots_internal::GeneratedSelfKernelFor(fewer), ChainKernel::kWalk);
+  std::vector<uint64_t> cols(panda.pair_row_cols,
+                             panda.pair_row_cols + panda.pair_row_begin[panda.num_self_pairs]);
+  cols.back() |= uint64_t{1} << 40;
+  RobotLayout more_spheres = panda;
+  more_spheres.pair_row_cols = cols.data();
+  EXPECT_EQ(robots_internal::GeneratedSelfKernelFor(more_spheres), ChainKernel::kWalk);
 }
 
 // One ulp of one constant, or one store offset, and the program is not the
