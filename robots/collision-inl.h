@@ -361,9 +361,11 @@ HWY_INLINE MB FixedSelfPairOverlap(const SphereBatch& s, bool early_exit) {
   }
 }
 
-// SelfCollision<false> for a layout known at compile time.
+// SelfCollision<false> for a layout known at compile time. Not inlined into
+// its callers: robots_benchmark measured it faster out of line on AVX2
+// (self alone 362-374 against 413-435 ns per batch, Zen 1).
 template <class Lay>
-HWY_INLINE MB FixedSelfCollision(const SphereBatch& s, bool early_exit) {
+HWY_NOINLINE MB FixedSelfCollision(const SphereBatch& s, bool early_exit) {
   static_assert(Lay::kNumPairs <= 64, "pairs are bits of a word");
   const float* gx = s.gx();
   const float* gy = s.gy();
