@@ -154,9 +154,11 @@ HWY_INLINE ListedSpherePairs SelfPairSpheres(const RobotLayout& L, std::size_t p
 // Lanes where sphere i of batch s is provably farther than `pad` from the
 // bound of group g of batch o (centre cx, cy, cz), surface to surface.
 // Culling only: the bound's margin absorbs the rounding.
-HWY_INLINE MB ApartFromGroupBound(const RobotLayout& Ls, const SphereBatch& s, uint32_t i,
-                                  const RobotLayout& Lo, const FB& cx, const FB& cy, const FB& cz,
-                                  std::size_t g, float pad) {
+// (Layouts: RobotLayout, or a generated layout's constants.)
+template <class LayS, class LayO>
+HWY_INLINE MB ApartFromGroupBound(const LayS& Ls, const SphereBatch& s, uint32_t i, const LayO& Lo,
+                                  const FB& cx, const FB& cy, const FB& cz, std::size_t g,
+                                  float pad) {
   const std::size_t os = i * kBatchWidth;
   return Apart(FB::Load(s.x() + os), FB::Load(s.y() + os), FB::Load(s.z() + os), cx, cy, cz,
                FB::Broadcast(Ls.sphere_radius[i] + Lo.group_radius[g] + pad));
@@ -291,6 +293,18 @@ HWY_INLINE bool UnrolledUntil(const F& f) {
   return UnrolledUntil(f, std::make_index_sequence<N>{});
 }
 
+// NotApartBits over k = 0 .. N - 1, unrolled: apart(integral_constant<k>).
+template <std::size_t N, class ApartFn>
+HWY_INLINE uint64_t UnrolledNotApartBits(const ApartFn& apart) {
+  static_assert(N <= 64, "bits of a word");
+  uint64_t bits = 0;
+  UnrolledUntil<N>([&](auto k) {
+    bits |= static_cast<uint64_t>(apart(k).AllTrue() ? 0 : 1) << k;
+    return false;
+  });
+  return bits;
+}
+
 // GroupPairOverlap for self pair P of a layout known at compile time (Lay:
 // the RobotLayout arrays as static constexpr members): the same tests in the
 // same order, on constants.
@@ -310,18 +324,12 @@ HWY_INLINE MB FixedSelfPairOverlap(const SphereBatch& s, bool early_exit) {
         early_exit);
   } else {
     static_assert(num_rows <= na, "a pair's rows are spheres of its first group");
-    // (The radii sums add the generic kernel's pad of 0, for its bits.)
+    // (The pad of 0 is the generic kernel's, for its bits.)
+    constexpr Lay L{};
     constexpr std::size_t og = gb * kBatchWidth;
     const FB gbx = FB::Load(s.gx() + og), gby = FB::Load(s.gy() + og), gbz = FB::Load(s.gz() + og);
-    uint64_t near_rows = 0;
-    UnrolledUntil<num_rows>([&](auto k) {
-      constexpr uint32_t i = Lay::pair_rows[r0 + k];
-      constexpr std::size_t oi = i * kBatchWidth;
-      const MB apart =
-          Apart(FB::Load(s.x() + oi), FB::Load(s.y() + oi), FB::Load(s.z() + oi), gbx, gby, gbz,
-                FB::Broadcast(Lay::sphere_radius[i] + Lay::group_radius[gb] + 0.0f));
-      near_rows |= static_cast<uint64_t>(apart.AllTrue() ? 0 : 1) << k;
-      return false;
+    const uint64_t near_rows = UnrolledNotApartBits<num_rows>([&](auto k) {
+      return ApartFromGroupBound(L, s, Lay::pair_rows[r0 + k], L, gbx, gby, gbz, gb, 0.0f);
     });
     if (near_rows == 0) return MB::None();
     uint64_t near_cols = nb == 64 ? ~uint64_t{0} : (uint64_t{1} << nb) - 1;
@@ -329,16 +337,8 @@ HWY_INLINE MB FixedSelfPairOverlap(const SphereBatch& s, bool early_exit) {
       constexpr std::size_t oa = ga * kBatchWidth;
       const FB gax = FB::Load(s.gx() + oa), gay = FB::Load(s.gy() + oa),
                gaz = FB::Load(s.gz() + oa);
-      near_cols = 0;
-      UnrolledUntil<nb>([&](auto k) {
-        constexpr uint32_t j = b0 + k;
-        constexpr std::size_t oj = j * kBatchWidth;
-        const MB apart =
-            Apart(FB::Load(s.x() + oj), FB::Load(s.y() + oj), FB::Load(s.z() + oj), gax, gay, gaz,
-                  FB::Broadcast(Lay::sphere_radius[j] + Lay::group_radius[ga] + 0.0f));
-        near_cols |= static_cast<uint64_t>(apart.AllTrue() ? 0 : 1) << k;
-        return false;
-      });
+      near_cols = UnrolledNotApartBits<nb>(
+          [&](auto k) { return ApartFromGroupBound(L, s, b0 + k, L, gax, gay, gaz, ga, 0.0f); });
     }
     MB apart = MB::All();
     UnrolledUntil<num_rows>([&](auto k) {
@@ -370,15 +370,12 @@ HWY_NOINLINE MB FixedSelfCollision(const SphereBatch& s, bool early_exit) {
   const float* gx = s.gx();
   const float* gy = s.gy();
   const float* gz = s.gz();
-  uint64_t bits = 0;
-  UnrolledUntil<Lay::kNumPairs>([&](auto p) {
+  const uint64_t bits = UnrolledNotApartBits<Lay::kNumPairs>([&](auto p) {
     constexpr uint32_t a = Lay::self_pairs[2 * p], b = Lay::self_pairs[2 * p + 1];
     constexpr std::size_t oa = a * kBatchWidth, ob = b * kBatchWidth;
-    const MB apart = Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa),
-                           FB::Load(gx + ob), FB::Load(gy + ob), FB::Load(gz + ob),
-                           FB::Broadcast(Lay::group_radius[a] + Lay::group_radius[b]));
-    bits |= static_cast<uint64_t>(apart.AllTrue() ? 0 : 1) << p;
-    return false;
+    return Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa), FB::Load(gx + ob),
+                 FB::Load(gy + ob), FB::Load(gz + ob),
+                 FB::Broadcast(Lay::group_radius[a] + Lay::group_radius[b]));
   });
   MB hit = MB::None();
   UnrolledUntil<Lay::kNumPairs>([&](auto p) {
