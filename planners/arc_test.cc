@@ -24,9 +24,7 @@ PlanResult SolvedIdentically(Planner& planner, const PlanningProblem& p,
   return planners_testing::ExpectSolvedIdentically(planner, p, options, *be.vamrmp, *be.ss);
 }
 
-PlannerOptions Options(uint64_t seed) {
-  return planners_testing::CappedOptions(seed, 200000);
-}
+PlannerOptions Options(uint64_t seed) { return planners_testing::CappedOptions(seed, 200000); }
 
 std::unique_ptr<ValidationBackend> Vamrmp(const PlanningProblem& p) {
   return *MakeValidationBackend("vamrmp", p.team);
@@ -166,9 +164,11 @@ TEST(ArcTest, HonoursTheTimeLimitInsideALongSubproblem) {
       {{p.team->model(0), p.team->mount(0)}, {p.team->model(1), p.team->mount(1)}}, std::move(env));
   PlannerOptions o;
   o.time_limit_seconds = 0.3;
-  const PlanResult r = ArcPlanner().Plan(p, o, *Vamrmp(p));
+  PlanResult r;
+  const double cpu =
+      planners_testing::CpuSecondsOf([&] { r = ArcPlanner().Plan(p, o, *Vamrmp(p)); });
   EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << r.status;
-  EXPECT_LT(r.stats.wall_seconds, 0.3 + 0.1);
+  EXPECT_LT(cpu, 0.3 + 0.1);
   EXPECT_GE(r.stats.counters.at("subproblem_attempts"), 1);
   EXPECT_TRUE(r.paths.empty());
 }

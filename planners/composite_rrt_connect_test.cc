@@ -11,9 +11,7 @@ using planners_testing::DiscSwap;
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
 
-PlannerOptions Options(uint64_t seed) {
-  return planners_testing::CappedOptions(seed, 100000);
-}
+PlannerOptions Options(uint64_t seed) { return planners_testing::CappedOptions(seed, 100000); }
 
 CompositeRrtConnectParams CompositeRange(double range) {
   CompositeRrtConnectParams params;
@@ -54,7 +52,7 @@ TEST(CompositeRrtConnectTest, TriesTheDirectEdgeFirst) {
   const PlanResult r = CompositeRrtConnectPlanner().Plan(p, Options(1), *mv);
   ASSERT_TRUE(r.solved()) << r.status;
   EXPECT_EQ(r.stats.primitives.mv_calls, 2u);  // Plan's endpoint check and the direct edge
-  EXPECT_EQ(r.paths[0].size(), 129u);  // |(-1, 0)| = 1 unit = 128 timesteps
+  EXPECT_EQ(r.paths[0].size(), 129u);          // |(-1, 0)| = 1 unit = 128 timesteps
   EXPECT_TRUE(IdenticalPaths(r.paths, *DiscretiseCompositeMotion(p.start, p.goal)));
 }
 
@@ -63,9 +61,11 @@ TEST(CompositeRrtConnectTest, HonoursTheTimeLimit) {
   std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlannerOptions o;
   o.time_limit_seconds = 0.2;
-  const PlanResult r = CompositeRrtConnectPlanner().Plan(p, o, *mv);
+  PlanResult r;
+  const double cpu =
+      planners_testing::CpuSecondsOf([&] { r = CompositeRrtConnectPlanner().Plan(p, o, *mv); });
   EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << r.status;
-  EXPECT_LT(r.stats.wall_seconds, 0.2 + 0.05);
+  EXPECT_LT(cpu, 0.2 + 0.05);
   EXPECT_GT(r.stats.iterations, 10u);
 }
 
@@ -128,8 +128,8 @@ TEST(CompositeRrtConnectTest, PlansASubTeamInsideAnotherSearch) {
   const SearchContext ctx(o, Deadline(60), metered, rng, stats);
   stats.iterations = 7;  // what the outer search had spent
   PathSet local;
-  const absl::Status s = PlanCompositeRrtConnect(ctx.WithBackend(sub_metered), sub.start,
-                                                 sub.goal, CompositeRange(4.0), &local);
+  const absl::Status s = PlanCompositeRrtConnect(ctx.WithBackend(sub_metered), sub.start, sub.goal,
+                                                 CompositeRange(4.0), &local);
   ASSERT_TRUE(s.ok()) << s;
   ASSERT_EQ(local.size(), 2u);
   EXPECT_EQ(local[0].size(), local[1].size());
@@ -143,9 +143,8 @@ TEST(CompositeRrtConnectTest, PlansASubTeamInsideAnotherSearch) {
   planners_testing::SphereBackends wall(walled.team);
   MeteredBackend wall_metered(*wall.vamrmp, &stats.primitives);
   const uint64_t before = stats.iterations;
-  const absl::Status budget =
-      PlanCompositeRrtConnect(ctx.WithBackend(wall_metered).WithIterationBudget(40), walled.start,
-                              walled.goal, {}, &local);
+  const absl::Status budget = PlanCompositeRrtConnect(
+      ctx.WithBackend(wall_metered).WithIterationBudget(40), walled.start, walled.goal, {}, &local);
   EXPECT_EQ(budget.code(), absl::StatusCode::kResourceExhausted) << budget;
   EXPECT_EQ(stats.iterations, before + 40);
 }

@@ -20,7 +20,9 @@ using planners_testing::SphereBackends;
 // What BuildRoadmap needs outside a Plan() call: a context on `backend`.
 struct RoadmapContext {
   RoadmapContext(ValidationBackend& backend, uint64_t seed)
-      : metered(backend, &stats.primitives), rng(seed), ctx(options, deadline, metered, rng, stats) {}
+      : metered(backend, &stats.primitives),
+        rng(seed),
+        ctx(options, deadline, metered, rng, stats) {}
   PlannerOptions options;
   Deadline deadline{60};
   PlannerStats stats;
@@ -42,8 +44,8 @@ MrDrrtParams Params(int roadmap_size, int k, bool lazy = true) {
 // Brute force: every state of the edge's 1/128 grid, one at a time, with the
 // scalar backend's state check.
 bool EdgeStatesFree(ValidationBackend& ss, int robot, const float* a, const float* b, int dim) {
-  const PathSet motion =
-      *DiscretiseCompositeMotion({std::vector<float>(a, a + dim)}, {std::vector<float>(b, b + dim)});
+  const PathSet motion = *DiscretiseCompositeMotion({std::vector<float>(a, a + dim)},
+                                                    {std::vector<float>(b, b + dim)});
   const RobotPath& edge = motion[0];
   for (std::size_t t = 0; t < edge.size(); ++t) {
     if (!*ss.StateValid(robot, {edge.StateAt(t), std::size_t(dim)})) return false;
@@ -199,8 +201,7 @@ TEST(MrDrrtCompositeEdgeTest, MovesEachRobotOnItsOwnGridAndWaits) {
   EXPECT_EQ(paths[1].StateAt(200)[1], 2.5f);
 }
 
-void ExpectSolvedIdentically(const PlanningProblem& p, const MrDrrtParams& params,
-                             uint64_t seed) {
+void ExpectSolvedIdentically(const PlanningProblem& p, const MrDrrtParams& params, uint64_t seed) {
   MrDrrtPlanner planner(params);
   SphereBackends backends(p.team);
   const PlanResult a = planners_testing::ExpectSolvedIdentically(planner, p, Options(seed),
@@ -246,9 +247,11 @@ TEST(MrDrrtTest, HonoursTheTimeLimitInTheSearch) {
   std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlannerOptions o;
   o.time_limit_seconds = 0.3;
-  const PlanResult r = MrDrrtPlanner(Params(50, 5)).Plan(p, o, *mv);
+  PlanResult r;
+  const double cpu =
+      planners_testing::CpuSecondsOf([&] { r = MrDrrtPlanner(Params(50, 5)).Plan(p, o, *mv); });
   EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << r.status;
-  EXPECT_LT(r.stats.wall_seconds, 0.3 + 0.05);
+  EXPECT_LT(cpu, 0.3 + 0.05);
   EXPECT_GT(r.stats.iterations, 10u);
 }
 
@@ -257,10 +260,12 @@ TEST(MrDrrtTest, HonoursTheTimeLimitWhileBuildingRoadmaps) {
   std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlannerOptions o;
   o.time_limit_seconds = 0.1;
-  const PlanResult r = MrDrrtPlanner(Params(1000000, 10)).Plan(p, o, *mv);
+  PlanResult r;
+  const double cpu = planners_testing::CpuSecondsOf(
+      [&] { r = MrDrrtPlanner(Params(1000000, 10)).Plan(p, o, *mv); });
   EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << r.status;
   EXPECT_NE(r.status.message().find("roadmap"), absl::string_view::npos) << r.status;
-  EXPECT_LT(r.stats.wall_seconds, 0.1 + 0.05);
+  EXPECT_LT(cpu, 0.1 + 0.05);
   EXPECT_EQ(r.stats.iterations, 0u);
 }
 
@@ -295,8 +300,8 @@ TEST(MrDrrtTest, TheRegistryMakesItWithEveryFamilysDefaults) {
   for (const PlannerParams& bad :
        {PlannerParams{{"roadmap_size", 1}}, PlannerParams{{"k", 0}}, PlannerParams{{"n_it", 0}},
         PlannerParams{{"goal_bias", 1.5}}, PlannerParams{{"detour", -1}},
-        PlannerParams{{"max_growth", 0.5}}, PlannerParams{{"lazy", 2}},
-        PlannerParams{{"k", 2.5}}, PlannerParams{{"range", 1}}}) {
+        PlannerParams{{"max_growth", 0.5}}, PlannerParams{{"lazy", 2}}, PlannerParams{{"k", 2.5}},
+        PlannerParams{{"range", 1}}}) {
     absl::StatusOr<std::unique_ptr<Planner>> made = MakePlanner("mr_drrt", bad);
     EXPECT_EQ(made.status().code(), absl::StatusCode::kInvalidArgument);
     EXPECT_NE(made.status().message().find(bad.begin()->first), absl::string_view::npos)

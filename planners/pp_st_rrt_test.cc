@@ -12,9 +12,7 @@ using planners_testing::DiscSwap;
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
 
-PlannerOptions Options(uint64_t seed) {
-  return planners_testing::CappedOptions(seed, 200000);
-}
+PlannerOptions Options(uint64_t seed) { return planners_testing::CappedOptions(seed, 200000); }
 
 PpStRrtParams Range(double range) {
   PpStRrtParams p;
@@ -54,7 +52,8 @@ TEST(PpStRrtTest, WaitsAtTheGoalOnlyWhereItIsSafe) {
     std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
     const PlanResult r = PpStRrtPlanner(Range(3.0)).Plan(p, Options(seed), *mv);
     ASSERT_TRUE(r.solved()) << r.status;
-    EXPECT_TRUE(planners_testing::CheckWithSs(p, r.paths).ok()) << planners_testing::CheckWithSs(p, r.paths);
+    EXPECT_TRUE(planners_testing::CheckWithSs(p, r.paths).ok())
+        << planners_testing::CheckWithSs(p, r.paths);
   }
 }
 
@@ -85,9 +84,10 @@ TEST(PpStRrtTest, HonoursTheTimeLimit) {
   std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlannerOptions o;
   o.time_limit_seconds = 0.2;
-  const PlanResult r = PpStRrtPlanner().Plan(p, o, *mv);
+  PlanResult r;
+  const double cpu = planners_testing::CpuSecondsOf([&] { r = PpStRrtPlanner().Plan(p, o, *mv); });
   EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << r.status;
-  EXPECT_LT(r.stats.wall_seconds, 0.2 + 0.05);
+  EXPECT_LT(cpu, 0.2 + 0.05);
 }
 
 TEST(PpStRrtTest, RejectsInvalidInputBeforeAnySearch) {

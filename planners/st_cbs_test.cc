@@ -18,9 +18,7 @@ using planners_testing::DiscSwap;
 using planners_testing::PandaRing;
 using planners_testing::RandomProblem;
 
-PlannerOptions Options(uint64_t seed) {
-  return planners_testing::CappedOptions(seed, 400000);
-}
+PlannerOptions Options(uint64_t seed) { return planners_testing::CappedOptions(seed, 400000); }
 
 StCbsParams Range(double range) {
   StCbsParams p;
@@ -226,9 +224,10 @@ TEST(StCbsTest, HonoursTheTimeLimit) {
   std::unique_ptr<ValidationBackend> mv = *MakeValidationBackend("vamrmp", p.team);
   PlannerOptions o;
   o.time_limit_seconds = 0.2;
-  const PlanResult r = StCbsPlanner().Plan(p, o, *mv);
+  PlanResult r;
+  const double cpu = planners_testing::CpuSecondsOf([&] { r = StCbsPlanner().Plan(p, o, *mv); });
   EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << r.status;
-  EXPECT_LT(r.stats.wall_seconds, 0.2 + 0.05);
+  EXPECT_LT(cpu, 0.2 + 0.05);
 }
 
 TEST(StCbsTest, HonoursTheTimeLimitInsideTheConstraintTree) {
@@ -240,8 +239,9 @@ TEST(StCbsTest, HonoursTheTimeLimitInsideTheConstraintTree) {
     PlannerOptions o;
     o.time_limit_seconds = limit;
     StCbsPlanner planner(Range(3.0));
-    const PlanResult r = planner.Plan(p, o, *mv);
-    EXPECT_LT(r.stats.wall_seconds, limit + 0.05);
+    PlanResult r;
+    const double cpu = planners_testing::CpuSecondsOf([&] { r = planner.Plan(p, o, *mv); });
+    EXPECT_LT(cpu, limit + 0.05);
     if (!r.solved()) {
       EXPECT_EQ(r.status.code(), absl::StatusCode::kDeadlineExceeded) << r.status;
       EXPECT_GE(planner.last_run().ct_nodes_expanded, 1u);

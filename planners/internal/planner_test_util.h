@@ -10,6 +10,7 @@
 #define VAMRMP_PLANNERS_INTERNAL_PLANNER_TEST_UTIL_H_
 
 #include <cstdint>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <utility>
@@ -28,6 +29,18 @@
 
 namespace vamrmp {
 namespace planners_testing {
+
+// The process's CPU time while plan() runs, in seconds. The tests that a
+// planner honours its time limit bound this rather than the wall time: on
+// a loaded machine the wall time runs on while the test waits for a core
+// (CI saw 0.37 s of wall time against a limit of 0.2 s), where a planner
+// that ignored the limit would keep spending CPU time past it.
+template <class F>
+double CpuSecondsOf(const F& plan) {
+  const std::clock_t c0 = std::clock();
+  plan();
+  return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+}
 
 // The Mobile Cross (geometry/scene_layouts.h): n discs (n even) of radius
 // 0.25 at y = -3 and y = +3 swap rows, with one disc obstacle at the origin
