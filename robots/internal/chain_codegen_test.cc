@@ -9,14 +9,12 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "gtest/gtest.h"
 #include "robots/internal/generated_kernels.h"
 #include "robots/internal/scalar_chain.h"
 #include "robots/internal/test_models.h"
-#include "robots/panda.h"
 
 namespace vamrmp {
 
@@ -44,18 +42,27 @@ std::string ReadFile(const std::string& path) {
   return ss.str();
 }
 
-// The default Panda, made once (the layout and program live in the model).
-const RobotModel& Panda() {
-  static const RobotModel* const m = new RobotModel(PandaModel());
-  return *m;
+// The models of kGeneratedKernels, in its order, loaded once for all tests
+// (the layouts and programs live in the models).
+const std::vector<RobotModel>& GeneratedModels() {
+  static const std::vector<RobotModel>* const models = [] {
+    auto* m = new std::vector<RobotModel>();
+    for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
+      m->push_back(test_models::OrDie(g.load()));
+    }
+    return m;
+  }();
+  return *models;
 }
+// The default Panda (kGeneratedKernels[0], PandaModel()).
+const RobotModel& Panda() { return GeneratedModels()[0]; }
 const ChainProgram& PandaProgram() { return *Panda().layout().chain; }
 
 TEST(ChainCodegenTest, CheckedInFilesAreWhatTheGeneratorWrites) {
-  for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
+  for (int i = 0; i < robots_internal::kNumGeneratedKernels; ++i) {
+    const robots_internal::GeneratedKernel& g = robots_internal::kGeneratedKernels[i];
     SCOPED_TRACE(g.name);
-    const absl::StatusOr<RobotModel> m = g.load();
-    ASSERT_TRUE(m.ok()) << m.status();
+    const RobotModel* m = &GeneratedModels()[i];
     const robots_internal::ChainKernelSource src =
         robots_internal::GenerateChainKernel(m->layout(), g.name, g.what);
     const char* const kHow =
@@ -71,20 +78,20 @@ TEST(ChainCodegenTest, CheckedInFilesAreWhatTheGeneratorWrites) {
 // Each generated model runs its kernel; the other test arms (the Panda
 // with other groups, the small test arm) the walk.
 TEST(ChainCodegenTest, OnlyTheModelsGeneratedFromRunTheirKernels) {
-  std::vector<RobotModel> generated_models;
-  for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
-    absl::StatusOr<RobotModel> m = g.load();
-    ASSERT_TRUE(m.ok()) << m.status();
-    EXPECT_EQ(m->layout().chain->kernel, g.kernel) << g.name;
-    generated_models.push_back(*std::move(m));
+  for (int i = 0; i < robots_internal::kNumGeneratedKernels; ++i) {
+    EXPECT_EQ(GeneratedModels()[i].layout().chain->kernel,
+              robots_internal::kGeneratedKernels[i].kernel)
+        << robots_internal::kGeneratedKernels[i].name;
   }
   for (const RobotModel& m : test_models::Arms()) {
     SCOPED_TRACE(m.name());
     bool generated = false;
-    for (const RobotModel& g : generated_models) {
+    for (const RobotModel& g : GeneratedModels()) {
       generated = generated || robots_internal::SameProgram(*m.layout().chain, *g.layout().chain);
     }
-    if (!generated) EXPECT_EQ(m.layout().chain->kernel, ChainKernel::kWalk);
+    if (!generated) {
+      EXPECT_EQ(m.layout().chain->kernel, ChainKernel::kWalk);
+    }
   }
 }
 
@@ -92,10 +99,10 @@ TEST(ChainCodegenTest, OnlyTheModelsGeneratedFromRunTheirKernels) {
 // self-collision kernel on its constants, the other test arms the generic
 // one, and one ulp of one radius, or one pair less, falls back to it.
 TEST(ChainCodegenTest, OnlyTheLayoutsGeneratedFromRunTheirSelfKernels) {
-  for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
-    const absl::StatusOr<RobotModel> m = g.load();
-    ASSERT_TRUE(m.ok()) << m.status();
-    EXPECT_EQ(m->layout().self_kernel, g.kernel) << g.name;
+  for (int i = 0; i < robots_internal::kNumGeneratedKernels; ++i) {
+    EXPECT_EQ(GeneratedModels()[i].layout().self_kernel,
+              robots_internal::kGeneratedKernels[i].kernel)
+        << robots_internal::kGeneratedKernels[i].name;
   }
   // (The test arms' programs are generated exactly where their models are:
   // the other groupings of the Panda change both.)
@@ -153,9 +160,9 @@ TEST(ChainCodegenTest, AnyChangeOfTheProgramFallsBackToTheWalk) {
 // outside them (the kernels take any finite angle). ChainRunFastest runs
 // the model's generated kernel (the test above checks it has one).
 TEST(ChainCodegenTest, GeneratedKernelsGiveTheWalksBits) {
-  for (const robots_internal::GeneratedKernel& g : robots_internal::kGeneratedKernels) {
-    const absl::StatusOr<RobotModel> m = g.load();
-    ASSERT_TRUE(m.ok()) << m.status();
+  for (int i = 0; i < robots_internal::kNumGeneratedKernels; ++i) {
+    const robots_internal::GeneratedKernel& g = robots_internal::kGeneratedKernels[i];
+    const RobotModel* m = &GeneratedModels()[i];
     const ChainProgram& prog = *m->layout().chain;
     ASSERT_EQ(prog.kernel, g.kernel) << g.name;
     const std::size_t n = 3 * (prog.num_spheres + prog.num_groups);
