@@ -7,6 +7,7 @@
 #include "simd/peak.h"
 
 #include <chrono>
+#include <utility>
 
 #include "hwy/highway.h"
 #include "simd/batch-inl.h"
@@ -16,14 +17,24 @@ namespace vamrmp {
 namespace HWY_NAMESPACE {
 namespace {
 
+using FB = FloatBatch<kBatchWidth>;
+
+// One round: every chain one FMA further, written out so the chains are
+// registers (a loop over an array of them kept the array on the stack, a
+// load and a store per FMA: GCC 12 measured about 2.5x below the FMA
+// throughput of a Zen 1 core).
+template <std::size_t... K>
+HWY_INLINE void Round(FB* acc, const FB& m, const FB& add, std::index_sequence<K...>) {
+  ((acc[K] = MulAdd(acc[K], m, add)), ...);
+}
+
 float FmaChainsImpl(std::size_t rounds) {
-  using FB = FloatBatch<kBatchWidth>;
   const FB m = FB::Broadcast(0.999999f);
   const FB add = FB::Broadcast(1e-7f);
   FB acc[kFmaChains];
   for (std::size_t k = 0; k < kFmaChains; ++k) acc[k] = FB::Broadcast(1.0f + 0.01f * k);
   for (std::size_t it = 0; it < rounds; ++it) {
-    for (std::size_t k = 0; k < kFmaChains; ++k) acc[k] = MulAdd(acc[k], m, add);
+    Round(acc, m, add, std::make_index_sequence<kFmaChains>());
   }
   FB sum = acc[0];
   for (std::size_t k = 1; k < kFmaChains; ++k) sum += acc[k];

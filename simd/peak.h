@@ -13,8 +13,10 @@ namespace vamrmp {
 
 // Runs `rounds` rounds of kFmaChains independent FMA chains on kBatchWidth
 // lanes (dispatched); returns a lane value so the work cannot be optimised
-// away. Each round is kFmaChains * kBatchWidth FMAs, 2 flops each.
-inline constexpr std::size_t kFmaChains = 16;
+// away. Each round is kFmaChains * kBatchWidth FMAs, 2 flops each. Eight
+// chains cover the FMA latency of current cores (4-5 cycles at up to two
+// per cycle) and, with the two constants, fit AVX2's 16 registers.
+inline constexpr std::size_t kFmaChains = 8;
 float FmaChains(std::size_t rounds);
 
 // Float operations per second (an FMA counts 2) over about `seconds`.
