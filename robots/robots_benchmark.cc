@@ -18,6 +18,7 @@
 #include "geometry/environment.h"
 #include "hwy/targets.h"
 #include "robots/collision.h"
+#include "robots/internal/chain_codegen.h"
 #include "robots/internal/chain_program.h"
 #include "robots/internal/test_models.h"
 #include "robots/internal/test_scenes.h"
@@ -25,6 +26,7 @@
 #include "robots/reference.h"
 #include "robots/scalar_kinematics.h"
 #include "simd/benchmark_main.h"
+#include "simd/peak.h"
 #include "simd/width.h"
 
 namespace vamrmp {
@@ -146,6 +148,26 @@ void BM_FkWalk_Simd(benchmark::State& state, int64_t target) {
   RobotLayout layout = Model(0).layout();
   layout.chain = &walk;
   RunFk(state, target, 0, layout);
+}
+
+// The default Panda's FK multiplies alone (its program's, counted by
+// CountChainOperations, and kSinCosMultiplies per sine and cosine) as
+// independent FMA chains (simd/peak.h), on the same
+// target: a floor under BM_Fk_Simd<0> on a CPU that issues a full-width
+// multiply or FMA at most once per cycle (Zen 1: its two 128-bit units
+// take one 256-bit operation together). The FK's adds run beside them on
+// other units.
+void BM_FkMultiplyFloor_Simd(benchmark::State& state, int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  const robots_internal::ChainOperationCount n =
+      robots_internal::CountChainOperations(*Panda().layout().chain);
+  const std::size_t multiplies =
+      static_cast<std::size_t>(n.multiplies + robots_internal::kSinCosMultiplies * n.sincos);
+  const std::size_t rounds = (multiplies + kFmaChains - 1) / kFmaChains;
+  for (auto _ : state) benchmark::DoNotOptimize(FmaChains(rounds));
+  state.counters["multiplies"] = static_cast<double>(rounds * kFmaChains);
+  state.SetItemsProcessed(state.iterations() * kW);
+  hwy::SetSupportedTargetsForTest(0);
 }
 
 // ComputeSpheresPair: two pool batches per call, both checked against the
@@ -352,6 +374,7 @@ void RegisterPerTarget() {
   RegisterPerSimdTarget("BM_Fk_Simd<1>", BM_Fk_Simd<1>);
   RegisterPerSimdTarget("BM_Fk_Simd<2>", BM_Fk_Simd<2>);
   RegisterPerSimdTarget("BM_FkWalk_Simd", BM_FkWalk_Simd);
+  RegisterPerSimdTarget("BM_FkMultiplyFloor_Simd", BM_FkMultiplyFloor_Simd);
   RegisterPerSimdTarget("BM_PandaFkSelfCage_Simd", BM_PandaFkSelfCage_Simd);
   // ComputeSpheresPair also dispatches to AVX3 in the default build.
   RegisterPerSimdTarget("BM_FkPair_Simd<0>", BM_FkPair_Simd<0>, HWY_AVX3);

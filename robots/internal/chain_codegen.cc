@@ -3,11 +3,13 @@
 #include <cctype>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "robots/internal/generated_kernels.h"
 #include "robots/panda.h"
 #include "robots/ur5.h"
 
@@ -113,7 +115,43 @@ std::string Header(absl::string_view what) {
       "--out_dir=$PWD/robots/internal/generated\n");
 }
 
+// chain_fk.inc on a float that counts the operations done on it.
+namespace counting {
+thread_local ChainOperationCount* count = nullptr;
+struct Real {
+  float v = 0;
+};
+inline Real operator+(Real a, Real b) { return ++count->adds, Real{a.v + b.v}; }
+inline Real operator-(Real a, Real b) { return ++count->adds, Real{a.v - b.v}; }
+inline Real operator*(Real a, Real b) { return ++count->multiplies, Real{a.v * b.v}; }
+inline Real operator-(Real a) { return ++count->negations, Real{-a.v}; }
+inline Real K(float v) { return {v}; }
+inline Real LoadDof(const float* q, int dof) { return {q[dof]}; }
+inline void SinCosR(const Real&, Real* s, Real* c) {
+  ++count->sincos;
+  *s = {0.0f};
+  *c = {1.0f};
+}
+#define CHAIN_INLINE inline
+#include "robots/internal/chain_fk.inc"
+#undef CHAIN_INLINE
+struct Sink {
+  void Store(const ChainPoint&, Real, Real, Real) { ++count->points; }
+  void StoreConstant(const ChainPoint&) { ++count->points; }
+};
+}  // namespace counting
+
 }  // namespace
+
+ChainOperationCount CountChainOperations(const ChainProgram& prog) {
+  ChainOperationCount out;
+  counting::count = &out;
+  const std::vector<float> q(kMaxRobotDof, 0.0f);  // any values: the same operations
+  counting::Sink sink;
+  counting::ChainRun(prog, q.data(), sink);
+  counting::count = nullptr;
+  return out;
+}
 
 const GeneratedKernel kGeneratedKernels[kNumGeneratedKernels] = {
     {"panda59", "PandaModel(): VAMP's 59 spheres (third_party/robots/panda), default groups",
@@ -171,12 +209,16 @@ ChainKernelSource GenerateChainKernel(const RobotLayout& layout, absl::string_vi
   // every constant the compiler's.
   std::string& k = out.kernel;
   const std::size_t n = prog.steps.size();
-  absl::StrAppend(&k, Header(what),
-                  "//\n// Textual include of chain_fk.inc (its namespace provides Real, K, "
-                  "...).\n\n"
-                  "template <class Sink>\nCHAIN_INLINE void ChainRun",
-                  camel, "(const float* q, Sink& sink) {\n  namespace g = robots_internal::", ns,
-                  ";\n");
+  const ChainOperationCount ops = CountChainOperations(prog);
+  absl::StrAppend(
+      &k, Header(what),
+      absl::StrFormat("//\n// Per configuration: %d multiplies, %d adds and subtractions, "
+                      "%d negations,\n// %d sines and cosines, %d points stored.\n",
+                      ops.multiplies, ops.adds, ops.negations, ops.sincos, ops.points),
+      "//\n// Textual include of chain_fk.inc (its namespace provides Real, K, "
+      "...).\n\n"
+      "template <class Sink>\nCHAIN_INLINE void ChainRun",
+      camel, "(const float* q, Sink& sink) {\n  namespace g = robots_internal::", ns, ";\n");
   for (std::size_t i = 0; i < prog.constant_points.size(); ++i) {
     absl::StrAppend(&k, "  sink.StoreConstant(g::kConstantPoints[", i, "]);\n");
   }

@@ -52,6 +52,23 @@ struct ChainKernelSource {
 ChainKernelSource GenerateChainKernel(const RobotLayout& layout, absl::string_view name,
                                       absl::string_view what);
 
+// The float operations of one configuration's FK by a program (one lane of
+// the walk or of its generated kernel: the same operations), the sines and
+// cosines apart. Written into each generated kernel's comment; on a CPU
+// that issues one full-width multiply per cycle (Zen 1), the multiplies
+// alone bound the FK of a batch from below (robots_benchmark,
+// BM_FkMultiplyFloor_Simd).
+struct ChainOperationCount {
+  int multiplies = 0;
+  int adds = 0;  // and subtractions
+  int negations = 0;
+  int sincos = 0;
+  int points = 0;  // stored (spheres and group centres, constants included)
+};
+// Multiplies of one SinCos (simd/batch-inl.h; and 12 adds).
+inline constexpr int kSinCosMultiplies = 14;
+ChainOperationCount CountChainOperations(const ChainProgram& prog);
+
 // The kernels generated today (robots/internal/generated/), one per
 // ChainKernel but kWalk: the program of the model `load` returns.
 struct GeneratedKernel {

@@ -156,6 +156,46 @@ TEST(ChainCodegenTest, AnyChangeOfTheProgramFallsBackToTheWalk) {
   EXPECT_EQ(robots_internal::GeneratedKernelFor(shorter), ChainKernel::kWalk);
 }
 
+// The operation counts written into the kernels' comments: every sphere and
+// group centre stored once, a sine and cosine per revolute step, and a
+// point with three non-zero coordinates costing 3 x 3 multiplies and adds
+// (chain_fk.inc's ChainEmit) more.
+TEST(ChainCodegenTest, CountsTheProgramsOperations) {
+  for (const RobotModel& m : GeneratedModels()) {
+    const ChainProgram& prog = *m.layout().chain;
+    const robots_internal::ChainOperationCount n = robots_internal::CountChainOperations(prog);
+    EXPECT_EQ(n.points, static_cast<int>(m.num_spheres() + m.num_groups())) << m.name();
+    int revolute = 0;
+    for (const robots_internal::ChainStep& st : prog.steps) {
+      revolute += st.kind == robots_internal::StepKind::kRevolute ? 1 : 0;
+    }
+    EXPECT_EQ(n.sincos, revolute) << m.name();
+    EXPECT_GT(n.multiplies, 3 * n.points) << m.name();
+  }
+  // One more point of class 7 (x, y and z non-zero) in the first step that
+  // has one: inserted at the start of its class, every later index shifted.
+  ChainProgram p = PandaProgram();
+  std::size_t s = 0;
+  while (s < p.steps.size() && p.steps[s].point_begin[7] == p.steps[s].point_begin[8]) ++s;
+  ASSERT_LT(s, p.steps.size()) << "no point with three non-zero coordinates";
+  const uint32_t at = p.steps[s].point_begin[7];
+  p.points.insert(p.points.begin() + at, p.points[at]);
+  p.steps[s].point_begin[8] += 1;
+  for (std::size_t t = s + 1; t < p.steps.size(); ++t) {
+    for (uint32_t& b : p.steps[t].point_begin) b += 1;
+  }
+  for (robots_internal::ChainRow& r : p.rows) {
+    if (r.begin >= at) r.begin += 1, r.end += 1;
+  }
+  const robots_internal::ChainOperationCount before =
+      robots_internal::CountChainOperations(PandaProgram());
+  const robots_internal::ChainOperationCount after = robots_internal::CountChainOperations(p);
+  EXPECT_EQ(after.multiplies, before.multiplies + 9);
+  EXPECT_EQ(after.adds, before.adds + 9);
+  EXPECT_EQ(after.points, before.points + 1);
+  EXPECT_EQ(after.sincos, before.sincos);
+}
+
 // Bit for bit on random configurations inside the joint limits and well
 // outside them (the kernels take any finite angle). ChainRunFastest runs
 // the model's generated kernel (the test above checks it has one).

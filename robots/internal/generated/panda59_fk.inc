@@ -3,6 +3,9 @@
 // Do not edit: regenerate with
 //   bazel run //robots:chain_codegen -- --out_dir=$PWD/robots/internal/generated
 //
+// Per configuration: 436 multiplies, 408 adds and subtractions, 0 negations,
+// 7 sines and cosines, 70 points stored.
+//
 // Textual include of chain_fk.inc (its namespace provides Real, K, ...).
 
 template <class Sink>
