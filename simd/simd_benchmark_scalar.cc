@@ -5,10 +5,10 @@
 namespace vamrmp {
 namespace bench {
 
-uint32_t AllPairsOverlapScalar(const float* ax, const float* ay, const float* az,
-                               const float* ar, std::size_t a_count, const float* bx,
-                               const float* by, const float* bz, const float* br,
-                               std::size_t b_count, std::size_t lanes) {
+uint32_t AllPairsOverlapScalar(const float* ax, const float* ay, const float* az, const float* ar,
+                               std::size_t a_count, const float* bx, const float* by,
+                               const float* bz, const float* br, std::size_t b_count,
+                               std::size_t lanes) {
   uint32_t hits = 0;
   for (std::size_t lane = 0; lane < lanes; ++lane) {
     bool hit = false;
@@ -35,14 +35,15 @@ void SinCosScalar(const float* x, float* s, float* c, std::size_t n) {
 }
 
 float FmaChainsScalar(std::size_t iterations) {
-  float acc[8];
-  for (int k = 0; k < 8; ++k) acc[k] = 1.0f + 0.1f * k;
+  // Eight named chains, so they stay in registers (a loop over an array of
+  // them kept it on the stack: a load and a store per step).
+  float a0 = 1.0f, a1 = 1.1f, a2 = 1.2f, a3 = 1.3f, a4 = 1.4f, a5 = 1.5f, a6 = 1.6f, a7 = 1.7f;
+  auto step = [](float a) { return a * 0.999999f + 1e-7f; };  // no FMA on baseline x86-64
   for (std::size_t it = 0; it < iterations; ++it) {
-    for (int k = 0; k < 8; ++k) acc[k] = acc[k] * 0.999999f + 1e-7f;  // no FMA instruction on baseline x86-64
+    a0 = step(a0), a1 = step(a1), a2 = step(a2), a3 = step(a3);
+    a4 = step(a4), a5 = step(a5), a6 = step(a6), a7 = step(a7);
   }
-  float sum = 0;
-  for (int k = 0; k < 8; ++k) sum += acc[k];
-  return sum;
+  return ((a0 + a1) + (a2 + a3)) + ((a4 + a5) + (a6 + a7));
 }
 
 }  // namespace bench

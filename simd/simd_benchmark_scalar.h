@@ -18,7 +18,7 @@ uint32_t AllPairsOverlapScalar(const float* ax, const float* ay, const float* az
 
 void SinCosScalar(const float* x, float* s, float* c, std::size_t n);
 
-// The same 8 multiply-add chains as FmaChainsSimd, on one lane.
+// The same 8 multiply-add chains as FmaChains (simd/peak.h), on one lane.
 float FmaChainsScalar(std::size_t iterations);
 
 }  // namespace bench
