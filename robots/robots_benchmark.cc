@@ -165,7 +165,8 @@ void BM_FkMultiplyFloor_Simd(benchmark::State& state, int64_t target) {
       static_cast<std::size_t>(n.multiplies + robots_internal::kSinCosMultiplies * n.sincos);
   const std::size_t rounds = (multiplies + kFmaChains - 1) / kFmaChains;
   for (auto _ : state) benchmark::DoNotOptimize(FmaChains(rounds));
-  state.counters["multiplies"] = static_cast<double>(rounds * kFmaChains);
+  // The FMAs timed: the multiplies rounded up to whole rounds of chains.
+  state.counters["fmas"] = static_cast<double>(rounds * kFmaChains);
   state.SetItemsProcessed(state.iterations() * kW);
   hwy::SetSupportedTargetsForTest(0);
 }
