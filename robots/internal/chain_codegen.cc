@@ -233,7 +233,8 @@ ChainKernelSource GenerateChainKernel(const RobotLayout& layout, absl::string_vi
     const int parent = prog.steps[i].parent;
     const std::string pf = parent < 0 ? "base" : absl::StrCat("f[", parent, "]");
     absl::StrAppend(&k, "  ChainStepFrame(g::kSteps[", i, "], ", pf, ", v[", i, "], s[", i, "], c[",
-                    i, "], &f[", i, "]);\n", "  ChainEmitStep(g::kPoints.data(), ",
+                    i, "], &f[", i, "]);\n",
+                    "  ChainEmitStep</*kStraight=*/true>(g::kPoints.data(), ",
                     "g::kRows.data(), g::kSteps[", i, "], f[", i, "], sink);\n");
   }
   absl::StrAppend(&k, "}\n");

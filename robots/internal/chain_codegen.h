@@ -7,9 +7,10 @@
 // instructions on reading the program (loop counters, point and row
 // pointers, store offsets, one broadcast per constant) as on the float
 // operations themselves. A kernel generated for one program calls the same
-// functions of chain_fk.inc on constants the compiler can see, so the walk
-// is unrolled and folded away, and the float operations, the same ones in
-// the same order, give the same bits.
+// functions of chain_fk.inc on constants the compiler can see, with their
+// point loops unrolled (ChainEmitStep<kStraight = true>), so the walk is
+// folded away, and the float operations, the same ones in the same order,
+// give the same bits.
 //
 //   bazel run //robots:chain_codegen -- --out_dir=$PWD/robots/internal/generated
 //

@@ -16,6 +16,9 @@
 //   void Store(const ChainPoint& p, const Real& x, const Real& y, const Real& z)
 //   void StoreConstant(const ChainPoint& p)   // p.x, p.y, p.z in the base frame
 
+// Forces inlining of a lambda (after its parameter list), as CHAIN_INLINE does.
+#define CHAIN_LAMBDA_INLINE __attribute__((always_inline))
+
 using robots_internal::ChainPoint;
 using robots_internal::ChainProgram;
 using robots_internal::ChainRow;
@@ -31,8 +34,12 @@ struct ChainFrame {
 };
 
 // The points of class kClass of one step: o + x ax_0 + y ax_1 + z ax_2 with
-// the class's zero coordinates dropped.
-template <int kClass, class Sink>
+// the class's zero coordinates dropped. kStraight: the loop is unrolled
+// into straight-line code, for a generated kernel, whose point ranges are
+// compile-time constants (robots/internal/chain_codegen.h): its
+// coordinates become immediate constants and its loop control goes. The
+// walk keeps the loop, whose trip counts are only known at run time.
+template <int kClass, bool kStraight, class Sink>
 CHAIN_INLINE void ChainEmit(const ChainFrame& F, const ChainPoint* p, const ChainPoint* end,
                             Sink& sink) {
   if (p == end) return;
@@ -43,8 +50,8 @@ CHAIN_INLINE void ChainEmit(const ChainFrame& F, const ChainPoint* p, const Chai
   const Real y0 = F.ax[1][0], y1 = F.ax[1][1], y2 = F.ax[1][2];
   const Real z0 = F.ax[2][0], z1 = F.ax[2][1], z2 = F.ax[2][2];
   constexpr bool kX = (kClass & 1) != 0, kY = (kClass & 2) != 0, kZ = (kClass & 4) != 0;
-  for (; p != end; ++p) {
-    const Real px = K(p->x), py = K(p->y), pz = K(p->z);
+  const auto emit = [&](const ChainPoint& pt) CHAIN_LAMBDA_INLINE {
+    const Real px = K(pt.x), py = K(pt.y), pz = K(pt.z);
     Real v0 = o0, v1 = o1, v2 = o2;
     if constexpr (kX) {
       v0 = v0 + px * x0;
@@ -61,15 +68,21 @@ CHAIN_INLINE void ChainEmit(const ChainFrame& F, const ChainPoint* p, const Chai
       v1 = v1 + pz * z1;
       v2 = v2 + pz * z2;
     }
-    sink.Store(*p, v0, v1, v2);
+    sink.Store(pt, v0, v1, v2);
+  };
+  if constexpr (kStraight) {
+#pragma GCC unroll 64
+    for (; p != end; ++p) emit(*p);
+  } else {
+    for (; p != end; ++p) emit(*p);
   }
 }
 
 // The step's rows (ChainRow): the first point as in ChainEmit (its zero
 // coordinates skipped by a branch, the same on every call), the next ones
 // each the one before plus D, the frame applied to d (all three terms: a
-// row's D is computed once).
-template <class Sink>
+// row's D is computed once). kStraight as in ChainEmit.
+template <bool kStraight, class Sink>
 CHAIN_INLINE void ChainEmitRows(const ChainPoint* points, const ChainRow* rows,
                                 const ChainStep& st, const ChainFrame& F, Sink& sink) {
   if (st.row_begin == st.row_end) return;
@@ -78,8 +91,7 @@ CHAIN_INLINE void ChainEmitRows(const ChainPoint* points, const ChainRow* rows,
   const Real y0 = F.ax[1][0], y1 = F.ax[1][1], y2 = F.ax[1][2];
   const Real z0 = F.ax[2][0], z1 = F.ax[2][1], z2 = F.ax[2][2];
   Real d0 = K(0.0f), d1 = K(0.0f), d2 = K(0.0f);
-  for (uint32_t r = st.row_begin; r != st.row_end; ++r) {
-    const ChainRow& row = rows[r];
+  const auto emit_row = [&](const ChainRow& row) CHAIN_LAMBDA_INLINE {
     if (!row.reuse_delta) {
       const Real dx = K(row.d[0]), dy = K(row.d[1]), dz = K(row.d[2]);
       d0 = (dx * x0 + dy * y0) + dz * z0;
@@ -108,30 +120,42 @@ CHAIN_INLINE void ChainEmitRows(const ChainPoint* points, const ChainRow* rows,
       v2 = v2 + pz * z2;
     }
     sink.Store(*p, v0, v1, v2);
-    for (++p; p != end; ++p) {
+    const auto next = [&](const ChainPoint& pt) CHAIN_LAMBDA_INLINE {
       v0 = v0 + d0;
       v1 = v1 + d1;
       v2 = v2 + d2;
-      sink.Store(*p, v0, v1, v2);
+      sink.Store(pt, v0, v1, v2);
+    };
+    if constexpr (kStraight) {
+#pragma GCC unroll 64
+      for (++p; p != end; ++p) next(*p);
+    } else {
+      for (++p; p != end; ++p) next(*p);
     }
+  };
+  if constexpr (kStraight) {
+#pragma GCC unroll 16
+    for (uint32_t r = st.row_begin; r != st.row_end; ++r) emit_row(rows[r]);
+  } else {
+    for (uint32_t r = st.row_begin; r != st.row_end; ++r) emit_row(rows[r]);
   }
 }
 
 // Every point of one step (points and rows: ChainProgram's, or a generated
-// kernel's copies of them).
-template <class Sink>
+// kernel's copies of them, kStraight).
+template <bool kStraight, class Sink>
 CHAIN_INLINE void ChainEmitStep(const ChainPoint* pts, const ChainRow* rows, const ChainStep& st,
                                 const ChainFrame& F, Sink& sink) {
   const uint32_t* b = st.point_begin;
-  ChainEmit<0>(F, pts + b[0], pts + b[1], sink);
-  ChainEmit<1>(F, pts + b[1], pts + b[2], sink);
-  ChainEmit<2>(F, pts + b[2], pts + b[3], sink);
-  ChainEmit<3>(F, pts + b[3], pts + b[4], sink);
-  ChainEmit<4>(F, pts + b[4], pts + b[5], sink);
-  ChainEmit<5>(F, pts + b[5], pts + b[6], sink);
-  ChainEmit<6>(F, pts + b[6], pts + b[7], sink);
-  ChainEmit<7>(F, pts + b[7], pts + b[8], sink);
-  ChainEmitRows(pts, rows, st, F, sink);
+  ChainEmit<0, kStraight>(F, pts + b[0], pts + b[1], sink);
+  ChainEmit<1, kStraight>(F, pts + b[1], pts + b[2], sink);
+  ChainEmit<2, kStraight>(F, pts + b[2], pts + b[3], sink);
+  ChainEmit<3, kStraight>(F, pts + b[3], pts + b[4], sink);
+  ChainEmit<4, kStraight>(F, pts + b[4], pts + b[5], sink);
+  ChainEmit<5, kStraight>(F, pts + b[5], pts + b[6], sink);
+  ChainEmit<6, kStraight>(F, pts + b[6], pts + b[7], sink);
+  ChainEmit<7, kStraight>(F, pts + b[7], pts + b[8], sink);
+  ChainEmitRows<kStraight>(pts, rows, st, F, sink);
 }
 
 // o_P + sum_k t[k] P_k over the non-zero t[k] (bit k of kMask).
@@ -257,7 +281,7 @@ CHAIN_INLINE void ChainRun(const ChainProgram& prog, const float* q, Sink& sink)
   for (std::size_t i = 0; i < n; ++i) {
     const ChainStep& st = prog.steps[i];
     ChainStepFrame(st, st.parent < 0 ? base : frames[st.parent], v[i], s[i], c[i], &frames[i]);
-    ChainEmitStep(prog.points.data(), prog.rows.data(), st, frames[i], sink);
+    ChainEmitStep</*kStraight=*/false>(prog.points.data(), prog.rows.data(), st, frames[i], sink);
   }
 }
 
@@ -289,3 +313,5 @@ CHAIN_INLINE void ChainRunFastest(const ChainProgram& prog, const float* q, Sink
   }
   ChainRun(prog, q, sink);
 }
+
+#undef CHAIN_LAMBDA_INLINE

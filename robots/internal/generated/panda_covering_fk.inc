@@ -30,17 +30,17 @@ CHAIN_INLINE void ChainRunPandaCovering(const float* q, Sink& sink) {
   ChainJointValue(g::kSteps[6], g::kValues.data(), q, &v[6], &s[6], &c[6]);
   ChainFrame f[7];
   ChainStepFrame(g::kSteps[0], base, v[0], s[0], c[0], &f[0]);
-  ChainEmitStep(g::kPoints.data(), g::kRows.data(), g::kSteps[0], f[0], sink);
+  ChainEmitStep</*kStraight=*/true>(g::kPoints.data(), g::kRows.data(), g::kSteps[0], f[0], sink);
   ChainStepFrame(g::kSteps[1], f[0], v[1], s[1], c[1], &f[1]);
-  ChainEmitStep(g::kPoints.data(), g::kRows.data(), g::kSteps[1], f[1], sink);
+  ChainEmitStep</*kStraight=*/true>(g::kPoints.data(), g::kRows.data(), g::kSteps[1], f[1], sink);
   ChainStepFrame(g::kSteps[2], f[1], v[2], s[2], c[2], &f[2]);
-  ChainEmitStep(g::kPoints.data(), g::kRows.data(), g::kSteps[2], f[2], sink);
+  ChainEmitStep</*kStraight=*/true>(g::kPoints.data(), g::kRows.data(), g::kSteps[2], f[2], sink);
   ChainStepFrame(g::kSteps[3], f[2], v[3], s[3], c[3], &f[3]);
-  ChainEmitStep(g::kPoints.data(), g::kRows.data(), g::kSteps[3], f[3], sink);
+  ChainEmitStep</*kStraight=*/true>(g::kPoints.data(), g::kRows.data(), g::kSteps[3], f[3], sink);
   ChainStepFrame(g::kSteps[4], f[3], v[4], s[4], c[4], &f[4]);
-  ChainEmitStep(g::kPoints.data(), g::kRows.data(), g::kSteps[4], f[4], sink);
+  ChainEmitStep</*kStraight=*/true>(g::kPoints.data(), g::kRows.data(), g::kSteps[4], f[4], sink);
   ChainStepFrame(g::kSteps[5], f[4], v[5], s[5], c[5], &f[5]);
-  ChainEmitStep(g::kPoints.data(), g::kRows.data(), g::kSteps[5], f[5], sink);
+  ChainEmitStep</*kStraight=*/true>(g::kPoints.data(), g::kRows.data(), g::kSteps[5], f[5], sink);
   ChainStepFrame(g::kSteps[6], f[5], v[6], s[6], c[6], &f[6]);
-  ChainEmitStep(g::kPoints.data(), g::kRows.data(), g::kSteps[6], f[6], sink);
+  ChainEmitStep</*kStraight=*/true>(g::kPoints.data(), g::kRows.data(), g::kSteps[6], f[6], sink);
 }
