@@ -171,6 +171,24 @@ void BM_FkMultiplyFloor_Simd(benchmark::State& state, int64_t target) {
   hwy::SetSupportedTargetsForTest(0);
 }
 
+// The default Panda's FK stores alone: one full-width store per coordinate
+// of each of its points (spheres and group centres) into a SphereBatch
+// (simd/peak.h), on the same target. Another floor under BM_Fk_Simd<0>:
+// a Zen 1 core stores 128 bits per cycle, so a 256-bit store takes two.
+void BM_FkStoreFloor_Simd(benchmark::State& state, int64_t target) {
+  hwy::SetSupportedTargetsForTest(target);
+  const RobotModel& m = Panda();
+  SphereBatch out(m);
+  const std::size_t stores = 3 * (m.num_spheres() + m.num_groups());
+  for (auto _ : state) {
+    StoreBatches(out.view().x, stores, 1.0f);
+    benchmark::DoNotOptimize(out.x());
+  }
+  state.counters["stores"] = static_cast<double>(stores);
+  state.SetItemsProcessed(state.iterations() * kW);
+  hwy::SetSupportedTargetsForTest(0);
+}
+
 // ComputeSpheresPair: two pool batches per call, both checked against the
 // scalar twin first. Registered for AVX3 too, where one register holds
 // both batches (one_pass = 1).
@@ -376,6 +394,7 @@ void RegisterPerTarget() {
   RegisterPerSimdTarget("BM_Fk_Simd<2>", BM_Fk_Simd<2>);
   RegisterPerSimdTarget("BM_FkWalk_Simd", BM_FkWalk_Simd);
   RegisterPerSimdTarget("BM_FkMultiplyFloor_Simd", BM_FkMultiplyFloor_Simd);
+  RegisterPerSimdTarget("BM_FkStoreFloor_Simd", BM_FkStoreFloor_Simd);
   RegisterPerSimdTarget("BM_PandaFkSelfCage_Simd", BM_PandaFkSelfCage_Simd);
   // ComputeSpheresPair also dispatches to AVX3 in the default build.
   RegisterPerSimdTarget("BM_FkPair_Simd<0>", BM_FkPair_Simd<0>, HWY_AVX3);

@@ -41,6 +41,11 @@ float FmaChainsImpl(std::size_t rounds) {
   return ReduceMax(sum);
 }
 
+void StoreBatchesImpl(float* out, std::size_t n, float value) {
+  const FB v = FB::Broadcast(value);
+  for (std::size_t i = 0; i < n; ++i) v.Store(out + i * kBatchWidth);
+}
+
 }  // namespace
 }  // namespace HWY_NAMESPACE
 }  // namespace vamrmp
@@ -50,8 +55,13 @@ HWY_AFTER_NAMESPACE();
 namespace vamrmp {
 
 HWY_EXPORT(FmaChainsImpl);
+HWY_EXPORT(StoreBatchesImpl);
 
 float FmaChains(std::size_t rounds) { return HWY_DYNAMIC_DISPATCH(FmaChainsImpl)(rounds); }
+
+void StoreBatches(float* out, std::size_t n, float value) {
+  HWY_DYNAMIC_DISPATCH(StoreBatchesImpl)(out, n, value);
+}
 
 double MeasurePeakFlops(double seconds) {
   using Clock = std::chrono::steady_clock;

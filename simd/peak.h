@@ -19,6 +19,12 @@ namespace vamrmp {
 inline constexpr std::size_t kFmaChains = 8;
 float FmaChains(std::size_t rounds);
 
+// Stores `value` to out[0, n * kBatchWidth) as n full-width stores, one
+// after another (dispatched, unaligned like the kernels' stores): the
+// store throughput under a kernel that writes that much, as the FK writes
+// every point (robots_benchmark's BM_FkStoreFloor_Simd).
+void StoreBatches(float* out, std::size_t n, float value);
+
 // Float operations per second (an FMA counts 2) over about `seconds`.
 double MeasurePeakFlops(double seconds);
 
