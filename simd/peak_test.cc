@@ -4,7 +4,6 @@
 // targets without FMA use).
 #include "simd/peak.h"
 
-#include <cmath>
 #include <vector>
 
 #include "gtest/gtest.h"
