@@ -122,7 +122,11 @@ class BatchWork {
     }
     const RobotPath& p = *ctx_.path[i];
     const std::size_t off = ctx_.t_offset[i];
-    PackCfgBatch(bt, dof, [&](std::size_t t) { return p.StateAt(off + t); }, q);
+    LaneStates states;
+    for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
+      states[lane] = p.StateAt(off + bt.t[lane]);
+    }
+    PackCfgBatch(states, dof, q);
   }
 
   // Robot i's spheres in the world frame, mapped group by group as the

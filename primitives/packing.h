@@ -10,7 +10,9 @@
 // t_max - 1), never garbage, and count once as effort.
 //
 //   const BatchTimesteps bt = PackTimesteps(Packing::kRake, b, t_max);
-//   for (int lane = 0; lane < kBatchWidth; ++lane) Load(path.StateAt(bt.t[lane]));
+//   LaneStates s;
+//   for (int lane = 0; lane < kBatchWidth; ++lane) s[lane] = path.StateAt(bt.t[lane]);
+//   PackCfgBatch(s, path.dimension(), q);   // q[j * kBatchWidth + lane]
 #ifndef VAMRMP_PRIMITIVES_PACKING_H_
 #define VAMRMP_PRIMITIVES_PACKING_H_
 
@@ -40,14 +42,43 @@ struct BatchTimesteps {
 // The timesteps of batch b (0 <= b < NumBatches(t_max), t_max >= 1).
 BatchTimesteps PackTimesteps(Packing packing, std::size_t b, std::size_t t_max);
 
-// Gathers the states of `path`-like storage for one batch into
-// structure-of-arrays form: out[j * W + lane] = state(t[lane])[j].
-// `state_at(t)` returns a pointer to `dimension` floats.
-template <class StateAt>
-void PackCfgBatch(const BatchTimesteps& bt, int dimension, StateAt state_at, float* out) {
+// The states of one batch's lanes: states[lane] points to the `dimension`
+// floats of the state at timestep t[lane] of a BatchTimesteps.
+using LaneStates = std::array<const float*, kBatchWidth>;
+
+namespace packing_internal {
+template <int kDim>
+void PackLanes(const LaneStates& states, int dimension, float* out) {
   for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
-    const float* q = state_at(bt.t[lane]);
-    for (int j = 0; j < dimension; ++j) out[j * kBatchWidth + lane] = q[j];
+    const float* q = states[lane];
+    if constexpr (kDim > 0) {
+#pragma GCC unroll 8
+      for (int j = 0; j < kDim; ++j) out[j * kBatchWidth + lane] = q[j];
+    } else {
+      for (int j = 0; j < dimension; ++j) out[j * kBatchWidth + lane] = q[j];
+    }
+  }
+}
+}  // namespace packing_internal
+
+// Gathers one batch's states into structure-of-arrays form:
+// out[j * W + lane] = states[lane][j]. The robots' dimensions (a disc's 2,
+// a ball's 3, the UR5's 6, the Panda's 7) run with the dimension as a
+// constant, their copies unrolled: the loop over a run-time dimension, with
+// a call per lane to find the state, cost about 400 instructions a Panda
+// batch (callgrind on cage_validation), a third of the FK's.
+inline void PackCfgBatch(const LaneStates& states, int dimension, float* out) {
+  switch (dimension) {
+    case 2:
+      return packing_internal::PackLanes<2>(states, dimension, out);
+    case 3:
+      return packing_internal::PackLanes<3>(states, dimension, out);
+    case 6:
+      return packing_internal::PackLanes<6>(states, dimension, out);
+    case 7:
+      return packing_internal::PackLanes<7>(states, dimension, out);
+    default:
+      return packing_internal::PackLanes<0>(states, dimension, out);
   }
 }
 

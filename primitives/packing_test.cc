@@ -1,6 +1,7 @@
 #include "primitives/packing.h"
 
 #include <set>
+#include <vector>
 
 #include "gtest/gtest.h"
 
@@ -61,20 +62,28 @@ TEST(PackingTest, LinearIsConsecutive) {
   for (std::size_t lane = 20 - start; lane < kW; ++lane) EXPECT_EQ(bt.t[lane], 19u);
 }
 
-TEST(PackingTest, GathersStructureOfArrays) {
-  // State t of a 2-D path is (t, 100 + t).
-  auto state = [](std::size_t t) {
-    static float q[2];
-    q[0] = static_cast<float>(t);
-    q[1] = 100.0f + t;
-    return q;
-  };
-  const BatchTimesteps bt = PackTimesteps(Packing::kRake, 0, 16);
-  float soa[2 * kW];
-  PackCfgBatch(bt, 2, state, soa);
-  for (std::size_t lane = 0; lane < kW; ++lane) {
-    EXPECT_EQ(soa[lane], static_cast<float>(bt.t[lane]));
-    EXPECT_EQ(soa[kW + lane], 100.0f + bt.t[lane]);
+// Every dimension, those with a fixed-size copy (2, 3, 6, 7) and the others,
+// against a plain transposition.
+TEST(PackingTest, GathersStructureOfArraysInEveryDimension) {
+  for (int dim = 1; dim <= 12; ++dim) {
+    SCOPED_TRACE(dim);
+    const std::size_t t_max = 37;
+    std::vector<float> states(t_max * dim);
+    for (std::size_t k = 0; k < states.size(); ++k) states[k] = 0.5f * k - 3.0f;
+    for (std::size_t b = 0; b < NumBatches(t_max); ++b) {
+      const BatchTimesteps bt = PackTimesteps(Packing::kRake, b, t_max);
+      LaneStates lanes;
+      for (std::size_t lane = 0; lane < kW; ++lane) lanes[lane] = states.data() + bt.t[lane] * dim;
+      std::vector<float> soa(dim * kW + 1, -1.0f);
+      PackCfgBatch(lanes, dim, soa.data());
+      for (int j = 0; j < dim; ++j) {
+        for (std::size_t lane = 0; lane < kW; ++lane) {
+          ASSERT_EQ(soa[j * kW + lane], states[bt.t[lane] * dim + j])
+              << "j " << j << " lane " << lane;
+        }
+      }
+      EXPECT_EQ(soa[dim * kW], -1.0f);  // nothing written past the batch
+    }
   }
 }
 
