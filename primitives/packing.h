@@ -66,7 +66,7 @@ void PackLanes(const LaneStates& states, int dimension, float* out) {
 // a ball's 3, the UR5's 6, the Panda's 7) run with the dimension as a
 // constant, their copies unrolled: the loop over a run-time dimension, with
 // a call per lane to find the state, cost about 400 instructions a Panda
-// batch (callgrind on cage_validation), a third of the FK's.
+// batch (callgrind on cage_validation), over a quarter of the FK's.
 inline void PackCfgBatch(const LaneStates& states, int dimension, float* out) {
   switch (dimension) {
     case 2:
