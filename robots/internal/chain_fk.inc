@@ -36,9 +36,10 @@ struct ChainFrame {
 // The points of class kClass of one step: o + x ax_0 + y ax_1 + z ax_2 with
 // the class's zero coordinates dropped. kStraight: the loop is unrolled
 // into straight-line code, for a generated kernel, whose point ranges are
-// compile-time constants (robots/internal/chain_codegen.h): its
-// coordinates become immediate constants and its loop control goes. The
-// walk keeps the loop, whose trip counts are only known at run time.
+// compile-time constants (robots/internal/chain_codegen.h): each point's
+// coordinates are read from fixed addresses, not through the walk's point
+// pointer, and the loop control goes. The walk keeps the loop, whose trip
+// counts are only known at run time.
 template <int kClass, bool kStraight, class Sink>
 CHAIN_INLINE void ChainEmit(const ChainFrame& F, const ChainPoint* p, const ChainPoint* end,
                             Sink& sink) {
