@@ -44,6 +44,8 @@
 #include "experiments/markdown_table.h"
 #include "experiments/single_robot_benchmark_lib.h"
 #include "experiments/summary_stats.h"
+#include "planners/rrt_connect.h"
+#include "planners/search_context.h"
 #include "planners/solution_checker.h"
 #include "primitives/backends.h"
 #include "problems/mbm_problems.h"
@@ -166,15 +168,25 @@ int Main() {
   for (const std::string& r : List(absl::GetFlag(FLAGS_ranges))) {
     double v = 0;
     if (!absl::SimpleAtod(r, &v)) return Fail(absl::StrCat("--ranges: '", r, "' is not a number"));
+    if (absl::Status st = CheckRrtConnectParams({.range = v}); !st.ok()) {
+      return Fail("--ranges: " + std::string(st.message()));
+    }
     s.ranges.push_back(v);
   }
   if (s.ranges.empty()) s.ranges.push_back(RrtConnectParams().range);
   ApplyCertifiedWindowsFlag();
   s.options.seed = absl::GetFlag(FLAGS_seed);
   s.options.time_limit_seconds = absl::GetFlag(FLAGS_time_limit);
+  // Checked here, not only by each Plan(): a rejected option would
+  // otherwise show as a table of unsolved queries.
+  if (absl::Status st = ValidateOptions(s.options); !st.ok()) {
+    return Fail("--time_limit: " + std::string(st.message()));
+  }
   s.repeats = absl::GetFlag(FLAGS_repeats);
   const int queries = absl::GetFlag(FLAGS_queries);
   if (queries < 0) return Fail(absl::StrFormat("--queries=%d is negative", queries));
+  const int max_problems = absl::GetFlag(FLAGS_max_problems);
+  if (max_problems < 0) return Fail(absl::StrFormat("--max_problems=%d is negative", max_problems));
   const double coarse = absl::GetFlag(FLAGS_coarse_motion_resolution);
   if (absl::Status st = CheckStatesPerUnit(coarse); !st.ok()) {
     return Fail("--coarse_motion_resolution: " + std::string(st.message()));
@@ -240,8 +252,9 @@ int Main() {
     absl::StatusOr<std::vector<MbmProblem>> family =
         LoadMbmFamily(folder, panda.description().joint_names);
     if (!family.ok()) return Fail(std::string(family.status().message()));
-    const int max = absl::GetFlag(FLAGS_max_problems);
-    if (max > 0 && family->size() > std::size_t(max)) family->resize(max);
+    if (max_problems > 0 && family->size() > std::size_t(max_problems)) {
+      family->resize(max_problems);
+    }
     std::vector<PlanningProblem> problems;
     int rejected = 0;
     for (MbmProblem& p : *family) {
