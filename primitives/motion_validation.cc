@@ -137,7 +137,7 @@ class BatchWork {
     const RobotRuntime& r = ctx_.robots[i];
     // With grown bounds the lane bounds hold the grown spheres (bounds are
     // only culling, so larger ones serve the exact tests as well).
-    const RobotLayout& L = grown_bounds_ ? ctx_.grown[i] : *r.layout;
+    const RobotLayout& L = grown_bounds_ ? ctx_.growth[level_].grown[i] : *r.layout;
     LazyWorldSpheres w(r.X_WB, L, Local(i), r.world, ctx_.world_group_ready[i].data());
     if (!ctx_.world_ready[i]) {
       w.Compute();
@@ -159,28 +159,33 @@ class BatchWork {
   }
 
   // Certified windows: from now on World() computes lane bounds for the
-  // grown spheres (ctx.grown, set for every robot the call involves),
-  // starting with the current batch's.
-  void UseGrownBounds() {
+  // spheres grown for windows of `level` (ctx.growth[level], set for every
+  // robot the call involves), and Uncertified checks those windows,
+  // starting with the current batch.
+  void UseGrownBounds(MvContext::WindowLevel level) {
     grown_bounds_ = true;
+    level_ = level;
     std::fill(ctx_.world_ready.begin(), ctx_.world_ready.end(), 0);
   }
 
-  // Lanes where robot i's spheres, grown (ctx.grown, ctx.pair_pad), touch
-  // an obstacle or each other; a lane not set is free throughout its window.
+  // Lanes where robot i's spheres, grown for the level's windows (its
+  // grown layout and pair pads), touch an obstacle or each other; a lane
+  // not set is free throughout its window.
   MB Uncertified(std::size_t i) {
     const RobotRuntime& r = ctx_.robots[i];
+    const MvContext::WindowGrowth& g = ctx_.growth[level_];
     const SphereBatch& s = Local(i);
-    MB near = EnvironmentCollisionKernel(ctx_.grown[i], s, r.env_B, /*early_exit=*/false);
+    MB near = EnvironmentCollisionKernel(g.grown[i], s, r.env_B, /*early_exit=*/false);
     if (near.AllTrue()) return near;
-    near |= PaddedSelfCollisionKernel(*r.layout, s, ctx_.pair_pad[i].data(), /*early_exit=*/false);
+    near |= PaddedSelfCollisionKernel(*r.layout, s, g.pair_pad[i].data(), /*early_exit=*/false);
     return near;
   }
   // The same for robots i < j, both grown.
   MB UncertifiedPair(std::size_t i, std::size_t j) {
+    const MvContext::WindowGrowth& g = ctx_.growth[level_];
     LazyWorldSpheres a = World(i);
     LazyWorldSpheres b = World(j);
-    return RobotRobotCollisionKernel(ctx_.grown[i], a, ctx_.grown[j], b, /*early_exit=*/false);
+    return RobotRobotCollisionKernel(g.grown[i], a, g.grown[j], b, /*early_exit=*/false);
   }
 
   MB Pair(std::size_t i, std::size_t j, bool early_exit) {
@@ -201,6 +206,7 @@ class BatchWork {
   const BatchTimesteps* bt_ = nullptr;
   const BatchTimesteps* next_ = nullptr;
   bool grown_bounds_ = false;
+  MvContext::WindowLevel level_ = MvContext::kFine;
 };
 
 // Batches are checked one by one, with the FK of batches 1 and 2, 3 and 4,
@@ -233,6 +239,18 @@ uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
 // motion with room to spare costs about one state per window (README,
 // "Certified windows").
 //
+// One robot's straight motions of at least a batch of coarse windows have
+// two levels: the raked windows are coarse ones of three fine windows each
+// (21 timesteps), grown three times as much; a coarse window left open
+// checks its three fine windows grown (a batch of fine middles at a time),
+// and only a fine window left open checks its other timesteps exactly. The
+// first batch is still the fine windows' first batch of middles, exactly.
+// In the single-robot cage queries this checks 164 states per query
+// instead of 266 and a random motion in two thirds of the instructions;
+// MotionBenchMaker's families are level. Teams keep one level: with their
+// windows of 9, Composite RRT-C on the 4-Panda cage took 16% more
+// instructions, and with fine windows of 5 it was 6% fewer but no faster.
+//
 // Half-widths (a window holds 2 h + 1 timesteps), chosen by measurement
 // (README, "Certified windows"): 7 for one robot alone, where obstacles are
 // close and a wider window is certified less often (9 checked more states
@@ -240,6 +258,8 @@ uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
 // pairs have room to spare more often and cost more per batch.
 constexpr std::size_t kRobotWindowHalf = 3;
 constexpr std::size_t kTeamWindowHalf = 4;
+// Fine windows per coarse window, where a motion has two levels.
+constexpr std::size_t kFinePerCoarse = 3;
 // Shorter motions are raked state by state: a batch or two either way.
 constexpr std::size_t kMinCertifiedStates = 3 * kBatchWidth;
 // Added to every growth (metres; C-space units of a point robot): covers
@@ -310,9 +330,10 @@ bool RaiseReachFromPath(const MvContext& ctx, std::size_t i, const BatchTimestep
   return rose;
 }
 
-// Sets ctx.grown[i] and ctx.pair_pad[i] for windows whose timesteps are at
-// most reach[j] apart in joint j.
-void Grow(MvContext& ctx, std::size_t i, const float* reach) {
+// Sets robot i's grown layout and pair pads of `level` for windows whose
+// timesteps are at most reach[j] apart in joint j.
+void Grow(MvContext& ctx, MvContext::WindowLevel level, std::size_t i, const float* reach) {
+  MvContext::WindowGrowth& out = ctx.growth[level];
   const RobotLayout& L = *ctx.robots[i].layout;
   const std::size_t dof = L.dof;
   auto growth = [&](const float* coef) {
@@ -320,8 +341,8 @@ void Grow(MvContext& ctx, std::size_t i, const float* reach) {
     for (std::size_t j = 0; j < dof; ++j) g += coef[j] * reach[j];
     return g * 1.001f + kGrowthPad;
   };
-  float* sphere_radius = ctx.grown_sphere_radius[i].data();
-  float* group_radius = ctx.grown_group_radius[i].data();
+  float* sphere_radius = out.sphere_radius[i].data();
+  float* group_radius = out.group_radius[i].data();
   for (std::size_t g = 0; g < L.num_groups; ++g) {
     const float grow = growth(L.group_motion + g * dof);
     group_radius[g] = L.group_radius[g] + grow;
@@ -329,7 +350,7 @@ void Grow(MvContext& ctx, std::size_t i, const float* reach) {
       sphere_radius[k] = L.sphere_radius[k] + grow;
     }
   }
-  float* pad = ctx.pair_pad[i].data();
+  float* pad = out.pair_pad[i].data();
   for (std::size_t p = 0; p < L.num_self_pairs; ++p) pad[p] = growth(L.pair_motion + p * dof);
 }
 
@@ -342,8 +363,29 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
   const std::size_t relations = rel.size();
   bool team = false;
   for (const auto& [i, j] : rel) team |= i != j;
+  ctx.window_robots.clear();
+  for (const auto& [i, j] : rel) {
+    ctx.window_robots.push_back(i);
+    ctx.window_robots.push_back(j);
+  }
+  std::sort(ctx.window_robots.begin(), ctx.window_robots.end());
+  ctx.window_robots.erase(std::unique(ctx.window_robots.begin(), ctx.window_robots.end()),
+                          ctx.window_robots.end());
+  // Straight motions grow once, from their endpoints; paths as their
+  // batches need, from their states (ctx.window_reach holds each path
+  // robot's reach so far).
+  bool straight = true;
+  for (const std::size_t i : ctx.window_robots) straight &= ctx.motion_a[i] != nullptr;
   const std::size_t half = team ? kTeamWindowHalf : kRobotWindowHalf;
   const std::size_t width = 2 * half + 1;
+  // Two levels (straight motions long enough to fill a batch of coarse
+  // windows): the raked windows are coarse ones of three fine windows; a
+  // coarse window left open checks its fine windows grown, and only those
+  // left open check their other timesteps exactly.
+  const bool two_level = !team && straight && t_max >= kBatchWidth * kFinePerCoarse * width;
+  const std::size_t top_width = two_level ? kFinePerCoarse * width : width;
+  const std::size_t top_half = (top_width - 1) / 2;
+  const MvContext::WindowLevel top = two_level ? MvContext::kCoarse : MvContext::kFine;
   uint64_t executed = 0;
   auto finish = [&](bool valid) {
     if (effort != nullptr) {
@@ -373,11 +415,30 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
     return false;
   };
   auto every = [](std::size_t) { return true; };
+  // Grown checks of the batch begun, relation by relation, into open[r]
+  // (the lanes left open among lanes[r]); relations reached once every
+  // wanted lane is open are not grown but left open. Returns the union.
+  auto grown_checks = [&](const uint32_t* lanes, std::size_t real_lanes, uint32_t* open) {
+    const uint32_t real = (uint32_t{1} << real_lanes) - 1;
+    uint32_t any = 0, wanted = 0;
+    for (std::size_t r = 0; r < relations; ++r) wanted |= lanes[r];
+    std::size_t r = 0;
+    for (; r < relations && any != wanted; ++r) {
+      open[r] = 0;
+      if (lanes[r] == 0) continue;
+      const auto [i, j] = rel[r];
+      open[r] =
+          (i == j ? work.Uncertified(i) : work.UncertifiedPair(i, j)).Bits() & real & lanes[r];
+      any |= open[r];
+    }
+    for (; r < relations; ++r) open[r] = lanes[r];  // every lane open already: not grown
+    return any;
+  };
   BatchTimesteps pending;  // timesteps of uncertified windows
   std::size_t num_pending = 0;
-  // The pending batch also checks the relations lane `lane`'s window left open.
-  auto add_need = [&](std::size_t lane) {
-    for (std::size_t r = 0; r < relations; ++r) need[r] |= (rel_open[r] >> lane) & 1u;
+  // The pending batch also checks the relations `open` leaves open in `lane`.
+  auto add_need = [&](const uint32_t* open, std::size_t lane) {
+    for (std::size_t r = 0; r < relations; ++r) need[r] |= (open[r] >> lane) & 1u;
   };
   auto pending_hit = [&]() {
     for (std::size_t lane = num_pending; lane < kBatchWidth; ++lane) {
@@ -390,41 +451,133 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
     std::fill(need.begin(), need.end(), 0);
     return h;
   };
-  // Straight motions grow once; paths as their batches need, from their
-  // states (ctx.window_reach holds each path robot's reach so far).
-  bool grown = false, straight = true;
-  auto grow_all = [&]() {
-    ctx.window_robots.clear();
-    for (const auto& [i, j] : rel) {
-      ctx.window_robots.push_back(i);
-      ctx.window_robots.push_back(j);
+  // Window [first, min(first + w, t_max)) left open by `open` in `lane`:
+  // its timesteps other than `middle` into the pending batch; true at the
+  // first hit there.
+  auto pend_window = [&](std::size_t first, std::size_t w, std::size_t middle, const uint32_t* open,
+                         std::size_t lane) {
+    const std::size_t end = std::min(first + w, t_max);
+    add_need(open, lane);
+    for (std::size_t t = first; t < end; ++t) {
+      if (t == middle) continue;
+      pending.t[num_pending++] = t;
+      if (num_pending == kBatchWidth) {
+        if (pending_hit()) return true;
+        add_need(open, lane);  // the window's remaining timesteps
+      }
     }
-    std::sort(ctx.window_robots.begin(), ctx.window_robots.end());
-    ctx.window_robots.erase(std::unique(ctx.window_robots.begin(), ctx.window_robots.end()),
-                            ctx.window_robots.end());
+    return false;
+  };
+  // Each level grows when it is first checked (most motions that pass
+  // their first batch never need the fine level).
+  bool grown[2] = {false, false};
+  auto grow = [&](MvContext::WindowLevel level) {
     for (const std::size_t i : ctx.window_robots) {
       float* reach = ctx.window_reach[i].data();
-      if (ctx.motion_a[i] != nullptr) {
+      if (straight) {
         ReachFromEndpoints(ctx.motion_a[i], ctx.motion_b[i], ctx.robots[i].dof,
-                           ctx.motion_timesteps, half, reach);
+                           ctx.motion_timesteps, level == top ? top_half : half, reach);
       } else {
-        straight = false;
         std::fill(ctx.window_reach[i].begin(), ctx.window_reach[i].end(), 0.0f);
       }
-      Grow(ctx, i, reach);
+      Grow(ctx, level, i, reach);
     }
-    work.UseGrownBounds();
-    grown = true;
+    grown[level] = true;
   };
-  const std::size_t windows = (t_max + width - 1) / width;
+  // Two levels: the first batch's middles (below), counted there.
+  std::size_t first_middles[kBatchWidth];
+  std::size_t num_first = 0;
+  auto first_counted = [&](std::size_t t) {
+    return std::find(first_middles, first_middles + num_first, t) != first_middles + num_first;
+  };
+  // Two levels: the fine windows of open coarse ones, a batch of middles at
+  // a time; per relation, the lanes that check it (their coarse window's
+  // open relations) and those left open. A fine middle already counted (its
+  // coarse window's, or one of the first batch's below) is not counted
+  // again.
+  std::vector<uint32_t>& fine_lanes = ctx.fine_lanes;
+  std::vector<uint32_t>& fine_open = ctx.fine_open;
+  fine_lanes.assign(two_level ? relations : 0, 0);
+  fine_open.assign(two_level ? relations : 0, 0);
+  BatchTimesteps fine;  // middles of fine windows
+  std::size_t fine_first[kBatchWidth];
+  uint32_t fine_seen = 0;  // lanes whose middle is counted already
+  std::size_t num_fine = 0;
+  auto fine_hit = [&]() {
+    const std::size_t lanes = num_fine;
+    for (std::size_t lane = lanes; lane < kBatchWidth; ++lane) fine.t[lane] = fine.t[lanes - 1];
+    fine.real_lanes = lanes;
+    num_fine = 0;
+    if (!grown[MvContext::kFine]) grow(MvContext::kFine);
+    work.UseGrownBounds(MvContext::kFine);
+    work.Begin(fine);
+    // Each (fine middle, relation) counted once, grown or left open for
+    // the exact check below.
+    const uint32_t fresh = ((uint32_t{1} << lanes) - 1) & ~fine_seen;
+    uint32_t open = grown_checks(fine_lanes.data(), lanes, fine_open.data());
+    for (std::size_t r = 0; r < relations; ++r) {
+      executed += static_cast<uint64_t>(__builtin_popcount(fine_lanes[r] & fresh));
+    }
+    std::fill(fine_lanes.begin(), fine_lanes.end(), 0);
+    fine_seen = 0;
+    bool h = false;
+    if (open != 0) {
+      // The open middles exactly (those already checked as coarse middles
+      // again: a lane's masks are not split by relation here).
+      h = hit(lanes, relations, [&](std::size_t r) { return fine_open[r] != 0; });
+      for (; !h && open != 0; open &= open - 1) {
+        const std::size_t lane = static_cast<std::size_t>(__builtin_ctz(open));
+        h = pend_window(fine_first[lane], width, fine.t[lane], fine_open.data(), lane);
+      }
+    }
+    work.UseGrownBounds(top);
+    return h;
+  };
+  // Coarse window `lane` (first timestep `first`, middle `middle`) left
+  // open by rel_open: its fine windows into the fine batch; true at the
+  // first hit.
+  auto add_fine = [&](std::size_t first, std::size_t middle, std::size_t lane) {
+    for (std::size_t k = 0; k < kFinePerCoarse; ++k) {
+      const std::size_t f = first + k * width;
+      if (f >= t_max) break;
+      const std::size_t m = std::min(f + half, t_max - 1);
+      fine.t[num_fine] = m;
+      fine_first[num_fine] = f;
+      if (m == middle || first_counted(m)) fine_seen |= uint32_t{1} << num_fine;
+      for (std::size_t r = 0; r < relations; ++r) {
+        fine_lanes[r] |= ((rel_open[r] >> lane) & 1u) << num_fine;
+      }
+      if (++num_fine == kBatchWidth && fine_hit()) return true;
+    }
+    return false;
+  };
+  const std::size_t windows = (t_max + top_width - 1) / top_width;
   const std::size_t num_batches = NumBatches(windows);
   auto middles_of = [&](const BatchTimesteps& w) {
     BatchTimesteps middle = w;
     for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
-      middle.t[lane] = std::min(w.t[lane] * width + half, t_max - 1);
+      middle.t[lane] = std::min(w.t[lane] * top_width + top_half, t_max - 1);
     }
     return middle;
   };
+  // Two levels: the first batch is the fine windows' first (raked) batch
+  // of middles, checked exactly, as with fine windows alone: a motion that
+  // fails most often fails there (the coarse windows' first batch let 40%
+  // more of MotionBenchMaker's bookshelf motions past it).
+  if (two_level) {
+    BatchTimesteps middle = PackTimesteps(Packing::kRake, 0, (t_max + width - 1) / width);
+    for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
+      middle.t[lane] = std::min(middle.t[lane] * width + half, t_max - 1);
+    }
+    num_first = middle.real_lanes;
+    std::copy(middle.t.begin(), middle.t.begin() + num_first, first_middles);
+    work.Begin(middle);
+    if (hit(middle.real_lanes, 0, every)) return finish(false);
+  }
+  // Two levels: the coarse windows' grown checks so far, and whether they
+  // pay (else every coarse window goes to its fine ones unchecked).
+  std::size_t coarse_checked = 0, coarse_open = 0;
+  bool coarse_pays = true;
   // The middles' FK is paired as ValidateBatches pairs batches.
   BatchTimesteps next_windows, next_middles;
   for (std::size_t b = 0; b < num_batches; ++b) {
@@ -434,52 +587,68 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
     if (next != nullptr) next_middles = middles_of(*next);
     work.Begin(middle, next != nullptr ? &next_middles : nullptr);
     const std::size_t lanes = middle.real_lanes;
+    // Middles to count (two levels: those not in the first batch).
+    std::size_t fresh = lanes;
+    if (two_level) {
+      for (std::size_t lane = 0; lane < lanes; ++lane) fresh -= first_counted(middle.t[lane]);
+    }
     std::size_t counted = 0;  // relations of the middles counted as effort
-    if (b == 0) {
+    if (b == 0 && !two_level) {
       if (hit(lanes, 0, every)) return finish(false);
       counted = relations;
     }
-    if (!grown) grow_all();
+    if (!grown[top]) {
+      grow(top);
+      work.UseGrownBounds(top);
+    }
     if (!straight) {
       for (const std::size_t i : ctx.window_robots) {
         float* reach = ctx.window_reach[i].data();
-        if (ctx.motion_a[i] == nullptr &&
-            RaiseReachFromPath(ctx, i, w, middle, width, t_max, reach)) {
-          Grow(ctx, i, reach);
+        if (RaiseReachFromPath(ctx, i, w, middle, width, t_max, reach)) {
+          Grow(ctx, MvContext::kFine, i, reach);
         }
       }
     }
     const uint32_t real = (uint32_t{1} << lanes) - 1;
-    uint32_t open = 0;
+    uint32_t open = coarse_pays ? 0 : real;
     std::size_t r = 0;
     for (; r < relations && open != real; ++r) {
-      if (r >= counted) executed += lanes, ++counted;
+      if (r >= counted) executed += fresh, ++counted;
       const auto [i, j] = rel[r];
       rel_open[r] = (i == j ? work.Uncertified(i) : work.UncertifiedPair(i, j)).Bits() & real;
       open |= rel_open[r];
     }
     for (; r < relations; ++r) rel_open[r] = real;  // every lane open already: not grown
+    if (two_level && coarse_pays) {
+      // A coarse window saves two fine ones where it is certified and adds
+      // one where not: past two in three left open, the fine ones alone
+      // cost less (obstacle-dense scenes; MotionBenchMaker's bookshelves).
+      coarse_checked += lanes;
+      coarse_open += static_cast<std::size_t>(__builtin_popcount(open));
+      coarse_pays = 3 * coarse_open <= 2 * coarse_checked;
+    }
     if (open == 0) continue;
+    // (With two levels the middles of relations not grown here are checked
+    // as their centre fine windows' middles, which count as these.)
+    if (two_level) executed += (relations - counted) * fresh;
     // Only what a grown check left open needs an exact one: the middles
-    // (b = 0: done above) and the other timesteps of the open windows.
-    if (b != 0 && hit(lanes, counted, [&](std::size_t q) { return rel_open[q] != 0; })) {
+    // (b = 0: done above) and the other timesteps of the open windows. With
+    // two levels, the open windows' fine windows are checked grown first,
+    // and their middles (this middle among them) exactly where left open.
+    if (b != 0 && !two_level &&
+        hit(lanes, counted, [&](std::size_t q) { return rel_open[q] != 0; })) {
       return finish(false);
     }
     for (; open != 0; open &= open - 1) {
       const std::size_t lane = static_cast<std::size_t>(__builtin_ctz(open));
-      const std::size_t first = w.t[lane] * width;
-      const std::size_t end = std::min(first + width, t_max);
-      add_need(lane);
-      for (std::size_t t = first; t < end; ++t) {
-        if (t == middle.t[lane]) continue;
-        pending.t[num_pending++] = t;
-        if (num_pending == kBatchWidth) {
-          if (pending_hit()) return finish(false);
-          add_need(lane);  // the window's remaining timesteps
-        }
+      const std::size_t first = w.t[lane] * top_width;
+      if (two_level ? add_fine(first, middle.t[lane], lane)
+                    : pend_window(first, width, middle.t[lane], rel_open.data(), lane)) {
+        return finish(false);
       }
     }
   }
+  if (num_fine > 0 && fine_hit()) return finish(false);
   if (num_pending > 0 && pending_hit()) return finish(false);
   return finish(true);
 }

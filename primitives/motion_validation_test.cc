@@ -302,6 +302,45 @@ TEST(MotionValidationTest, CertifiedWindowsGiveTheExactAnswer) {
   }
 }
 
+// One robot's long straight motions (at least 8 coarse windows of 21
+// timesteps: two levels of windows, motion_validation.cc), windows on
+// against off and the brute force. One level checks every window's middle,
+// at least a seventh of the timesteps; two levels skip more on a motion
+// with room to spare, so some valid motions here check fewer.
+TEST(MotionValidationTest, TwoLevelWindowsGiveTheExactAnswerOnLongMotions) {
+  std::mt19937 rng(13);
+  for (const TeamKind kind : {TeamKind::kPandas, TeamKind::kMobile, TeamKind::kFlying}) {
+    const std::shared_ptr<const Team> team = MakeTeam(kind, 2);
+    auto backend = MakeVamrmpBackend(team);
+    int valid = 0, invalid = 0, below_one_level = 0;
+    for (int c = 0; c < 1500 / kScale; ++c) {
+      const int robot = c % 2;
+      const RobotModel& m = team->model(robot);
+      const std::vector<float> a = RandomConfig(m, rng);
+      const float step = Step(m) * std::uniform_real_distribution<float>(1.5f, 8)(rng);
+      const std::vector<float> b = Near(m, a, step, rng);
+      const RobotPath path = (*DiscretiseCompositeMotion({a}, {b}))[0];
+      if (path.size() < 8 * 21) continue;
+      Effort certified, every;
+      SetCertifiedWindows(false);
+      const bool exact = *backend->RobotMotionValid(robot, a, b, &every);
+      SetCertifiedWindows(true);
+      const bool got = *backend->RobotMotionValid(robot, a, b, &certified);
+      ASSERT_EQ(got, exact) << "case " << c << ", " << path.size() << " timesteps";
+      if (c % 3 == 0) {
+        ASSERT_EQ(got, RobotPathFree(*team, robot, path)) << "case " << c;
+      }
+      ASSERT_EQ(certified.available, every.available);
+      ASSERT_LE(certified.executed, certified.available);
+      (got ? valid : invalid)++;
+      if (got && 7 * certified.executed < path.size()) ++below_one_level;
+    }
+    EXPECT_GT(valid, 50 / kScale) << static_cast<int>(kind);
+    EXPECT_GT(invalid, 50 / kScale) << static_cast<int>(kind);
+    EXPECT_GT(below_one_level, valid / 4) << static_cast<int>(kind);
+  }
+}
+
 // The same for teams: composite motions (from endpoints and as paths, the
 // path form growing from the states) with robot pairs grown on both sides,
 // and prioritized motions, windows on against off and the brute force.

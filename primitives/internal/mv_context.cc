@@ -37,10 +37,12 @@ MvContext::MvContext(const Team& team) {
                       team.environment_in_base(i).view(), storage[3 * i].get(),
                       storage[3 * i + 1].get(), storage[3 * i + 2].get()});
     max_dof = std::max(max_dof, m.dof());
-    grown.push_back(m.layout());
-    grown_sphere_radius.emplace_back(m.num_spheres());
-    grown_group_radius.emplace_back(m.num_groups());
-    pair_pad.emplace_back(m.layout().num_self_pairs);
+    for (WindowGrowth& g : growth) {
+      g.grown.push_back(m.layout());
+      g.sphere_radius.emplace_back(m.num_spheres());
+      g.group_radius.emplace_back(m.num_groups());
+      g.pair_pad.emplace_back(m.layout().num_self_pairs);
+    }
     window_reach.emplace_back(m.dof());
     world_group_ready.emplace_back(m.num_groups(), 0);
   }
@@ -54,13 +56,18 @@ MvContext::MvContext(const Team& team) {
   t_offset.resize(n);
   motion_a.resize(n);
   motion_b.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    grown[i].sphere_radius = grown_sphere_radius[i].data();
-    grown[i].group_radius = grown_group_radius[i].data();
+  for (WindowGrowth& g : growth) {
+    for (std::size_t i = 0; i < n; ++i) {
+      g.grown[i].sphere_radius = g.sphere_radius[i].data();
+      g.grown[i].group_radius = g.group_radius[i].data();
+    }
   }
-  window_relations.reserve(n + n * (n - 1) / 2);
-  window_open.reserve(n + n * (n - 1) / 2);
-  window_need.reserve(n + n * (n - 1) / 2);
+  const std::size_t relations = n + n * (n - 1) / 2;
+  window_relations.reserve(relations);
+  window_open.reserve(relations);
+  fine_open.reserve(relations);
+  fine_lanes.reserve(relations);
+  window_need.reserve(relations);
   window_robots.reserve(n * n);  // every robot of env and pairs, before duplicates go
 }
 

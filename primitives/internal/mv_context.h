@@ -55,18 +55,26 @@ struct MvContext {
   std::vector<std::size_t> t_offset;
   std::vector<const float*> motion_a, motion_b;
   int motion_timesteps = 0;
-  // Certified windows (motion_validation.cc), per robot: its layout with
-  // every sphere and group bound grown by how far it can move within a
-  // window, and each self pair's relative reach. The relations a call
-  // checks, in the order it checks them: {i, i} is robot i against the
-  // environment and itself, {i, j} (i < j) a robot pair; the robots they
-  // involve; how far apart a window's timesteps are per robot and joint.
-  std::vector<RobotLayout> grown;
-  std::vector<std::vector<float>> grown_sphere_radius, grown_group_radius, pair_pad;
+  // Certified windows (motion_validation.cc), per window size (kFine:
+  // windows whose other timesteps are checked exactly; kCoarse: windows of
+  // three fine ones, which straight motions check first) and robot: its
+  // layout with every sphere and group bound grown by how far it can move
+  // within such a window, and each self pair's relative reach.
+  enum WindowLevel { kFine = 0, kCoarse = 1 };
+  struct WindowGrowth {
+    std::vector<RobotLayout> grown;
+    std::vector<std::vector<float>> sphere_radius, group_radius, pair_pad;
+  };
+  WindowGrowth growth[2];
+  // The relations a call checks, in the order it checks them: {i, i} is
+  // robot i against the environment and itself, {i, j} (i < j) a robot
+  // pair; the robots they involve; how far apart a window's timesteps are
+  // per robot and joint.
   std::vector<std::pair<std::size_t, std::size_t>> window_relations;
   std::vector<std::size_t> window_robots;
-  // Per relation: lanes its grown check left open; the pending batch checks it.
-  std::vector<uint32_t> window_open;
+  // Per relation: lanes its grown check left open; the pending batch checks
+  // it; the fine windows' lanes that check it (coarse windows left open).
+  std::vector<uint32_t> window_open, fine_open, fine_lanes;
   std::vector<uint8_t> window_need;
   // What window_relations holds: a team call's are kept for the next team
   // call (most calls are), others are listed per call.
