@@ -245,7 +245,7 @@ uint64_t NumPairs(std::size_t n) { return n * (n - 1) / 2; }
 // checks its three fine windows grown (a batch of fine middles at a time),
 // and only a fine window left open checks its other timesteps exactly. The
 // first batch is still the fine windows' first batch of middles, exactly.
-// In the single-robot cage queries this checks 164 states per query
+// In the single-robot cage queries this checks 196 states per query
 // instead of 266 and a random motion in two thirds of the instructions;
 // MotionBenchMaker's families are level. Teams keep one level: with their
 // windows of 9, Composite RRT-C on the 4-Panda cage took 16% more
