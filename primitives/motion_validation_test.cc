@@ -255,6 +255,26 @@ bool ExpectRobotEndpointFormAgrees(const Team& team, Backends& b, const Endpoint
   return expected;
 }
 
+// One robot's straight motion a -> b (discretised: `path`) with certified
+// windows off and on: the same answer (and the brute force's, when
+// `brute_force`), the same effort available, no more executed than that.
+struct WindowsOnAndOff {
+  bool valid = false;
+  Effort certified, every;
+};
+void RunWindowsOnAndOff(const Team& team, ValidationBackend& backend, int robot,
+                        const std::vector<float>& a, const std::vector<float>& b,
+                        const RobotPath& path, bool brute_force, int c, WindowsOnAndOff* out) {
+  SetCertifiedWindows(false);
+  const bool exact = *backend.RobotMotionValid(robot, a, b, &out->every);
+  SetCertifiedWindows(true);
+  out->valid = *backend.RobotMotionValid(robot, a, b, &out->certified);
+  ASSERT_EQ(out->valid, exact) << "case " << c << ", " << path.size() << " timesteps";
+  if (brute_force) ASSERT_EQ(out->valid, RobotPathFree(team, robot, path)) << "case " << c;
+  ASSERT_EQ(out->certified.available, out->every.available);
+  ASSERT_LE(out->certified.executed, out->certified.available);
+}
+
 // Certified windows (the default) against every timestep checked, on
 // single-robot straight motions of every robot kind, short and long,
 // through the test environment: the same answers as the brute force; and
@@ -275,17 +295,12 @@ TEST(MotionValidationTest, CertifiedWindowsGiveTheExactAnswer) {
       const float step = Step(m) * std::pow(4.0f, scale);
       const std::vector<float> b = Near(m, a, step, rng);
       const RobotPath path = (*DiscretiseCompositeMotion({a}, {b}))[0];
-      Effort certified, every;
-      SetCertifiedWindows(false);
-      const bool exact = *backend->RobotMotionValid(robot, a, b, &every);
-      SetCertifiedWindows(true);
-      const bool got = *backend->RobotMotionValid(robot, a, b, &certified);
-      ASSERT_EQ(got, exact) << "case " << c << ", " << path.size() << " timesteps";
-      if (c % 3 == 0) {
-        ASSERT_EQ(got, RobotPathFree(*team, robot, path)) << "case " << c;
-      }
-      ASSERT_EQ(certified.available, every.available);
-      ASSERT_LE(certified.executed, certified.available);
+      WindowsOnAndOff run;
+      ASSERT_NO_FATAL_FAILURE(
+          RunWindowsOnAndOff(*team, *backend, robot, a, b, path, c % 3 == 0, c, &run));
+      const bool got = run.valid;
+      const Effort& certified = run.certified;
+      const Effort& every = run.every;
       (got ? valid : invalid)++;
       // Only a motion longer than two batches has states to skip (the first
       // batch is checked whole), so the share is taken over those: at both
@@ -321,19 +336,11 @@ TEST(MotionValidationTest, TwoLevelWindowsGiveTheExactAnswerOnLongMotions) {
       const std::vector<float> b = Near(m, a, step, rng);
       const RobotPath path = (*DiscretiseCompositeMotion({a}, {b}))[0];
       if (path.size() < 8 * 21) continue;
-      Effort certified, every;
-      SetCertifiedWindows(false);
-      const bool exact = *backend->RobotMotionValid(robot, a, b, &every);
-      SetCertifiedWindows(true);
-      const bool got = *backend->RobotMotionValid(robot, a, b, &certified);
-      ASSERT_EQ(got, exact) << "case " << c << ", " << path.size() << " timesteps";
-      if (c % 3 == 0) {
-        ASSERT_EQ(got, RobotPathFree(*team, robot, path)) << "case " << c;
-      }
-      ASSERT_EQ(certified.available, every.available);
-      ASSERT_LE(certified.executed, certified.available);
-      (got ? valid : invalid)++;
-      if (got && 7 * certified.executed < path.size()) ++below_one_level;
+      WindowsOnAndOff run;
+      ASSERT_NO_FATAL_FAILURE(
+          RunWindowsOnAndOff(*team, *backend, robot, a, b, path, c % 3 == 0, c, &run));
+      (run.valid ? valid : invalid)++;
+      if (run.valid && 7 * run.certified.executed < path.size()) ++below_one_level;
     }
     EXPECT_GT(valid, 50 / kScale) << static_cast<int>(kind);
     EXPECT_GT(invalid, 50 / kScale) << static_cast<int>(kind);
