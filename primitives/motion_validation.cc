@@ -522,8 +522,8 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
     fine_seen = 0;
     bool h = false;
     if (open != 0) {
-      // The open middles exactly (those already checked as coarse middles
-      // again: a lane's masks are not split by relation here).
+      // The open middles exactly, all lanes, for each relation some lane
+      // left open (the coarse middles among them are checked only here).
       h = hit(lanes, relations, [&](std::size_t r) { return fine_open[r] != 0; });
       for (; !h && open != 0; open &= open - 1) {
         const std::size_t lane = static_cast<std::size_t>(__builtin_ctz(open));

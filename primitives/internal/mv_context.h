@@ -57,7 +57,8 @@ struct MvContext {
   int motion_timesteps = 0;
   // Certified windows (motion_validation.cc), per window size (kFine:
   // windows whose other timesteps are checked exactly; kCoarse: windows of
-  // three fine ones, which straight motions check first) and robot: its
+  // three fine ones, which one robot's long straight motions check first)
+  // and robot: its
   // layout with every sphere and group bound grown by how far it can move
   // within such a window, and each self pair's relative reach.
   enum WindowLevel { kFine = 0, kCoarse = 1 };
@@ -72,8 +73,10 @@ struct MvContext {
   // per robot and joint.
   std::vector<std::pair<std::size_t, std::size_t>> window_relations;
   std::vector<std::size_t> window_robots;
-  // Per relation: lanes its grown check left open; the pending batch checks
-  // it; the fine windows' lanes that check it (coarse windows left open).
+  // Per relation: the lanes its grown check left open (window_open: of the
+  // raked windows' batch; fine_open: of a batch of fine windows), the fine
+  // windows' lanes that check it (fine_lanes: their coarse window left it
+  // open), and whether the pending batch checks it (window_need).
   std::vector<uint32_t> window_open, fine_open, fine_lanes;
   std::vector<uint8_t> window_need;
   // What window_relations holds: a team call's are kept for the next team
