@@ -58,9 +58,9 @@ struct MvContext {
   // Certified windows (motion_validation.cc), per window size (kFine:
   // windows whose other timesteps are checked exactly; kCoarse: windows of
   // three fine ones, which one robot's long straight motions check first)
-  // and robot: its
-  // layout with every sphere and group bound grown by how far it can move
-  // within such a window, and each self pair's relative reach.
+  // and robot: its layout with every sphere and group bound grown by how
+  // far it can move within such a window, and each self pair's relative
+  // reach.
   enum WindowLevel { kFine = 0, kCoarse = 1 };
   struct WindowGrowth {
     std::vector<RobotLayout> grown;
