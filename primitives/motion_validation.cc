@@ -363,19 +363,13 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
   const std::size_t relations = rel.size();
   bool team = false;
   for (const auto& [i, j] : rel) team |= i != j;
-  ctx.window_robots.clear();
-  for (const auto& [i, j] : rel) {
-    ctx.window_robots.push_back(i);
-    ctx.window_robots.push_back(j);
-  }
-  std::sort(ctx.window_robots.begin(), ctx.window_robots.end());
-  ctx.window_robots.erase(std::unique(ctx.window_robots.begin(), ctx.window_robots.end()),
-                          ctx.window_robots.end());
   // Straight motions grow once, from their endpoints; paths as their
   // batches need, from their states (ctx.window_reach holds each path
   // robot's reach so far).
   bool straight = true;
-  for (const std::size_t i : ctx.window_robots) straight &= ctx.motion_a[i] != nullptr;
+  for (const auto& [i, j] : rel) {
+    straight &= ctx.motion_a[i] != nullptr && ctx.motion_a[j] != nullptr;
+  }
   const std::size_t half = team ? kTeamWindowHalf : kRobotWindowHalf;
   const std::size_t width = 2 * half + 1;
   // Two levels (straight motions long enough to fill a batch of coarse
@@ -416,22 +410,21 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
   };
   auto every = [](std::size_t) { return true; };
   // Grown checks of the batch begun, relation by relation, into open[r]
-  // (the lanes left open among lanes[r]); relations reached once every
-  // wanted lane is open are not grown but left open. Returns the union.
-  auto grown_checks = [&](const uint32_t* lanes, std::size_t real_lanes, uint32_t* open) {
-    const uint32_t real = (uint32_t{1} << real_lanes) - 1;
-    uint32_t any = 0, wanted = 0;
-    for (std::size_t r = 0; r < relations; ++r) wanted |= lanes[r];
+  // (the lanes left open among lanes(r), all within `wanted`); relations
+  // reached once every wanted lane is open are not grown but left open.
+  // Returns the union; *reached: the relations reached before that.
+  auto grown_checks = [&](auto lanes, uint32_t wanted, uint32_t* open, std::size_t* reached) {
+    uint32_t any = 0;
     std::size_t r = 0;
     for (; r < relations && any != wanted; ++r) {
       open[r] = 0;
-      if (lanes[r] == 0) continue;
+      if (lanes(r) == 0) continue;
       const auto [i, j] = rel[r];
-      open[r] =
-          (i == j ? work.Uncertified(i) : work.UncertifiedPair(i, j)).Bits() & real & lanes[r];
+      open[r] = (i == j ? work.Uncertified(i) : work.UncertifiedPair(i, j)).Bits() & lanes(r);
       any |= open[r];
     }
-    for (; r < relations; ++r) open[r] = lanes[r];  // every lane open already: not grown
+    *reached = r;
+    for (; r < relations; ++r) open[r] = lanes(r);  // every lane open already: not grown
     return any;
   };
   BatchTimesteps pending;  // timesteps of uncertified windows
@@ -472,6 +465,16 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
   // their first batch never need the fine level).
   bool grown[2] = {false, false};
   auto grow = [&](MvContext::WindowLevel level) {
+    if (!grown[MvContext::kFine] && !grown[MvContext::kCoarse]) {  // the call's robots, once
+      ctx.window_robots.clear();
+      for (const auto& [i, j] : rel) {
+        ctx.window_robots.push_back(i);
+        ctx.window_robots.push_back(j);
+      }
+      std::sort(ctx.window_robots.begin(), ctx.window_robots.end());
+      ctx.window_robots.erase(std::unique(ctx.window_robots.begin(), ctx.window_robots.end()),
+                              ctx.window_robots.end());
+    }
     for (const std::size_t i : ctx.window_robots) {
       float* reach = ctx.window_reach[i].data();
       if (straight) {
@@ -514,7 +517,11 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
     // Each (fine middle, relation) counted once, grown or left open for
     // the exact check below.
     const uint32_t fresh = ((uint32_t{1} << lanes) - 1) & ~fine_seen;
-    uint32_t open = grown_checks(fine_lanes.data(), lanes, fine_open.data());
+    uint32_t wanted = 0;
+    for (const uint32_t l : fine_lanes) wanted |= l;
+    std::size_t reached;
+    uint32_t open = grown_checks([&](std::size_t r) { return fine_lanes[r]; }, wanted,
+                                 fine_open.data(), &reached);
     for (std::size_t r = 0; r < relations; ++r) {
       executed += static_cast<uint64_t>(__builtin_popcount(fine_lanes[r] & fresh));
     }
@@ -553,10 +560,11 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
   };
   const std::size_t windows = (t_max + top_width - 1) / top_width;
   const std::size_t num_batches = NumBatches(windows);
-  auto middles_of = [&](const BatchTimesteps& w) {
+  // The middles of windows w (of `w_width` timesteps, middle offset `h`).
+  auto middles_of = [&](const BatchTimesteps& w, std::size_t w_width, std::size_t h) {
     BatchTimesteps middle = w;
     for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
-      middle.t[lane] = std::min(w.t[lane] * top_width + top_half, t_max - 1);
+      middle.t[lane] = std::min(w.t[lane] * w_width + h, t_max - 1);
     }
     return middle;
   };
@@ -565,10 +573,8 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
   // fails most often fails there (the coarse windows' first batch let 40%
   // more of MotionBenchMaker's bookshelf motions past it).
   if (two_level) {
-    BatchTimesteps middle = PackTimesteps(Packing::kRake, 0, (t_max + width - 1) / width);
-    for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
-      middle.t[lane] = std::min(middle.t[lane] * width + half, t_max - 1);
-    }
+    const BatchTimesteps middle =
+        middles_of(PackTimesteps(Packing::kRake, 0, (t_max + width - 1) / width), width, half);
     num_first = middle.real_lanes;
     std::copy(middle.t.begin(), middle.t.begin() + num_first, first_middles);
     work.Begin(middle);
@@ -582,9 +588,9 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
   BatchTimesteps next_windows, next_middles;
   for (std::size_t b = 0; b < num_batches; ++b) {
     const BatchTimesteps w = PackTimesteps(Packing::kRake, b, windows);
-    const BatchTimesteps middle = middles_of(w);
+    const BatchTimesteps middle = middles_of(w, top_width, top_half);
     const BatchTimesteps* next = PairedNext(Packing::kRake, b, num_batches, windows, &next_windows);
-    if (next != nullptr) next_middles = middles_of(*next);
+    if (next != nullptr) next_middles = middles_of(*next, top_width, top_half);
     work.Begin(middle, next != nullptr ? &next_middles : nullptr);
     const std::size_t lanes = middle.real_lanes;
     // Middles to count (two levels: those not in the first batch).
@@ -610,15 +616,14 @@ bool ValidateWindows(BatchWork& work, MvContext& ctx, std::size_t t_max, Effort*
       }
     }
     const uint32_t real = (uint32_t{1} << lanes) - 1;
-    uint32_t open = coarse_pays ? 0 : real;
-    std::size_t r = 0;
-    for (; r < relations && open != real; ++r) {
-      if (r >= counted) executed += fresh, ++counted;
-      const auto [i, j] = rel[r];
-      rel_open[r] = (i == j ? work.Uncertified(i) : work.UncertifiedPair(i, j)).Bits() & real;
-      open |= rel_open[r];
+    uint32_t open = real;
+    if (coarse_pays) {
+      std::size_t reached;
+      open = grown_checks([&](std::size_t) { return real; }, real, rel_open.data(), &reached);
+      if (reached > counted) executed += (reached - counted) * fresh, counted = reached;
+    } else {
+      std::fill(rel_open.begin(), rel_open.end(), real);  // not grown: every lane open
     }
-    for (; r < relations; ++r) rel_open[r] = real;  // every lane open already: not grown
     if (two_level && coarse_pays) {
       // A coarse window saves two fine ones where it is certified and adds
       // one where not: past two in three left open, the fine ones alone
