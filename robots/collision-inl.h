@@ -150,6 +150,12 @@ HWY_INLINE ListedSpherePairs SelfPairSpheres(const RobotLayout& L, std::size_t p
   const uint32_t r0 = L.pair_row_begin[p];
   return {L.pair_rows + r0, L.pair_row_cols + r0, L.pair_row_begin[p + 1] - r0};
 }
+// Those that can come within L.padded_pair_clearance of touching.
+HWY_INLINE ListedSpherePairs PaddedSelfPairSpheres(const RobotLayout& L, std::size_t p) {
+  const uint32_t r0 = L.padded_pair_row_begin[p];
+  return {L.padded_pair_rows + r0, L.padded_pair_row_cols + r0,
+          L.padded_pair_row_begin[p + 1] - r0};
+}
 
 // Lanes where sphere i of batch s is provably farther than `pad` from the
 // bound of group g of batch o (centre cx, cy, cz), surface to surface.
@@ -268,10 +274,15 @@ HWY_INLINE MB SelfCollision(const RobotLayout& L, const SphereBatch& s, bool ear
       const uint32_t p = p0 + static_cast<uint32_t>(__builtin_ctzll(bits));
       const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
       if constexpr (kPadded) {
-        // The list leaves out pairs whose gap stays above kSelfPairMargin,
-        // which a pad may bridge: every pair.
-        hit |= GroupPairOverlap<true>(L, s, a, L, s, b, AllSpherePairsOf(L, a), early_exit,
-                                      pair_pad[p]);
+        // A pad within the padded lists' clearance reads them (the sphere
+        // pairs left out stay farther apart than that); a larger one may
+        // bridge any gap: every pair.
+        const float pad = pair_pad[p];
+        hit |=
+            pad <= L.padded_pair_clearance
+                ? GroupPairOverlap<true>(L, s, a, L, s, b, PaddedSelfPairSpheres(L, p), early_exit,
+                                         pad)
+                : GroupPairOverlap<true>(L, s, a, L, s, b, AllSpherePairsOf(L, a), early_exit, pad);
       } else {
         hit |= GroupPairOverlap(L, s, a, L, s, b, SelfPairSpheres(L, p), early_exit);
       }

@@ -136,7 +136,9 @@ void TestArmSelfAndCageMatchReference() {
 }
 
 // The padded self mask: with pads of 0 the brute force's bits; with random
-// pads (0 to 3 cm per pair) a double-precision brute force's, except in
+// pads (0 to 6 cm per pair: within the padded lists' clearance,
+// kPaddedPairClearance, and beyond it, where every sphere pair is tested)
+// a double-precision brute force's over every sphere pair, except in
 // lanes where some distance is within 1e-5 m of its padded threshold
 // (rounding decides those); always a superset of the exact mask.
 void TestPaddedSelfMatchesBruteForce() {
@@ -154,7 +156,7 @@ void TestPaddedSelfMatchesBruteForce() {
       ComputeSpheres(arm, qv.data(), &s);
       const uint32_t exact = reference::SelfCollisionBruteForce(arm, s);
       ASSERT_EQ(PaddedSelfCollisionMask(arm, s, zero.data(), false), exact) << arm.name();
-      for (float& p : pad) p = std::uniform_real_distribution<float>(0.0f, 0.03f)(rng);
+      for (float& p : pad) p = std::uniform_real_distribution<float>(0.0f, 0.06f)(rng);
       const uint32_t got = PaddedSelfCollisionMask(arm, s, pad.data(), false);
       ASSERT_EQ(got & exact, exact) << arm.name() << ": not a superset";
       const uint32_t early = PaddedSelfCollisionMask(arm, s, pad.data(), true);

@@ -100,8 +100,8 @@ absl::StatusOr<RobotModel> Factory::Make(RobotDescription desc) {
   m.reach_ = m.chain_ != nullptr ? ArmReach(m.desc_, *m.chain_) : PointReach(m.desc_);
   m.BuildLayout();
   // Needs the layout's pair motion bounds, then goes into the layout.
-  m.self_pair_spheres_ = std::make_shared<const robots_internal::SelfPairSpheres>(
-      robots_internal::FindSelfPairSpheres(m));
+  m.self_pair_spheres_ =
+      std::make_shared<const robots_internal::SelfPairLists>(robots_internal::FindSelfPairLists(m));
   m.BuildLayout();
   return m;
 }
@@ -223,9 +223,15 @@ void RobotModel::BuildLayout() {
   layout_.group_motion = group_motion_.data();
   layout_.pair_motion = pair_motion_.data();
   if (self_pair_spheres_ != nullptr) {
-    layout_.pair_row_begin = self_pair_spheres_->row_begin.data();
-    layout_.pair_rows = self_pair_spheres_->rows.data();
-    layout_.pair_row_cols = self_pair_spheres_->cols.data();
+    const robots_internal::SelfPairSpheres& touching = self_pair_spheres_->touching;
+    layout_.pair_row_begin = touching.row_begin.data();
+    layout_.pair_rows = touching.rows.data();
+    layout_.pair_row_cols = touching.cols.data();
+    const robots_internal::SelfPairSpheres& padded = self_pair_spheres_->padded;
+    layout_.padded_pair_clearance = static_cast<float>(robots_internal::kPaddedPairClearance);
+    layout_.padded_pair_row_begin = padded.row_begin.data();
+    layout_.padded_pair_rows = padded.rows.data();
+    layout_.padded_pair_row_cols = padded.cols.data();
   }
   layout_.self_kernel = robots_internal::GeneratedSelfKernelFor(layout_);
 }

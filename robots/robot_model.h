@@ -33,7 +33,7 @@ struct RobotDescription;
 namespace robots_internal {
 struct ChainProgram;               // robots/internal/chain_program.h
 enum class ChainKernel : uint8_t;  // robots/internal/chain_program.h
-struct SelfPairSpheres;            // robots/internal/self_pair_spheres.h
+struct SelfPairLists;              // robots/internal/self_pair_spheres.h
 }  // namespace robots_internal
 namespace robot_model_internal {
 // Used by the model factories only (robot_loader.cc, point_robots.cc).
@@ -169,6 +169,13 @@ struct RobotLayout {
   const uint32_t* pair_row_begin = nullptr;  // [num_self_pairs + 1]
   const uint32_t* pair_rows = nullptr;
   const uint64_t* pair_row_cols = nullptr;
+  // The same lists for the sphere pairs that can come within
+  // padded_pair_clearance (metres) of touching: the padded self check
+  // reads them for a self pair whose pad is at most that.
+  float padded_pair_clearance = -1;  // < 0: no padded lists (every pair)
+  const uint32_t* padded_pair_row_begin = nullptr;
+  const uint32_t* padded_pair_rows = nullptr;
+  const uint64_t* padded_pair_row_cols = nullptr;
   // The generated model whose self-collision arrays these are, bit for bit
   // (robots/internal/chain_codegen.h): the SIMD self-collision kernel then
   // runs on that model's constants. kWalk (0, the default): the generic
@@ -236,7 +243,7 @@ class RobotModel {
   RobotDescription desc_;
   std::shared_ptr<const robots_internal::ChainProgram> chain_;
   // Found once per model (it splits joint boxes: too slow to redo per copy).
-  std::shared_ptr<const robots_internal::SelfPairSpheres> self_pair_spheres_;
+  std::shared_ptr<const robots_internal::SelfPairLists> self_pair_spheres_;
   std::vector<float> sphere_radius_, group_radius_;
   std::vector<uint32_t> group_begin_, self_pairs_, box_begin_;
   std::vector<float> group_motion_, pair_motion_;

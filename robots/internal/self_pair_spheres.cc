@@ -41,11 +41,12 @@ std::vector<std::size_t> PairJoints(const RobotModel& m, std::size_t p) {
 }
 
 // Clears keep[p][i * nb + k] for the sphere pairs of the self pairs
-// `pairs`, all moved by the same joints, that are apart throughout the
-// joint bounds (see the header for the argument). The pairs share their
+// `pairs`, all moved by the same joints, that are more than `clearance`
+// apart throughout the joint bounds (see the header for the argument). The pairs share their
 // boxes: each box costs one FK, whatever the number of pairs.
 void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
-               const std::vector<std::size_t>& pairs, std::vector<std::vector<char>>* keep) {
+               const std::vector<std::size_t>& pairs, double clearance,
+               std::vector<std::vector<char>>* keep) {
   const RobotDescription& d = m.description();
   const RobotLayout& L = m.layout();
   const std::size_t dof = d.dof();
@@ -105,9 +106,10 @@ void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
       const Item& it = items[t];
       const double dx = c[it.i][0] - c[it.k][0], dy = c[it.i][1] - c[it.k][1];
       const double dz = c[it.i][2] - c[it.k][2];
+      // Less the clearance: a pair within it counts as touching.
       const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) -
                          static_cast<double>(L.sphere_radius[it.i]) -
-                         static_cast<double>(L.sphere_radius[it.k]);
+                         static_cast<double>(L.sphere_radius[it.k]) - clearance;
       if (gap <= kSelfPairNear) {
         close[t] = 1;  // kept (it may touch nearby)
       } else if (gap - slack[it.pair] <= kSelfPairMargin) {
@@ -150,7 +152,7 @@ void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
 
 }  // namespace
 
-SelfPairSpheres FindSelfPairSpheres(const RobotModel& m) {
+SelfPairSpheres FindSelfPairSpheres(const RobotModel& m, double clearance) {
   const RobotLayout& L = m.layout();
   auto size = [&](uint32_t g) { return L.group_begin[g + 1] - L.group_begin[g]; };
   std::vector<std::vector<char>> keep(L.num_self_pairs);
@@ -164,7 +166,7 @@ SelfPairSpheres FindSelfPairSpheres(const RobotModel& m) {
       by_joints[std::move(joints)].push_back(p);
     }
   }
-  for (const auto& [joints, pairs] : by_joints) DropApart(m, joints, pairs, &keep);
+  for (const auto& [joints, pairs] : by_joints) DropApart(m, joints, pairs, clearance, &keep);
 
   SelfPairSpheres out;
   out.row_begin.push_back(0);
@@ -184,6 +186,10 @@ SelfPairSpheres FindSelfPairSpheres(const RobotModel& m) {
     out.row_begin.push_back(static_cast<uint32_t>(out.rows.size()));
   }
   return out;
+}
+
+SelfPairLists FindSelfPairLists(const RobotModel& m) {
+  return {FindSelfPairSpheres(m), FindSelfPairSpheres(m, kPaddedPairClearance)};
 }
 
 }  // namespace robots_internal

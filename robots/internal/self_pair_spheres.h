@@ -1,9 +1,10 @@
-// Which sphere pairs of each self-collision group pair can touch in some
-// configuration within the joint bounds, found once at load time so that
-// the self-collision kernel tests only those. On the Panda the forearm's
-// group touches the bounds of link7's and of the hand's in every
-// configuration, but only 4 of its 60 sphere pairs with link7 and 45 of
-// its 216 with the hand are kept (self_pair_spheres_test prints them).
+// Which sphere pairs of each self-collision group pair can touch (or come
+// within a clearance of touching) in some configuration within the joint
+// bounds, found once at load time so that the self-collision kernels test
+// only those. On the Panda the forearm's group touches the bounds of
+// link7's and of the hand's in every configuration, but only 4 of its 60
+// sphere pairs with link7 and 45 of its 216 with the hand are kept
+// (self_pair_spheres_test prints them).
 //
 //   SelfPairSpheres s = FindSelfPairSpheres(model);
 //   // self pair p (group a, group b): rows s.rows[s.row_begin[p] ..
@@ -22,9 +23,12 @@
 // centre, or the split budget runs out: then it is kept. A kept pair may
 // never touch; a dropped one never does. Self pairs moved by the same
 // joints share their boxes (one FK per box for all of them), so models with
-// many small groups load about as fast. Pairs that depend on more than
-// kMaxSelfPairJoints joints, or whose second group has more than 64
-// spheres, keep every sphere pair.
+// many small groups load about as fast. With a clearance c, each gap is
+// taken less c: a dropped pair's gap exceeds c + kSelfPairMargin
+// everywhere, so a padded check with pad <= c calls it apart too (the
+// certified windows' check, robots/collision-inl.h). Pairs that depend on
+// more than kMaxSelfPairJoints joints, or whose second group has more than
+// 64 spheres, keep every sphere pair.
 #ifndef VAMRMP_ROBOTS_INTERNAL_SELF_PAIR_SPHERES_H_
 #define VAMRMP_ROBOTS_INTERNAL_SELF_PAIR_SPHERES_H_
 
@@ -58,15 +62,33 @@ inline constexpr int kMaxSelfPairJoints = 2;
 // sphere pairs are kept.
 inline constexpr int kMaxSelfPairBoxes = 1 << 12;
 
+// The padded self check's clearance (metres): a self pair whose pad is at
+// most this reads the padded lists, a larger pad every sphere pair. A
+// small clearance prunes more pairs, a large one serves more pads. Chosen
+// by the instructions of the single-robot cage queries' planning
+// (callgrind; 22.34 M with every pair): 21.82 M at 1 cm, 21.64 M at 1.5 cm,
+// 21.72 M at 2 cm, 21.93 M at 4 cm, 22.16 M at 6 cm. In those queries 63%
+// of the fine windows' pads are below 2 cm, none above 5 cm.
+inline constexpr double kPaddedPairClearance = 0.015;
+
 struct SelfPairSpheres {
   std::vector<uint32_t> row_begin;  // [num_self_pairs + 1]
   std::vector<uint32_t> rows;       // sphere indices (of the pair's first group)
   std::vector<uint64_t> cols;       // per row: bit k for sphere group_begin[b] + k
 };
 
+// The pairs that can touch (the exact self check's) and those that can come
+// within kPaddedPairClearance (the padded check's), as a model keeps them.
+struct SelfPairLists {
+  SelfPairSpheres touching;
+  SelfPairSpheres padded;
+};
+
 // For an arm; point robots (one sphere, no self pairs) get empty lists.
 // model's layout must be built (its pair_motion is the bound used).
-SelfPairSpheres FindSelfPairSpheres(const RobotModel& model);
+// clearance >= 0 (metres): the pairs that can come within it of touching.
+SelfPairSpheres FindSelfPairSpheres(const RobotModel& model, double clearance = 0.0);
+SelfPairLists FindSelfPairLists(const RobotModel& model);
 
 }  // namespace robots_internal
 }  // namespace vamrmp

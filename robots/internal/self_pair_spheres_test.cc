@@ -29,10 +29,25 @@ namespace {
 using robots_internal::kMaxSelfPairJoints;
 using robots_internal::kSelfPairMargin;
 
-bool Listed(const RobotLayout& L, std::size_t p, uint32_t i, uint32_t k) {
+// One of a layout's two lists of sphere pairs: the exact self check's, or
+// the padded check's (pairs within `clearance` of touching).
+struct PairList {
+  const char* name;
+  double clearance;
+  const uint32_t* row_begin;
+  const uint32_t* rows;
+  const uint64_t* cols;
+};
+std::vector<PairList> Lists(const RobotLayout& L) {
+  return {{"touching", 0.0, L.pair_row_begin, L.pair_rows, L.pair_row_cols},
+          {"padded", L.padded_pair_clearance, L.padded_pair_row_begin, L.padded_pair_rows,
+           L.padded_pair_row_cols}};
+}
+
+bool Listed(const RobotLayout& L, const PairList& list, std::size_t p, uint32_t i, uint32_t k) {
   const uint32_t b0 = L.group_begin[L.self_pairs[2 * p + 1]];
-  for (uint32_t r = L.pair_row_begin[p]; r < L.pair_row_begin[p + 1]; ++r) {
-    if (L.pair_rows[r] == i) return (L.pair_row_cols[r] >> (k - b0)) & 1u;
+  for (uint32_t r = list.row_begin[p]; r < list.row_begin[p + 1]; ++r) {
+    if (list.rows[r] == i) return (list.cols[r] >> (k - b0)) & 1u;
   }
   return false;
 }
@@ -82,12 +97,15 @@ std::vector<std::vector<float>> Samples(const RobotModel& m) {
   return out;
 }
 
+// Both lists: the touching one with no clearance, the padded one with its own.
 TEST(SelfPairSpheresTest, NoPairThatComesCloseIsLeftOut) {
   for (const RobotModel& m : test_models::Arms()) {
     SCOPED_TRACE(m.name());
     const RobotLayout& L = m.layout();
+    ASSERT_GT(L.padded_pair_clearance, 0.0f);
     std::vector<Vector3> c(m.num_spheres()), g(m.num_groups());
-    long close = 0, missing = 0;
+    const std::vector<PairList> lists = Lists(L);
+    std::vector<long> close(lists.size(), 0), missing(lists.size(), 0);
     for (const std::vector<float>& q : Samples(m)) {
       RobotSpheresScalar(m, q.data(), c.data(), g.data());
       for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
@@ -95,22 +113,27 @@ TEST(SelfPairSpheresTest, NoPairThatComesCloseIsLeftOut) {
         for (uint32_t i = L.group_begin[a]; i < L.group_begin[a + 1]; ++i) {
           for (uint32_t k = L.group_begin[b]; k < L.group_begin[b + 1]; ++k) {
             const double dx = c[i].x - c[k].x, dy = c[i].y - c[k].y, dz = c[i].z - c[k].z;
-            const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - L.sphere_radius[i] -
-                               L.sphere_radius[k];
-            // Dropped pairs stay above the margin in double precision; the
-            // float FK is within 1e-5 m of that.
-            if (gap > 0.9 * kSelfPairMargin) continue;
-            ++close;
-            if (!Listed(L, p, i, k) && ++missing <= 5) {
-              ADD_FAILURE() << "pair " << p << ": spheres " << i << " and " << k << " are "
-                            << gap << " m apart, not listed";
+            const double gap =
+                std::sqrt(dx * dx + dy * dy + dz * dz) - L.sphere_radius[i] - L.sphere_radius[k];
+            for (std::size_t n = 0; n < lists.size(); ++n) {
+              // Dropped pairs stay above clearance + margin in double
+              // precision; the float FK is within 1e-5 m of that.
+              if (gap > lists[n].clearance + 0.9 * kSelfPairMargin) continue;
+              ++close[n];
+              if (!Listed(L, lists[n], p, i, k) && ++missing[n] <= 5) {
+                ADD_FAILURE() << lists[n].name << " list, pair " << p << ": spheres " << i
+                              << " and " << k << " are " << gap << " m apart, not listed";
+              }
             }
           }
         }
       }
     }
-    EXPECT_EQ(missing, 0);
-    EXPECT_GT(close, 0) << "the samples never came close: the test tests nothing";
+    for (std::size_t n = 0; n < lists.size(); ++n) {
+      EXPECT_EQ(missing[n], 0) << lists[n].name;
+      EXPECT_GT(close[n], 0) << lists[n].name
+                             << ": the samples never came close: the test tests nothing";
+    }
   }
 }
 
@@ -138,7 +161,8 @@ TEST(SelfPairSpheresTest, SelfCollisionMaskIsTheBruteForcesOnTheSamples) {
   }
 }
 
-int ListedPairs(const RobotModel& m, const std::string& a, const std::string& b) {
+int ListedPairs(const RobotModel& m, const PairList& list, const std::string& a,
+                const std::string& b) {
   const RobotLayout& L = m.layout();
   const RobotDescription& d = m.description();
   for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
@@ -146,8 +170,8 @@ int ListedPairs(const RobotModel& m, const std::string& a, const std::string& b)
       continue;
     }
     int n = 0;
-    for (uint32_t r = L.pair_row_begin[p]; r < L.pair_row_begin[p + 1]; ++r) {
-      n += __builtin_popcountll(L.pair_row_cols[r]);
+    for (uint32_t r = list.row_begin[p]; r < list.row_begin[p + 1]; ++r) {
+      n += __builtin_popcountll(list.cols[r]);
     }
     return n;
   }
@@ -156,16 +180,29 @@ int ListedPairs(const RobotModel& m, const std::string& a, const std::string& b)
 
 TEST(SelfPairSpheresTest, ThePandasWristPairsArePruned) {
   const RobotModel m = PandaModel();
-  const int link7 = ListedPairs(m, "panda_link5", "panda_link7");
-  const int hand = ListedPairs(m, "panda_link5", "panda_hand");
-  std::printf("Panda: forearm-link7 %d of 60 sphere pairs listed, forearm-hand %d of 216\n",
-              link7, hand);
+  const std::vector<PairList> lists = Lists(m.layout());
+  const PairList& touching = lists[0];
+  const PairList& padded = lists[1];
+  const int link7 = ListedPairs(m, touching, "panda_link5", "panda_link7");
+  const int hand = ListedPairs(m, touching, "panda_link5", "panda_hand");
+  const int padded_link7 = ListedPairs(m, padded, "panda_link5", "panda_link7");
+  const int padded_hand = ListedPairs(m, padded, "panda_link5", "panda_hand");
+  std::printf(
+      "Panda: forearm-link7 %d of 60 sphere pairs listed (%d within %.1f cm), forearm-hand %d of "
+      "216 (%d)\n",
+      link7, padded_link7, 100 * padded.clearance, hand, padded_hand);
   EXPECT_GT(link7, 0);
   EXPECT_LE(link7, 12);
   EXPECT_GT(hand, 0);
   EXPECT_LE(hand, 108);
+  // The clearance keeps more, and still prunes.
+  EXPECT_GT(padded_link7, link7);
+  EXPECT_LT(padded_link7, 60);
+  EXPECT_GT(padded_hand, hand);
+  EXPECT_LT(padded_hand, 216);
   // Pairs moved by more joints than are split keep every sphere pair.
-  EXPECT_EQ(ListedPairs(m, "panda_link1", "panda_hand"), 4 * 18);
+  EXPECT_EQ(ListedPairs(m, touching, "panda_link1", "panda_hand"), 4 * 18);
+  EXPECT_EQ(ListedPairs(m, padded, "panda_link1", "panda_hand"), 4 * 18);
 }
 
 }  // namespace
