@@ -332,26 +332,32 @@ bool RaiseReachFromPath(const MvContext& ctx, std::size_t i, const BatchTimestep
 
 // Sets robot i's grown layout and pair pads of `level` for windows whose
 // timesteps are at most reach[j] apart in joint j.
+// Each group's growth and each pair's pad is sum_j coef[j] reach[j], in
+// joint order, times 1.001, plus kGrowthPad: computed a batch of items at a
+// time over the transposed coefficients (MvContext::motion_t), with the
+// scalar sum's operations in its order (no FMA), so the same bits.
 void Grow(MvContext& ctx, MvContext::WindowLevel level, std::size_t i, const float* reach) {
   MvContext::WindowGrowth& out = ctx.growth[level];
   const RobotLayout& L = *ctx.robots[i].layout;
-  const std::size_t dof = L.dof;
-  auto growth = [&](const float* coef) {
-    float g = 0;
-    for (std::size_t j = 0; j < dof; ++j) g += coef[j] * reach[j];
-    return g * 1.001f + kGrowthPad;
-  };
+  const std::size_t width = ctx.motion_width[i];
+  const float* coef = ctx.motion_t[i].data();
+  float* grow = ctx.item_growth.data();
+  for (std::size_t k = 0; k < width; k += kBatchWidth) {
+    FB g = FB::Zero();
+    for (std::size_t j = 0; j < L.dof; ++j) {
+      g = g + FB::Load(coef + j * width + k) * FB::Broadcast(reach[j]);
+    }
+    (g * FB::Broadcast(1.001f) + FB::Broadcast(kGrowthPad)).Store(grow + k);
+  }
   float* sphere_radius = out.sphere_radius[i].data();
   float* group_radius = out.group_radius[i].data();
   for (std::size_t g = 0; g < L.num_groups; ++g) {
-    const float grow = growth(L.group_motion + g * dof);
-    group_radius[g] = L.group_radius[g] + grow;
+    group_radius[g] = L.group_radius[g] + grow[g];
     for (uint32_t k = L.group_begin[g]; k < L.group_begin[g + 1]; ++k) {
-      sphere_radius[k] = L.sphere_radius[k] + grow;
+      sphere_radius[k] = L.sphere_radius[k] + grow[g];
     }
   }
-  float* pad = out.pair_pad[i].data();
-  for (std::size_t p = 0; p < L.num_self_pairs; ++p) pad[p] = growth(L.pair_motion + p * dof);
+  std::copy(grow + L.num_groups, grow + L.num_groups + L.num_self_pairs, out.pair_pad[i].data());
 }
 
 // Early-terminating validation of t_max timesteps by certified windows:

@@ -43,6 +43,21 @@ MvContext::MvContext(const Team& team) {
       g.group_radius.emplace_back(m.num_groups());
       g.pair_pad.emplace_back(m.layout().num_self_pairs);
     }
+    const RobotLayout& L = m.layout();
+    const std::size_t items = L.num_groups + L.num_self_pairs;
+    const std::size_t width = (items + kBatchWidth - 1) / kBatchWidth * kBatchWidth;
+    std::vector<float> t(L.dof * width, 0.0f);
+    for (std::size_t j = 0; j < L.dof; ++j) {
+      for (std::size_t g = 0; g < L.num_groups; ++g) {
+        t[j * width + g] = L.group_motion[g * L.dof + j];
+      }
+      for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
+        t[j * width + L.num_groups + p] = L.pair_motion[p * L.dof + j];
+      }
+    }
+    motion_t.push_back(std::move(t));
+    motion_width.push_back(width);
+    item_growth.resize(std::max(item_growth.size(), width));
     window_reach.emplace_back(m.dof());
     world_group_ready.emplace_back(m.num_groups(), 0);
   }
