@@ -370,6 +370,13 @@ absl::Status RobotModel::CheckConfiguration(absl::Span<const float> q) const {
     return absl::InvalidArgumentError(
         absl::StrCat(desc_.name, ": configuration has ", q.size(), " values, expected ", dof()));
   }
+  // The common case first, without a branch per joint (planners check both
+  // ends of every motion); the loop below names what is wrong.
+  bool inside = true;
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    inside &= std::isfinite(q[j]) & (q[j] >= desc_.lower[j]) & (q[j] <= desc_.upper[j]);
+  }
+  if (inside) return absl::OkStatus();
   for (std::size_t j = 0; j < q.size(); ++j) {
     const std::string& joint = desc_.joint_names[j];
     if (!std::isfinite(q[j])) {
