@@ -125,10 +125,12 @@ HWY_INLINE uint64_t NotApartBits(uint32_t begin, uint32_t end, const ApartFn& ap
 }
 
 // The sphere pairs a group pair's test visits: all of them (AllSpherePairs:
-// robot pairs, padded checks) or those of a self pair that can touch
-// somewhere within the joint bounds (ListedSpherePairs:
-// RobotLayout::pair_rows, robots/internal/self_pair_spheres.h). Row r is
-// a sphere of the first group; Cols(r), bit k, sphere k of the second.
+// robot pairs, padded checks with a pad beyond the padded lists'
+// clearance) or those of a self pair that can touch, or come within the
+// clearance of touching, somewhere within the joint bounds
+// (ListedSpherePairs: RobotLayout::pair_rows or padded_pair_rows,
+// robots/internal/self_pair_spheres.h). Row r is a sphere of the first
+// group; Cols(r), bit k, sphere k of the second.
 struct AllSpherePairs {
   uint32_t a0, na;
   HWY_INLINE uint32_t NumRows() const { return na; }
