@@ -331,11 +331,11 @@ bool RaiseReachFromPath(const MvContext& ctx, std::size_t i, const BatchTimestep
 }
 
 // Sets robot i's grown layout and pair pads of `level` for windows whose
-// timesteps are at most reach[j] apart in joint j.
-// Each group's growth and each pair's pad is sum_j coef[j] reach[j], in
-// joint order, times 1.001, plus kGrowthPad: computed a batch of items at a
-// time over the transposed coefficients (MvContext::motion_t), with the
-// scalar sum's operations in its order (no FMA), so the same bits.
+// timesteps are at most reach[j] apart in joint j. Each group's growth and
+// each pair's pad is sum_j coef[j] reach[j] in joint order, times 1.001,
+// plus kGrowthPad: a batch of items at a time over the transposed
+// coefficients (MvContext::motion_t), the scalar sum's operations in its
+// order (no FMA), so the bits of a loop item by item.
 void Grow(MvContext& ctx, MvContext::WindowLevel level, std::size_t i, const float* reach) {
   MvContext::WindowGrowth& out = ctx.growth[level];
   const RobotLayout& L = *ctx.robots[i].layout;

@@ -41,9 +41,10 @@ std::vector<std::size_t> PairJoints(const RobotModel& m, std::size_t p) {
 }
 
 // Clears keep[p][i * nb + k] for the sphere pairs of the self pairs
-// `pairs`, all moved by the same joints, that are more than `clearance`
-// apart throughout the joint bounds (see the header for the argument). The pairs share their
-// boxes: each box costs one FK, whatever the number of pairs.
+// `pairs`, all moved by the same joints, that stay more than `clearance`
+// apart throughout the joint bounds (see the header for the argument). The
+// pairs share their boxes: each box costs one FK, whatever the number of
+// pairs.
 void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
                const std::vector<std::size_t>& pairs, double clearance,
                std::vector<std::vector<char>>* keep) {
@@ -111,7 +112,7 @@ void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
                          static_cast<double>(L.sphere_radius[it.i]) -
                          static_cast<double>(L.sphere_radius[it.k]) - clearance;
       if (gap <= kSelfPairNear) {
-        close[t] = 1;  // kept (it may touch nearby)
+        close[t] = 1;  // kept (it may come within the clearance nearby)
       } else if (gap - slack[it.pair] <= kSelfPairMargin) {
         still.push_back(t);  // not proved apart in the whole box yet
       }
