@@ -339,8 +339,9 @@ bool RaiseReachFromPath(const MvContext& ctx, std::size_t i, const BatchTimestep
 void Grow(MvContext& ctx, MvContext::WindowLevel level, std::size_t i, const float* reach) {
   MvContext::WindowGrowth& out = ctx.growth[level];
   const RobotLayout& L = *ctx.robots[i].layout;
-  const std::size_t width = ctx.motion_width[i];
-  const float* coef = ctx.motion_t[i].data();
+  const std::vector<float>& motion_t = ctx.motion_t[i];
+  const std::size_t width = motion_t.size() / L.dof;
+  const float* coef = motion_t.data();
   float* grow = ctx.item_growth.data();
   for (std::size_t k = 0; k < width; k += kBatchWidth) {
     FB g = FB::Zero();

@@ -56,7 +56,6 @@ MvContext::MvContext(const Team& team) {
       }
     }
     motion_t.push_back(std::move(t));
-    motion_width.push_back(width);
     item_growth.resize(std::max(item_growth.size(), width));
     window_reach.emplace_back(m.dof());
     world_group_ready.emplace_back(m.num_groups(), 0);

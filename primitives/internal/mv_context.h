@@ -69,10 +69,10 @@ struct MvContext {
   WindowGrowth growth[2];
   // Per robot, the growth coefficients of its groups and then its self
   // pairs (RobotLayout::group_motion, pair_motion), transposed for Grow:
-  // joint j's are motion_t[i][j * motion_width[i] + item], the items padded
-  // to whole batches with zeros; and Grow's output, per item.
+  // joint j's are motion_t[i][j * width + item], the items padded to whole
+  // batches with zeros (width = motion_t[i].size() / dof); and Grow's
+  // output, per item.
   std::vector<std::vector<float>> motion_t;
-  std::vector<std::size_t> motion_width;
   std::vector<float> item_growth;
   // The relations a call checks, in the order it checks them: {i, i} is
   // robot i against the environment and itself, {i, j} (i < j) a robot
