@@ -340,12 +340,18 @@ std::vector<LinkPose> RobotModel::LinkPoses(absl::Span<const float> q) const {
     return {body};
   }
   std::vector<LinkPose> X_BL(desc_.links.size());
-  for (std::size_t i = 1; i < desc_.links.size(); ++i) {
+  LinkPosesFrom(q, 1, &X_BL);
+  return X_BL;
+}
+
+void RobotModel::LinkPosesFrom(absl::Span<const float> q, std::size_t first,
+                               std::vector<LinkPose>* X_BL) const {
+  std::vector<LinkPose>& X = *X_BL;
+  for (std::size_t i = std::max<std::size_t>(first, 1); i < desc_.links.size(); ++i) {
     const LinkInfo& l = desc_.links[i];
     const double v = l.dof >= 0 ? q[l.dof] * l.multiplier + l.offset : l.fixed_value;
-    X_BL[i] = X_BL[l.parent] * l.X_PJ * JointMotion(l, v);
+    X[i] = X[l.parent] * l.X_PJ * JointMotion(l, v);
   }
-  return X_BL;
 }
 
 absl::StatusOr<std::vector<LinkPose>> RobotModel::LinkPosesChecked(

@@ -227,6 +227,12 @@ class RobotModel {
   // valid configuration (unchecked; see LinkPosesChecked). Point robots
   // have one link, the body, at the sphere centre.
   std::vector<LinkPose> LinkPoses(absl::Span<const float> q) const;
+  // An arm's link poses for q from link `first` on, the links before it
+  // kept from *X_BL (poses for the same values of their joints): the same
+  // bits as LinkPoses(q), for a caller that changes only the joints of
+  // links `first` and after (robots/internal/self_pair_spheres.cc).
+  void LinkPosesFrom(absl::Span<const float> q, std::size_t first,
+                     std::vector<LinkPose>* X_BL) const;
   absl::StatusOr<std::vector<LinkPose>> LinkPosesChecked(absl::Span<const float> q) const;
   // The pose of one link, by name (checked).
   absl::StatusOr<LinkPose> LinkPoseChecked(absl::Span<const float> q,

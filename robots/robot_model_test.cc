@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -105,6 +106,43 @@ TEST(RobotModelTest, CopiesKeepTheirOwnLayout) {
   EXPECT_EQ(b.layout().num_self_pairs, a.layout().num_self_pairs);
   EXPECT_EQ(b.layout().chain, a.layout().chain);  // the FK program is shared, immutable
   EXPECT_EQ(b.layout().sphere_radius[0], a.layout().sphere_radius[0]);
+}
+
+// LinkPosesFrom(q, first) with the poses of another configuration that
+// differs only in joints of links `first` and after gives LinkPoses(q), bit
+// for bit, for every first link of a joint on every test arm.
+TEST(RobotModelTest, LinkPosesFromRecomputesTheLinksFromFirstOn) {
+  std::mt19937 rng(9);
+  for (const RobotModel& m : test_models::Arms()) {
+    SCOPED_TRACE(m.name());
+    const RobotDescription& d = m.description();
+    std::vector<std::size_t> first_link(m.dof(), d.links.size());  // per joint
+    for (std::size_t i = 0; i < d.links.size(); ++i) {
+      if (d.links[i].dof >= 0) first_link[d.links[i].dof] = std::min(first_link[d.links[i].dof], i);
+    }
+    auto draw = [&](std::size_t j) {
+      return std::uniform_real_distribution<float>(d.lower[j], d.upper[j])(rng);
+    };
+    for (std::size_t first = 1; first < d.links.size(); ++first) {
+      // (A mimic joint's link follows a joint that moves an earlier link.)
+      const int dof = d.links[first].dof;
+      if (dof < 0 || first_link[dof] != first) continue;
+      std::vector<float> q(m.dof());
+      for (std::size_t j = 0; j < m.dof(); ++j) q[j] = draw(j);
+      std::vector<LinkPose> X = m.LinkPoses(q);
+      int changed = 0;
+      for (std::size_t j = 0; j < m.dof(); ++j) {
+        if (first_link[j] >= first) q[j] = draw(j), ++changed;
+      }
+      ASSERT_GT(changed, 0);
+      m.LinkPosesFrom(q, first, &X);
+      const std::vector<LinkPose> want = m.LinkPoses(q);
+      for (std::size_t i = 0; i < want.size(); ++i) {
+        ASSERT_EQ(std::memcmp(&X[i], &want[i], sizeof(LinkPose)), 0)
+            << "link " << d.links[i].name << " after LinkPosesFrom from " << d.links[first].name;
+      }
+    }
+  }
 }
 
 // RobotModel::reach holds every sphere of the float FK (what the kernels

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <utility>
@@ -15,11 +16,22 @@ namespace vamrmp {
 namespace robots_internal {
 namespace {
 
-// A box of a joint set and the sphere pairs (indices into the set's items)
-// not yet proved apart in it.
+// A sphere pair (an index into the set's items) not yet proved apart in a
+// box, and the clearances (bits: indices into those proved for) it is
+// still open for there.
+using OpenPair = std::pair<uint32_t, uint32_t>;
+
+// Drops the pairs open for no clearance any more.
+void DropSettled(std::vector<OpenPair>* open) {
+  open->erase(
+      std::remove_if(open->begin(), open->end(), [](const OpenPair& o) { return o.second == 0; }),
+      open->end());
+}
+
+// A box of a joint set and its open sphere pairs.
 struct Box {
   std::array<double, kMaxSelfPairJoints> lo{}, hi{};
-  std::vector<uint32_t> open;
+  std::vector<OpenPair> open;
 };
 
 // A sphere pair of a self pair: spheres i and k, and the self pair's
@@ -40,50 +52,86 @@ std::vector<std::size_t> PairJoints(const RobotModel& m, std::size_t p) {
   return joints;
 }
 
-// Clears keep[p][i * nb + k] for the sphere pairs of the self pairs
-// `pairs`, all moved by the same joints, that stay more than `clearance`
-// apart throughout the joint bounds (see the header for the argument). The
-// pairs share their boxes: each box costs one FK, whatever the number of
-// pairs.
+// For each clearance c = clearances[n], clears keep[n][p][i * nb + k] for
+// the sphere pairs of the self pairs `pairs`, all moved by the same joints,
+// that stay more than c apart throughout the joint bounds (see the header
+// for the argument). The pairs and the clearances share their boxes: each
+// box costs one FK, whatever the number of pairs and clearances. Each
+// clearance's proof visits the boxes it would visit alone and has its own
+// budget, so its answer is the one of proving it alone.
 void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
-               const std::vector<std::size_t>& pairs, double clearance,
-               std::vector<std::vector<char>>* keep) {
+               const std::vector<std::size_t>& pairs, const std::vector<double>& clearances,
+               std::vector<std::vector<std::vector<char>>>* keep) {
   const RobotDescription& d = m.description();
   const RobotLayout& L = m.layout();
   const std::size_t dof = d.dof();
+  const std::size_t num_clearances = clearances.size();
   std::vector<Item> items;
+  std::vector<char> used(d.spheres.size(), 0);
   for (uint32_t n = 0; n < pairs.size(); ++n) {
     const std::size_t p = pairs[n];
     const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
     for (uint32_t i = L.group_begin[a]; i < L.group_begin[a + 1]; ++i) {
-      for (uint32_t k = L.group_begin[b]; k < L.group_begin[b + 1]; ++k) items.push_back({i, k, n});
+      for (uint32_t k = L.group_begin[b]; k < L.group_begin[b + 1]; ++k) {
+        items.push_back({i, k, n});
+        used[i] = used[k] = 1;
+      }
     }
   }
-  std::vector<char> close(items.size(), 0);  // within kSelfPairNear somewhere
+  // Only the spheres of these pairs are placed at a box's centre.
+  std::vector<uint32_t> spheres;
+  for (uint32_t s = 0; s < used.size(); ++s) {
+    if (used[s] != 0) spheres.push_back(s);
+  }
+  // close[n][t]: item t within kSelfPairNear of clearance n somewhere.
+  std::vector<std::vector<char>> close(num_clearances, std::vector<char>(items.size(), 0));
   Box root;
   for (std::size_t k = 0; k < joints.size(); ++k) {
     root.lo[k] = d.lower[joints[k]];
     root.hi[k] = d.upper[joints[k]];
   }
+  const uint32_t all_clearances = (uint32_t{1} << num_clearances) - 1;
   root.open.resize(items.size());
-  for (uint32_t t = 0; t < root.open.size(); ++t) root.open[t] = t;
+  for (uint32_t t = 0; t < root.open.size(); ++t) root.open[t] = {t, all_clearances};
   // Breadth first, so that a budget run out leaves the sphere pairs open in
   // boxes of one size everywhere, not all those beside one deep corner.
   std::deque<Box> queue;
   queue.push_back(std::move(root));
   std::vector<float> q(d.lower.begin(), d.lower.end());  // the other joints do not matter
+  // The links before the first one these joints move keep their poses.
+  std::size_t first_moved = d.links.size();
+  for (std::size_t i = 0; i < d.links.size(); ++i) {
+    const int dof_i = d.links[i].dof;
+    if (dof_i >= 0 &&
+        std::find(joints.begin(), joints.end(), static_cast<std::size_t>(dof_i)) != joints.end()) {
+      first_moved = i;
+      break;
+    }
+  }
+  std::vector<LinkPose> X_BL = m.LinkPoses(q);
   std::vector<std::array<double, 3>> c(d.spheres.size());
-  std::vector<double> slack(pairs.size());
-  int boxes = 0;
+  // motion[n][k]: pair n's motion bound per unit of joint k; fastest[k],
+  // the largest over the pairs.
+  std::vector<std::array<double, kMaxSelfPairJoints>> motion(pairs.size());
+  std::array<double, kMaxSelfPairJoints> fastest{};
+  for (std::size_t n = 0; n < pairs.size(); ++n) {
+    for (std::size_t k = 0; k < joints.size(); ++k) {
+      motion[n][k] = L.pair_motion[pairs[n] * dof + joints[k]];
+      fastest[k] = std::max(fastest[k], motion[n][k]);
+    }
+  }
+  std::vector<int> boxes(num_clearances, 0);
   while (!queue.empty()) {
     Box box = std::move(queue.front());
     queue.pop_front();
-    box.open.erase(std::remove_if(box.open.begin(), box.open.end(),
-                                  [&](uint32_t t) { return close[t] != 0; }),
-                   box.open.end());
+    for (auto& [t, bits] : box.open) {
+      for (std::size_t n = 0; n < num_clearances; ++n) {
+        if (close[n][t] != 0) bits &= ~(uint32_t{1} << n);
+      }
+    }
+    DropSettled(&box.open);
     if (box.open.empty()) continue;
-    // The gaps at the box's centre, and how much each pair's can shrink
-    // inside it.
+    // The box's centre, and how far the joints reach from it.
     std::array<double, kMaxSelfPairJoints> half{};
     for (std::size_t k = 0; k < joints.size(); ++k) {
       const std::size_t j = joints[k];
@@ -91,44 +139,53 @@ void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
                         d.upper[j]);
       half[k] = std::max(box.hi[k] - q[j], q[j] - box.lo[k]);
     }
-    for (std::size_t n = 0; n < pairs.size(); ++n) {
-      slack[n] = 0;
-      for (std::size_t k = 0; k < joints.size(); ++k) {
-        slack[n] += static_cast<double>(L.pair_motion[pairs[n] * dof + joints[k]]) * half[k];
-      }
-    }
-    const std::vector<LinkPose> X_BL = m.LinkPoses(q);
-    for (std::size_t s = 0; s < d.spheres.size(); ++s) {
+    m.LinkPosesFrom(q, first_moved, &X_BL);
+    for (uint32_t s : spheres) {
       const Vector3& p = d.spheres[s].p_F;
       c[s] = X_BL[d.spheres[s].frame] * std::array<double, 3>{p.x, p.y, p.z};
     }
-    std::vector<uint32_t> still;
-    for (uint32_t t : box.open) {
+    std::vector<OpenPair> still;
+    uint32_t still_bits = 0;  // the clearances some pair is still open for
+    for (const auto& [t, bits] : box.open) {
       const Item& it = items[t];
       const double dx = c[it.i][0] - c[it.k][0], dy = c[it.i][1] - c[it.k][1];
       const double dz = c[it.i][2] - c[it.k][2];
-      // Less the clearance: a pair within it counts as touching.
       const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) -
                          static_cast<double>(L.sphere_radius[it.i]) -
-                         static_cast<double>(L.sphere_radius[it.k]) - clearance;
-      if (gap <= kSelfPairNear) {
-        close[t] = 1;  // kept (it may come within the clearance nearby)
-      } else if (gap - slack[it.pair] <= kSelfPairMargin) {
-        still.push_back(t);  // not proved apart in the whole box yet
+                         static_cast<double>(L.sphere_radius[it.k]);
+      // How much the pair's gap can shrink inside the box.
+      double slack = 0;
+      for (std::size_t k = 0; k < joints.size(); ++k) slack += motion[it.pair][k] * half[k];
+      uint32_t open = 0;
+      for (std::size_t n = 0; n < num_clearances; ++n) {
+        if ((bits >> n & 1) == 0) continue;
+        // Less the clearance: a pair within it counts as touching.
+        const double gap_n = gap - clearances[n];
+        if (gap_n <= kSelfPairNear) {
+          close[n][t] = 1;  // kept (it may come within the clearance nearby)
+        } else if (gap_n - slack <= kSelfPairMargin) {
+          open |= uint32_t{1} << n;  // not proved apart in the whole box yet
+        }
+      }
+      if (open != 0) still.emplace_back(t, open);
+      still_bits |= open;
+    }
+    for (std::size_t n = 0; n < num_clearances; ++n) {
+      if ((still_bits >> n & 1) == 0 || ++boxes[n] <= kMaxSelfPairBoxes) continue;
+      // Clearance n's budget is spent: its open pairs are kept.
+      for (auto& [t, open] : still) {
+        if ((open >> n & 1) == 0) continue;
+        close[n][t] = 1;
+        open &= ~(uint32_t{1} << n);
       }
     }
+    DropSettled(&still);
     if (still.empty()) continue;
-    if (++boxes > kMaxSelfPairBoxes) {
-      for (uint32_t t : still) close[t] = 1;
-      continue;
-    }
     // Split the joint whose half-width shrinks the gaps most.
     std::size_t split = 0;
     double widest = -1;
     for (std::size_t k = 0; k < joints.size(); ++k) {
-      double coef = 0;
-      for (std::size_t p : pairs) coef = std::max<double>(coef, L.pair_motion[p * dof + joints[k]]);
-      const double w = coef * (box.hi[k] - box.lo[k]);
+      const double w = fastest[k] * (box.hi[k] - box.lo[k]);
       if (w > widest) widest = w, split = k;
     }
     Box upper = box;
@@ -140,40 +197,28 @@ void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
     queue.push_back(std::move(box));
     queue.push_back(std::move(upper));
   }
-  for (std::size_t t = 0; t < items.size(); ++t) {
-    if (close[t] != 0) continue;
-    const Item& it = items[t];
-    const std::size_t p = pairs[it.pair];
-    const uint32_t a0 = L.group_begin[L.self_pairs[2 * p]];
-    const uint32_t b0 = L.group_begin[L.self_pairs[2 * p + 1]];
-    const uint32_t nb = L.group_begin[L.self_pairs[2 * p + 1] + 1] - b0;
-    (*keep)[p][std::size_t{it.i - a0} * nb + (it.k - b0)] = 0;
+  for (std::size_t n = 0; n < num_clearances; ++n) {
+    for (std::size_t t = 0; t < items.size(); ++t) {
+      if (close[n][t] != 0) continue;
+      const Item& it = items[t];
+      const std::size_t p = pairs[it.pair];
+      const uint32_t a0 = L.group_begin[L.self_pairs[2 * p]];
+      const uint32_t b0 = L.group_begin[L.self_pairs[2 * p + 1]];
+      const uint32_t nb = L.group_begin[L.self_pairs[2 * p + 1] + 1] - b0;
+      (*keep)[n][p][std::size_t{it.i - a0} * nb + (it.k - b0)] = 0;
+    }
   }
 }
 
-}  // namespace
-
-SelfPairSpheres FindSelfPairSpheres(const RobotModel& m, double clearance) {
-  const RobotLayout& L = m.layout();
-  auto size = [&](uint32_t g) { return L.group_begin[g + 1] - L.group_begin[g]; };
-  std::vector<std::vector<char>> keep(L.num_self_pairs);
-  std::map<std::vector<std::size_t>, std::vector<std::size_t>> by_joints;
-  for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
-    const uint32_t nb = size(L.self_pairs[2 * p + 1]);
-    keep[p].assign(std::size_t{size(L.self_pairs[2 * p])} * nb, 1);
-    if (m.kind() != RobotKind::kArm || nb > 64) continue;
-    std::vector<std::size_t> joints = PairJoints(m, p);
-    if (joints.size() <= static_cast<std::size_t>(kMaxSelfPairJoints)) {
-      by_joints[std::move(joints)].push_back(p);
-    }
-  }
-  for (const auto& [joints, pairs] : by_joints) DropApart(m, joints, pairs, clearance, &keep);
-
+// The sphere pairs kept (keep[p][i * nb + k], as DropApart clears them)
+// as rows and column bits.
+SelfPairSpheres ListKept(const RobotLayout& L, const std::vector<std::vector<char>>& keep) {
   SelfPairSpheres out;
   out.row_begin.push_back(0);
   for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
-    const uint32_t a0 = L.group_begin[L.self_pairs[2 * p]], na = size(L.self_pairs[2 * p]);
-    const uint32_t nb = size(L.self_pairs[2 * p + 1]);
+    const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
+    const uint32_t a0 = L.group_begin[a], na = L.group_begin[a + 1] - a0;
+    const uint32_t nb = L.group_begin[b + 1] - L.group_begin[b];
     for (uint32_t i = 0; i < na; ++i) {
       uint64_t bits = 0;
       for (uint32_t k = 0; k < nb && k < 64; ++k) {
@@ -189,8 +234,27 @@ SelfPairSpheres FindSelfPairSpheres(const RobotModel& m, double clearance) {
   return out;
 }
 
+}  // namespace
+
 SelfPairLists FindSelfPairLists(const RobotModel& m) {
-  return {FindSelfPairSpheres(m), FindSelfPairSpheres(m, kPaddedPairClearance)};
+  const RobotLayout& L = m.layout();
+  auto size = [&](uint32_t g) { return L.group_begin[g + 1] - L.group_begin[g]; };
+  const std::vector<double> clearances = {0.0, kPaddedPairClearance};
+  // keep[n][p]: clearance n's, self pair p's.
+  std::vector<std::vector<std::vector<char>>> keep(
+      clearances.size(), std::vector<std::vector<char>>(L.num_self_pairs));
+  std::map<std::vector<std::size_t>, std::vector<std::size_t>> by_joints;
+  for (std::size_t p = 0; p < L.num_self_pairs; ++p) {
+    const uint32_t nb = size(L.self_pairs[2 * p + 1]);
+    for (auto& k : keep) k[p].assign(std::size_t{size(L.self_pairs[2 * p])} * nb, 1);
+    if (m.kind() != RobotKind::kArm || nb > 64) continue;
+    std::vector<std::size_t> joints = PairJoints(m, p);
+    if (joints.size() <= static_cast<std::size_t>(kMaxSelfPairJoints)) {
+      by_joints[std::move(joints)].push_back(p);
+    }
+  }
+  for (const auto& [joints, pairs] : by_joints) DropApart(m, joints, pairs, clearances, &keep);
+  return {ListKept(L, keep[0]), ListKept(L, keep[1])};
 }
 
 }  // namespace robots_internal

@@ -6,7 +6,7 @@
 // sphere pairs with link7 and 45 of its 216 with the hand are kept
 // (self_pair_spheres_test prints them).
 //
-//   SelfPairSpheres s = FindSelfPairSpheres(model);
+//   SelfPairSpheres s = FindSelfPairLists(model).touching;
 //   // self pair p (group a, group b): rows s.rows[s.row_begin[p] ..
 //   // s.row_begin[p + 1]) are the spheres of a that can touch some sphere
 //   // of b, and s.cols[r] has bit k set iff row r can touch sphere
@@ -26,7 +26,9 @@
 // many small groups load about as fast. With a clearance c, each gap is
 // taken less c: a dropped pair's gap exceeds c + kSelfPairMargin
 // everywhere, so a padded check with pad <= c calls it apart too (the
-// certified windows' check, robots/collision-inl.h). Pairs that depend on
+// certified windows' check, robots/collision-inl.h). Both lists are proved
+// in one pass over the boxes, each with its own budget, so each is the
+// list its proof alone would give. Pairs that depend on
 // more than kMaxSelfPairJoints joints, or whose second group has more than
 // 64 spheres, keep every sphere pair.
 #ifndef VAMRMP_ROBOTS_INTERNAL_SELF_PAIR_SPHERES_H_
@@ -86,8 +88,6 @@ struct SelfPairLists {
 
 // For an arm; point robots (one sphere, no self pairs) get empty lists.
 // model's layout must be built (its pair_motion is the bound used).
-// clearance >= 0 (metres): the pairs that can come within it of touching.
-SelfPairSpheres FindSelfPairSpheres(const RobotModel& model, double clearance = 0.0);
 SelfPairLists FindSelfPairLists(const RobotModel& model);
 
 }  // namespace robots_internal
