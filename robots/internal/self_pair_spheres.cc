@@ -120,6 +120,7 @@ void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
       fastest[k] = std::max(fastest[k], motion[n][k]);
     }
   }
+  std::vector<double> slack(pairs.size());
   std::vector<int> boxes(num_clearances, 0);
   while (!queue.empty()) {
     Box box = std::move(queue.front());
@@ -139,6 +140,11 @@ void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
                         d.upper[j]);
       half[k] = std::max(box.hi[k] - q[j], q[j] - box.lo[k]);
     }
+    // How much each pair's gap can shrink inside the box.
+    for (std::size_t n = 0; n < pairs.size(); ++n) {
+      slack[n] = 0;
+      for (std::size_t k = 0; k < joints.size(); ++k) slack[n] += motion[n][k] * half[k];
+    }
     m.LinkPosesFrom(q, first_moved, &X_BL);
     for (uint32_t s : spheres) {
       const Vector3& p = d.spheres[s].p_F;
@@ -153,9 +159,6 @@ void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
       const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) -
                          static_cast<double>(L.sphere_radius[it.i]) -
                          static_cast<double>(L.sphere_radius[it.k]);
-      // How much the pair's gap can shrink inside the box.
-      double slack = 0;
-      for (std::size_t k = 0; k < joints.size(); ++k) slack += motion[it.pair][k] * half[k];
       uint32_t open = 0;
       for (std::size_t n = 0; n < num_clearances; ++n) {
         if ((bits >> n & 1) == 0) continue;
@@ -163,7 +166,7 @@ void DropApart(const RobotModel& m, const std::vector<std::size_t>& joints,
         const double gap_n = gap - clearances[n];
         if (gap_n <= kSelfPairNear) {
           close[n][t] = 1;  // kept (it may come within the clearance nearby)
-        } else if (gap_n - slack <= kSelfPairMargin) {
+        } else if (gap_n - slack[it.pair] <= kSelfPairMargin) {
           open |= uint32_t{1} << n;  // not proved apart in the whole box yet
         }
       }
