@@ -54,15 +54,15 @@ void StraightMotionBatch(const BatchTimesteps& bt, int dof, const float* a, cons
 
 // One call's view of the robots for the current batch: FK in the base frame
 // and the world-frame spheres are computed at most once per robot and batch.
-// Where the FK of two batches costs less than two (ComputeSpheresPair in one
-// pass: AVX-512 at 8 lanes), a robot's FK also computes the next batch's
-// when the loop names it, and that batch then starts with it.
+// Where the FK of two batches costs less than two (ComputeSpheresPairPays:
+// in one pass, AVX-512 at 8 lanes, on a CPU where that was measured to be
+// faster), a robot's FK also computes the next batch's when the loop names
+// it, and that batch then starts with it.
 class BatchWork {
  public:
   // A call's own number, so a next batch an earlier call computed (and
   // then stopped before) never passes for one of this call's.
-  explicit BatchWork(MvContext& ctx)
-      : ctx_(ctx), pair_fk_(primitives_internal::UsePairedFk()), call_(++ctx.call_serial) {}
+  explicit BatchWork(MvContext& ctx) : ctx_(ctx), call_(++ctx.call_serial) {}
 
   // Starts a batch: robot i takes its states at `t_offset[i] + bt.t[lane]`
   // from `paths[i]` (padded). Nothing is computed until asked for. `next`:
@@ -71,7 +71,7 @@ class BatchWork {
   // windows' exact checks) compute their own.
   void Begin(const BatchTimesteps& bt, const BatchTimesteps* next = nullptr) {
     bt_ = &bt;
-    next_ = pair_fk_ ? next : nullptr;
+    next_ = next;
     for (std::size_t i = 0; i < ctx_.robots.size(); ++i) {
       const bool ready = ctx_.next_call[i] == call_ && SameTimesteps(ctx_.next_timesteps[i], bt);
       if (ready) {
@@ -99,7 +99,7 @@ class BatchWork {
       const RobotRuntime& r = ctx_.robots[i];
       float* q = ctx_.q_soa.data();
       PackStates(i, *bt_, q);
-      if (next_ != nullptr) {
+      if (next_ != nullptr && ComputeSpheresPairPays(*r.layout)) {
         float* q_next = ctx_.q_soa_next.data();
         PackStates(i, *next_, q_next);
         ComputeSpheresPair(*r.layout, q, q_next, r.local, r.next);
@@ -201,7 +201,6 @@ class BatchWork {
   }
 
   MvContext& ctx_;
-  const bool pair_fk_;
   const uint64_t call_;
   const BatchTimesteps* bt_ = nullptr;
   const BatchTimesteps* next_ = nullptr;

@@ -15,8 +15,8 @@
 
 #include "gtest/gtest.h"
 #include "primitives/baselines/sequential_sphere.h"
-#include "primitives/internal/mv_context.h"
 #include "primitives/testing/brute_force.h"
+#include "robots/kinematics.h"
 #include "robots/panda.h"
 #include "robots/point_robots.h"
 
@@ -496,18 +496,18 @@ TEST(MotionValidationTest, MobileTeams) { RunShard({TeamKind::kMobile, {1, 2, 4,
 TEST(MotionValidationTest, FlyingTeams) { RunShard({TeamKind::kFlying, {2, 5, 9, 16}, 2500}, 4); }
 TEST(MotionValidationTest, MixedTeams) { RunShard({TeamKind::kMixed, {3, 6, 12}, 2300}, 5); }
 
-// The backend pairs the FK of consecutive batches where the CPU makes it
-// pay (AVX-512) and not elsewhere: both ways give the brute force's answers
-// on this CPU, whichever it is (paired = two single FKs where the pair
-// cannot run in one pass: the batch bookkeeping is what is tested then).
+// The backend pairs the FK of consecutive batches where that was measured
+// to pay (AVX-512 on some CPUs) and not elsewhere: both ways give the brute
+// force's answers on this CPU, whichever it is (paired = two single FKs
+// where the pair cannot run in one pass: the batch bookkeeping is what is
+// tested then).
 TEST(MotionValidationTest, PairedAndUnpairedFkGiveTheSameAnswers) {
-  for (const primitives_internal::PairedFk mode :
-       {primitives_internal::PairedFk::kAlways, primitives_internal::PairedFk::kNever}) {
-    primitives_internal::SetPairedFkForTest(mode);
+  for (const PairedFk mode : {PairedFk::kAlways, PairedFk::kNever}) {
+    SetPairedFkForTest(mode);
     RunShard({TeamKind::kPandas, {1, 2, 4}, 600}, 6);
     RunShard({TeamKind::kMixed, {3, 6}, 400}, 7);
   }
-  primitives_internal::SetPairedFkForTest(primitives_internal::PairedFk::kAsCpu);
+  SetPairedFkForTest(PairedFk::kAsMeasured);
 }
 
 TEST(MotionValidationTest, RejectsMalformedInput) {

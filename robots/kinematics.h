@@ -29,14 +29,33 @@ void ComputeSpheres(const RobotLayout& layout, const float* q_soa, SphereBatch* 
 
 // ComputeSpheres of two batches at once, with the same bits. Where one SIMD
 // register holds 2 x kBatchWidth lanes (AVX-512 at 8 configurations per
-// batch) the FK runs once for both, at about 0.7x the time of two calls
-// (robots_benchmark BM_FkPair); elsewhere it is two calls.
-// ComputeSpheresPairInOnePass() says which, so a caller that may not need
-// the second batch (an early-terminating check) pairs only when it pays.
+// batch) the FK can run once for both. Whether that beats two calls depends
+// on the CPU's 512-bit units: 0.65-0.77x the time of two calls on a Zen 5
+// EPYC (robots_benchmark BM_FkPair), about 1.2x on the AVX-512 machine of
+// one CI run (its perf guard). So it is measured, once per process and FK
+// kernel (the generated kernel of a known robot, or the walk:
+// robots/internal/chain_program.h), at the first call that asks; that
+// takes about 30 us. Where the one pass does not pay, the pair is two
+// ComputeSpheres calls.
 // Takes the model's layout (RobotModel::layout()), so kernels can call it.
 void ComputeSpheresPair(const RobotLayout& layout, const float* q0_soa, const float* q1_soa,
                         SphereBatch* out0, SphereBatch* out1) noexcept;
+// Whether ComputeSpheresPair on this layout costs less than two calls (the
+// one pass pays), so a caller that may not need the second batch (an
+// early-terminating check) pairs only then.
+bool ComputeSpheresPairPays(const RobotLayout& layout) noexcept;
+// Whether the target this CPU dispatches to can run the pair in one pass
+// at all (AVX-512 with 8 configurations per batch), whether or not it pays.
 bool ComputeSpheresPairInOnePass() noexcept;
+
+// The choice ComputeSpheresPair and ComputeSpheresPairPays make: as
+// measured (the default), or always / never in one pass, so tests cover
+// both ways on any CPU (the answers are the same bits either way). kAlways
+// also makes ComputeSpheresPairPays true where the target cannot run the
+// pair in one pass, so callers' pairing is covered there too.
+// Process-wide; set it before the calls it governs.
+enum class PairedFk { kAsMeasured, kAlways, kNever };
+void SetPairedFkForTest(PairedFk mode) noexcept;
 
 // Sphere and group centres mapped by the mount into the world frame, and the
 // whole-robot bounding sphere of every lane (SphereBatch::bx() ... br()).

@@ -5,8 +5,10 @@
 // fills one AVX2 register and gains nothing from AVX-512 (tools/vamrmp.bzl),
 // but two batches fill one 16-lane register, and the FK's per-batch work
 // (the frames, the sines and cosines, the walk over the program) is then
-// done once for 16 configurations. On every other target, and with 16
-// configurations per batch, the pair is two ComputeSpheres calls.
+// done once for 16 configurations. Whether that is faster than two calls
+// depends on the CPU's 512-bit units, so ComputeSpheresPairPays measures it
+// (once per FK kernel). Where it does not pay, on every other target, and
+// with 16 configurations per batch, the pair is two ComputeSpheres calls.
 //
 // The same float operations per lane as ComputeSpheres (chain_fk.inc, no
 // fused multiply-adds, SinCos), so the same bits on every target.
@@ -25,10 +27,16 @@
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 // clang-format on
 
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "hwy/highway.h"
+#include "robots/internal/chain_program.h"
 #include "robots/kinematics-inl.h"
 #include "robots/kinematics.h"
 
@@ -127,12 +135,87 @@ namespace vamrmp {
 HWY_EXPORT(RobotSpheresPairImpl);
 HWY_EXPORT(PairInOnePassImpl);
 
-void ComputeSpheresPair(const RobotLayout& layout, const float* q0_soa, const float* q1_soa,
-                        SphereBatch* out0, SphereBatch* out1) noexcept {
-  HWY_DYNAMIC_DISPATCH(RobotSpheresPairImpl)(layout, q0_soa, q1_soa, out0->view(), out1->view());
+namespace {
+
+std::atomic<PairedFk> paired_fk{PairedFk::kAsMeasured};
+
+// Per FK kernel (ChainKernel): 0 not measured yet, 1 the one pass pays, 2 not.
+constexpr uint8_t kUnmeasured = 0, kPays = 1, kDoesNotPay = 2;
+std::array<std::atomic<uint8_t>, 256> one_pass_pays{};
+
+// The best of a few short rounds of each, interleaved so that a change of
+// load hits both: the one pass must take under 0.9x the time of two calls.
+// (0.65-0.77x on a Zen 5 EPYC, about 1.2x on the AVX-512 CPU where it
+// does not pay: far from the bar either way, so a loaded machine's noise
+// does not decide.)
+bool MeasureOnePassPays(const RobotLayout& layout) {
+  SphereBatch a(layout.num_spheres, layout.num_groups), b(layout.num_spheres, layout.num_groups);
+  std::vector<float> q0(layout.dof * kBatchWidth), q1(layout.dof * kBatchWidth);
+  for (std::size_t i = 0; i < q0.size(); ++i) {
+    q0[i] = 0.01f * static_cast<float>(i % 97) - 0.4f;  // radians or metres, any will do
+    q1[i] = 0.3f - 0.01f * static_cast<float>(i % 89);
+  }
+  using Clock = std::chrono::steady_clock;
+  constexpr int kRounds = 7, kCalls = 8;
+  Clock::duration best_pair = Clock::duration::max(), best_two = Clock::duration::max();
+  for (int round = 0; round < kRounds; ++round) {
+    const Clock::time_point t0 = Clock::now();
+    for (int k = 0; k < kCalls; ++k) {
+      HWY_DYNAMIC_DISPATCH(RobotSpheresPairImpl)(layout, q0.data(), q1.data(), a.view(), b.view());
+    }
+    const Clock::time_point t1 = Clock::now();
+    for (int k = 0; k < kCalls; ++k) {
+      ComputeSpheres(layout, q0.data(), &a);
+      ComputeSpheres(layout, q1.data(), &b);
+    }
+    const Clock::time_point t2 = Clock::now();
+    if (round == 0) continue;  // warm-up: caches, and the first dispatch
+    best_pair = std::min(best_pair, t1 - t0);
+    best_two = std::min(best_two, t2 - t1);
+  }
+  return best_pair.count() < 0.9 * static_cast<double>(best_two.count());
+}
+
+}  // namespace
+
+void SetPairedFkForTest(PairedFk mode) noexcept {
+  paired_fk.store(mode, std::memory_order_relaxed);
 }
 
 bool ComputeSpheresPairInOnePass() noexcept { return HWY_DYNAMIC_DISPATCH(PairInOnePassImpl)(); }
+
+bool ComputeSpheresPairPays(const RobotLayout& layout) noexcept {
+  switch (paired_fk.load(std::memory_order_relaxed)) {
+    case PairedFk::kAlways:
+      return true;
+    case PairedFk::kNever:
+      return false;
+    case PairedFk::kAsMeasured:
+      break;
+  }
+  if (layout.kind != RobotKind::kArm || layout.chain == nullptr || !ComputeSpheresPairInOnePass()) {
+    return false;
+  }
+  std::atomic<uint8_t>& known = one_pass_pays[static_cast<uint8_t>(layout.chain->kernel)];
+  uint8_t pays = known.load(std::memory_order_relaxed);
+  if (pays == kUnmeasured) {
+    // Two threads that both get here measure twice; either answer is right.
+    pays = MeasureOnePassPays(layout) ? kPays : kDoesNotPay;
+    known.store(pays, std::memory_order_relaxed);
+  }
+  return pays == kPays;
+}
+
+void ComputeSpheresPair(const RobotLayout& layout, const float* q0_soa, const float* q1_soa,
+                        SphereBatch* out0, SphereBatch* out1) noexcept {
+  if (ComputeSpheresPairPays(layout)) {
+    // In one pass where the target can (kAlways also lands here elsewhere).
+    HWY_DYNAMIC_DISPATCH(RobotSpheresPairImpl)(layout, q0_soa, q1_soa, out0->view(), out1->view());
+  } else {
+    ComputeSpheres(layout, q0_soa, out0);
+    ComputeSpheres(layout, q1_soa, out1);
+  }
+}
 
 }  // namespace vamrmp
 #endif  // HWY_ONCE

@@ -191,7 +191,9 @@ void BM_FkStoreFloor_Simd(benchmark::State& state, int64_t target) {
 
 // ComputeSpheresPair: two pool batches per call, both checked against the
 // scalar twin first. Registered for AVX3 too, where one register holds
-// both batches (one_pass = 1).
+// both batches, if the one pass was measured to pay on this CPU
+// (ComputeSpheresPairPays; one_pass = 1): else the pair would be two calls
+// there, as on every other target.
 template <int kModel>
 void BM_FkPair_Simd(benchmark::State& state, int64_t target) {
   hwy::SetSupportedTargetsForTest(target);
@@ -217,7 +219,8 @@ void BM_FkPair_Simd(benchmark::State& state, int64_t target) {
     b = (b + 2) % kPoolBatches;
   }
   state.SetItemsProcessed(state.iterations() * 2 * kW);
-  state.counters["one_pass"] = ComputeSpheresPairInOnePass() ? 1 : 0;
+  state.counters["one_pass"] =
+      ComputeSpheresPairInOnePass() && ComputeSpheresPairPays(m.layout()) ? 1 : 0;
   hwy::SetSupportedTargetsForTest(0);
 }
 
@@ -396,10 +399,14 @@ void RegisterPerTarget() {
   RegisterPerSimdTarget("BM_FkMultiplyFloor_Simd", BM_FkMultiplyFloor_Simd);
   RegisterPerSimdTarget("BM_FkStoreFloor_Simd", BM_FkStoreFloor_Simd);
   RegisterPerSimdTarget("BM_PandaFkSelfCage_Simd", BM_PandaFkSelfCage_Simd);
-  // ComputeSpheresPair also dispatches to AVX3 in the default build.
-  RegisterPerSimdTarget("BM_FkPair_Simd<0>", BM_FkPair_Simd<0>, HWY_AVX3);
-  RegisterPerSimdTarget("BM_FkPair_Simd<2>", BM_FkPair_Simd<2>, HWY_AVX3);
-  RegisterPerSimdTarget("BM_PandaFkPairSelfCage_Simd", BM_PandaFkPairSelfCage_Simd, HWY_AVX3);
+  // ComputeSpheresPair also dispatches to AVX3 in the default build, and
+  // runs in one pass there where that pays (measured now, at the first ask).
+  const auto also_avx3 = [](int model) -> int64_t {
+    return ComputeSpheresPairPays(Model(model).layout()) ? HWY_AVX3 : 0;
+  };
+  RegisterPerSimdTarget("BM_FkPair_Simd<0>", BM_FkPair_Simd<0>, also_avx3(0));
+  RegisterPerSimdTarget("BM_FkPair_Simd<2>", BM_FkPair_Simd<2>, also_avx3(2));
+  RegisterPerSimdTarget("BM_PandaFkPairSelfCage_Simd", BM_PandaFkPairSelfCage_Simd, also_avx3(0));
   RegisterPerSimdTarget("BM_PandaGroups_Simd<0>", BM_PandaGroups_Simd<0>);
   RegisterPerSimdTarget("BM_PandaGroups_Simd<2>", BM_PandaGroups_Simd<2>);
   RegisterPerSimdTarget("BM_PandaGroups_Simd<3>", BM_PandaGroups_Simd<3>);

@@ -1,31 +1,11 @@
 #include "primitives/internal/mv_context.h"
 
 #include <algorithm>
-#include <atomic>
 
-#include "robots/kinematics.h"
 #include "simd/width.h"
 
 namespace vamrmp {
 namespace primitives_internal {
-
-namespace {
-std::atomic<PairedFk> paired_fk{PairedFk::kAsCpu};
-}  // namespace
-
-void SetPairedFkForTest(PairedFk mode) { paired_fk.store(mode, std::memory_order_relaxed); }
-
-bool UsePairedFk() {
-  switch (paired_fk.load(std::memory_order_relaxed)) {
-    case PairedFk::kAlways:
-      return true;
-    case PairedFk::kNever:
-      return false;
-    case PairedFk::kAsCpu:
-      break;
-  }
-  return ComputeSpheresPairInOnePass();
-}
 
 MvContext::MvContext(const Team& team) {
   const std::size_t n = team.size();

@@ -93,14 +93,6 @@ struct MvContext {
   std::vector<std::vector<float>> window_reach;  // per robot and joint
 };
 
-// Whether the vamrmp backend pairs the FK of consecutive batches
-// (ComputeSpheresPair): as the CPU makes it pay (kAsCpu, the default), or
-// always / never, so tests cover both ways on any CPU (the answers are the
-// same bits either way). Process-wide; set it before the calls it governs.
-enum class PairedFk { kAsCpu, kAlways, kNever };
-void SetPairedFkForTest(PairedFk mode);
-bool UsePairedFk();
-
 }  // namespace primitives_internal
 }  // namespace vamrmp
 
