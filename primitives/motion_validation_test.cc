@@ -270,7 +270,9 @@ void RunWindowsOnAndOff(const Team& team, ValidationBackend& backend, int robot,
   SetCertifiedWindows(true);
   out->valid = *backend.RobotMotionValid(robot, a, b, &out->certified);
   ASSERT_EQ(out->valid, exact) << "case " << c << ", " << path.size() << " timesteps";
-  if (brute_force) ASSERT_EQ(out->valid, RobotPathFree(team, robot, path)) << "case " << c;
+  if (brute_force) {
+    ASSERT_EQ(out->valid, RobotPathFree(team, robot, path)) << "case " << c;
+  }
   ASSERT_EQ(out->certified.available, out->every.available);
   ASSERT_LE(out->certified.executed, out->certified.available);
 }

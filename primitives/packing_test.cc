@@ -49,7 +49,9 @@ TEST(PackingTest, RakeMatchesThePaper) {
   std::size_t lane = 0;
   for (std::size_t t = 1; t < 20; t += nb, ++lane) EXPECT_EQ(bt.t[lane], t) << "lane " << lane;
   EXPECT_EQ(bt.real_lanes, lane);
-  if (kW == 8) EXPECT_EQ(bt.real_lanes, 7u);
+  if (kW == 8) {
+    EXPECT_EQ(bt.real_lanes, 7u);
+  }
   for (; lane < kW; ++lane) EXPECT_EQ(bt.t[lane], 1u);
 }
 

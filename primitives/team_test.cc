@@ -32,8 +32,12 @@ TEST(TeamTest, BaseFramesDropTheObstaclesOutOfReach) {
       const bool kept = next < env_B.num_spheres() && env_B.spheres()[next].center == s.center;
       if (kept) ++next;
       // (1 mm either side of the reach is Near's margin)
-      if (gap > 2e-3f) EXPECT_FALSE(kept) << "robot " << i << ": obstacle " << gap << " m out";
-      if (gap <= 0) EXPECT_TRUE(kept) << "robot " << i << ": obstacle " << -gap << " m in";
+      if (gap > 2e-3f) {
+        EXPECT_FALSE(kept) << "robot " << i << ": obstacle " << gap << " m out";
+      }
+      if (gap <= 0) {
+        EXPECT_TRUE(kept) << "robot " << i << ": obstacle " << -gap << " m in";
+      }
     }
     EXPECT_EQ(next, env_B.num_spheres());
     // Both near and far obstacles exist for each robot.
