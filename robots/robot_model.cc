@@ -377,10 +377,11 @@ absl::Status RobotModel::CheckConfiguration(absl::Span<const float> q) const {
         absl::StrCat(desc_.name, ": configuration has ", q.size(), " values, expected ", dof()));
   }
   // The common case first, without a branch per joint (planners check both
-  // ends of every motion); the loop below names what is wrong.
+  // ends of every motion); the loop below names what is wrong. The bounds
+  // are finite (Validate), so these comparisons also reject NaN and +-inf.
   bool inside = true;
   for (std::size_t j = 0; j < q.size(); ++j) {
-    inside &= std::isfinite(q[j]) & (q[j] >= desc_.lower[j]) & (q[j] <= desc_.upper[j]);
+    inside &= (q[j] >= desc_.lower[j]) & (q[j] <= desc_.upper[j]);
   }
   if (inside) return absl::OkStatus();
   for (std::size_t j = 0; j < q.size(); ++j) {
