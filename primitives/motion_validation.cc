@@ -54,7 +54,7 @@ void StraightMotionBatch(const BatchTimesteps& bt, int dof, const float* a, cons
 
 // One call's view of the robots for the current batch: FK in the base frame
 // and the world-frame spheres are computed at most once per robot and batch.
-// Where the FK of two batches costs less than two (ComputeSpheresPairPays:
+// Where the FK of two batches costs less than two (RobotRuntime::pair_fk:
 // in one pass, AVX-512 at 8 lanes, on a CPU where that was measured to be
 // faster), a robot's FK also computes the next batch's when the loop names
 // it, and that batch then starts with it.
@@ -99,7 +99,7 @@ class BatchWork {
       const RobotRuntime& r = ctx_.robots[i];
       float* q = ctx_.q_soa.data();
       PackStates(i, *bt_, q);
-      if (next_ != nullptr && ComputeSpheresPairPays(*r.layout)) {
+      if (next_ != nullptr && r.pair_fk) {
         float* q_next = ctx_.q_soa_next.data();
         PackStates(i, *next_, q_next);
         ComputeSpheresPair(*r.layout, q, q_next, r.local, r.next);

@@ -29,31 +29,29 @@ void ComputeSpheres(const RobotLayout& layout, const float* q_soa, SphereBatch* 
 
 // ComputeSpheres of two batches at once, with the same bits. Where one SIMD
 // register holds 2 x kBatchWidth lanes (AVX-512 at 8 configurations per
-// batch) the FK can run once for both. Whether that beats two calls depends
-// on the CPU's 512-bit units: 0.65-0.77x the time of two calls on a Zen 5
-// EPYC (robots_benchmark BM_FkPair), about 1.2x on the AVX-512 machine of
-// one CI run (its perf guard). So it is measured, once per process and FK
-// kernel (the generated kernel of a known robot, or the walk:
-// robots/internal/chain_program.h), at the first call that asks; that
-// takes about 30 us. Where the one pass does not pay, the pair is two
-// ComputeSpheres calls.
+// batch) the FK runs once for both; elsewhere it is two calls.
+// ComputeSpheresPairInOnePass() says which.
 // Takes the model's layout (RobotModel::layout()), so kernels can call it.
 void ComputeSpheresPair(const RobotLayout& layout, const float* q0_soa, const float* q1_soa,
                         SphereBatch* out0, SphereBatch* out1) noexcept;
-// Whether ComputeSpheresPair on this layout costs less than two calls (the
-// one pass pays), so a caller that may not need the second batch (an
-// early-terminating check) pairs only then.
-bool ComputeSpheresPairPays(const RobotLayout& layout) noexcept;
-// Whether the target this CPU dispatches to can run the pair in one pass
-// at all (AVX-512 with 8 configurations per batch), whether or not it pays.
 bool ComputeSpheresPairInOnePass() noexcept;
 
-// The choice ComputeSpheresPair and ComputeSpheresPairPays make: as
-// measured (the default), or always / never in one pass, so tests cover
-// both ways on any CPU (the answers are the same bits either way). kAlways
-// also makes ComputeSpheresPairPays true where the target cannot run the
-// pair in one pass, so callers' pairing is covered there too.
-// Process-wide; set it before the calls it governs.
+// Whether ComputeSpheresPair on this layout costs less than two
+// ComputeSpheres calls, so that pairing batches pays: the vamrmp backend
+// pairs a robot's batches only then. That depends on the CPU's 512-bit
+// units: the one pass took 0.77x the time of two calls on a Zen 5 EPYC
+// (robots_benchmark BM_FkPair), about 1.2x on the AVX-512 machine of one CI
+// run (its perf guard). So it is timed, once per process and FK kernel
+// (the generated kernel of a known robot, or the walk:
+// robots/internal/chain_program.h), at the first ask; that takes about
+// 0.15 ms. False where the pair cannot run in one pass, and for point robots.
+bool ComputeSpheresPairPays(const RobotLayout& layout) noexcept;
+
+// What ComputeSpheresPairPays answers: as timed (the default), or always /
+// never, so tests cover the callers' pairing both ways on any CPU (the
+// answers are the same bits either way; kAlways pairs where the pair is
+// two calls, too). Process-wide; set it before the backends it governs are
+// made.
 enum class PairedFk { kAsMeasured, kAlways, kNever };
 void SetPairedFkForTest(PairedFk mode) noexcept;
 

@@ -5,10 +5,10 @@
 // fills one AVX2 register and gains nothing from AVX-512 (tools/vamrmp.bzl),
 // but two batches fill one 16-lane register, and the FK's per-batch work
 // (the frames, the sines and cosines, the walk over the program) is then
-// done once for 16 configurations. Whether that is faster than two calls
-// depends on the CPU's 512-bit units, so ComputeSpheresPairPays measures it
-// (once per FK kernel). Where it does not pay, on every other target, and
-// with 16 configurations per batch, the pair is two ComputeSpheres calls.
+// done once for 16 configurations. On every other target, and with 16
+// configurations per batch, the pair is two ComputeSpheres calls. Whether
+// the one pass is faster than two calls depends on the CPU's 512-bit units,
+// so ComputeSpheresPairPays times it (once per FK kernel).
 //
 // The same float operations per lane as ComputeSpheres (chain_fk.inc, no
 // fused multiply-adds, SinCos), so the same bits on every target.
@@ -144,10 +144,13 @@ constexpr uint8_t kUnmeasured = 0, kPays = 1, kDoesNotPay = 2;
 std::array<std::atomic<uint8_t>, 256> one_pass_pays{};
 
 // The best of a few short rounds of each, interleaved so that a change of
-// load hits both: the one pass must take under 0.9x the time of two calls.
-// (0.65-0.77x on a Zen 5 EPYC, about 1.2x on the AVX-512 CPU where it
-// does not pay: far from the bar either way, so a loaded machine's noise
-// does not decide.)
+// load hits both, after both have run long enough to be warm (the first
+// calls of a process take many times longer, and on some CPUs the 512-bit
+// units wake up slowly). The one pass must take less time than two calls.
+// On a Zen 5 EPYC this measures 0.87-0.92x (whether the inputs vary or
+// not; the benchmark finds 0.77x, and the backend's checks 4-14% faster
+// paired), and the benchmark about 1.2x on the AVX-512 CPU where it does
+// not pay. About 0.15 ms in all.
 bool MeasureOnePassPays(const RobotLayout& layout) {
   SphereBatch a(layout.num_spheres, layout.num_groups), b(layout.num_spheres, layout.num_groups);
   std::vector<float> q0(layout.dof * kBatchWidth), q1(layout.dof * kBatchWidth);
@@ -155,25 +158,28 @@ bool MeasureOnePassPays(const RobotLayout& layout) {
     q0[i] = 0.01f * static_cast<float>(i % 97) - 0.4f;  // radians or metres, any will do
     q1[i] = 0.3f - 0.01f * static_cast<float>(i % 89);
   }
+  const auto one_pass = [&] {
+    HWY_DYNAMIC_DISPATCH(RobotSpheresPairImpl)(layout, q0.data(), q1.data(), a.view(), b.view());
+  };
+  const auto two_calls = [&] {
+    ComputeSpheres(layout, q0.data(), &a);
+    ComputeSpheres(layout, q1.data(), &b);
+  };
+  for (int k = 0; k < 200; ++k) one_pass();  // about 45 us on the Zen 5
+  for (int k = 0; k < 100; ++k) two_calls();
   using Clock = std::chrono::steady_clock;
-  constexpr int kRounds = 7, kCalls = 8;
-  Clock::duration best_pair = Clock::duration::max(), best_two = Clock::duration::max();
+  constexpr int kRounds = 15, kCalls = 16;
+  Clock::duration best_one = Clock::duration::max(), best_two = Clock::duration::max();
   for (int round = 0; round < kRounds; ++round) {
     const Clock::time_point t0 = Clock::now();
-    for (int k = 0; k < kCalls; ++k) {
-      HWY_DYNAMIC_DISPATCH(RobotSpheresPairImpl)(layout, q0.data(), q1.data(), a.view(), b.view());
-    }
+    for (int k = 0; k < kCalls; ++k) one_pass();
     const Clock::time_point t1 = Clock::now();
-    for (int k = 0; k < kCalls; ++k) {
-      ComputeSpheres(layout, q0.data(), &a);
-      ComputeSpheres(layout, q1.data(), &b);
-    }
+    for (int k = 0; k < kCalls; ++k) two_calls();
     const Clock::time_point t2 = Clock::now();
-    if (round == 0) continue;  // warm-up: caches, and the first dispatch
-    best_pair = std::min(best_pair, t1 - t0);
+    best_one = std::min(best_one, t1 - t0);
     best_two = std::min(best_two, t2 - t1);
   }
-  return best_pair.count() < 0.9 * static_cast<double>(best_two.count());
+  return best_one < best_two;
 }
 
 }  // namespace
@@ -208,13 +214,7 @@ bool ComputeSpheresPairPays(const RobotLayout& layout) noexcept {
 
 void ComputeSpheresPair(const RobotLayout& layout, const float* q0_soa, const float* q1_soa,
                         SphereBatch* out0, SphereBatch* out1) noexcept {
-  if (ComputeSpheresPairPays(layout)) {
-    // In one pass where the target can (kAlways also lands here elsewhere).
-    HWY_DYNAMIC_DISPATCH(RobotSpheresPairImpl)(layout, q0_soa, q1_soa, out0->view(), out1->view());
-  } else {
-    ComputeSpheres(layout, q0_soa, out0);
-    ComputeSpheres(layout, q1_soa, out1);
-  }
+  HWY_DYNAMIC_DISPATCH(RobotSpheresPairImpl)(layout, q0_soa, q1_soa, out0->view(), out1->view());
 }
 
 }  // namespace vamrmp

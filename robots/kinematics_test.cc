@@ -203,39 +203,33 @@ namespace {
 using namespace kinematics_test;  // NOLINT
 
 // ComputeSpheresPair on each target its dispatch has that this CPU supports
-// (AVX3 too, which the other kernels of the default build leave out), with
-// the one pass forced where the target can run it, forbidden, and as
-// measured: both batches get the scalar twin's bits every way.
+// (AVX3 too, which the other kernels of the default build leave out): both
+// batches get the scalar twin's bits, whether the target computes them in
+// one pass or in two.
 TEST(KinematicsPairTest, BothBatchesMatchScalarExactlyOnEveryTarget) {
   int one_pass_targets = 0;
-  for (const PairedFk mode : {PairedFk::kAlways, PairedFk::kNever, PairedFk::kAsMeasured}) {
-    SetPairedFkForTest(mode);
-    // A target the pair's dispatch lacks falls to the next it has.
-    ForEachSupportedTarget([&](int64_t target) {
-      one_pass_targets += ComputeSpheresPairInOnePass() ? 1 : 0;
-      std::mt19937 rng(13);
-      std::vector<RobotModel> models = test_models::Arms();
-      for (RobotModel& m : test_models::PointRobots()) models.push_back(std::move(m));
-      for (const RobotModel& m : models) {
-        SphereBatch a(m), b(m), ref_a(m), ref_b(m);
-        std::vector<float> q0(m.dof() * kW), q1(m.dof() * kW);
-        for (int n = 0; n < kBatches / 16; ++n) {
-          RandomBatch(m, rng, q0.data());
-          RandomBatch(m, rng, q1.data());
-          ComputeSpheresPair(m.layout(), q0.data(), q1.data(), &a, &b);
-          RobotSpheresBatchScalar(m, q0.data(), &ref_a);
-          RobotSpheresBatchScalar(m, q1.data(), &ref_b);
-          ASSERT_NO_FATAL_FAILURE(ExpectSameBatch(a, ref_a, false))
-              << m.name() << " on " << hwy::TargetName(target) << ", first batch, mode "
-              << static_cast<int>(mode);
-          ASSERT_NO_FATAL_FAILURE(ExpectSameBatch(b, ref_b, false))
-              << m.name() << " on " << hwy::TargetName(target) << ", second batch, mode "
-              << static_cast<int>(mode);
-        }
+  // A target the pair's dispatch lacks falls to the next it has.
+  ForEachSupportedTarget([&](int64_t target) {
+    one_pass_targets += ComputeSpheresPairInOnePass() ? 1 : 0;
+    std::mt19937 rng(13);
+    std::vector<RobotModel> models = test_models::Arms();
+    for (RobotModel& m : test_models::PointRobots()) models.push_back(std::move(m));
+    for (const RobotModel& m : models) {
+      SphereBatch a(m), b(m), ref_a(m), ref_b(m);
+      std::vector<float> q0(m.dof() * kW), q1(m.dof() * kW);
+      for (int n = 0; n < kBatches / 16; ++n) {
+        RandomBatch(m, rng, q0.data());
+        RandomBatch(m, rng, q1.data());
+        ComputeSpheresPair(m.layout(), q0.data(), q1.data(), &a, &b);
+        RobotSpheresBatchScalar(m, q0.data(), &ref_a);
+        RobotSpheresBatchScalar(m, q1.data(), &ref_b);
+        ASSERT_NO_FATAL_FAILURE(ExpectSameBatch(a, ref_a, false))
+            << m.name() << " on " << hwy::TargetName(target) << ", first batch";
+        ASSERT_NO_FATAL_FAILURE(ExpectSameBatch(b, ref_b, false))
+            << m.name() << " on " << hwy::TargetName(target) << ", second batch";
       }
-    });
-  }
-  SetPairedFkForTest(PairedFk::kAsMeasured);
+    }
+  });
   // One pass needs 2 x kBatchWidth lanes: AVX-512 at 8 per batch, built in
   // the default (dynamic) build and in --config=avx512.
 #if (!defined(HWY_COMPILE_ONLY_STATIC) && !defined(HWY_COMPILE_ONLY_EMU128)) || \
@@ -246,9 +240,9 @@ TEST(KinematicsPairTest, BothBatchesMatchScalarExactlyOnEveryTarget) {
 #endif
 }
 
-// Whether the one pass pays is measured only where it can run: never for a
-// point robot, nor on a target whose registers hold one batch. The test
-// hooks decide regardless of the CPU.
+// Whether pairing pays is timed only where the pair can run in one pass:
+// never for a point robot, nor on a target whose registers hold one batch.
+// The test hook decides regardless of the CPU.
 TEST(KinematicsPairTest, PaysOnlyWhereTheOnePassCanRun) {
   const RobotModel arm = test_models::Arms().front();
   const RobotModel point = test_models::PointRobots().front();

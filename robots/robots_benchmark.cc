@@ -191,9 +191,9 @@ void BM_FkStoreFloor_Simd(benchmark::State& state, int64_t target) {
 
 // ComputeSpheresPair: two pool batches per call, both checked against the
 // scalar twin first. Registered for AVX3 too, where one register holds
-// both batches, if the one pass was measured to pay on this CPU
-// (ComputeSpheresPairPays; one_pass = 1): else the pair would be two calls
-// there, as on every other target.
+// both batches (one_pass = 1), if pairing was timed to pay on this CPU
+// (ComputeSpheresPairPays): where it does not, the vamrmp backend does not
+// pair, and the perf guard's row for it is skipped.
 template <int kModel>
 void BM_FkPair_Simd(benchmark::State& state, int64_t target) {
   hwy::SetSupportedTargetsForTest(target);
@@ -219,8 +219,7 @@ void BM_FkPair_Simd(benchmark::State& state, int64_t target) {
     b = (b + 2) % kPoolBatches;
   }
   state.SetItemsProcessed(state.iterations() * 2 * kW);
-  state.counters["one_pass"] =
-      ComputeSpheresPairInOnePass() && ComputeSpheresPairPays(m.layout()) ? 1 : 0;
+  state.counters["one_pass"] = ComputeSpheresPairInOnePass() ? 1 : 0;
   hwy::SetSupportedTargetsForTest(0);
 }
 
@@ -399,8 +398,8 @@ void RegisterPerTarget() {
   RegisterPerSimdTarget("BM_FkMultiplyFloor_Simd", BM_FkMultiplyFloor_Simd);
   RegisterPerSimdTarget("BM_FkStoreFloor_Simd", BM_FkStoreFloor_Simd);
   RegisterPerSimdTarget("BM_PandaFkSelfCage_Simd", BM_PandaFkSelfCage_Simd);
-  // ComputeSpheresPair also dispatches to AVX3 in the default build, and
-  // runs in one pass there where that pays (measured now, at the first ask).
+  // ComputeSpheresPair also dispatches to AVX3 in the default build, where
+  // it runs in one pass; registered there where that pays (timed now).
   const auto also_avx3 = [](int model) -> int64_t {
     return ComputeSpheresPairPays(Model(model).layout()) ? HWY_AVX3 : 0;
   };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "robots/kinematics.h"
 #include "simd/width.h"
 
 namespace vamrmp {
@@ -15,7 +16,8 @@ MvContext::MvContext(const Team& team) {
     for (int k = 0; k < 3; ++k) storage.push_back(std::make_unique<SphereBatch>(m));
     robots.push_back({m.kind(), static_cast<int>(m.dof()), team.mount(i).X_WB(), &m.layout(),
                       team.environment_in_base(i).view(), storage[3 * i].get(),
-                      storage[3 * i + 1].get(), storage[3 * i + 2].get()});
+                      storage[3 * i + 1].get(), storage[3 * i + 2].get(),
+                      ComputeSpheresPairPays(m.layout())});
     max_dof = std::max(max_dof, m.dof());
     for (WindowGrowth& g : growth) {
       g.grown.push_back(m.layout());

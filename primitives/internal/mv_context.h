@@ -29,6 +29,10 @@ struct RobotRuntime {
   SphereBatch* local;     // FK output, base frame
   SphereBatch* world;     // the same spheres in the world frame
   SphereBatch* next;      // the next batch's FK, when computed with this one's
+  // Whether this robot's FK pairs consecutive batches: where the pair costs
+  // less than two (ComputeSpheresPairPays, asked once, when the backend is
+  // made).
+  bool pair_fk;
 };
 
 struct MvContext {
