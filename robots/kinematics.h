@@ -44,7 +44,7 @@ bool ComputeSpheresPairInOnePass() noexcept;
 // run (its perf guard). So it is timed, once per process and FK kernel
 // (the generated kernel of a known robot, or the walk:
 // robots/internal/chain_program.h), at the first ask; that takes about
-// 0.15 ms. False where the pair cannot run in one pass, and for point robots.
+// 0.2 ms. False where the pair cannot run in one pass, and for point robots.
 bool ComputeSpheresPairPays(const RobotLayout& layout) noexcept;
 
 // What ComputeSpheresPairPays answers: as timed (the default), or always /

@@ -147,10 +147,10 @@ std::array<std::atomic<uint8_t>, 256> one_pass_pays{};
 // load hits both, after both have run long enough to be warm (the first
 // calls of a process take many times longer, and on some CPUs the 512-bit
 // units wake up slowly). The one pass must take less time than two calls.
-// On a Zen 5 EPYC this measures 0.87-0.92x (whether the inputs vary or
+// On a Zen 5 EPYC this measures 0.75-0.92x (whether the inputs vary or
 // not; the benchmark finds 0.77x, and cage_validation's combined-rake is
 // 7-14% faster paired), and the benchmark about 1.2x on the AVX-512 CPU
-// where it does not pay. About 0.15 ms in all.
+// where it does not pay. About 0.2 ms in all.
 bool MeasureOnePassPays(const RobotLayout& layout) {
   SphereBatch a(layout.num_spheres, layout.num_groups), b(layout.num_spheres, layout.num_groups);
   std::vector<float> q0(layout.dof * kBatchWidth), q1(layout.dof * kBatchWidth);
