@@ -23,6 +23,9 @@ AVX-512 width pays with 16 configurations per batch: `--config=avx512_w16`,
 and, in the default build, the paired FK of two batches of 8
 (robots/kinematics_pair.cc lifts the exclusion for its own dispatch).
 
+In optimised builds (`-c opt`, the default) `simd = True` targets also get
+-O3 (vamrmp_kernel_copts).
+
 ISA flags go only on targets declared with `simd = True`, never globally:
 Debian builds FCL and OMPL for baseline x86-64, and Eigen types crossing into
 them from a TU built with -mavx2 can change alignment and crash.
@@ -53,6 +56,20 @@ def vamrmp_simd_copts():
         "//conditions:default": [],
     })
 
+def vamrmp_kernel_copts():
+    """Copts of `simd = True` targets: the ISA flags, and -O3 in optimised builds.
+
+    -O3 (GCC's loop unswitching, peeling and cloning of the kernels' small
+    constant loops) changes no float operation (-ffp-contract=off stays, no
+    fast-math), so no bit of a result. It made the cage check alone 14%
+    faster than -O2 (robots_benchmark, README "Kernels"). Debug and
+    sanitizer builds keep their own levels.
+    """
+    return vamrmp_simd_copts() + select({
+        str(Label("//tools:opt_build")): ["-O3"],
+        "//conditions:default": [],
+    })
+
 def vamrmp_hwy_defines():
     """Highway's target policy and the batch width; propagated to every user of //simd:width."""
     return select({
@@ -70,17 +87,17 @@ def vamrmp_hwy_defines():
     })
 
 def vamrmp_cc_library(name, simd = False, copts = [], **kwargs):
-    """cc_library with project warnings; `simd = True` adds the ISA flags."""
+    """cc_library with project warnings; `simd = True` adds the kernel copts (ISA flags, -O3)."""
     native.cc_library(
         name = name,
-        copts = VAMRMP_COPTS + (vamrmp_simd_copts() if simd else []) + copts,
+        copts = VAMRMP_COPTS + (vamrmp_kernel_copts() if simd else []) + copts,
         **kwargs
     )
 
 def vamrmp_cc_binary(name, simd = False, copts = [], **kwargs):
     native.cc_binary(
         name = name,
-        copts = VAMRMP_COPTS + (vamrmp_simd_copts() if simd else []) + copts,
+        copts = VAMRMP_COPTS + (vamrmp_kernel_copts() if simd else []) + copts,
         **kwargs
     )
 
@@ -88,7 +105,7 @@ def vamrmp_cc_test(name, simd = False, copts = [], deps = [], **kwargs):
     """cc_test linked with gtest_main (and //tools:lsan_suppressions)."""
     native.cc_test(
         name = name,
-        copts = VAMRMP_COPTS + (vamrmp_simd_copts() if simd else []) + copts,
+        copts = VAMRMP_COPTS + (vamrmp_kernel_copts() if simd else []) + copts,
         deps = deps + ["@googletest//:gtest_main", str(Label("//tools:lsan_suppressions"))],
         **kwargs
     )
@@ -102,7 +119,7 @@ def vamrmp_cc_benchmark(name, simd = False, copts = [], deps = [], tags = [], ar
     native.cc_binary(
         name = name,
         testonly = True,
-        copts = VAMRMP_COPTS + (vamrmp_simd_copts() if simd else []) + copts,
+        copts = VAMRMP_COPTS + (vamrmp_kernel_copts() if simd else []) + copts,
         deps = deps + ["@benchmark//:benchmark"],
         tags = tags + ["benchmark"],
         **kwargs
