@@ -62,10 +62,13 @@ def vamrmp_kernel_copts():
     -O3 (GCC's loop unswitching, peeling and cloning of the kernels' small
     constant loops) changes no float operation (-ffp-contract=off stays, no
     fast-math), so no bit of a result. It made the cage check alone 14%
-    faster than -O2 (robots_benchmark, README "Kernels"). Debug and
-    sanitizer builds keep their own levels.
+    faster than -O2 (robots_benchmark, README "Kernels"). Debug, sanitizer
+    and portable builds keep their own levels.
     """
     return vamrmp_simd_copts() + select({
+        # The portable build runs Highway's one-lane SCALAR target on GCC
+        # 12.2, which -O3 made slower (FK + self + cage 1.4x the time).
+        str(Label("//tools:opt_portable_build")): [],
         str(Label("//tools:opt_build")): ["-O3"],
         "//conditions:default": [],
     })
