@@ -59,11 +59,10 @@ def vamrmp_simd_copts():
 def vamrmp_kernel_copts():
     """Copts of `simd = True` targets: the ISA flags, and -O3 in optimised builds.
 
-    -O3 (GCC's loop unswitching, peeling and cloning of the kernels' small
-    constant loops) changes no float operation (-ffp-contract=off stays, no
-    fast-math), so no bit of a result. It made the cage check alone 14%
-    faster than -O2 (robots_benchmark, README "Kernels"). Debug, sanitizer
-    and portable builds keep their own levels.
+    -O3 changes no float operation (-ffp-contract=off stays, no fast-math),
+    so no bit of a result. It made the cage check alone 12-14% faster than
+    -O2 (robots_benchmark, README "Kernels"). Debug, sanitizer and portable
+    builds keep their own levels.
     """
     return vamrmp_simd_copts() + select({
         # The portable build runs Highway's one-lane SCALAR target on GCC
@@ -72,6 +71,10 @@ def vamrmp_kernel_copts():
         str(Label("//tools:opt_build")): ["-O3"],
         "//conditions:default": [],
     })
+
+def _copts(simd, copts):
+    """The project's copts, the kernel copts where `simd`, then the target's own."""
+    return VAMRMP_COPTS + (vamrmp_kernel_copts() if simd else []) + copts
 
 def vamrmp_hwy_defines():
     """Highway's target policy and the batch width; propagated to every user of //simd:width."""
@@ -93,14 +96,14 @@ def vamrmp_cc_library(name, simd = False, copts = [], **kwargs):
     """cc_library with project warnings; `simd = True` adds the kernel copts (ISA flags, -O3)."""
     native.cc_library(
         name = name,
-        copts = VAMRMP_COPTS + (vamrmp_kernel_copts() if simd else []) + copts,
+        copts = _copts(simd, copts),
         **kwargs
     )
 
 def vamrmp_cc_binary(name, simd = False, copts = [], **kwargs):
     native.cc_binary(
         name = name,
-        copts = VAMRMP_COPTS + (vamrmp_kernel_copts() if simd else []) + copts,
+        copts = _copts(simd, copts),
         **kwargs
     )
 
@@ -108,7 +111,7 @@ def vamrmp_cc_test(name, simd = False, copts = [], deps = [], **kwargs):
     """cc_test linked with gtest_main (and //tools:lsan_suppressions)."""
     native.cc_test(
         name = name,
-        copts = VAMRMP_COPTS + (vamrmp_kernel_copts() if simd else []) + copts,
+        copts = _copts(simd, copts),
         deps = deps + ["@googletest//:gtest_main", str(Label("//tools:lsan_suppressions"))],
         **kwargs
     )
@@ -122,7 +125,7 @@ def vamrmp_cc_benchmark(name, simd = False, copts = [], deps = [], tags = [], ar
     native.cc_binary(
         name = name,
         testonly = True,
-        copts = VAMRMP_COPTS + (vamrmp_kernel_copts() if simd else []) + copts,
+        copts = _copts(simd, copts),
         deps = deps + ["@benchmark//:benchmark"],
         tags = tags + ["benchmark"],
         **kwargs
