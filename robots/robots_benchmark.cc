@@ -34,6 +34,13 @@ namespace {
 
 constexpr std::size_t kW = kBatchWidth;
 constexpr std::size_t kPoolBatches = 256;  // 2048 configurations: fits in L2
+// The benchmarks of checks on spheres computed beforehand (self alone,
+// cage alone, two Pandas) cycle through fewer batches: 32 batches' spheres
+// (7 KB each for the default Panda) stay in L2, as the spheres FK + self +
+// cage has just computed are in L1. Over all 256 (1.8 MB, above a Zen 5
+// core's 1 MB of L2) they measured cache misses: self alone 146-156 ns a
+// batch against 102-105, cage alone 162-164 against 144-149.
+constexpr std::size_t kSpherePoolBatches = 32;
 
 // 0: the default Panda, 1: our 50-sphere Panda, 2: the UR5.
 const RobotModel& Model(int i) {
@@ -290,7 +297,7 @@ void BM_PandaGroups_Simd(benchmark::State& state, int64_t target) {
 struct PairData {
   std::vector<SphereBatch> base;
   PairData() {
-    for (std::size_t b = 0; b < kPoolBatches; ++b) {
+    for (std::size_t b = 0; b < kSpherePoolBatches; ++b) {
       base.emplace_back(Panda());
       ComputeSpheres(Panda(), FreePool()[b].data(), &base.back());
     }
@@ -306,9 +313,10 @@ void BM_PandaPair_Scalar(benchmark::State& state) {
   std::size_t b = 0;
   for (auto _ : state) {
     reference::SpheresToWorld(Panda(), MountA(), Pairs().base[b], true, &a);
-    reference::SpheresToWorld(Panda(), MountB(), Pairs().base[(b + 1) % kPoolBatches], true, &bw);
+    reference::SpheresToWorld(Panda(), MountB(), Pairs().base[(b + 1) % kSpherePoolBatches], true,
+                              &bw);
     benchmark::DoNotOptimize(reference::RobotRobotCollision(Panda(), a, Panda(), bw));
-    b = (b + 1) % kPoolBatches;
+    b = (b + 1) % kSpherePoolBatches;
   }
   state.SetItemsProcessed(state.iterations() * kW);
 }
@@ -318,9 +326,9 @@ void BM_PandaPair_Simd(benchmark::State& state, int64_t target) {
   hwy::SetSupportedTargetsForTest(target);
   SphereBatch a(Panda()), bw(Panda());
   long colliding = 0;
-  for (std::size_t b = 0; b < kPoolBatches; ++b) {
+  for (std::size_t b = 0; b < kSpherePoolBatches; ++b) {
     SpheresToWorld(Panda(), MountA(), Pairs().base[b], &a);
-    SpheresToWorld(Panda(), MountB(), Pairs().base[(b + 1) % kPoolBatches], &bw);
+    SpheresToWorld(Panda(), MountB(), Pairs().base[(b + 1) % kSpherePoolBatches], &bw);
     const uint32_t m = RobotRobotCollisionMask(Panda(), a, Panda(), bw, false);
     if (m != reference::RobotRobotCollisionBruteForce(Panda(), a, Panda(), bw)) {
       state.SkipWithError("SIMD and scalar robot-pair masks differ");
@@ -330,11 +338,11 @@ void BM_PandaPair_Simd(benchmark::State& state, int64_t target) {
   std::size_t b = 0;
   for (auto _ : state) {
     SpheresToWorld(Panda(), MountA(), Pairs().base[b], &a);
-    SpheresToWorld(Panda(), MountB(), Pairs().base[(b + 1) % kPoolBatches], &bw);
+    SpheresToWorld(Panda(), MountB(), Pairs().base[(b + 1) % kSpherePoolBatches], &bw);
     benchmark::DoNotOptimize(RobotRobotCollisionMask(Panda(), a, Panda(), bw, true));
-    b = (b + 1) % kPoolBatches;
+    b = (b + 1) % kSpherePoolBatches;
   }
-  state.counters["colliding"] = static_cast<double>(colliding) / (kPoolBatches * kW);
+  state.counters["colliding"] = static_cast<double>(colliding) / (kSpherePoolBatches * kW);
   state.SetItemsProcessed(state.iterations() * kW);
   hwy::SetSupportedTargetsForTest(0);
 }
@@ -346,7 +354,7 @@ void BM_PandaSelfOnly_Simd(benchmark::State& state, int64_t target) {
   std::size_t b = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(SelfCollisionMask(Panda(), Pairs().base[b], true));
-    b = (b + 1) % kPoolBatches;
+    b = (b + 1) % kSpherePoolBatches;
   }
   state.SetItemsProcessed(state.iterations() * kW);
   hwy::SetSupportedTargetsForTest(0);
@@ -384,7 +392,7 @@ void BM_PandaCageOnly_Simd(benchmark::State& state, int64_t target) {
   std::size_t b = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(EnvironmentCollisionMask(Panda(), Pairs().base[b], env, true));
-    b = (b + 1) % kPoolBatches;
+    b = (b + 1) % kSpherePoolBatches;
   }
   state.SetItemsProcessed(state.iterations() * kW);
   hwy::SetSupportedTargetsForTest(0);
