@@ -57,6 +57,7 @@ HWY_INLINE Real K(float v) { return Real::Broadcast(v); }
 HWY_INLINE Real LoadDof(const float* q, int dof) { return Real::Load(q + dof * kPairWidth); }
 HWY_INLINE void SinCosR(const Real& x, Real* s, Real* c) { SinCos(x, s, c); }
 #define CHAIN_INLINE HWY_INLINE
+#define CHAIN_STRAIGHT_UNROLL _Pragma("GCC unroll 64")  // (fully: see chain_fk.inc)
 #include "robots/internal/chain_fk.inc"
 #undef CHAIN_INLINE
 

@@ -19,6 +19,17 @@
 // Forces inlining of a lambda (after its parameter list), as CHAIN_INLINE does.
 #define CHAIN_LAMBDA_INLINE __attribute__((always_inline))
 
+// How far a generated kernel's loops over its points and rows are unrolled
+// (kStraight below); an includer may define it before the include. By
+// default 4 times: the one-batch kernels then take less code, and FK + self
+// + cage ran in 0.90x the time of fully unrolled loops, the FK alone in
+// 1.01x (Zen 5, robots_benchmark, 9 alternating runs). The paired FK
+// (robots/kinematics_pair.cc) stays fully unrolled: unrolled 4 times, its
+// FK + self + cage was no faster.
+#ifndef CHAIN_STRAIGHT_UNROLL
+#define CHAIN_STRAIGHT_UNROLL _Pragma("GCC unroll 4")
+#endif
+
 using robots_internal::ChainPoint;
 using robots_internal::ChainProgram;
 using robots_internal::ChainRow;
@@ -34,12 +45,12 @@ struct ChainFrame {
 };
 
 // The points of class kClass of one step: o + x ax_0 + y ax_1 + z ax_2 with
-// the class's zero coordinates dropped. kStraight: the loop is unrolled
-// into straight-line code, for a generated kernel, whose point ranges are
-// compile-time constants (robots/internal/chain_codegen.h): each point's
-// coordinates are read from fixed addresses, not through the walk's point
-// pointer, and the loop control goes. The walk keeps the loop, whose trip
-// counts are only known at run time.
+// the class's zero coordinates dropped. kStraight: for a generated kernel,
+// whose point ranges are compile-time constants
+// (robots/internal/chain_codegen.h): each point's coordinates are read from
+// fixed addresses, not through the walk's point pointer, and the loop is
+// unrolled (CHAIN_STRAIGHT_UNROLL). The walk keeps the loop as it is, its
+// trip counts known only at run time.
 template <int kClass, bool kStraight, class Sink>
 CHAIN_INLINE void ChainEmit(const ChainFrame& F, const ChainPoint* p, const ChainPoint* end,
                             Sink& sink) {
@@ -72,7 +83,7 @@ CHAIN_INLINE void ChainEmit(const ChainFrame& F, const ChainPoint* p, const Chai
     sink.Store(pt, v0, v1, v2);
   };
   if constexpr (kStraight) {
-#pragma GCC unroll 64
+    CHAIN_STRAIGHT_UNROLL
     for (; p != end; ++p) emit(*p);
   } else {
     for (; p != end; ++p) emit(*p);
@@ -128,14 +139,14 @@ CHAIN_INLINE void ChainEmitRows(const ChainPoint* points, const ChainRow* rows,
       sink.Store(pt, v0, v1, v2);
     };
     if constexpr (kStraight) {
-#pragma GCC unroll 64
+      CHAIN_STRAIGHT_UNROLL
       for (++p; p != end; ++p) next(*p);
     } else {
       for (++p; p != end; ++p) next(*p);
     }
   };
   if constexpr (kStraight) {
-#pragma GCC unroll 16
+    CHAIN_STRAIGHT_UNROLL
     for (uint32_t r = st.row_begin; r != st.row_end; ++r) emit_row(rows[r]);
   } else {
     for (uint32_t r = st.row_begin; r != st.row_end; ++r) emit_row(rows[r]);
@@ -316,3 +327,4 @@ CHAIN_INLINE void ChainRunFastest(const ChainProgram& prog, const float* q, Sink
 }
 
 #undef CHAIN_LAMBDA_INLINE
+#undef CHAIN_STRAIGHT_UNROLL

@@ -19,6 +19,9 @@ inline float K(float v) { return v; }
 inline float LoadDof(const float* q, int dof) { return q[dof]; }
 inline void SinCosR(float x, float* s, float* c) { ScalarSinCos(x, s, c); }
 #define CHAIN_INLINE inline __attribute__((always_inline))
+// Fully unrolled, as before the SIMD kernels' default of 4: the scalar twin
+// is the baseline of the perf guard's ratios (tools/perf_floors.txt).
+#define CHAIN_STRAIGHT_UNROLL _Pragma("GCC unroll 64")
 #include "robots/internal/chain_fk.inc"
 #undef CHAIN_INLINE
 }  // namespace scalar_chain
