@@ -319,14 +319,21 @@ TEST(MotionValidationTest, CertifiedWindowsGiveTheExactAnswer) {
   }
 }
 
-// One robot's long straight motions (at least 8 coarse windows of 21
-// timesteps: two levels of windows, motion_validation.cc), windows on
-// against off and the brute force. One level checks every window's middle,
-// at least a seventh of the timesteps; two levels skip more on a motion
-// with room to spare, so some valid motions here check fewer.
+// One robot's long straight motions (at least a batch of coarse windows of 21
+// timesteps: two levels of windows, motion_validation.cc), windows
+// on against off and the brute force. One level checks every window's
+// middle, at least a seventh of the timesteps; two levels skip more on a
+// motion with room to spare, so some valid motions here check fewer. The
+// lengths grow with the batch width, as the motions with two levels do. At
+// W = 16 (a batch of coarse windows: 336 timesteps) the flying robot's
+// motions within its bounds hardly reach two levels (at most 374 timesteps
+// here; 15 of 1500 motions that long), so it is left out there.
 TEST(MotionValidationTest, TwoLevelWindowsGiveTheExactAnswerOnLongMotions) {
   std::mt19937 rng(13);
-  for (const TeamKind kind : {TeamKind::kPandas, TeamKind::kMobile, TeamKind::kFlying}) {
+  constexpr float kWidthScale = static_cast<float>(kBatchWidth) / 8;
+  std::vector<TeamKind> kinds = {TeamKind::kPandas, TeamKind::kMobile};
+  if (kBatchWidth == 8) kinds.push_back(TeamKind::kFlying);
+  for (const TeamKind kind : kinds) {
     const std::shared_ptr<const Team> team = MakeTeam(kind, 2);
     auto backend = MakeVamrmpBackend(team);
     int valid = 0, invalid = 0, below_one_level = 0;
@@ -334,10 +341,11 @@ TEST(MotionValidationTest, TwoLevelWindowsGiveTheExactAnswerOnLongMotions) {
       const int robot = c % 2;
       const RobotModel& m = team->model(robot);
       const std::vector<float> a = RandomConfig(m, rng);
-      const float step = Step(m) * std::uniform_real_distribution<float>(1.5f, 8)(rng);
+      const float step =
+          Step(m) * kWidthScale * std::uniform_real_distribution<float>(1.5f, 8)(rng);
       const std::vector<float> b = Near(m, a, step, rng);
       const RobotPath path = (*DiscretiseCompositeMotion({a}, {b}))[0];
-      if (path.size() < 8 * 21) continue;
+      if (path.size() - 1 < kBatchWidth * 21) continue;  // one level of windows
       WindowsOnAndOff run;
       ASSERT_NO_FATAL_FAILURE(
           RunWindowsOnAndOff(*team, *backend, robot, a, b, path, c % 3 == 0, c, &run));
