@@ -378,21 +378,23 @@ HWY_INLINE MaskBatch<W> SphereVsEnvironment(const FloatBatch<W>& x, const FloatB
 }
 
 // ---- Sphere sets ----------------------------------------------------------
-// Lanes are the kBatchWidth configurations of SphereSetLanes.
+// Lanes are the W configurations of SphereSetLanes (kBatchWidth, or the
+// 2 x kBatchWidth of two batches checked in one pass, robots/collision_pair.cc).
 
 // Lane i set iff some sphere of `set` overlaps some obstacle of `env` in
 // configuration i. Early exit has the guarantee of
 // SphereVsEnvironmentEarlyExit (empty iff the exact mask is empty, else a
 // non-empty subset of it); the exact version stops once every lane is hit.
-inline MaskBatch<kBatchWidth> SphereSetVsEnvironment(const SphereSetLanes& set,
-                                                     const EnvironmentView& env, bool early_exit) {
-  using FB = FloatBatch<kBatchWidth>;
-  using MB = MaskBatch<kBatchWidth>;
+template <std::size_t W = kBatchWidth>
+inline MaskBatch<W> SphereSetVsEnvironment(const SphereSetLanes& set, const EnvironmentView& env,
+                                           bool early_exit) {
+  using FB = FloatBatch<W>;
+  using MB = MaskBatch<W>;
   MB hit = MB::None();
   for (std::size_t s = 0; s < set.count; ++s) {
-    const FB x = FB::Load(set.x + s * kBatchWidth);
-    const FB y = FB::Load(set.y + s * kBatchWidth);
-    const FB z = FB::Load(set.z + s * kBatchWidth);
+    const FB x = FB::Load(set.x + s * W);
+    const FB y = FB::Load(set.y + s * W);
+    const FB z = FB::Load(set.z + s * W);
     if (early_exit) {
       hit = SphereVsEnvironmentEarlyExit(x, y, z, set.r[s], env);
       if (hit.AnyTrue()) return hit;
@@ -414,21 +416,21 @@ inline MaskBatch<kBatchWidth> SphereSetVsEnvironment(const SphereSetLanes& set,
 //   otherwise it is a non-empty subset of it (exactly the lanes that
 //   overlap in the rows tested so far). Use the exact mask wherever lanes
 //   are told apart (FindFirstConflict).
-inline MaskBatch<kBatchWidth> SphereSetsOverlap(const SphereSetLanes& a, const SphereSetLanes& b,
-                                                bool early_exit) {
-  using FB = FloatBatch<kBatchWidth>;
-  using MB = MaskBatch<kBatchWidth>;
+template <std::size_t W = kBatchWidth>
+inline MaskBatch<W> SphereSetsOverlap(const SphereSetLanes& a, const SphereSetLanes& b,
+                                      bool early_exit) {
+  using FB = FloatBatch<W>;
+  using MB = MaskBatch<W>;
   MB apart = MB::All();
   for (std::size_t i = 0; i < a.count; ++i) {
-    const FB ax = FB::Load(a.x + i * kBatchWidth);
-    const FB ay = FB::Load(a.y + i * kBatchWidth);
-    const FB az = FB::Load(a.z + i * kBatchWidth);
+    const FB ax = FB::Load(a.x + i * W);
+    const FB ay = FB::Load(a.y + i * W);
+    const FB az = FB::Load(a.z + i * W);
     const float ra = a.r[i];
     for (std::size_t j = 0; j < b.count; ++j) {
       const float rr = ra + b.r[j];
-      const FB d2 = collision_internal::SquaredNorm3(ax - FB::Load(b.x + j * kBatchWidth),
-                                                     ay - FB::Load(b.y + j * kBatchWidth),
-                                                     az - FB::Load(b.z + j * kBatchWidth));
+      const FB d2 = collision_internal::SquaredNorm3(
+          ax - FB::Load(b.x + j * W), ay - FB::Load(b.y + j * W), az - FB::Load(b.z + j * W));
       apart &= d2 > FB::Broadcast(rr * rr);
     }
     if (early_exit ? !apart.AllTrue() : apart.NoneTrue()) break;
@@ -437,9 +439,9 @@ inline MaskBatch<kBatchWidth> SphereSetsOverlap(const SphereSetLanes& a, const S
 }
 
 // The exact mask: SphereSetsOverlap(a, b, /*early_exit=*/false).
-inline MaskBatch<kBatchWidth> SphereSetsOverlapExact(const SphereSetLanes& a,
-                                                     const SphereSetLanes& b) {
-  return SphereSetsOverlap(a, b, /*early_exit=*/false);
+template <std::size_t W = kBatchWidth>
+inline MaskBatch<W> SphereSetsOverlapExact(const SphereSetLanes& a, const SphereSetLanes& b) {
+  return SphereSetsOverlap<W>(a, b, /*early_exit=*/false);
 }
 
 }  // namespace HWY_NAMESPACE

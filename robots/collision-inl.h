@@ -54,14 +54,19 @@ namespace vamrmp {
 namespace HWY_NAMESPACE {
 namespace robots_collision_internal {
 
-using FB = FloatBatch<kBatchWidth>;
-using MB = MaskBatch<kBatchWidth>;
+// The kernels take W lanes: kBatchWidth, or 2 x kBatchWidth where two
+// batches are checked in one pass (robots/collision_pair.cc); W follows
+// from the SphereBatch (BasicSphereBatch<W>) or the FloatBatch<W> given.
 
 // Lanes where two spheres (centres a, b; radii ra, rb per lane) are provably
 // apart. Only a culling test, so its rounding need not match the reference:
 // the bounds' margins absorb it.
-HWY_INLINE MB Apart(const FB& ax, const FB& ay, const FB& az, const FB& bx, const FB& by,
-                    const FB& bz, const FB& rr) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> Apart(const FloatBatch<W>& ax, const FloatBatch<W>& ay,
+                              const FloatBatch<W>& az, const FloatBatch<W>& bx,
+                              const FloatBatch<W>& by, const FloatBatch<W>& bz,
+                              const FloatBatch<W>& rr) {
+  using FB = FloatBatch<W>;
   const FB dx = ax - bx, dy = ay - by, dz = az - bz;
   return MulAdd(dx, dx, MulAdd(dy, dy, dz * dz)) > rr * rr;
 }
@@ -77,7 +82,8 @@ struct Complete {
   HWY_INLINE void Need(std::size_t) const {}
 };
 
-HWY_INLINE bool Done(const MB& hit, bool early_exit) {
+template <std::size_t W>
+HWY_INLINE bool Done(const MaskBatch<W>& hit, bool early_exit) {
   return early_exit ? hit.AnyTrue() : hit.AllTrue();
 }
 
@@ -163,11 +169,13 @@ HWY_INLINE ListedSpherePairs PaddedSelfPairSpheres(const RobotLayout& L, std::si
 // bound of group g of batch o (centre cx, cy, cz), surface to surface.
 // Culling only: the bound's margin absorbs the rounding.
 // (Layouts: RobotLayout, or a generated layout's constants.)
-template <class LayS, class LayO>
-HWY_INLINE MB ApartFromGroupBound(const LayS& Ls, const SphereBatch& s, uint32_t i, const LayO& Lo,
-                                  const FB& cx, const FB& cy, const FB& cz, std::size_t g,
-                                  float pad) {
-  const std::size_t os = i * kBatchWidth;
+template <class LayS, class LayO, std::size_t W>
+HWY_INLINE MaskBatch<W> ApartFromGroupBound(const LayS& Ls, const BasicSphereBatch<W>& s,
+                                            uint32_t i, const LayO& Lo, const FloatBatch<W>& cx,
+                                            const FloatBatch<W>& cy, const FloatBatch<W>& cz,
+                                            std::size_t g, float pad) {
+  using FB = FloatBatch<W>;
+  const std::size_t os = i * W;
   return Apart(FB::Load(s.x() + os), FB::Load(s.y() + os), FB::Load(s.z() + os), cx, cy, cz,
                FB::Broadcast(Ls.sphere_radius[i] + Lo.group_radius[g] + pad));
 }
@@ -182,10 +190,13 @@ HWY_INLINE MB ApartFromGroupBound(const LayS& Ls, const SphereBatch& s, uint32_t
 // kPadded: lanes where some pair of them is closer than `pad` (their
 // surfaces less than pad apart), for the certified checks of
 // primitives/motion_validation.cc; without it, pad is 0.
-template <bool kPadded = false, class Pairs>
-HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std::size_t ga,
-                               const RobotLayout& Lb, const SphereBatch& b, std::size_t gb,
-                               const Pairs& pairs, bool early_exit, float pad = 0.0f) {
+template <bool kPadded = false, class Pairs, std::size_t W>
+HWY_INLINE MaskBatch<W> GroupPairOverlap(const RobotLayout& La, const BasicSphereBatch<W>& a,
+                                         std::size_t ga, const RobotLayout& Lb,
+                                         const BasicSphereBatch<W>& b, std::size_t gb,
+                                         const Pairs& pairs, bool early_exit, float pad = 0.0f) {
+  using FB = FloatBatch<W>;
+  using MB = MaskBatch<W>;
   const uint32_t a0 = La.group_begin[ga], a1 = La.group_begin[ga + 1];
   const uint32_t b0 = Lb.group_begin[gb], b1 = Lb.group_begin[gb + 1];
   const uint32_t na = a1 - a0, nb = b1 - b0;
@@ -197,13 +208,13 @@ HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std:
       for (float& r : grown) r += pad;
       SphereSetLanes sa = a.Spheres(La, a0, a1);
       sa.r = grown.data();
-      return SphereSetsOverlap(sa, b.Spheres(Lb, b0, b1), early_exit);
+      return SphereSetsOverlap<W>(sa, b.Spheres(Lb, b0, b1), early_exit);
     } else {
-      return SphereSetsOverlap(a.Spheres(La, a0, a1), b.Spheres(Lb, b0, b1), early_exit);
+      return SphereSetsOverlap<W>(a.Spheres(La, a0, a1), b.Spheres(Lb, b0, b1), early_exit);
     }
   }
   uint32_t rows[kMaxNear];  // indices into pairs' rows
-  const std::size_t og = gb * kBatchWidth;
+  const std::size_t og = gb * W;
   const FB gbx = FB::Load(b.gx() + og), gby = FB::Load(b.gy() + og), gbz = FB::Load(b.gz() + og);
   const uint32_t nr = ListNotApart(0, pairs.NumRows(), rows, [&](uint32_t r) {
     return ApartFromGroupBound(La, a, pairs.Row(r), Lb, gbx, gby, gbz, gb, pad);
@@ -214,7 +225,7 @@ HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std:
   // (a Panda's forearm row against its hand's 18 spheres, the common case).
   uint64_t near_cols = nb == 64 ? ~uint64_t{0} : (uint64_t{1} << nb) - 1;
   if (nr > 2) {
-    const std::size_t oa = ga * kBatchWidth;
+    const std::size_t oa = ga * W;
     const FB gax = FB::Load(a.gx() + oa), gay = FB::Load(a.gy() + oa), gaz = FB::Load(a.gz() + oa);
     near_cols = NotApartBits(b0, b1, [&](uint32_t j) {
       return ApartFromGroupBound(Lb, b, j, La, gax, gay, gaz, ga, pad);
@@ -225,12 +236,12 @@ HWY_INLINE MB GroupPairOverlap(const RobotLayout& La, const SphereBatch& a, std:
   MB apart = MB::All();
   for (uint32_t k = 0; k < nr; ++k) {
     const uint32_t i = pairs.Row(rows[k]);
-    const std::size_t oi = i * kBatchWidth;
+    const std::size_t oi = i * W;
     const FB ax = FB::Load(a.x() + oi), ay = FB::Load(a.y() + oi), az = FB::Load(a.z() + oi);
     const float ra = La.sphere_radius[i];
     for (uint64_t cols = near_cols & pairs.Cols(rows[k]); cols != 0; cols &= cols - 1) {
       const uint32_t j = b0 + static_cast<uint32_t>(__builtin_ctzll(cols));
-      const std::size_t oj = j * kBatchWidth;
+      const std::size_t oj = j * W;
       const float rb = Lb.sphere_radius[j];
       const float rr = kPadded ? ra + rb + pad : ra + rb;
       const FB d2 = collision_internal::SquaredNorm3(
@@ -248,9 +259,11 @@ namespace robots_collision_internal {
 
 // Self-collision over the model's group pairs; kPadded: pair p's spheres
 // closer than pair_pad[p] count as touching.
-template <bool kPadded>
-HWY_INLINE MB SelfCollision(const RobotLayout& L, const SphereBatch& s, bool early_exit,
-                            const float* pair_pad) {
+template <bool kPadded, std::size_t W>
+HWY_INLINE MaskBatch<W> SelfCollision(const RobotLayout& L, const BasicSphereBatch<W>& s,
+                                      bool early_exit, const float* pair_pad) {
+  using FB = FloatBatch<W>;
+  using MB = MaskBatch<W>;
   MB hit = MB::None();
   const float* gx = s.gx();
   const float* gy = s.gy();
@@ -266,7 +279,7 @@ HWY_INLINE MB SelfCollision(const RobotLayout& L, const SphereBatch& s, bool ear
   for (uint32_t p0 = 0; p0 < num_pairs; p0 += kChunk) {
     uint64_t bits = NotApartBits(p0, std::min(num_pairs, p0 + kChunk), [&](uint32_t p) {
       const uint32_t a = L.self_pairs[2 * p], b = L.self_pairs[2 * p + 1];
-      const std::size_t oa = a * kBatchWidth, ob = b * kBatchWidth;
+      const std::size_t oa = a * W, ob = b * W;
       const float rr = L.group_radius[a] + L.group_radius[b];
       return Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa), FB::Load(gx + ob),
                    FB::Load(gy + ob), FB::Load(gz + ob),
@@ -321,8 +334,10 @@ HWY_INLINE uint64_t UnrolledNotApartBits(const ApartFn& apart) {
 // GroupPairOverlap for self pair P of a layout known at compile time (Lay:
 // the RobotLayout arrays as static constexpr members): the same tests in the
 // same order, on constants.
-template <class Lay, std::size_t P>
-HWY_INLINE MB FixedSelfPairOverlap(const SphereBatch& s, bool early_exit) {
+template <class Lay, std::size_t P, std::size_t W>
+HWY_INLINE MaskBatch<W> FixedSelfPairOverlap(const BasicSphereBatch<W>& s, bool early_exit) {
+  using FB = FloatBatch<W>;
+  using MB = MaskBatch<W>;
   constexpr uint32_t ga = Lay::self_pairs[2 * P], gb = Lay::self_pairs[2 * P + 1];
   constexpr uint32_t a0 = Lay::group_begin[ga], a1 = Lay::group_begin[ga + 1];
   constexpr uint32_t b0 = Lay::group_begin[gb], b1 = Lay::group_begin[gb + 1];
@@ -330,8 +345,8 @@ HWY_INLINE MB FixedSelfPairOverlap(const SphereBatch& s, bool early_exit) {
   constexpr uint32_t r0 = Lay::pair_row_begin[P];
   constexpr uint32_t num_rows = Lay::pair_row_begin[P + 1] - r0;
   if constexpr (na > kMaxNear || nb > kMaxNear || na * nb < kFilterMinPairs) {
-    const std::size_t oa = a0 * kBatchWidth, ob = b0 * kBatchWidth;
-    return SphereSetsOverlap(
+    const std::size_t oa = a0 * W, ob = b0 * W;
+    return SphereSetsOverlap<W>(
         SphereSetLanes{s.x() + oa, s.y() + oa, s.z() + oa, Lay::sphere_radius.data() + a0, na},
         SphereSetLanes{s.x() + ob, s.y() + ob, s.z() + ob, Lay::sphere_radius.data() + b0, nb},
         early_exit);
@@ -339,7 +354,7 @@ HWY_INLINE MB FixedSelfPairOverlap(const SphereBatch& s, bool early_exit) {
     static_assert(num_rows <= na, "a pair's rows are spheres of its first group");
     // (The pad of 0 is the generic kernel's, for its bits.)
     constexpr Lay L{};
-    constexpr std::size_t og = gb * kBatchWidth;
+    constexpr std::size_t og = gb * W;
     const FB gbx = FB::Load(s.gx() + og), gby = FB::Load(s.gy() + og), gbz = FB::Load(s.gz() + og);
     const uint64_t near_rows = UnrolledNotApartBits<num_rows>([&](auto k) {
       return ApartFromGroupBound(L, s, Lay::pair_rows[r0 + k], L, gbx, gby, gbz, gb, 0.0f);
@@ -347,7 +362,7 @@ HWY_INLINE MB FixedSelfPairOverlap(const SphereBatch& s, bool early_exit) {
     if (near_rows == 0) return MB::None();
     uint64_t near_cols = nb == 64 ? ~uint64_t{0} : (uint64_t{1} << nb) - 1;
     if (__builtin_popcountll(near_rows) > 2) {
-      constexpr std::size_t oa = ga * kBatchWidth;
+      constexpr std::size_t oa = ga * W;
       const FB gax = FB::Load(s.gx() + oa), gay = FB::Load(s.gy() + oa),
                gaz = FB::Load(s.gz() + oa);
       near_cols = UnrolledNotApartBits<nb>(
@@ -357,12 +372,12 @@ HWY_INLINE MB FixedSelfPairOverlap(const SphereBatch& s, bool early_exit) {
     UnrolledUntil<num_rows>([&](auto k) {
       if (((near_rows >> k) & 1) == 0) return false;
       constexpr uint32_t i = Lay::pair_rows[r0 + k];
-      constexpr std::size_t oi = i * kBatchWidth;
+      constexpr std::size_t oi = i * W;
       const FB ax = FB::Load(s.x() + oi), ay = FB::Load(s.y() + oi), az = FB::Load(s.z() + oi);
       constexpr float ra = Lay::sphere_radius[i];
       for (uint64_t cols = near_cols & Lay::pair_row_cols[r0 + k]; cols != 0; cols &= cols - 1) {
         const uint32_t j = b0 + static_cast<uint32_t>(__builtin_ctzll(cols));
-        const std::size_t oj = j * kBatchWidth;
+        const std::size_t oj = j * W;
         const float rr = ra + Lay::sphere_radius[j];
         const FB d2 = collision_internal::SquaredNorm3(
             ax - FB::Load(s.x() + oj), ay - FB::Load(s.y() + oj), az - FB::Load(s.z() + oj));
@@ -377,15 +392,17 @@ HWY_INLINE MB FixedSelfPairOverlap(const SphereBatch& s, bool early_exit) {
 // SelfCollision<false> for a layout known at compile time. Not inlined into
 // its callers: robots_benchmark measured it faster out of line on AVX2
 // (self alone 362-374 against 413-435 ns per batch, Zen 1).
-template <class Lay>
-HWY_NOINLINE MB FixedSelfCollision(const SphereBatch& s, bool early_exit) {
+template <class Lay, std::size_t W>
+HWY_NOINLINE MaskBatch<W> FixedSelfCollision(const BasicSphereBatch<W>& s, bool early_exit) {
+  using FB = FloatBatch<W>;
+  using MB = MaskBatch<W>;
   static_assert(Lay::kNumPairs <= 64, "pairs are bits of a word");
   const float* gx = s.gx();
   const float* gy = s.gy();
   const float* gz = s.gz();
   const uint64_t bits = UnrolledNotApartBits<Lay::kNumPairs>([&](auto p) {
     constexpr uint32_t a = Lay::self_pairs[2 * p], b = Lay::self_pairs[2 * p + 1];
-    constexpr std::size_t oa = a * kBatchWidth, ob = b * kBatchWidth;
+    constexpr std::size_t oa = a * W, ob = b * W;
     return Apart(FB::Load(gx + oa), FB::Load(gy + oa), FB::Load(gz + oa), FB::Load(gx + ob),
                  FB::Load(gy + ob), FB::Load(gz + ob),
                  FB::Broadcast(Lay::group_radius[a] + Lay::group_radius[b]));
@@ -403,8 +420,9 @@ HWY_NOINLINE MB FixedSelfCollision(const SphereBatch& s, bool early_exit) {
 
 // Self-collision over the model's group pairs; on the constants of a
 // generated model where the layout is one (RobotLayout::self_kernel).
-HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, const SphereBatch& s,
-                                                      bool early_exit) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> SelfCollisionKernel(const RobotLayout& L, const BasicSphereBatch<W>& s,
+                                            bool early_exit) {
   namespace rci = robots_collision_internal;
   namespace ri = robots_internal;
 #if HWY_TARGET != HWY_SCALAR  // (as the FK: one lane per vector, one code path)
@@ -427,10 +445,10 @@ HWY_INLINE MaskBatch<kBatchWidth> SelfCollisionKernel(const RobotLayout& L, cons
 // Lanes where some self pair p's spheres are closer than pair_pad[p] (>= 0;
 // [L.num_self_pairs]): a conservative test for certified windows
 // (primitives/motion_validation.cc), a superset of SelfCollisionKernel's.
-HWY_INLINE MaskBatch<kBatchWidth> PaddedSelfCollisionKernel(const RobotLayout& L,
-                                                            const SphereBatch& s,
-                                                            const float* pair_pad,
-                                                            bool early_exit) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> PaddedSelfCollisionKernel(const RobotLayout& L,
+                                                  const BasicSphereBatch<W>& s,
+                                                  const float* pair_pad, bool early_exit) {
   return robots_collision_internal::SelfCollision<true>(L, s, early_exit, pair_pad);
 }
 
@@ -441,16 +459,25 @@ namespace robots_collision_internal {
 // root: a cylinder is apart if the bound lies beyond a cap plane or outside
 // the cylinder's side grown by R; sharper tests are not worth their cost
 // at this level. The bound's margin absorbs rounding.
-HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const SphereObstacles& o,
-                        std::size_t i) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> CullApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                  const FloatBatch<W>& z, float R, const SphereObstacles& o,
+                                  std::size_t i) {
+  using FB = FloatBatch<W>;
   return collision_internal::ApartFromSphere(x, y, z, R, o, i);
 }
-HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const CapsuleObstacles& o,
-                        std::size_t i) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> CullApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                  const FloatBatch<W>& z, float R, const CapsuleObstacles& o,
+                                  std::size_t i) {
+  using FB = FloatBatch<W>;
   return collision_internal::ApartFromCapsule(x, y, z, R, o, i);
 }
-HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const CylinderObstacles& o,
-                        std::size_t i) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> CullApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                  const FloatBatch<W>& z, float R, const CylinderObstacles& o,
+                                  std::size_t i) {
+  using FB = FloatBatch<W>;
   const FB vx = x - FB::Broadcast(o.cx[i]);
   const FB vy = y - FB::Broadcast(o.cy[i]);
   const FB vz = z - FB::Broadcast(o.cz[i]);
@@ -461,8 +488,11 @@ HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const Cy
   return (Abs(h) > FB::Broadcast(o.half_length[i] + R)) |
          (MulAdd(wx, wx, MulAdd(wy, wy, wz * wz)) > FB::Broadcast(rr * rr));
 }
-HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const CuboidObstacles& o,
-                        std::size_t i) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> CullApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                  const FloatBatch<W>& z, float R, const CuboidObstacles& o,
+                                  std::size_t i) {
+  using FB = FloatBatch<W>;
   return collision_internal::ApartFromCuboid(x, y, z, FB::Broadcast(R * R), o, i);
 }
 
@@ -477,9 +507,11 @@ struct Upright {
   const CuboidObstacles& all;
 };
 
-template <int kAxis>
-HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const Aligned<kAxis>& a,
-                        std::size_t i) {
+template <int kAxis, std::size_t W>
+HWY_INLINE MaskBatch<W> CullApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                  const FloatBatch<W>& z, float R, const Aligned<kAxis>& a,
+                                  std::size_t i) {
+  using FB = FloatBatch<W>;
   const CylinderObstacles& o = a.all;
   FB along, u, v;
   collision_internal::SplitAtAxis<kAxis>(x - FB::Broadcast(o.cx[i]), y - FB::Broadcast(o.cy[i]),
@@ -488,42 +520,66 @@ HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const Al
   return (Abs(along) > FB::Broadcast(o.half_length[i] + R)) |
          (MulAdd(u, u, v * v) > FB::Broadcast(rr * rr));
 }
-HWY_INLINE MB CullApart(const FB& x, const FB& y, const FB& z, float R, const Upright& u,
-                        std::size_t i) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> CullApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                  const FloatBatch<W>& z, float R, const Upright& u,
+                                  std::size_t i) {
+  using FB = FloatBatch<W>;
   return collision_internal::ApartFromUprightCuboid(x, y, z, FB::Broadcast(R * R), u.all, i);
 }
 
 // The exact sphere test of geometry/collision-inl.h (the scalar reference's bits).
-HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const SphereObstacles& o,
-                         std::size_t i) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> ExactApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                   const FloatBatch<W>& z, float r, const SphereObstacles& o,
+                                   std::size_t i) {
+  using FB = FloatBatch<W>;
   return collision_internal::ApartFromSphere(x, y, z, r, o, i);
 }
-HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const CapsuleObstacles& o,
-                         std::size_t i) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> ExactApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                   const FloatBatch<W>& z, float r, const CapsuleObstacles& o,
+                                   std::size_t i) {
+  using FB = FloatBatch<W>;
   return collision_internal::ApartFromCapsule(x, y, z, r, o, i);
 }
-HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const CylinderObstacles& o,
-                         std::size_t i) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> ExactApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                   const FloatBatch<W>& z, float r, const CylinderObstacles& o,
+                                   std::size_t i) {
+  using FB = FloatBatch<W>;
   return collision_internal::ApartFromCylinder(x, y, z, FB::Broadcast(r * r), o, i);
 }
-HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const CuboidObstacles& o,
-                         std::size_t i) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> ExactApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                   const FloatBatch<W>& z, float r, const CuboidObstacles& o,
+                                   std::size_t i) {
+  using FB = FloatBatch<W>;
   return collision_internal::ApartFromCuboid(x, y, z, FB::Broadcast(r * r), o, i);
 }
-template <int kAxis>
-HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const Aligned<kAxis>& a,
-                         std::size_t i) {
+template <int kAxis, std::size_t W>
+HWY_INLINE MaskBatch<W> ExactApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                   const FloatBatch<W>& z, float r, const Aligned<kAxis>& a,
+                                   std::size_t i) {
+  using FB = FloatBatch<W>;
   return collision_internal::ApartFromAlignedCylinder<kAxis>(x, y, z, FB::Broadcast(r * r), a.all,
                                                              i);
 }
-HWY_INLINE MB ExactApart(const FB& x, const FB& y, const FB& z, float r, const Upright& u,
-                         std::size_t i) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> ExactApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
+                                   const FloatBatch<W>& z, float r, const Upright& u,
+                                   std::size_t i) {
+  using FB = FloatBatch<W>;
   return collision_internal::ApartFromUprightCuboid(x, y, z, FB::Broadcast(r * r), u.all, i);
 }
 
 // Lanes whose box [lo, hi] misses obstacle i's box (ObstacleBoxes: it
 // already holds the obstacle with a margin for the rounding of both boxes).
-HWY_INLINE MB BoxesApart(const FB* lo, const FB* hi, const ObstacleBoxes& box, std::size_t i) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> BoxesApart(const FloatBatch<W>* lo, const FloatBatch<W>* hi,
+                                   const ObstacleBoxes& box, std::size_t i) {
+  using FB = FloatBatch<W>;
+  using MB = MaskBatch<W>;
   MB apart = MB::None();
   for (int k = 0; k < 3; ++k) {
     apart |= (lo[k] > FB::Broadcast(box.hi[k][i])) | (hi[k] < FB::Broadcast(box.lo[k][i]));
@@ -544,10 +600,12 @@ inline constexpr bool kCheaperCull =
 // cheap test, then (where it is cheaper, kCheaperCull) its spheres by the
 // cheap test with the radius widened by a margin, so a sphere it calls
 // apart is apart in the exact test too, then exactly.
-template <class Obstacles>
-HWY_INLINE MB GroupVsObstacle(const RobotLayout& L, const SphereBatch& s, std::size_t g,
-                              const Obstacles& all, std::size_t i) {
-  const std::size_t o = g * kBatchWidth;
+template <class Obstacles, std::size_t W>
+HWY_INLINE MaskBatch<W> GroupVsObstacle(const RobotLayout& L, const BasicSphereBatch<W>& s,
+                                        std::size_t g, const Obstacles& all, std::size_t i) {
+  using FB = FloatBatch<W>;
+  using MB = MaskBatch<W>;
+  const std::size_t o = g * W;
   if (CullApart(FB::Load(s.gx() + o), FB::Load(s.gy() + o), FB::Load(s.gz() + o), L.group_radius[g],
                 all, i)
           .AllTrue()) {
@@ -557,7 +615,7 @@ HWY_INLINE MB GroupVsObstacle(const RobotLayout& L, const SphereBatch& s, std::s
   if constexpr (kCheaperCull<Obstacles>) {
     MB culled = MB::All();
     for (uint32_t k = k0; k < k1; ++k) {
-      const std::size_t ok = k * kBatchWidth;
+      const std::size_t ok = k * W;
       culled &= CullApart(FB::Load(s.x() + ok), FB::Load(s.y() + ok), FB::Load(s.z() + ok),
                           L.sphere_radius[k] + kSphereCullPad, all, i);
     }
@@ -565,7 +623,7 @@ HWY_INLINE MB GroupVsObstacle(const RobotLayout& L, const SphereBatch& s, std::s
   }
   MB apart = MB::All();
   for (uint32_t k = k0; k < k1; ++k) {
-    const std::size_t ok = k * kBatchWidth;
+    const std::size_t ok = k * W;
     apart &= ExactApart(FB::Load(s.x() + ok), FB::Load(s.y() + ok), FB::Load(s.z() + ok),
                         L.sphere_radius[k], all, i);
   }
@@ -573,11 +631,15 @@ HWY_INLINE MB GroupVsObstacle(const RobotLayout& L, const SphereBatch& s, std::s
 }
 
 // Per-lane boxes: [0] the whole robot's, [1 + k] box group k's.
+template <std::size_t W>
 struct LaneBoxes {
-  FB lo[1 + kMaxBoxGroups][3], hi[1 + kMaxBoxGroups][3];
+  FloatBatch<W> lo[1 + kMaxBoxGroups][3], hi[1 + kMaxBoxGroups][3];
 };
 
-HWY_INLINE void ComputeLaneBoxes(const RobotLayout& L, const SphereBatch& s, LaneBoxes* b) {
+template <std::size_t W>
+HWY_INLINE void ComputeLaneBoxes(const RobotLayout& L, const BasicSphereBatch<W>& s,
+                                 LaneBoxes<W>* b) {
+  using FB = FloatBatch<W>;
   for (std::size_t k = 0; k < L.num_box_groups; ++k) {
     GroupsBox(L, s.gx(), s.gy(), s.gz(), L.box_begin[k], L.box_begin[k + 1], b->lo[1 + k],
               b->hi[1 + k]);
@@ -602,10 +664,11 @@ HWY_INLINE void ComputeLaneBoxes(const RobotLayout& L, const SphereBatch& s, Lan
 // Obstacle i (of `all`, its box in `box`) box group by box group, each
 // skipped if every lane's box of it misses the obstacle's, and their groups
 // (GroupVsObstacle). Returns true when done.
-template <class Obstacles>
-HWY_INLINE bool AccumulateObstacle(const RobotLayout& L, const SphereBatch& s,
-                                   const LaneBoxes& boxes, const ObstacleBoxes& box,
-                                   const Obstacles& all, std::size_t i, bool early_exit, MB& hit) {
+template <class Obstacles, std::size_t W>
+HWY_INLINE bool AccumulateObstacle(const RobotLayout& L, const BasicSphereBatch<W>& s,
+                                   const LaneBoxes<W>& boxes, const ObstacleBoxes& box,
+                                   const Obstacles& all, std::size_t i, bool early_exit,
+                                   MaskBatch<W>& hit) {
   for (std::size_t bg = 0; bg < L.num_box_groups; ++bg) {
     if (L.num_box_groups > 1 && BoxesApart(boxes.lo[1 + bg], boxes.hi[1 + bg], box, i).AllTrue()) {
       continue;
@@ -621,10 +684,10 @@ HWY_INLINE bool AccumulateObstacle(const RobotLayout& L, const SphereBatch& s,
 // Obstacle by obstacle: skipped if its box misses every lane's box of the
 // robot; else AccumulateObstacle, with the aligned arithmetic where the
 // obstacle is axis-aligned or upright. Returns true when done.
-template <class Obstacles>
-HWY_INLINE bool AccumulateObstacles(const RobotLayout& L, const SphereBatch& s,
-                                    const LaneBoxes& boxes, const Obstacles& all, bool early_exit,
-                                    MB& hit) {
+template <class Obstacles, std::size_t W>
+HWY_INLINE bool AccumulateObstacles(const RobotLayout& L, const BasicSphereBatch<W>& s,
+                                    const LaneBoxes<W>& boxes, const Obstacles& all,
+                                    bool early_exit, MaskBatch<W>& hit) {
   for (std::size_t i = 0; i < all.count; ++i) {
     if (BoxesApart(boxes.lo[0], boxes.hi[0], all.box, i).AllTrue()) continue;
     bool done;
@@ -659,14 +722,14 @@ HWY_INLINE bool AccumulateObstacles(const RobotLayout& L, const SphereBatch& s,
 // The robot's spheres (base frame) against an environment expressed in the
 // same base frame. Obstacle by obstacle, so a group whose bound touches one
 // post tests its spheres against that post only.
-HWY_INLINE MaskBatch<kBatchWidth> EnvironmentCollisionKernel(const RobotLayout& L,
-                                                             const SphereBatch& s,
-                                                             const EnvironmentView& env,
-                                                             bool early_exit) {
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> EnvironmentCollisionKernel(const RobotLayout& L,
+                                                   const BasicSphereBatch<W>& s,
+                                                   const EnvironmentView& env, bool early_exit) {
   namespace rci = robots_collision_internal;
-  rci::MB hit = rci::MB::None();
+  MaskBatch<W> hit = MaskBatch<W>::None();
   if (env.empty()) return hit;
-  rci::LaneBoxes boxes;  // per lane, no roots (unlike LaneBound)
+  rci::LaneBoxes<W> boxes;  // per lane, no roots (unlike LaneBound)
   rci::ComputeLaneBoxes(L, s, &boxes);
   if (rci::AccumulateObstacles(L, s, boxes, env.spheres, early_exit, hit) ||
       rci::AccumulateObstacles(L, s, boxes, env.capsules, early_exit, hit) ||
@@ -679,9 +742,13 @@ HWY_INLINE MaskBatch<kBatchWidth> EnvironmentCollisionKernel(const RobotLayout& 
 
 namespace robots_collision_internal {
 
+// (kBatchWidth lanes only: robot pairs are never checked two batches at once.)
 template <class SourceA, class SourceB>
-HWY_INLINE MB RobotRobotCollision(const RobotLayout& La, SourceA& src_a, const RobotLayout& Lb,
-                                  SourceB& src_b, bool early_exit) {
+HWY_INLINE MaskBatch<kBatchWidth> RobotRobotCollision(const RobotLayout& La, SourceA& src_a,
+                                                      const RobotLayout& Lb, SourceB& src_b,
+                                                      bool early_exit) {
+  using FB = FloatBatch<kBatchWidth>;
+  using MB = MaskBatch<kBatchWidth>;
   MB hit = MB::None();
   const SphereBatch& a = src_a.batch();
   const SphereBatch& b = src_b.batch();

@@ -8,6 +8,7 @@
 
 #include "hwy/highway.h"
 #include "robots/collision-inl.h"
+#include "robots/internal/collision_pair.h"
 #include "robots/kinematics-inl.h"
 #include "robots/kinematics.h"
 
@@ -99,12 +100,17 @@ uint32_t StateCollisionMask(const RobotModel& model, const float* q_soa,
   return HWY_DYNAMIC_DISPATCH(StateImpl)(model.layout(), q_soa, env_B, early_exit, scratch);
 }
 
-uint32_t StateCollisionMaskPair(const RobotModel& model, const float* q0_soa,
-                                const float* q1_soa, const EnvironmentView& env_B,
-                                bool early_exit, SphereBatch* scratch0,
-                                SphereBatch* scratch1) noexcept {
+uint32_t StateCollisionMaskPair(const RobotModel& model, const float* q0_soa, const float* q1_soa,
+                                const EnvironmentView& env_B, bool early_exit,
+                                StatePairScratch* scratch) noexcept {
+  uint32_t mask;
+  if (ComputeSpheresPairPays(model.layout()) &&
+      robots_internal::StateCollisionMaskOnePass(model.layout(), q0_soa, q1_soa, env_B, early_exit,
+                                                 &scratch->both, &mask)) {
+    return mask;
+  }
   return HWY_DYNAMIC_DISPATCH(StatePairImpl)(model.layout(), q0_soa, q1_soa, env_B, early_exit,
-                                             scratch0, scratch1);
+                                             &scratch->first, &scratch->second);
 }
 
 }  // namespace vamrmp

@@ -51,19 +51,31 @@ uint32_t RobotRobotCollisionMask(const RobotModel& model_a, const SphereBatch& a
 // FK, self-collision and environment in one dispatched call (what a
 // single-robot state-validity check needs): q_soa[j * kBatchWidth + lane],
 // env in the base frame; `scratch` (sized for the model) receives the
-// base-frame spheres. Self-collision is tested first.
+// base-frame spheres. The environment is tested first (obstacles are hit
+// far more often than the robot itself).
 uint32_t StateCollisionMask(const RobotModel& model, const float* q_soa,
                             const EnvironmentView& env_B, bool early_exit,
                             SphereBatch* scratch) noexcept;
 
-// The same for two batches (2 x kBatchWidth configurations; the second
-// batch's lanes in bits kBatchWidth..), with their FK in one pass where the
-// CPU allows (ComputeSpheresPair). With early_exit the second batch is
-// skipped once the first has a hit.
-uint32_t StateCollisionMaskPair(const RobotModel& model, const float* q0_soa,
-                                const float* q1_soa, const EnvironmentView& env_B,
-                                bool early_exit, SphereBatch* scratch0,
-                                SphereBatch* scratch1) noexcept;
+// Working storage of StateCollisionMaskPair, sized for a model: two
+// batches for the check one batch at a time, one of 2 x kBatchWidth lanes
+// for the check in one pass. Its contents after a call are unspecified.
+struct StatePairScratch {
+  explicit StatePairScratch(const RobotModel& model) : first(model), second(model), both(model) {}
+  SphereBatch first, second;
+  BasicSphereBatch<2 * kBatchWidth> both;
+};
+
+// StateCollisionMask of two batches (2 x kBatchWidth configurations; the
+// second batch's lanes in bits kBatchWidth..). Where one register holds
+// both batches (AVX-512 at 8 configurations per batch) and that pays
+// (ComputeSpheresPairPays, robots/kinematics.h), an arm's FK and checks run
+// once over all 16 lanes (robots/collision_pair.cc); elsewhere batch by
+// batch. The same exact mask either way; with early_exit, as every
+// kernel's: empty iff both batches are free, else a non-empty subset.
+uint32_t StateCollisionMaskPair(const RobotModel& model, const float* q0_soa, const float* q1_soa,
+                                const EnvironmentView& env_B, bool early_exit,
+                                StatePairScratch* scratch) noexcept;
 
 }  // namespace vamrmp
 

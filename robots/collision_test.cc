@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "geometry/environment.h"
@@ -27,6 +28,7 @@
 #include "hwy/highway.h"
 #include "hwy/tests/hwy_gtest.h"
 #include "robots/internal/chain_program.h"
+#include "robots/internal/collision_pair.h"
 #include "robots/internal/test_models.h"
 #include "robots/internal/test_scenes.h"
 #include "robots/kinematics.h"
@@ -34,6 +36,7 @@
 #include "robots/panda.h"
 #include "robots/point_robots.h"
 #include "robots/reference.h"
+#include "simd/every_target.h"
 
 #ifndef VAMRMP_ROBOTS_COLLISION_TEST_SHARED_
 #define VAMRMP_ROBOTS_COLLISION_TEST_SHARED_
@@ -456,6 +459,81 @@ HWY_EXPORT_AND_TEST_P(CollisionTest, TestArmPairsMatchReference);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestPointRobotsMatchReference);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestNearTouchingRobots);
 HWY_EXPORT_AND_TEST_P(CollisionTest, TestGeneratedSelfLayoutsGiveTheGenericBits);
+
+// Two batches at once, on each target of the pair's dispatch this CPU has
+// (AVX3 too, which the other kernels of the default build leave out): the
+// one pass over 2 x kBatchWidth lanes (robots/collision_pair.cc) and
+// StateCollisionMaskPair, paired or not, against the brute force of each
+// batch, in both modes, on random states in the cage (within the joint
+// limits, where the self pairs' sphere lists hold).
+TEST(CollisionPairTest, BothBatchesMatchBruteForceOnEveryTarget) {
+  using namespace collision_test;  // NOLINT
+  const Mount mount = test_scenes::CageMount(0, false);
+  const Environment env_B = test_scenes::CageCylinders().InFrame(mount.X_WB().Inverse());
+  const EnvironmentView env = env_B.view();
+  int one_pass_targets = 0;
+  ForEachSupportedTarget([&](int64_t target) {
+    std::mt19937 rng(17);
+    bool ran_one_pass = false;
+    for (const RobotModel& arm : test_models::Arms()) {
+      StatePairScratch scratch(arm);
+      SphereBatch s(arm);
+      std::vector<float> q0(arm.dof() * kW), q1(arm.dof() * kW);
+      long hits[2] = {0, 0};
+      for (int n = 0; n < kBatches / 8; ++n) {
+        RandomBatch(arm, rng, q0.data());
+        RandomBatch(arm, rng, q1.data());
+        uint32_t expected = 0;
+        for (int half = 0; half < 2; ++half) {
+          ComputeSpheres(arm, (half == 0 ? q0 : q1).data(), &s);
+          const uint32_t m = reference::SelfCollisionBruteForce(arm, s) |
+                             reference::EnvironmentCollisionBruteForce(arm, s, env);
+          hits[half] += __builtin_popcount(m);
+          expected |= m << (half * kW);
+        }
+        const std::string what =
+            arm.name() + " on " + hwy::TargetName(target) + ", batch " + std::to_string(n);
+        uint32_t one_pass = 0;
+        if (robots_internal::StateCollisionMaskOnePass(arm.layout(), q0.data(), q1.data(), env,
+                                                       false, &scratch.both, &one_pass)) {
+          ran_one_pass = true;
+          ASSERT_EQ(one_pass, expected) << what << ": one pass";
+          ASSERT_TRUE(robots_internal::StateCollisionMaskOnePass(
+              arm.layout(), q0.data(), q1.data(), env, true, &scratch.both, &one_pass));
+          ASSERT_EQ(one_pass != 0, expected != 0) << what << ": one pass, early exit";
+          ASSERT_EQ(one_pass & ~expected, 0u) << what << ": one pass, early exit subset";
+        }
+        for (const PairedFk mode : {PairedFk::kAlways, PairedFk::kNever}) {
+          SetPairedFkForTest(mode);
+          ASSERT_NO_FATAL_FAILURE(ExpectMasks(
+              expected, expected,
+              [&](bool early) {
+                return StateCollisionMaskPair(arm, q0.data(), q1.data(), env, early, &scratch);
+              },
+              (what + (mode == PairedFk::kAlways ? ", paired" : ", unpaired")).c_str()));
+        }
+        SetPairedFkForTest(PairedFk::kAsMeasured);
+      }
+      // Both answers occur in both batches, so a constant or swapped
+      // half cannot pass.
+      const long lanes = static_cast<long>(kBatches / 8) * static_cast<long>(kW);
+      for (int half = 0; half < 2; ++half) {
+        EXPECT_GT(hits[half], 0) << arm.name() << " batch " << half;
+        EXPECT_LT(hits[half], lanes) << arm.name() << " batch " << half;
+      }
+    }
+    one_pass_targets += ran_one_pass ? 1 : 0;
+  });
+  // One pass needs 2 x kBatchWidth lanes: AVX-512 at 8 per batch, built in
+  // the default (dynamic) build and in --config=avx512.
+#if (!defined(HWY_COMPILE_ONLY_STATIC) && !defined(HWY_COMPILE_ONLY_EMU128)) || \
+    HWY_STATIC_TARGET == HWY_AVX3
+  if (kBatchWidth == 8 && (hwy::SupportedTargets() & HWY_AVX3) != 0) {
+    EXPECT_GE(one_pass_targets, 1) << "with AVX-512 the pair should run in one pass";
+  }
+#endif
+}
+
 }  // namespace
 }  // namespace vamrmp
 #endif

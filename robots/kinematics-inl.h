@@ -47,7 +47,7 @@ HWY_INLINE void SinCosR(const Real& x, Real* s, Real* c) { SinCos(x, s, c); }
 
 // Stores at the offsets the program precomputed for a SphereBatch.
 struct BatchSink {
-  float* base;  // SphereBatchView::x: the start of the batch's storage
+  float* base;         // SphereBatchView::x: the start of the batch's storage
   std::size_t stride;  // x to y (and y to z): SphereBatch::coordinate_stride
   HWY_INLINE void Store(const ChainPoint& p, const Real& x, const Real& y, const Real& z) {
     float* at = base + p.offset;
@@ -135,18 +135,20 @@ inline constexpr float kLaneBoundPad = 1e-4f;
 // Accumulated in named values: a first-iteration test inside the loop, or
 // min/max into the output arrays, kept the box in memory (a store-to-load
 // chain per group).
+// (W lanes: kBatchWidth, or two batches checked in one pass.)
+template <std::size_t W>
 HWY_INLINE void GroupsBox(const RobotLayout& L, const float* gx, const float* gy, const float* gz,
-                          std::size_t begin, std::size_t end, FloatBatch<kBatchWidth>* lo,
-                          FloatBatch<kBatchWidth>* hi) {
-  using FB = FloatBatch<kBatchWidth>;
+                          std::size_t begin, std::size_t end, FloatBatch<W>* lo,
+                          FloatBatch<W>* hi) {
+  using FB = FloatBatch<W>;
   const FB r0 = FB::Broadcast(L.group_radius[begin]);
-  const std::size_t o0 = begin * kBatchWidth;
+  const std::size_t o0 = begin * W;
   const FB x0 = FB::Load(gx + o0), y0 = FB::Load(gy + o0), z0 = FB::Load(gz + o0);
   FB lo_x = x0 - r0, lo_y = y0 - r0, lo_z = z0 - r0;
   FB hi_x = x0 + r0, hi_y = y0 + r0, hi_z = z0 + r0;
   for (std::size_t i = begin + 1; i < end; ++i) {
     const FB r = FB::Broadcast(L.group_radius[i]);
-    const std::size_t o = i * kBatchWidth;
+    const std::size_t o = i * W;
     const FB x = FB::Load(gx + o), y = FB::Load(gy + o), z = FB::Load(gz + o);
     lo_x = Min(lo_x, x - r);
     lo_y = Min(lo_y, y - r);

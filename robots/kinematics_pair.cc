@@ -39,69 +39,23 @@
 #include "robots/internal/chain_program.h"
 #include "robots/kinematics-inl.h"
 #include "robots/kinematics.h"
+#include "robots/kinematics_pair-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace vamrmp {
 namespace HWY_NAMESPACE {
 namespace {
 
-constexpr std::size_t kPairWidth = 2 * kBatchWidth;
-// True where one register holds both batches.
-constexpr bool kOnePass = hn::MaxLanes(hn::ScalableTag<float>()) >= kPairWidth;
-
-#if HWY_TARGET != HWY_SCALAR  // (no half vectors there; never one pass)
-namespace chain_fk_pair {
-using Real = FloatBatch<kPairWidth>;
-// q: the two batches side by side, q[j * 2W + lane] (lanes W.. the second).
-HWY_INLINE Real K(float v) { return Real::Broadcast(v); }
-HWY_INLINE Real LoadDof(const float* q, int dof) { return Real::Load(q + dof * kPairWidth); }
-HWY_INLINE void SinCosR(const Real& x, Real* s, Real* c) { SinCos(x, s, c); }
-#define CHAIN_INLINE HWY_INLINE
-#define CHAIN_STRAIGHT_UNROLL _Pragma("GCC unroll 64")  // (fully: see chain_fk.inc)
-#include "robots/internal/chain_fk.inc"
-#undef CHAIN_INLINE
-
-// Lanes 0..W-1 into the first batch, W..2W-1 into the second, at the
-// offsets the program precomputed for a SphereBatch.
-// (A template, so it is compiled only where kOnePass uses it.)
-template <class R>
-struct PairSink {
-  float* base0;
-  float* base1;
-  uint32_t stride;  // x to y (and y to z): SphereBatch::coordinate_stride
-  HWY_INLINE void Halves(const R& v, uint32_t offset) {
-    using D = typename R::D;
-    const hn::Half<D> dh;
-    hn::StoreU(hn::LowerHalf(dh, v.vec(0)), dh, base0 + offset);
-    hn::StoreU(hn::UpperHalf(dh, v.vec(0)), dh, base1 + offset);
-  }
-  HWY_INLINE void Store(const ChainPoint& p, const R& x, const R& y, const R& z) {
-    Halves(x, p.offset);
-    Halves(y, p.offset + stride);
-    Halves(z, p.offset + 2 * stride);
-  }
-  HWY_INLINE void StoreConstant(const ChainPoint& p) {
-    Store(p, R::Broadcast(p.x), R::Broadcast(p.y), R::Broadcast(p.z));
-  }
-};
-}  // namespace chain_fk_pair
-#endif
-
 // Both batches in one pass; false (nothing done) where the target cannot
 // (a template, so those targets never compile the 16-lane path).
-template <bool kUsePair = kOnePass>
+template <bool kUsePair = kPairOnePass>
 HWY_INLINE bool ChainPairOnePass(const robots_internal::ChainProgram& prog, std::size_t dof,
                                  const float* q0, const float* q1, const SphereBatchView& out0,
                                  const SphereBatchView& out1) {
 #if HWY_TARGET != HWY_SCALAR
   if constexpr (kUsePair) {
     HWY_ALIGN float q[kMaxRobotDof * kPairWidth];
-    for (std::size_t j = 0; j < dof; ++j) {
-      for (std::size_t lane = 0; lane < kBatchWidth; ++lane) {
-        q[j * kPairWidth + lane] = q0[j * kBatchWidth + lane];
-        q[j * kPairWidth + kBatchWidth + lane] = q1[j * kBatchWidth + lane];
-      }
-    }
+    chain_fk_pair::InterleavePair(dof, q0, q1, q);
     // Both batches are the same model's, so they share their layout.
     chain_fk_pair::PairSink<chain_fk_pair::Real> sink{out0.x, out1.x,
                                                       static_cast<uint32_t>(out0.y - out0.x)};
@@ -123,7 +77,7 @@ void RobotSpheresPairImpl(const RobotLayout& layout, const float* q0, const floa
   RobotSpheresKernel(layout, q1, out1);
 }
 
-bool PairInOnePassImpl() { return kOnePass; }
+bool PairInOnePassImpl() { return kPairOnePass; }
 
 }  // namespace
 }  // namespace HWY_NAMESPACE

@@ -1,6 +1,7 @@
 // Arm FK and collision checks, SIMD against the one-lane scalar twin.
 //
-//   bazel run //robots:robots_benchmark -- --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   bazel run //robots:robots_benchmark -- --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 //
 // Items are configurations (FK, FK + self + environment) or timesteps
 // (robot pairs), so items_per_second converts to ns per configuration.
@@ -367,11 +368,11 @@ void BM_PandaFkPairSelfCage_Simd(benchmark::State& state, int64_t target) {
   // better targets): the checks, built without AVX3, then run on AVX2 when
   // the pair's FK runs on AVX3, as in the default build.
   hwy::SetSupportedTargetsForTest(target | ~(target - 1));
-  SphereBatch s0(Panda()), s1(Panda());
+  StatePairScratch scratch(Panda());
   const EnvironmentView env = CageInBaseFrame().view();
   for (std::size_t b = 0; b < kPoolBatches; b += 2) {
-    if (StateCollisionMaskPair(Panda(), FreePool()[b].data(), FreePool()[b + 1].data(), env,
-                               false, &s0, &s1) != 0) {
+    if (StateCollisionMaskPair(Panda(), FreePool()[b].data(), FreePool()[b + 1].data(), env, false,
+                               &scratch) != 0) {
       state.SkipWithError("a collision-free state was reported colliding");
     }
   }
@@ -379,7 +380,7 @@ void BM_PandaFkPairSelfCage_Simd(benchmark::State& state, int64_t target) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(StateCollisionMaskPair(Panda(), FreePool()[b].data(),
                                                     FreePool()[b + 1].data(), env,
-                                                    /*early_exit=*/true, &s0, &s1));
+                                                    /*early_exit=*/true, &scratch));
     b = (b + 2) % kPoolBatches;
   }
   state.SetItemsProcessed(state.iterations() * 2 * kW);
