@@ -37,13 +37,8 @@ namespace vamrmp {
 namespace HWY_NAMESPACE {
 
 namespace chain_fk {
-using Real = FloatBatch<kBatchWidth>;
-HWY_INLINE Real K(float v) { return Real::Broadcast(v); }
-HWY_INLINE Real LoadDof(const float* q, int dof) { return Real::Load(q + dof * kBatchWidth); }
-HWY_INLINE void SinCosR(const Real& x, Real* s, Real* c) { SinCos(x, s, c); }
-#define CHAIN_INLINE HWY_INLINE
-#include "robots/internal/chain_fk.inc"
-#undef CHAIN_INLINE
+inline constexpr std::size_t kChainLanes = kBatchWidth;
+#include "robots/internal/chain_fk_batch.inc"
 
 // Stores at the offsets the program precomputed for a SphereBatch.
 struct BatchSink {

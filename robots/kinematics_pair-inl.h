@@ -38,15 +38,10 @@ inline constexpr bool kPairOnePass = hn::MaxLanes(hn::ScalableTag<float>()) >= k
 
 #if HWY_TARGET != HWY_SCALAR  // (no half vectors there; never one pass)
 namespace chain_fk_pair {
-using Real = FloatBatch<kPairWidth>;
 // q: the two batches side by side, q[j * 2W + lane] (lanes W.. the second).
-HWY_INLINE Real K(float v) { return Real::Broadcast(v); }
-HWY_INLINE Real LoadDof(const float* q, int dof) { return Real::Load(q + dof * kPairWidth); }
-HWY_INLINE void SinCosR(const Real& x, Real* s, Real* c) { SinCos(x, s, c); }
-#define CHAIN_INLINE HWY_INLINE
+inline constexpr std::size_t kChainLanes = kPairWidth;
 #define CHAIN_STRAIGHT_UNROLL _Pragma("GCC unroll 64")  // (fully: see chain_fk.inc)
-#include "robots/internal/chain_fk.inc"
-#undef CHAIN_INLINE
+#include "robots/internal/chain_fk_batch.inc"
 
 // Lanes 0..W-1 into the first batch, W..2W-1 into the second, at the
 // offsets the program precomputed for a SphereBatch.
