@@ -463,14 +463,12 @@ template <std::size_t W>
 HWY_INLINE MaskBatch<W> CullApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
                                   const FloatBatch<W>& z, float R, const SphereObstacles& o,
                                   std::size_t i) {
-  using FB = FloatBatch<W>;
   return collision_internal::ApartFromSphere(x, y, z, R, o, i);
 }
 template <std::size_t W>
 HWY_INLINE MaskBatch<W> CullApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
                                   const FloatBatch<W>& z, float R, const CapsuleObstacles& o,
                                   std::size_t i) {
-  using FB = FloatBatch<W>;
   return collision_internal::ApartFromCapsule(x, y, z, R, o, i);
 }
 template <std::size_t W>
@@ -533,14 +531,12 @@ template <std::size_t W>
 HWY_INLINE MaskBatch<W> ExactApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
                                    const FloatBatch<W>& z, float r, const SphereObstacles& o,
                                    std::size_t i) {
-  using FB = FloatBatch<W>;
   return collision_internal::ApartFromSphere(x, y, z, r, o, i);
 }
 template <std::size_t W>
 HWY_INLINE MaskBatch<W> ExactApart(const FloatBatch<W>& x, const FloatBatch<W>& y,
                                    const FloatBatch<W>& z, float r, const CapsuleObstacles& o,
                                    std::size_t i) {
-  using FB = FloatBatch<W>;
   return collision_internal::ApartFromCapsule(x, y, z, r, o, i);
 }
 template <std::size_t W>
