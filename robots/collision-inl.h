@@ -736,6 +736,19 @@ HWY_INLINE MaskBatch<W> EnvironmentCollisionKernel(const RobotLayout& L,
   return hit;
 }
 
+// A state's check on spheres already computed: the environment, then
+// self-collision (obstacles are hit far more often than the robot itself),
+// the second skipped once the first decides (a hit with early_exit, every
+// lane hit without).
+template <std::size_t W>
+HWY_INLINE MaskBatch<W> EnvironmentAndSelfKernel(const RobotLayout& L, const BasicSphereBatch<W>& s,
+                                                 const EnvironmentView& env, bool early_exit) {
+  MaskBatch<W> hit = EnvironmentCollisionKernel(L, s, env, early_exit);
+  if (early_exit ? hit.AnyTrue() : hit.AllTrue()) return hit;
+  hit |= SelfCollisionKernel(L, s, early_exit);
+  return hit;
+}
+
 namespace robots_collision_internal {
 
 // (kBatchWidth lanes only: robot pairs are never checked two batches at once.)

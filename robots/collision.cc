@@ -32,27 +32,18 @@ uint32_t RobotRobotImpl(const RobotLayout& La, const SphereBatch& a, const Robot
                         const SphereBatch& b, bool early_exit) {
   return RobotRobotCollisionKernel(La, a, Lb, b, early_exit).Bits();
 }
-// Environment, then self, of spheres already computed (the order of MV's,
-// primitives/motion_validation.cc: obstacles are hit far more often).
-uint32_t SpheresMask(const RobotLayout& L, const SphereBatch& s, const EnvironmentView& env,
-                     bool early_exit) {
-  MaskBatch<kBatchWidth> hit = EnvironmentCollisionKernel(L, s, env, early_exit);
-  if (early_exit ? hit.AnyTrue() : hit.AllTrue()) return hit.Bits();
-  hit |= SelfCollisionKernel(L, s, early_exit);
-  return hit.Bits();
-}
 uint32_t StateImpl(const RobotLayout& L, const float* q, const EnvironmentView& env,
                    bool early_exit, SphereBatch* scratch) {
   RobotSpheresKernel(L, q, scratch->view());
-  return SpheresMask(L, *scratch, env, early_exit);
+  return EnvironmentAndSelfKernel(L, *scratch, env, early_exit).Bits();
 }
 uint32_t StatePairImpl(const RobotLayout& L, const float* q0, const float* q1,
                        const EnvironmentView& env, bool early_exit, SphereBatch* s0,
                        SphereBatch* s1) {
   ComputeSpheresPair(L, q0, q1, s0, s1);
-  const uint32_t hit0 = SpheresMask(L, *s0, env, early_exit);
+  const uint32_t hit0 = EnvironmentAndSelfKernel(L, *s0, env, early_exit).Bits();
   if (early_exit && hit0 != 0) return hit0;
-  return hit0 | SpheresMask(L, *s1, env, early_exit) << kBatchWidth;
+  return hit0 | EnvironmentAndSelfKernel(L, *s1, env, early_exit).Bits() << kBatchWidth;
 }
 
 }  // namespace

@@ -47,12 +47,7 @@ HWY_INLINE bool OnePass(const RobotLayout& L, const float* q0, const float* q1,
     chain_fk_pair::WideSink<chain_fk_pair::Real> sink{
         both->view().x, static_cast<uint32_t>(both->coordinate_stride())};
     chain_fk_pair::ChainRunFastest(*L.chain, q, sink);
-    // Environment first, as SpheresMask (robots/collision.cc).
-    MaskBatch<kPairWidth> hit = EnvironmentCollisionKernel(L, *both, env, early_exit);
-    if (!(early_exit ? hit.AnyTrue() : hit.AllTrue())) {
-      hit |= SelfCollisionKernel(L, *both, early_exit);
-    }
-    *mask = static_cast<uint32_t>(hit.Bits());
+    *mask = EnvironmentAndSelfKernel(L, *both, env, early_exit).Bits();
     return true;
   }
 #endif

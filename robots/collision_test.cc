@@ -493,15 +493,21 @@ TEST(CollisionPairTest, BothBatchesMatchBruteForceOnEveryTarget) {
         }
         const std::string what =
             arm.name() + " on " + hwy::TargetName(target) + ", batch " + std::to_string(n);
-        uint32_t one_pass = 0;
-        if (robots_internal::StateCollisionMaskOnePass(arm.layout(), q0.data(), q1.data(), env,
-                                                       false, &scratch.both, &one_pass)) {
+        const auto one_pass = [&](bool early, uint32_t* mask) {
+          return robots_internal::StateCollisionMaskOnePass(arm.layout(), q0.data(), q1.data(), env,
+                                                            early, &scratch.both, mask);
+        };
+        uint32_t unused;
+        if (one_pass(false, &unused)) {
           ran_one_pass = true;
-          ASSERT_EQ(one_pass, expected) << what << ": one pass";
-          ASSERT_TRUE(robots_internal::StateCollisionMaskOnePass(
-              arm.layout(), q0.data(), q1.data(), env, true, &scratch.both, &one_pass));
-          ASSERT_EQ(one_pass != 0, expected != 0) << what << ": one pass, early exit";
-          ASSERT_EQ(one_pass & ~expected, 0u) << what << ": one pass, early exit subset";
+          ASSERT_NO_FATAL_FAILURE(ExpectMasks(
+              expected, expected,
+              [&](bool early) {
+                uint32_t mask = 0;
+                EXPECT_TRUE(one_pass(early, &mask));
+                return mask;
+              },
+              (what + ", one pass").c_str()));
         }
         for (const PairedFk mode : {PairedFk::kAlways, PairedFk::kNever}) {
           SetPairedFkForTest(mode);

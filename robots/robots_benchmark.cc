@@ -1,7 +1,6 @@
 // Arm FK and collision checks, SIMD against the one-lane scalar twin.
 //
-//   bazel run //robots:robots_benchmark -- --benchmark_repetitions=5
-//   --benchmark_report_aggregates_only=true
+//   bazel run //robots:robots_benchmark -- --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // Items are configurations (FK, FK + self + environment) or timesteps
 // (robot pairs), so items_per_second converts to ns per configuration.
