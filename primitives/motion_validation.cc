@@ -15,6 +15,7 @@
 #include "hwy/highway.h"
 #include "primitives/internal/mv_context.h"
 #include "robots/collision-inl.h"
+#include "robots/internal/collision_pair.h"
 #include "robots/kinematics-inl.h"
 #include "robots/kinematics.h"
 #include "simd/batch-inl.h"
@@ -156,6 +157,43 @@ class BatchWork {
     if (early_exit && hit.AnyTrue()) return hit;
     hit |= SelfCollisionKernel(*r.layout, s, early_exit);
     return hit;
+  }
+
+  // The hierarchical order's first loop (ValidateBatches), where nothing
+  // else of a batch needs a robot's spheres: robot i against the
+  // environment and itself at the current batch, as EnvironmentAndSelf,
+  // and, where the robot has a one-pass check (MvContext::OnePassBatch) and
+  // `ahead` is the batch paired with this one, at that batch too, in one
+  // pass of 2 x kBatchWidth lanes (on Zen 5 0.78x the time of the paired
+  // FK and two 8-lane checks: README, Kernels); robot i is then skipped
+  // when that batch's turn comes. Whether a lane hit (with early_exit: one
+  // of either batch, or none iff both are free), and the lanes checked
+  // into *lanes. Call StartAhead() before the loop.
+  void StartAhead() { std::fill(ctx_.checked_ahead.begin(), ctx_.checked_ahead.end(), 0); }
+  bool EnvironmentAndSelfAhead(std::size_t i, const BatchTimesteps* ahead, bool early_exit,
+                               std::size_t* lanes) {
+    if (ctx_.checked_ahead[i]) {
+      ctx_.checked_ahead[i] = 0;
+      *lanes = 0;
+      return false;
+    }
+    const RobotRuntime& r = ctx_.robots[i];
+    BasicSphereBatch<2 * kBatchWidth>* both = ahead != nullptr ? ctx_.OnePassBatch(i) : nullptr;
+    if (both != nullptr) {
+      float* q = ctx_.q_soa.data();
+      float* q_ahead = ctx_.q_soa_next.data();
+      PackStates(i, *bt_, q);
+      PackStates(i, *ahead, q_ahead);
+      uint32_t mask;
+      if (robots_internal::StateCollisionMaskOnePass(*r.layout, q, q_ahead, r.env_B, early_exit,
+                                                     both, &mask)) {
+        ctx_.checked_ahead[i] = 1;
+        *lanes = bt_->real_lanes + ahead->real_lanes;
+        return mask != 0;
+      }
+    }
+    *lanes = bt_->real_lanes;
+    return EnvironmentAndSelf(i, early_exit).AnyTrue();
   }
 
   // Certified windows: from now on World() computes lane bounds for the
@@ -680,15 +718,20 @@ bool ValidateBatches(BatchWork& work, std::size_t n, std::size_t t_max, const Mv
     return result;
   };
 
-  // Alg. 1 lines 3-9: hierarchical, all robot-obstacle checks first.
+  // Alg. 1 lines 3-9: hierarchical, all robot-obstacle checks first (a
+  // robot's batches 1 and 2, 3 and 4, ... in one pass where it has one).
   BatchTimesteps next;
   if (o.order == MvOrder::kHierarchical && o.check_environment) {
+    work.StartAhead();
     for (std::size_t b = 0; b < num_batches; ++b) {
       const BatchTimesteps bt = PackTimesteps(o.packing, b, t_max);
-      work.Begin(bt, PairedNext(o.packing, b, num_batches, t_max, &next));
+      const BatchTimesteps* ahead = PairedNext(o.packing, b, num_batches, t_max, &next);
+      work.Begin(bt, ahead);
       for (std::size_t i = 0; i < n; ++i) {
-        executed += bt.real_lanes;
-        if (work.EnvironmentAndSelf(i, early).AnyTrue()) {
+        std::size_t lanes;
+        const bool hit = work.EnvironmentAndSelfAhead(i, ahead, early, &lanes);
+        executed += lanes;
+        if (hit) {
           if (early) return finish(false);
           valid = false;
         }

@@ -42,6 +42,10 @@ MvContext::MvContext(const Team& team) {
     window_reach.emplace_back(m.dof());
     world_group_ready.emplace_back(m.num_groups(), 0);
   }
+  const bool one_pass_cpu = ComputeSpheresPairInOnePass();
+  for (const RobotRuntime& r : robots) one_pass.push_back(r.pair_fk && one_pass_cpu);
+  one_pass_batch.resize(n);
+  checked_ahead.resize(n);
   q_soa.resize(max_dof * kBatchWidth);
   q_soa_next.resize(max_dof * kBatchWidth);
   local_ready.resize(n);
@@ -65,6 +69,16 @@ MvContext::MvContext(const Team& team) {
   fine_lanes.reserve(relations);
   window_need.reserve(relations);
   window_robots.reserve(n * n);  // every robot of env and pairs, before duplicates go
+}
+
+BasicSphereBatch<2 * kBatchWidth>* MvContext::OnePassBatch(std::size_t i) {
+  if (!one_pass[i]) return nullptr;
+  if (one_pass_batch[i] == nullptr) {
+    const RobotLayout& L = *robots[i].layout;
+    one_pass_batch[i] =
+        std::make_unique<BasicSphereBatch<2 * kBatchWidth>>(L.num_spheres, L.num_groups);
+  }
+  return one_pass_batch[i].get();
 }
 
 }  // namespace primitives_internal

@@ -1,5 +1,6 @@
 // What the vamrmp backend's kernels read about a team, and their scratch
-// buffers, allocated once per backend so no call allocates.
+// buffers, allocated once per backend so no call allocates (but the first
+// that asks for a one-pass batch: OnePassBatch).
 #ifndef VAMRMP_PRIMITIVES_INTERNAL_MV_CONTEXT_H_
 #define VAMRMP_PRIMITIVES_INTERNAL_MV_CONTEXT_H_
 
@@ -16,6 +17,7 @@
 #include "primitives/team.h"
 #include "robots/robot_model.h"
 #include "robots/sphere_batch.h"
+#include "simd/width.h"
 
 namespace vamrmp {
 namespace primitives_internal {
@@ -95,6 +97,23 @@ struct MvContext {
   enum WindowRelationsOf { kWindowOther, kWindowTeam, kWindowTeamPairs };
   WindowRelationsOf window_relations_of = kWindowOther;
   std::vector<std::vector<float>> window_reach;  // per robot and joint
+  // Per robot, where its FK pairs batches (RobotRuntime::pair_fk) and the
+  // CPU checks two batches in one pass (robots/internal/collision_pair.h):
+  // room for their spheres at 2 x kBatchWidth lanes (OnePassBatch), for
+  // checks that need nothing else of them (the hierarchical order's
+  // environment-and-self loop); and whether the current batch's environment
+  // and self check was done with the previous batch's in that pass.
+  //
+  // Made at the first call that asks, not with the rest: allocated in the
+  // constructor (15 KB per Panda, wherever in it), it made Composite RRT-C
+  // on the 4-Panda cage 10-15% slower (planner_benchmark, 5 alternating
+  // runs), though that planner never reads it; the same code without the
+  // allocation was as fast as before. (Where the rest of the heap then
+  // lands, presumably; not pinned down.)
+  BasicSphereBatch<2 * kBatchWidth>* OnePassBatch(std::size_t i);
+  std::vector<uint8_t> one_pass;
+  std::vector<std::unique_ptr<BasicSphereBatch<2 * kBatchWidth>>> one_pass_batch;
+  std::vector<char> checked_ahead;
 };
 
 }  // namespace primitives_internal
