@@ -108,8 +108,11 @@ struct MvContext {
   // constructor (15 KB per Panda, wherever in it), it made Composite RRT-C
   // on the 4-Panda cage 10-15% slower (planner_benchmark, 5 alternating
   // runs), though that planner never reads it; the same code without the
-  // allocation was as fast as before. (Where the rest of the heap then
-  // lands, presumably; not pinned down.)
+  // allocation was as fast as before. These members come last for the
+  // same reason: inserted among the others, or as a pointer in
+  // RobotRuntime, they too made it 5-10% slower. (Layout, presumably, of
+  // the heap and of the code that reads the other members; not pinned
+  // down.)
   BasicSphereBatch<2 * kBatchWidth>* OnePassBatch(std::size_t i);
   std::vector<uint8_t> one_pass;
   std::vector<std::unique_ptr<BasicSphereBatch<2 * kBatchWidth>>> one_pass_batch;
