@@ -148,15 +148,12 @@ class BatchWork {
   }
 
   // Robot i against the environment (in its base frame) and itself, the
-  // environment first: a colliding state of a planner's edge far more
-  // often hits an obstacle than the robot itself (README, Kernels).
+  // environment first (EnvironmentAndSelfKernel): a colliding state of a
+  // planner's edge far more often hits an obstacle than the robot itself
+  // (README, Kernels).
   MB EnvironmentAndSelf(std::size_t i, bool early_exit) {
     const RobotRuntime& r = ctx_.robots[i];
-    const SphereBatch& s = Local(i);
-    MB hit = EnvironmentCollisionKernel(*r.layout, s, r.env_B, early_exit);
-    if (early_exit && hit.AnyTrue()) return hit;
-    hit |= SelfCollisionKernel(*r.layout, s, early_exit);
-    return hit;
+    return EnvironmentAndSelfKernel(*r.layout, Local(i), r.env_B, early_exit);
   }
 
   // The hierarchical order's first loop (ValidateBatches), where nothing
